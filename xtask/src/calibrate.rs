@@ -20,8 +20,12 @@ use std::process::ExitCode;
 pub const TARGET_FLUTTER_SPEED: f64 = 253.11;
 /// The paper's Table 2 [Hz].
 pub const TARGET_FLUTTER_FREQUENCY_HZ: f64 = 144.1;
-/// The paper's Table 2: "Aeroelastic Mode 3".
-pub const TARGET_FLUTTER_MODE: &str = "elastic 3";
+/// The paper's Table 2: "Aeroelastic Mode 3", read as the third mode of the fin counting the
+/// rigid hinge (control) mode as the first, i.e. the second elastic mode. The paper's own text
+/// (discussion of its Fig. 10) says the second aeroelastic mode "is the one at which the flutter
+/// is expected", and a fin with a stiff spindle flutters in the bending–pitch coalescence of
+/// its first two elastic modes; docs/theory.md ("Deviations") gives the reasoning.
+pub const TARGET_FLUTTER_MODE: &str = "elastic 2";
 
 /// A tuned parameter: (section.key, accessor).
 struct Parameter {
@@ -58,6 +62,22 @@ fn parameters() -> Vec<Parameter> {
                 if let Some(s) = m.shaft.as_mut() {
                     s.bending_stiffness = Some(v);
                 }
+            },
+        },
+        Parameter {
+            name: "fin.span",
+            get: |m| m.fin.span,
+            set: |m, v| m.fin.span = v,
+        },
+        Parameter {
+            // Root and tip chord together (taper ratio kept), and the hinge with them.
+            name: "fin.chord",
+            get: |m| m.fin.root_chord,
+            set: |m, v| {
+                let scale = v / m.fin.root_chord;
+                m.fin.root_chord = v;
+                m.fin.tip_chord *= scale;
+                m.fin.hinge_x *= scale;
             },
         },
         Parameter {
@@ -114,7 +134,8 @@ fn flutter_point(model: &ModelFile) -> Result<(Crossing, Option<f64>), String> {
     Ok((target, other))
 }
 
-/// Plausibility bounds: a hinge axis outside the root chord is not a fin, and with
+/// Plausibility bounds: a hinge axis outside the root chord is not a fin, a solid plate fin
+/// is 1–8 mm thick, span and root chord stay within 50–500 mm, and with
 /// `--min-bending-stiffness K` a root-bending stiffness below K [N·m/rad] is refused (the
 /// documented runs with K = 300 and 1000 show that Table 2 is then out of reach, see
 /// docs/validation.md). Points outside are refused.
@@ -123,7 +144,17 @@ fn plausible(model: &ModelFile, min_bending_stiffness: f64) -> bool {
         s.bending_stiffness
             .is_none_or(|k| k >= min_bending_stiffness)
     });
-    shaft_ok && model.fin.hinge_x > 0.0 && model.fin.hinge_x < model.fin.root_chord
+    let thickness_ok = model
+        .fin
+        .thickness
+        .is_none_or(|t| (1.0e-3..=8.0e-3).contains(&t));
+    let planform_ok =
+        (0.05..=0.5).contains(&model.fin.span) && (0.05..=0.5).contains(&model.fin.root_chord);
+    shaft_ok
+        && thickness_ok
+        && planform_ok
+        && model.fin.hinge_x > 0.0
+        && model.fin.hinge_x < model.fin.root_chord
 }
 
 fn objective(model: &ModelFile, min_bending_stiffness: f64) -> f64 {
@@ -228,19 +259,22 @@ fn grid_search(base: &ModelFile) -> Result<ExitCode, String> {
 
 /// Runs the calibration from the values in the reference fin's file.
 ///
-/// Arguments: `--grid` (phase 1 only), `--min-bending-stiffness K`, and the names of the
-/// parameters to tune (default: fin.thickness and the three shaft stiffnesses, the documented
-/// calibration; `fin.hinge_x` may be added).
+/// Arguments: `--grid` (phase 1 only), `--base FILE` (start from another model file than
+/// `fixtures/reference-fin.toml`), `--min-bending-stiffness K`, and the names of the
+/// parameters to tune (default: fin.thickness and the three shaft stiffnesses; `fin.span`,
+/// `fin.chord` (both chords and the hinge scaled together) and `fin.hinge_x` may be added).
 pub fn run(args: &[String]) -> Result<ExitCode, String> {
-    let base = ModelFile::from_path(&crate::reference_fin_path()).map_err(|e| e.to_string())?;
-    if args.first().map(String::as_str) == Some("--grid") {
-        return grid_search(&base);
-    }
+    let mut base_path = crate::reference_fin_path();
     let mut min_bending_stiffness = 0.0;
+    let mut grid = false;
     let mut names: Vec<&String> = Vec::new();
     let mut it = args.iter();
     while let Some(a) = it.next() {
-        if a == "--min-bending-stiffness" {
+        if a == "--grid" {
+            grid = true;
+        } else if a == "--base" {
+            base_path = it.next().ok_or("--base needs a model file")?.into();
+        } else if a == "--min-bending-stiffness" {
             min_bending_stiffness = it
                 .next()
                 .and_then(|v| v.parse().ok())
@@ -248,6 +282,10 @@ pub fn run(args: &[String]) -> Result<ExitCode, String> {
         } else {
             names.push(a);
         }
+    }
+    let base = ModelFile::from_path(&base_path).map_err(|e| e.to_string())?;
+    if grid {
+        return grid_search(&base);
     }
     let all = parameters();
     let tuned: Vec<&Parameter> = if names.is_empty() {

@@ -115,16 +115,21 @@ fn verdict(passed: bool) -> &'static str {
 
 /// Runs the suite.
 pub fn run(args: &[String]) -> Result<ExitCode, String> {
-    let out: Option<PathBuf> = match args {
-        [] => None,
-        [flag, dir] if flag == "--out" => Some(PathBuf::from(dir)),
-        _ => return Err("usage: cargo xtask validate [--out DIR]".into()),
-    };
+    const USAGE: &str = "usage: cargo xtask validate [--out DIR] [--model FILE]";
+    let mut out: Option<PathBuf> = None;
+    let mut path = crate::reference_fin_path();
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        match a.as_str() {
+            "--out" => out = Some(PathBuf::from(it.next().ok_or(USAGE)?)),
+            "--model" => path = PathBuf::from(it.next().ok_or(USAGE)?),
+            _ => return Err(USAGE.into()),
+        }
+    }
     if let Some(dir) = &out {
         std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     }
     let start = std::time::Instant::now();
-    let path = crate::reference_fin_path();
     let pipeline = Pipeline::from_path(&path).map_err(err)?;
     let modal = pipeline.modal().map_err(err)?;
     let hinge_x = pipeline.model().fin.hinge_x;
@@ -457,7 +462,7 @@ pub fn run(args: &[String]) -> Result<ExitCode, String> {
     });
 
     let elapsed = start.elapsed().as_secs_f64();
-    print_table(&claims, &pipeline, flight.velocity, elapsed);
+    print_table(&claims, &pipeline, &path, flight.velocity, elapsed);
     if let Some(dir) = &out {
         write_figures(
             dir,
@@ -484,10 +489,16 @@ pub fn run(args: &[String]) -> Result<ExitCode, String> {
     })
 }
 
-fn print_table(claims: &[Claim], pipeline: &Pipeline, velocity: f64, elapsed: f64) {
+fn print_table(
+    claims: &[Claim],
+    pipeline: &Pipeline,
+    path: &std::path::Path,
+    velocity: f64,
+    elapsed: f64,
+) {
     println!(
-        "asefin validation: reference fin {} — nominal flight: sea level, U = {:.1} m/s, Mach {:.2} GAF",
-        crate::reference_fin_path().display(),
+        "asefin validation: fin {} — nominal flight: sea level, U = {:.1} m/s, Mach {:.2} GAF",
+        path.display(),
         velocity,
         pipeline.mach().unwrap_or(f64::NAN)
     );
