@@ -2,9 +2,9 @@
 //! 1 and 2 rayon threads.
 //!
 //! - `reference_fin`: the reference fin from its committed fixtures (1 hinge + 5 elastic
-//!   modes, 8 Roger lags → hinge-held Karpel state space of 2·5 + 8·5 + 8 = 58 states),
+//!   modes, 4 Roger lags → hinge-held Karpel state space of 2·5 + 4·5 + 4 = 34 states),
 //!   assembled per point by asefin-statespace's `aeroelastic_state_space` exactly as a study
-//!   point would, then [`spectral_abscissa`] (the 8 hinge-moment lag states are isolated, 50
+//!   point would, then [`spectral_abscissa`] (the 4 hinge-moment lag states are isolated, 30
 //!   go to the dense solver).
 //! - `dense_35_states`: 5 modes, 5 lags, 35 fully coupled states, A(U) = A₀ + U A₁ + U² A₂ and
 //!   all eigenvalues by the dense solver (no isolation possible), for comparison.
@@ -19,7 +19,7 @@ use asefin_statespace::{
 };
 
 /// The reference fin itself, from its committed fixtures (`cargo xtask fixtures`): the modal
-/// model (1 hinge + 5 elastic modes) and its 8-lag Roger RFA, so the benchmark measures the
+/// model (1 hinge + 5 elastic modes) and its Roger RFA, so the benchmark measures the
 /// model a user's study sweeps.
 fn reference_fin() -> (StructuralPartition, RogerCoefficients) {
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures");
@@ -58,7 +58,7 @@ fn reference_fin_10000_dynamic_pressures(bencher: divan::Bencher, threads: usize
         aeroelastic_state_space(&st, &rfa, &flight)
             .unwrap()
             .nstates(),
-        2 * 5 + 8 * 5 + 8
+        2 * 5 + (5 + 1) * rfa.lags.len()
     );
     bencher.bench_local(|| run_sweep_with_threads(threads, &qs, point, None).unwrap());
 }

@@ -39,6 +39,7 @@ mod error;
 pub mod geometry;
 pub mod linalg;
 pub mod optimize;
+mod small_eigenvalues;
 pub mod state_space;
 pub mod units;
 

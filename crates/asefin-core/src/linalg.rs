@@ -11,7 +11,8 @@
 //! | Cholesky A = L Lᵀ | [`Cholesky`] |
 //! | K φ = ω² M φ (symmetric, M > 0) | [`symmetric_generalized_eigen`] |
 //! | symmetric A = V Λ Vᵀ | [`symmetric_eigen`] |
-//! | general real A v = λ v | [`eigen`], [`eigenvalues`] |
+//! | general real A v = λ v | [`eigen`], [`eigenvalues`] (own QR up to [`SMALL_EIGENVALUE_LIMIT`]) |
+//! | power-of-2 balancing T⁻¹AT | [`balance`] |
 //! | min ‖A x − b‖₂ | [`least_squares`], [`complex_least_squares`] |
 //! | A = U Σ Vᵀ | [`svd`] |
 //! | e^A | [`expm`] |
@@ -346,12 +347,124 @@ pub fn eigen(a: MatRef<'_, f64>, what: &str) -> Result<Eigen> {
     })
 }
 
-/// Eigenvalues of the general real square matrix `a`.
+/// Eigenvalues of the general real square matrix `a` (no particular order).
+///
+/// Matrices up to [`SMALL_EIGENVALUE_LIMIT`] states (the aeroelastic and closed-loop models of
+/// a fin, solved thousands of times in a sweep) take asefin's own balanced Hessenberg–Francis
+/// QR (module docs of `small_eigenvalues`), larger ones faer's solver.
+///
+/// # Errors
+/// A non-square or non-finite `a`, or a QR iteration that does not converge.
+///
+/// # Example
+/// ```
+/// use asefin_core::{Mat, linalg};
+/// // Undamped oscillator at 3 rad/s: ẍ = −9x.
+/// let a = Mat::from_fn(2, 2, |i, j| [[0.0, 1.0], [-9.0, 0.0]][i][j]);
+/// let l = linalg::eigenvalues(a.as_ref(), "oscillator").unwrap();
+/// assert!(l.iter().all(|l| l.re.abs() < 1e-14 && (l.im.abs() - 3.0).abs() < 1e-14));
+/// ```
 pub fn eigenvalues(a: MatRef<'_, f64>, what: &str) -> Result<Vec<c64>> {
     ensure_square(a, what)?;
     ensure_finite(a, what)?;
+    let n = a.nrows();
+    if n <= SMALL_EIGENVALUE_LIMIT {
+        let mut h: Vec<f64> = (0..n * n).map(|k| a[(k / n, k % n)]).collect();
+        return crate::small_eigenvalues::eigenvalues_row_major(&mut h, n)
+            .ok_or_else(|| CoreError::NoConvergence { what: what.into() });
+    }
     a.eigenvalues()
         .map_err(|_| CoreError::NoConvergence { what: what.into() })
+}
+
+pub use crate::small_eigenvalues::SMALL_EIGENVALUE_LIMIT;
+
+/// Read/write access to the entries of a square matrix, whatever its storage: lets
+/// [`balance_in_place`] serve faer matrices and the row-major buffers of the small eigenvalue
+/// solver with one implementation.
+pub trait SquareEntries {
+    /// Order n.
+    fn order(&self) -> usize;
+    /// Entry (i, j).
+    fn entry(&self, i: usize, j: usize) -> f64;
+    /// Mutable entry (i, j).
+    fn entry_mut(&mut self, i: usize, j: usize) -> &mut f64;
+}
+
+impl SquareEntries for Mat<f64> {
+    fn order(&self) -> usize {
+        self.nrows()
+    }
+    fn entry(&self, i: usize, j: usize) -> f64 {
+        self[(i, j)]
+    }
+    fn entry_mut(&mut self, i: usize, j: usize) -> &mut f64 {
+        &mut self[(i, j)]
+    }
+}
+
+/// Diagonal balancing (Parlett & Reinsch, "Balancing a matrix for calculation of eigenvalues
+/// and eigenvectors", Numer. Math. 13, 1969; LAPACK `dgebal` without permutations): A is
+/// overwritten with T⁻¹ A T, T = diag(returned scales), each scale a power of 2 (so the
+/// similarity is exact in floating point), making the off-diagonal row and column 1-norms of
+/// every state comparable. Aeroelastic state matrices mix entries of order ω² (10⁶) with
+/// identity blocks; balancing keeps eigenvalues and shifted solves accurate to ~1e-13 relative
+/// there.
+///
+/// # Example
+/// ```
+/// use asefin_core::{Mat, linalg};
+/// let mut a = Mat::from_fn(2, 2, |i, j| [[0.0, 1.0], [-1.0e6, -10.0]][i][j]);
+/// let t = linalg::balance(&mut a);
+/// assert_eq!(a[(1, 0)] * a[(0, 1)], -1.0e6); // a similarity: the product is kept
+/// assert!(t.iter().all(|s| s.log2().fract() == 0.0)); // powers of 2
+/// ```
+pub fn balance(a: &mut Mat<f64>) -> Vec<f64> {
+    balance_in_place(a)
+}
+
+/// [`balance`] on any [`SquareEntries`] storage; returns the scales T.
+pub fn balance_in_place<A: SquareEntries + ?Sized>(a: &mut A) -> Vec<f64> {
+    let n = a.order();
+    let mut scale = vec![1.0; n];
+    let mut converged = false;
+    let mut sweeps = 0;
+    while !converged && sweeps < 100 {
+        converged = true;
+        sweeps += 1;
+        for i in 0..n {
+            let (mut c, mut r) = (0.0, 0.0);
+            for j in 0..n {
+                if j != i {
+                    c += a.entry(j, i).abs();
+                    r += a.entry(i, j).abs();
+                }
+            }
+            if c == 0.0 || r == 0.0 {
+                continue;
+            }
+            let total = c + r;
+            let mut f = 1.0;
+            let mut cs = c;
+            while cs < r / 2.0 {
+                f *= 2.0;
+                cs *= 4.0;
+            }
+            while cs >= r * 2.0 {
+                f /= 2.0;
+                cs /= 4.0;
+            }
+            if (cs + r) / f < 0.95 * total {
+                converged = false;
+                scale[i] *= f;
+                for j in 0..n {
+                    *a.entry_mut(i, j) /= f;
+                    *a.entry_mut(j, i) *= f;
+                }
+            }
+        }
+    }
+    scale
 }
 
 /// Singular value decomposition A = U Σ Vᵀ (full U and V), singular values descending.

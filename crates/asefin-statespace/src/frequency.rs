@@ -210,54 +210,8 @@ impl FrequencyResponse {
     }
 }
 
-/// Diagonal balancing (Parlett & Reinsch, "Balancing a matrix for calculation of eigenvalues
-/// and eigenvectors", Numer. Math. 13, 1969; LAPACK `dgebal` without permutations): A is
-/// overwritten with T⁻¹ A T, T = diag(returned scales), each scale a power of 2 (so the
-/// similarity is exact in floating point), making the off-diagonal row and column 1-norms of
-/// every state comparable. Aeroelastic state matrices mix entries of order ω² (10⁶) with
-/// identity blocks; balancing keeps the shifted solves accurate to ~1e-13 relative there.
-pub fn balance(a: &mut Mat<f64>) -> Vec<f64> {
-    let n = a.nrows();
-    let mut scale = vec![1.0; n];
-    let mut converged = false;
-    let mut sweeps = 0;
-    while !converged && sweeps < 100 {
-        converged = true;
-        sweeps += 1;
-        for i in 0..n {
-            let (mut c, mut r) = (0.0, 0.0);
-            for j in 0..n {
-                if j != i {
-                    c += a[(j, i)].abs();
-                    r += a[(i, j)].abs();
-                }
-            }
-            if c == 0.0 || r == 0.0 {
-                continue;
-            }
-            let total = c + r;
-            let mut f = 1.0;
-            let mut cs = c;
-            while cs < r / 2.0 {
-                f *= 2.0;
-                cs *= 4.0;
-            }
-            while cs >= r * 2.0 {
-                f /= 2.0;
-                cs /= 4.0;
-            }
-            if (cs + r) / f < 0.95 * total {
-                converged = false;
-                scale[i] *= f;
-                for j in 0..n {
-                    a[(i, j)] /= f;
-                    a[(j, i)] *= f;
-                }
-            }
-        }
-    }
-    scale
-}
+/// Diagonal balancing by powers of 2 (the one implementation lives in asefin-core).
+pub use asefin_core::linalg::balance;
 
 /// Bode data of the channel `input` → `output` of `g` at the angular frequencies `omegas`
 /// [rad/s] (see [`FrequencyResponse::bode`]).
