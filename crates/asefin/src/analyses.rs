@@ -5,7 +5,7 @@ use crate::pipeline::{Pipeline, Result};
 use asefin_actuator::bode::BodeData;
 use asefin_actuator::design::PdDesignSpec;
 use asefin_actuator::report::ActuatorReport;
-use asefin_actuator::requirements::Requirements;
+use asefin_actuator::requirements::{Comparison, RequirementCheck, Requirements};
 use asefin_actuator::topology::{
     FinModel, THETA_COM, THETA_COM_RATE, Topology, build_topology, power_limited_plant,
 };
@@ -205,18 +205,58 @@ pub fn step_response_at(
     })
 }
 
+/// Duration [s] and output step [s] of the power-limited rigid-loop steps of
+/// [`actuator_report`].
+const LIMITED_CHECK_DURATION: f64 = 0.3;
+const LIMITED_CHECK_SAMPLE: f64 = 5.0e-5;
+
 /// `asefin actuator`: the Table 1 checks on the rigid-fin model at the nominal flight
 /// condition, and with `design` the PD gains designed on that model.
+///
+/// Besides asefin-actuator's linear checks, the actuator's own gains are checked with the
+/// drive's power limit: `settling_time_<A>deg_power_limited`, the settling time of the
+/// simulated power-limited rigid-loop step for each amplitude A of Table 1. Table 1's "settling
+/// up to 15°" is a large-signal requirement: a linear loop settles in the same time at every
+/// amplitude, the power-limited one slows down as the voltage saturates.
 pub fn actuator_report(pipeline: &Pipeline, design: bool) -> Result<ActuatorReport> {
     let params = pipeline.actuator_parameters()?;
     let rigid = pipeline.rigid_fin_at(&pipeline.flight()?)?;
     let spec = PdDesignSpec::default();
-    Ok(asefin_actuator::report::actuator_report(
+    let requirements = Requirements::table_1();
+    let mut report = asefin_actuator::report::actuator_report(
         &params,
         &rigid,
-        &Requirements::table_1(),
+        &requirements,
         design.then_some(&spec),
-    )?)
+    )?;
+    for &amplitude in &requirements.step_amplitudes {
+        let step = step_response(
+            pipeline,
+            Topology::Rigid,
+            amplitude,
+            true,
+            LIMITED_CHECK_DURATION,
+            LIMITED_CHECK_SAMPLE,
+        )?;
+        let settling = step.summary.metrics.settling_time.unwrap_or(f64::INFINITY);
+        let deg = amplitude.to_degrees();
+        report.checks.checks.push(RequirementCheck {
+            name: format!("settling_time_{}deg_power_limited", deg.round()),
+            description: format!(
+                "{}-% settling time of the power-limited rigid-loop step to {deg:.3}° ({} V, {} A), simulated",
+                requirements.settling_band * 100.0,
+                params.limits.voltage_limit,
+                params.limits.current_limit
+            ),
+            measured: settling,
+            requirement: requirements.settling_time,
+            unit: "s".into(),
+            comparison: Comparison::AtMost,
+            passed: settling <= requirements.settling_time,
+        });
+    }
+    report.checks.all_passed = report.checks.checks.iter().all(|c| c.passed);
+    Ok(report)
 }
 
 /// Forward-path frequency response of `topology` (FWTF1/2/3) at the nominal flight condition
