@@ -498,7 +498,9 @@ fn print_table(
 ) {
     println!(
         "asefin validation: fin {} — nominal flight: sea level, U = {:.1} m/s, Mach {:.2} GAF",
-        path.display(),
+        path.strip_prefix(crate::project_root())
+            .unwrap_or(path)
+            .display(),
         velocity,
         pipeline.mach().unwrap_or(f64::NAN)
     );

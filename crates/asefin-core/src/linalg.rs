@@ -404,12 +404,12 @@ impl SquareEntries for Mat<f64> {
 }
 
 /// Diagonal balancing (Parlett & Reinsch, "Balancing a matrix for calculation of eigenvalues
-/// and eigenvectors", Numer. Math. 13, 1969; LAPACK `dgebal` without permutations): A is
-/// overwritten with T⁻¹ A T, T = diag(returned scales), each scale a power of 2 (so the
-/// similarity is exact in floating point), making the off-diagonal row and column 1-norms of
-/// every state comparable. Aeroelastic state matrices mix entries of order ω² (10⁶) with
-/// identity blocks; balancing keeps eigenvalues and shifted solves accurate to ~1e-13 relative
-/// there.
+/// and eigenvectors", Numer. Math. 13, 1969, in the 2-norm form of LAPACK ≥ 3.5 `dgebal`,
+/// without permutations): A is overwritten with T⁻¹ A T, T = diag(returned scales), each scale
+/// a power of 2 (so the similarity is exact in floating point), making the row and column
+/// 2-norms of every state comparable. Aeroelastic state matrices mix entries of order ω² (10⁶)
+/// with identity blocks; balancing keeps eigenvalues and shifted solves accurate to ~1e-13
+/// relative there. Rows or columns with a non-finite norm are left alone.
 ///
 /// # Example
 /// ```
@@ -425,6 +425,8 @@ pub fn balance(a: &mut Mat<f64>) -> Vec<f64> {
 
 /// [`balance`] on any [`SquareEntries`] storage; returns the scales T.
 pub fn balance_in_place<A: SquareEntries + ?Sized>(a: &mut A) -> Vec<f64> {
+    /// Factors of 2 tried per state and sweep (the exponent range of f64 is ±1074).
+    const MAX_DOUBLINGS: usize = 2200;
     let n = a.order();
     let mut scale = vec![1.0; n];
     let mut converged = false;
@@ -433,34 +435,34 @@ pub fn balance_in_place<A: SquareEntries + ?Sized>(a: &mut A) -> Vec<f64> {
         converged = true;
         sweeps += 1;
         for i in 0..n {
-            let (mut c, mut r) = (0.0, 0.0);
-            for j in 0..n {
-                if j != i {
-                    c += a.entry(j, i).abs();
-                    r += a.entry(i, j).abs();
-                }
-            }
-            if c == 0.0 || r == 0.0 {
+            let mut c = (0..n).map(|j| a.entry(j, i).powi(2)).sum::<f64>().sqrt();
+            let mut r = (0..n).map(|j| a.entry(i, j).powi(2)).sum::<f64>().sqrt();
+            if !(c + r).is_finite() || c == 0.0 || r == 0.0 {
                 continue;
             }
             let total = c + r;
-            let mut f = 1.0;
-            let mut cs = c;
-            while cs < r / 2.0 {
+            let mut f: f64 = 1.0;
+            let mut doublings = 0;
+            while c < r / 2.0 && doublings < MAX_DOUBLINGS {
                 f *= 2.0;
-                cs *= 4.0;
+                c *= 2.0;
+                r /= 2.0;
+                doublings += 1;
             }
-            while cs >= r * 2.0 {
+            while c / 2.0 >= r && doublings < MAX_DOUBLINGS {
                 f /= 2.0;
-                cs /= 4.0;
+                c /= 2.0;
+                r *= 2.0;
+                doublings += 1;
             }
-            if (cs + r) / f < 0.95 * total {
-                converged = false;
-                scale[i] *= f;
-                for j in 0..n {
-                    *a.entry_mut(i, j) /= f;
-                    *a.entry_mut(j, i) *= f;
-                }
+            if c + r >= 0.95 * total || !f.is_normal() {
+                continue;
+            }
+            converged = false;
+            scale[i] *= f;
+            for j in 0..n {
+                *a.entry_mut(i, j) /= f;
+                *a.entry_mut(j, i) *= f;
             }
         }
     }

@@ -8,15 +8,16 @@
 //!
 //! Algorithm (Golub & Van Loan, *Matrix Computations*, 4th ed., §7.4–7.5; Parlett & Reinsch
 //! 1969 for the balancing):
-//! 1. balance A with power-of-2 diagonal scalings ([`crate::linalg::balance`]), an exact
-//!    similarity;
+//! 1. scale A by a power of 2 when its largest entry is outside 1e±100, and balance it with
+//!    power-of-2 diagonal scalings ([`crate::linalg::balance`]), exact similarities;
 //! 2. reduce to upper Hessenberg H = QᵀAQ by n − 2 Householder reflections (Q not formed);
 //! 3. Francis double-shift QR sweeps on the active window [lo, hi] of H, the shifts being the
 //!    eigenvalues of its trailing 2 × 2 block (an ad hoc "exceptional" shift after 10 and 20
 //!    sweeps without deflation, as LAPACK's `xLAHQR`); a subdiagonal entry is set to zero when
-//!    |h_{k,k−1}| ≤ ε(|h_{k−1,k−1}| + |h_{k,k}|) or |h_{k,k−1}| ≤ ε‖H‖∞ (the level of the
-//!    iteration's backward error; without it a multiple eigenvalue hit exactly by the shifts
-//!    stalls the iteration); 1 × 1 and 2 × 2 blocks that split off give
+//!    |h_{k,k−1}| ≤ ε(|h_{k−1,k−1}| + |h_{k,k}|) (a local test, which keeps the small
+//!    eigenvalues of graded matrices accurate; a test against ε‖H‖ does not); the first column
+//!    of the double-shift polynomial is evaluated in factored form, as EISPACK's `hqr`, so that
+//!    clustered eigenvalues do not stall the iteration; 1 × 1 and 2 × 2 blocks that split off give
 //!    the eigenvalues. Only the window is updated (no Schur vectors are wanted), so a sweep on
 //!    an m-row window costs O(m²).
 //!
@@ -35,9 +36,20 @@ const MAX_SWEEPS_PER_EIGENVALUE: usize = 40;
 /// `None` when the QR iteration does not converge.
 pub(crate) fn eigenvalues_row_major(h: &mut [f64], n: usize) -> Option<Vec<c64>> {
     debug_assert_eq!(h.len(), n * n);
+    // Entries far from 1 overflow or underflow in the shifts and 2 × 2 blocks: scale by an
+    // exact power of 2 first (as LAPACK's `xGEEV`), undo on the eigenvalues.
+    let largest = h.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    let factor = if largest > 0.0 && !(1e-100..=1e100).contains(&largest) {
+        2f64.powi(-(largest.log2().round() as i32))
+    } else {
+        1.0
+    };
+    if factor != 1.0 {
+        h.iter_mut().for_each(|x| *x *= factor);
+    }
     crate::linalg::balance_in_place(&mut RowMajor { data: h, n });
     hessenberg_row_major(h, n);
-    francis_qr(h, n)
+    francis_qr(h, n).map(|v| v.into_iter().map(|l| l / factor).collect())
 }
 
 /// A row-major square matrix, as [`crate::linalg::balance_in_place`] sees it.
@@ -172,12 +184,8 @@ fn francis_qr(h: &mut [f64], n: usize) -> Option<Vec<c64>> {
         return Some(out);
     }
     let at = |i: usize, j: usize| i * n + j;
-    // ‖H‖∞ of the balanced Hessenberg matrix: a subdiagonal entry below ε‖H‖ is at the level of
-    // the iteration's own backward error and is dropped even when the neighbouring diagonal
-    // entries are larger than it only by a few ulps (multiple eigenvalues, exact shifts).
-    let norm: f64 = (0..n)
-        .map(|i| h[i * n..(i + 1) * n].iter().map(|x| x.abs()).sum::<f64>())
-        .fold(f64::MIN_POSITIVE, f64::max);
+    // Below this a subdiagonal entry is negligible whatever its neighbours (LAPACK's SMLNUM).
+    let tiny = f64::MIN_POSITIVE * (n as f64 / f64::EPSILON);
     let eps = f64::EPSILON;
     let mut hi = n - 1;
     let mut sweeps_here = 0;
@@ -188,7 +196,7 @@ fn francis_qr(h: &mut [f64], n: usize) -> Option<Vec<c64>> {
         while lo > 0 {
             let local = h[at(lo - 1, lo - 1)].abs() + h[at(lo, lo)].abs();
             let sub = h[at(lo, lo - 1)].abs();
-            if sub <= eps * local || sub <= eps * norm {
+            if sub <= eps * local || sub <= tiny {
                 h[at(lo, lo - 1)] = 0.0;
                 break;
             }
@@ -222,23 +230,33 @@ fn francis_qr(h: &mut [f64], n: usize) -> Option<Vec<c64>> {
         if sweeps_total > MAX_SWEEPS_PER_EIGENVALUE * n {
             return None;
         }
-        // Shifts: the trailing 2 × 2 block's eigenvalues, through their sum and product.
-        let (shift_sum, shift_product) = if sweeps_here % 10 == 0 {
+        // Shifts: the eigenvalues σ₁, σ₂ of the trailing 2 × 2 block [[a, b], [c, d]] (every
+        // 10th sweep without deflation an ad hoc block, as LAPACK's `xLAHQR`).
+        let (a, b, c, d) = if sweeps_here % 10 == 0 {
             let s = h[at(hi, hi - 1)].abs() + h[at(hi - 1, hi - 2)].abs();
             let a = 0.75 * s + h[at(hi, hi)];
-            (2.0 * a, a * a + 0.4375 * s * s)
+            (a, -0.4375 * s, s, a)
         } else {
-            let (a, b) = (h[at(hi - 1, hi - 1)], h[at(hi - 1, hi)]);
-            let (c, d) = (h[at(hi, hi - 1)], h[at(hi, hi)]);
-            (a + d, a * d - b * c)
+            (
+                h[at(hi - 1, hi - 1)],
+                h[at(hi - 1, hi)],
+                h[at(hi, hi - 1)],
+                h[at(hi, hi)],
+            )
         };
-        // First column of (H − σ₁)(H − σ₂) in the window.
+        // First column of (H − σ₁)(H − σ₂) in the window, in the factored form
+        // (h₀₀ − a)(h₀₀ − d) − bc + h₀₁h₁₀ (scaled by s): the expanded form
+        // h₀₀² + h₀₁h₁₀ − (σ₁ + σ₂)h₀₀ + σ₁σ₂ cancels completely when the shifts are close to
+        // h₀₀ (clustered eigenvalues) and the sweep becomes a random rotation.
         let (h00, h01) = (h[at(lo, lo)], h[at(lo, lo + 1)]);
         let (h10, h11) = (h[at(lo + 1, lo)], h[at(lo + 1, lo + 1)]);
         let h21 = h[at(lo + 2, lo + 1)];
-        let mut x = h00 * h00 + h01 * h10 - shift_sum * h00 + shift_product;
-        let mut y = h10 * (h00 + h11 - shift_sum);
-        let mut z = h10 * h21;
+        let (ra, rd) = (h00 - a, h00 - d);
+        let scale = ra.abs() + rd.abs() + h10.abs(); // > 0: h₁₀ was not deflated
+        let h10s = h10 / scale;
+        let mut x = ra * (rd / scale) - b * (c / scale) + h01 * h10s;
+        let mut y = h10s * (ra + (h11 - d));
+        let mut z = h10s * h21;
         for k in lo..hi - 1 {
             let Some((tau, u1, u2, beta)) = reflector3(x, y, z) else {
                 // Nothing to chase at this position; continue from the next column.
@@ -446,6 +464,72 @@ mod tests {
             let reference = Mat::<f64>::eigenvalues(&a).unwrap();
             assert!(mismatch(&solve(&a), &reference) < 1e-6, "n = {n}");
         }
+    }
+
+    #[test]
+    fn clustered_eigenvalues_converge() {
+        // 3·I plus a 1e-12 perturbation: the shifts sit on h₀₀ and the expanded first column
+        // of the double-shift polynomial cancelled to noise (the iteration returned None for
+        // every n tried before the factored form).
+        for n in [4, 6, 10, 20, 40, 96] {
+            let a = Mat::from_fn(n, n, |i, j| {
+                3.0 * f64::from(u8::from(i == j)) + 1e-12 * (1.0 + (i * n + j) as f64).sin()
+            });
+            let got = solve(&a);
+            assert!(
+                got.iter().all(|l| (l - c64::new(3.0, 0.0)).norm() < 1e-9),
+                "n = {n}"
+            );
+        }
+    }
+
+    #[test]
+    fn small_eigenvalues_of_a_graded_matrix_keep_their_relative_accuracy() {
+        // a_ij = u_ij·g^(i+j), u_ij pseudo-random in [0.5, 1): eigenvalues from 1 down to 1e-36,
+        // each well conditioned relative to itself. A deflation test against ε‖H‖ made the
+        // smallest ones wrong by orders of magnitude. Reference: the four smallest eigenvalues
+        // computed with mpmath at 100 digits (numpy/LAPACK agree to 1e-13 relative).
+        let (n, g) = (10, 1e-2_f64);
+        let u = |i: usize, j: usize| {
+            let x = (i as f64 * 12.9898 + j as f64 * 78.233).sin() * 43758.5453;
+            0.5 + 0.5 * (x - x.floor())
+        };
+        let a = Mat::from_fn(n, n, |i, j| u(i, j) * g.powi((i + j) as i32));
+        let mut got = solve(&a);
+        got.sort_by(|x, y| x.norm().total_cmp(&y.norm()));
+        let reference = [
+            -2.142_347_378_763_264e-36,
+            9.411_438_172_403_375e-34,
+            -1.606_494_507_567_614e-28,
+            -5.968_526_722_037_598e-25,
+        ];
+        for (x, y) in got.iter().zip(reference) {
+            assert!(
+                (x - c64::new(y, 0.0)).norm() <= 1e-8 * y.abs(),
+                "{x} vs {y:e}"
+            );
+        }
+    }
+
+    #[test]
+    fn extreme_magnitudes_are_scaled_away() {
+        // Entries of 1e±200 overflow or underflow the shifts without the power-of-2 scaling.
+        let base = Mat::from_fn(8, 8, |i, j| (1.0 + (5 * i + 3 * j) as f64).cos());
+        let reference = Mat::<f64>::eigenvalues(&base).unwrap();
+        for scale in [1e-200, 1e200] {
+            let a = Mat::from_fn(8, 8, |i, j| scale * base[(i, j)]);
+            let got: Vec<c64> = solve(&a).into_iter().map(|l| l / scale).collect();
+            assert!(mismatch(&got, &reference) < 1e-12, "scale {scale:e}");
+        }
+    }
+
+    #[test]
+    fn balancing_terminates_on_overflowing_norms() {
+        let mut a = Mat::from_fn(3, 3, |i, j| {
+            [[1.0, 1.0, 1.0], [1e308, 1.0, 2.0], [1e308, 3.0, 1.0]][i][j]
+        });
+        let scales = crate::linalg::balance(&mut a);
+        assert!(scales.iter().all(|s| s.is_finite() && *s > 0.0));
     }
 
     proptest! {
