@@ -18,7 +18,7 @@ use std::process::ExitCode;
 
 /// The paper's Table 2.
 pub const TARGET_FLUTTER_SPEED: f64 = 253.11;
-/// The paper's Table 2 [Hz].
+/// The paper's Table 2 \[Hz\].
 pub const TARGET_FLUTTER_FREQUENCY_HZ: f64 = 144.1;
 /// The paper's Table 2: "Aeroelastic Mode 3", read as the third mode of the fin counting the
 /// rigid hinge (control) mode as the first, i.e. the second elastic mode. The paper's own text
@@ -102,9 +102,9 @@ fn parameters() -> Vec<Parameter> {
     ]
 }
 
-/// Flutter speed [m/s], frequency [Hz] of the target mode and the first flutter speed of
+/// Flutter speed [m/s], frequency \[Hz\] of the target mode and the first flutter speed of
 /// any other mode, for a model.
-/// (speed [m/s], frequency [Hz]) of the target mode's crossing, if any.
+/// (speed [m/s], frequency \[Hz\]) of the target mode's crossing, if any.
 type Crossing = Option<(f64, f64)>;
 
 fn flutter_point(model: &ModelFile) -> Result<(Crossing, Option<f64>), String> {

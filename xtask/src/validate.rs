@@ -35,7 +35,7 @@ struct Claim {
     passed: bool,
 }
 
-/// Duration of the step simulations [s] and their sample interval [s]. The paper's figures
+/// Duration of the step simulations \[s\] and their sample interval \[s\]. The paper's figures
 /// span 0.3 s; the power-limited AEM2 run is longer (`AEM2_DURATION`) so that the oscillation
 /// has reached its limit cycle before the tail is analysed.
 const DURATION: f64 = 0.3;
@@ -96,7 +96,7 @@ fn zeta_names(h: &TimeHistory) -> Vec<String> {
     v
 }
 
-/// The equivalent rigid rotation −w/(x − x_h) of a corner displacement history [rad].
+/// The equivalent rigid rotation −w/(x − x_h) of a corner displacement history \[rad\].
 fn corner_angle(h: &TimeHistory, name: &str, x: f64, hinge_x: f64) -> Result<Vec<f64>, String> {
     let arm = x - hinge_x;
     if arm.abs() < 1e-9 {

@@ -21,18 +21,18 @@ pub const STANDARD_GRAVITY: f64 = 9.80665;
 pub const GAS_CONSTANT_AIR: f64 = 287.052_87;
 /// Ratio of specific heats of air γ [-].
 pub const HEAT_CAPACITY_RATIO: f64 = 1.4;
-/// Effective Earth radius used for geopotential altitude r₀ [m].
+/// Effective Earth radius used for geopotential altitude r₀ \[m\].
 pub const EARTH_RADIUS: f64 = 6_356_766.0;
-/// Sea-level temperature T₀ [K].
+/// Sea-level temperature T₀ \[K\].
 pub const SEA_LEVEL_TEMPERATURE: f64 = 288.15;
-/// Sea-level pressure p₀ [Pa].
+/// Sea-level pressure p₀ \[Pa\].
 pub const SEA_LEVEL_PRESSURE: f64 = 101_325.0;
-/// Highest geometric altitude covered [m] (84.852 km geopotential).
+/// Highest geometric altitude covered \[m\] (84.852 km geopotential).
 pub const MAX_ALTITUDE: f64 = 86_000.0;
-/// Lowest geometric altitude accepted [m] (the standard's tables start at −5 km).
+/// Lowest geometric altitude accepted \[m\] (the standard's tables start at −5 km).
 pub const MIN_ALTITUDE: f64 = -5_000.0;
 
-/// Layer base geopotential altitudes [m] and lapse rates [K/m].
+/// Layer base geopotential altitudes \[m\] and lapse rates [K/m].
 const LAYERS: [(f64, f64); 7] = [
     (0.0, -0.0065),
     (11_000.0, 0.0),
@@ -46,11 +46,11 @@ const LAYERS: [(f64, f64); 7] = [
 /// The state of the standard atmosphere at one altitude.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Atmosphere {
-    /// Geometric altitude z [m].
+    /// Geometric altitude z \[m\].
     pub altitude: f64,
-    /// Static temperature T [K].
+    /// Static temperature T \[K\].
     pub temperature: f64,
-    /// Static pressure p [Pa].
+    /// Static pressure p \[Pa\].
     pub pressure: f64,
     /// Density ρ [kg/m³].
     pub density: f64,
@@ -59,7 +59,7 @@ pub struct Atmosphere {
 }
 
 impl Atmosphere {
-    /// The ISA-1976 state at geometric altitude `altitude` [m], valid from −5 km to 86 km.
+    /// The ISA-1976 state at geometric altitude `altitude` \[m\], valid from −5 km to 86 km.
     ///
     /// # Errors
     /// [`CoreError::OutOfRange`] outside that range, [`CoreError::NonFinite`] for NaN.
@@ -110,7 +110,7 @@ impl Atmosphere {
         })
     }
 
-    /// Dynamic pressure q = ρU²/2 [Pa] at true airspeed `velocity` [m/s].
+    /// Dynamic pressure q = ρU²/2 \[Pa\] at true airspeed `velocity` [m/s].
     pub fn dynamic_pressure(&self, velocity: f64) -> f64 {
         0.5 * self.density * velocity * velocity
     }
@@ -121,7 +121,7 @@ impl Atmosphere {
     }
 }
 
-/// Temperature [K] and pressure [Pa] at `dh` [m] above a layer base with lapse rate `lapse`.
+/// Temperature \[K\] and pressure \[Pa\] at `dh` \[m\] above a layer base with lapse rate `lapse`.
 fn layer_state(base_t: f64, base_p: f64, lapse: f64, dh: f64, g_over_r: f64) -> (f64, f64) {
     if lapse == 0.0 {
         (base_t, base_p * (-g_over_r * dh / base_t).exp())
@@ -137,7 +137,7 @@ mod tests {
     use approx::assert_relative_eq;
 
     /// Values from the U.S. Standard Atmosphere 1976 tables (NOAA-S/T 76-1562),
-    /// geometric altitude: (z [m], T [K], p [Pa], ρ [kg/m³], a [m/s]).
+    /// geometric altitude: (z \[m\], T \[K\], p \[Pa\], ρ [kg/m³], a [m/s]).
     const TABLE: [(f64, f64, f64, f64, f64); 6] = [
         (0.0, 288.150, 101_325.0, 1.2250, 340.294),
         (1_000.0, 281.651, 89_874.6, 1.1117, 336.435),

@@ -9,7 +9,7 @@ use faer::{Mat, MatRef};
 
 pub use nalgebra::{DMatrix, Matrix3, SMatrix, SVector, Vector2, Vector3};
 
-/// A point or vector in the model axes (x aft, y spanwise root → tip, z up) [m].
+/// A point or vector in the model axes (x aft, y spanwise root → tip, z up) \[m\].
 pub type Point3 = Vector3<f64>;
 
 /// Views a dense nalgebra matrix as a faer matrix (no copy: both are column-major).

@@ -10,7 +10,7 @@ use faer::Mat;
 
 /// A continuous-time state-space system with named states, inputs and outputs.
 ///
-/// Units are those of the named signals (e.g. input `zeta_c` [rad], output `hinge_moment`
+/// Units are those of the named signals (e.g. input `zeta_c` \[rad\], output `hinge_moment`
 /// [N·m]); the time unit is the second.
 #[derive(Debug, Clone, PartialEq)]
 pub struct StateSpace {

@@ -20,7 +20,7 @@ fn frequencies(n: usize) -> Vec<f64> {
     (1..=n).map(|i| 0.1 * i as f64).collect()
 }
 
-/// Process CPU time (user + system) [s] from /proc/self/stat (Linux; 0 elsewhere).
+/// Process CPU time (user + system) \[s\] from /proc/self/stat (Linux; 0 elsewhere).
 fn cpu_seconds() -> f64 {
     let stat = std::fs::read_to_string("/proc/self/stat").unwrap_or_default();
     let fields: Vec<&str> = stat

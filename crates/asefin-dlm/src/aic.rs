@@ -49,7 +49,7 @@ struct Frame {
     d: [f64; 2],
     /// Unit normal n_s (y, z components).
     n: [f64; 2],
-    /// Semi-width e [m].
+    /// Semi-width e \[m\].
     e: f64,
     tan_sweep: f64,
     chord: f64,
@@ -158,7 +158,7 @@ fn receivers(model: &AeroModel) -> Vec<([f64; 3], [f64; 3])> {
         .collect()
 }
 
-/// The vortex-lattice (steady) AIC D⁰(M): normalwash w/U per unit ΔCp [dimensionless].
+/// The vortex-lattice (steady) AIC D⁰(M): normalwash w/U per unit ΔCp \[dimensionless\].
 ///
 /// # Errors
 /// [`DlmError::MachOutOfRange`] unless 0 ≤ M < 1; [`DlmError::SingularInfluence`] when an
@@ -200,7 +200,7 @@ fn check_finite_real(d: &Mat<f64>) -> Result<()> {
 
 /// The oscillatory increment ΔD(M, k) of the doublet-lattice kernel (zero at k = 0).
 ///
-/// `reduced_frequency` k = ωb/U, `reference_semichord` b [m].
+/// `reduced_frequency` k = ωb/U, `reference_semichord` b \[m\].
 ///
 /// # Errors
 /// As [`aic`].
@@ -298,7 +298,7 @@ pub fn oscillatory_aic_increments(
 
 /// The AIC matrix D(M, k) = D⁰(M) + ΔD(M, k): w/U at collocation point i per unit ΔCp on box j.
 ///
-/// `mach` M (0 ≤ M < 1), `reduced_frequency` k = ωb/U ≥ 0, `reference_semichord` b [m].
+/// `mach` M (0 ≤ M < 1), `reduced_frequency` k = ωb/U ≥ 0, `reference_semichord` b \[m\].
 ///
 /// # Errors
 /// [`DlmError::MachOutOfRange`] for M ≥ 1 or M < 0, [`DlmError::InvalidReducedFrequency`],

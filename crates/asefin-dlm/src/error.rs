@@ -30,7 +30,7 @@ pub enum DlmError {
     /// The reference semichord is not a positive finite length.
     #[error("reference semichord b = {value} m is invalid: expected a finite b > 0")]
     InvalidReferenceSemichord {
-        /// The value given [m].
+        /// The value given \[m\].
         value: f64,
     },
     /// A geometric input is NaN or infinite.
@@ -56,7 +56,7 @@ pub enum DlmError {
         surface: usize,
         /// Index of the box inside the surface (chordwise fastest).
         index: usize,
-        /// The box area [m²].
+        /// The box area \[m²\].
         area: f64,
     },
     /// A box aspect ratio (spanwise width / chord) lies far outside the range of the method.

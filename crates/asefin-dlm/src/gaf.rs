@@ -165,7 +165,7 @@ pub fn generalized_forces(
 pub struct GafTable {
     /// Mach number M.
     pub mach: f64,
-    /// Reference semichord b of k = ωb/U [m].
+    /// Reference semichord b of k = ωb/U \[m\].
     pub reference_semichord: f64,
     /// Reduced frequencies k_l, strictly increasing, ≥ 0.
     pub reduced_frequencies: Vec<f64>,
@@ -463,7 +463,7 @@ pub fn compute_gaf_from_box_shapes(
     Ok(table)
 }
 
-/// GAF table Q(M, k) of structural mode shapes: `grid_positions` [m] (x, y used by the
+/// GAF table Q(M, k) of structural mode shapes: `grid_positions` \[m\] (x, y used by the
 /// infinite-plate spline), `shapes_w` ngrid × nmodes displacements along the surface normal
 /// (+z) [m per modal unit], splined to the boxes ([`SurfaceSpline`]).
 ///

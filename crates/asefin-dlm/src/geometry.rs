@@ -69,16 +69,16 @@ impl Divisions {
     }
 }
 
-/// A trapezoidal lifting surface defined like Nastran's CAERO1 [m].
+/// A trapezoidal lifting surface defined like Nastran's CAERO1 \[m\].
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct LiftingSurface {
-    /// Root leading-edge point [x, y, z] [m].
+    /// Root leading-edge point [x, y, z] \[m\].
     pub root_leading_edge: [f64; 3],
-    /// Root chord (along +x) [m].
+    /// Root chord (along +x) \[m\].
     pub root_chord: f64,
-    /// Tip leading-edge point [x, y, z] [m].
+    /// Tip leading-edge point [x, y, z] \[m\].
     pub tip_leading_edge: [f64; 3],
-    /// Tip chord (along +x) [m].
+    /// Tip chord (along +x) \[m\].
     pub tip_chord: f64,
     /// Chordwise divisions (leading edge → trailing edge).
     pub chordwise: Divisions,
@@ -90,8 +90,8 @@ impl LiftingSurface {
     /// The fin planform of asefin: root leading edge at the origin, x aft, y spanwise
     /// root → tip, z up; dihedral rotates the span direction about x towards +z.
     ///
-    /// `root_chord`, `tip_chord`, `span` [m] (measured in the surface's plane), `le_sweep`
-    /// (leading-edge sweep in the surface's plane) and `dihedral` [rad], `chordwise` × `spanwise`
+    /// `root_chord`, `tip_chord`, `span` \[m\] (measured in the surface's plane), `le_sweep`
+    /// (leading-edge sweep in the surface's plane) and `dihedral` \[rad\], `chordwise` × `spanwise`
     /// uniform boxes. The tip leading edge is at (span·tan Λ, span·cos Γ, span·sin Γ).
     pub fn trapezoid(
         root_chord: f64,
@@ -116,7 +116,7 @@ impl LiftingSurface {
         }
     }
 
-    /// Planform area (true area of the flat trapezoid) [m²].
+    /// Planform area (true area of the flat trapezoid) \[m²\].
     pub fn area(&self) -> f64 {
         let dy = self.tip_leading_edge[1] - self.root_leading_edge[1];
         let dz = self.tip_leading_edge[2] - self.root_leading_edge[2];
@@ -155,7 +155,7 @@ impl LiftingSurface {
     }
 }
 
-/// One doublet-lattice box (all points in model axes) [m].
+/// One doublet-lattice box (all points in model axes) \[m\].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AeroBox {
     /// Index of the surface the box belongs to.
@@ -164,25 +164,25 @@ pub struct AeroBox {
     pub chordwise_index: usize,
     /// Spanwise strip index inside its surface (0 at the root).
     pub strip_index: usize,
-    /// Inboard end of the quarter-chord doublet line [m].
+    /// Inboard end of the quarter-chord doublet line \[m\].
     pub doublet_inboard: [f64; 3],
-    /// Outboard end of the quarter-chord doublet line [m].
+    /// Outboard end of the quarter-chord doublet line \[m\].
     pub doublet_outboard: [f64; 3],
-    /// Force point: mid-span of the doublet line [m].
+    /// Force point: mid-span of the doublet line \[m\].
     pub force_point: [f64; 3],
-    /// Collocation point: three-quarter chord, mid-span [m].
+    /// Collocation point: three-quarter chord, mid-span \[m\].
     pub collocation_point: [f64; 3],
     /// Unit normal n = x̂ × d (d the root → tip direction in the y–z plane).
     pub normal: [f64; 3],
-    /// Box area [m²].
+    /// Box area \[m²\].
     pub area: f64,
-    /// Mean box chord Δx = A / width [m].
+    /// Mean box chord Δx = A / width \[m\].
     pub chord: f64,
-    /// Box width in the y–z plane (twice the doublet semi-width e) [m].
+    /// Box width in the y–z plane (twice the doublet semi-width e) \[m\].
     pub width: f64,
-    /// Local surface chord at the box mid-span [m].
+    /// Local surface chord at the box mid-span \[m\].
     pub strip_chord: f64,
-    /// Leading-edge x of the local surface chord at the box mid-span [m].
+    /// Leading-edge x of the local surface chord at the box mid-span \[m\].
     pub strip_leading_edge_x: f64,
 }
 
@@ -195,7 +195,7 @@ pub(crate) struct Sender {
     pub b: [f64; 3],
     /// Unit normal.
     pub normal: [f64; 3],
-    /// Mean box chord [m].
+    /// Mean box chord \[m\].
     pub chord: f64,
 }
 
@@ -335,7 +335,7 @@ impl AeroModel {
         self.root_reflection
     }
 
-    /// Total area of the boxes (the mirror image not counted) [m²].
+    /// Total area of the boxes (the mirror image not counted) \[m²\].
     pub fn reference_area(&self) -> f64 {
         self.boxes.iter().map(|b| b.area).sum()
     }

@@ -129,7 +129,7 @@ pub(crate) struct Flow {
 
 /// The oscillatory increments P₁ (and P₂ when `nonplanar`) of the numerators at one point of
 /// the doublet line. `y`, `z` are the receiving point's coordinates relative to the line point
-/// in the sending box's frame (along d_s and n_s) [m], `t1` = n_r·n_s, `nr_ds` = n_r·d_s.
+/// in the sending box's frame (along d_s and n_s) \[m\], `t1` = n_r·n_s, `nr_ds` = n_r·d_s.
 #[cfg(test)]
 pub(crate) fn incremental_numerators(
     x0: f64,

@@ -8,7 +8,7 @@
 //! What it owns:
 //! - [`geometry`]: CAERO1-style trapezoidal [`LiftingSurface`]s, their boxes, the
 //!   [`AeroModel`] (optional root reflection, y = 0, symmetric motion).
-//! - [`aic`]: the AIC matrix D(M, k), w/U = D ΔCp: steady horseshoe vortices (Prandtl–Glauert)
+//! - [`aic`](mod@aic): the AIC matrix D(M, k), w/U = D ΔCp: steady horseshoe vortices (Prandtl–Glauert)
 //!   plus the oscillatory doublet-lattice increment with the quartic spanwise approximation
 //!   (Rodden, Taylor & McIntosh 1998) and Desmarais' (1982) approximation of the kernel
 //!   integrals; valid for 0 ≤ M < 1; parallel (rayon) over sending boxes.

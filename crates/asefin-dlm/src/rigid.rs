@@ -34,9 +34,9 @@ pub struct RigidCoefficients {
 pub struct RigidCoefficientTable {
     /// Mach number.
     pub mach: f64,
-    /// Reference semichord b_ref [m].
+    /// Reference semichord b_ref \[m\].
     pub reference_semichord: f64,
-    /// Reference area S (boxes of the model, image not counted) [m²].
+    /// Reference area S (boxes of the model, image not counted) \[m²\].
     pub area: f64,
     /// One entry per reduced frequency.
     pub points: Vec<RigidCoefficients>,

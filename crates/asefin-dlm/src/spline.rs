@@ -38,7 +38,7 @@ fn kernel_dx(dx: f64, dy: f64) -> f64 {
 }
 
 impl SurfaceSpline {
-    /// Builds and factors the spline system on grid points (x, y) [m].
+    /// Builds and factors the spline system on grid points (x, y) \[m\].
     ///
     /// # Errors
     /// [`DlmError::Spline`] for fewer than 3 points, non-finite or coincident points, or points
@@ -129,7 +129,7 @@ impl SurfaceSpline {
         (values, slopes)
     }
 
-    /// Mode shapes at the boxes from grid displacements `shapes_w` (ngrid × nmodes) [m].
+    /// Mode shapes at the boxes from grid displacements `shapes_w` (ngrid × nmodes) \[m\].
     ///
     /// # Errors
     /// [`DlmError::DimensionMismatch`] when `shapes_w` does not have one row per grid point,

@@ -18,7 +18,7 @@ pub enum ModalError {
         field: String,
         /// The value given.
         value: f64,
-        /// What was expected, e.g. "a finite value > 0 [m]".
+        /// What was expected, e.g. "a finite value > 0 \[m\]".
         expected: String,
     },
     /// A count (elements, modes) is outside its range.

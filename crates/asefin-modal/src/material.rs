@@ -12,7 +12,7 @@ use serde::{Deserialize, Serialize};
 /// Isotropic linear-elastic material.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Material {
-    /// Young's modulus E [Pa].
+    /// Young's modulus E \[Pa\].
     pub youngs_modulus: f64,
     /// Poisson ratio ν [-] (−1 < ν < 0.5).
     pub poisson: f64,
@@ -48,12 +48,12 @@ impl Material {
         Ok(())
     }
 
-    /// Shear modulus G = E / (2(1 + ν)) [Pa].
+    /// Shear modulus G = E / (2(1 + ν)) \[Pa\].
     pub fn shear_modulus(&self) -> f64 {
         self.youngs_modulus / (2.0 * (1.0 + self.poisson))
     }
 
-    /// Plate bending rigidity D = E t³ / (12 (1 − ν²)) [N·m] for thickness `t` [m].
+    /// Plate bending rigidity D = E t³ / (12 (1 − ν²)) [N·m] for thickness `t` \[m\].
     pub fn bending_rigidity(&self, t: f64) -> f64 {
         self.youngs_modulus * t.powi(3) / (12.0 * (1.0 - self.poisson * self.poisson))
     }
@@ -89,27 +89,27 @@ impl Material {
 /// The constitutive data the plate element uses (isotropic or orthotropic).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PlateMaterial {
-    /// Plane-stress matrix Q relating [σxx, σyy, τxy] to [εxx, εyy, γxy] [Pa]; bending
+    /// Plane-stress matrix Q relating [σxx, σyy, τxy] to [εxx, εyy, γxy] \[Pa\]; bending
     /// moments are M = (t³/12)·Q·κ.
     pub plane_stress: Matrix3<f64>,
-    /// Transverse shear moduli [G_xz, G_yz] [Pa] (shear forces Q = k·t·G·γ with k = 5/6).
+    /// Transverse shear moduli [G_xz, G_yz] \[Pa\] (shear forces Q = k·t·G·γ with k = 5/6).
     pub transverse_shear: [f64; 2],
     /// Density ρ [kg/m³].
     pub density: f64,
 }
 
-/// Plate thickness: uniform or one value per element (index = element id − 1) [m].
+/// Plate thickness: uniform or one value per element (index = element id − 1) \[m\].
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(untagged)]
 pub enum Thickness {
-    /// The same thickness everywhere [m].
+    /// The same thickness everywhere \[m\].
     Uniform(f64),
-    /// Thickness of each element, in element-id order [m].
+    /// Thickness of each element, in element-id order \[m\].
     PerElement(Vec<f64>),
 }
 
 impl Thickness {
-    /// Thickness of element `index` (0-based) [m].
+    /// Thickness of element `index` (0-based) \[m\].
     pub fn of_element(&self, index: usize) -> f64 {
         match self {
             Self::Uniform(t) => *t,

@@ -25,13 +25,13 @@ use serde::{Deserialize, Serialize};
 /// Trapezoidal fin planform [m, rad].
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Planform {
-    /// Root chord c_r [m].
+    /// Root chord c_r \[m\].
     pub root_chord: f64,
-    /// Tip chord c_t [m].
+    /// Tip chord c_t \[m\].
     pub tip_chord: f64,
-    /// Span b (root to tip, along y) [m].
+    /// Span b (root to tip, along y) \[m\].
     pub span: f64,
-    /// Leading-edge sweep Λ [rad] (positive sweeps the tip aft).
+    /// Leading-edge sweep Λ \[rad\] (positive sweeps the tip aft).
     pub le_sweep: f64,
 }
 
@@ -55,17 +55,17 @@ impl Planform {
         Ok(())
     }
 
-    /// Leading-edge x at span station y: x_le = y·tan Λ [m].
+    /// Leading-edge x at span station y: x_le = y·tan Λ \[m\].
     pub fn leading_edge_x(&self, y: f64) -> f64 {
         y * self.le_sweep.tan()
     }
 
-    /// Local chord c(y) = c_r + (c_t − c_r)·y/b [m].
+    /// Local chord c(y) = c_r + (c_t − c_r)·y/b \[m\].
     pub fn chord(&self, y: f64) -> f64 {
         self.root_chord + (self.tip_chord - self.root_chord) * y / self.span
     }
 
-    /// Planform area S = (c_r + c_t)·b/2 [m²].
+    /// Planform area S = (c_r + c_t)·b/2 \[m²\].
     pub fn area(&self) -> f64 {
         0.5 * (self.root_chord + self.tip_chord) * self.span
     }
@@ -160,7 +160,7 @@ impl Mesh {
         })
     }
 
-    /// The same mesh moved rigidly by `offset` [m] (for invariance checks and for fins that
+    /// The same mesh moved rigidly by `offset` \[m\] (for invariance checks and for fins that
     /// do not start at the origin).
     pub fn translated(&self, offset: [f64; 3]) -> Self {
         let mut out = self.clone();
@@ -172,7 +172,7 @@ impl Mesh {
         out
     }
 
-    /// Grid coordinates [m], index = grid id − 1.
+    /// Grid coordinates \[m\], index = grid id − 1.
     pub fn grids(&self) -> &[[f64; 3]] {
         &self.grids
     }
@@ -203,13 +203,13 @@ impl Mesh {
         (self.chordwise, self.spanwise)
     }
 
-    /// Area of element `index` (0-based) [m²] (exact for a planar quadrilateral).
+    /// Area of element `index` (0-based) \[m²\] (exact for a planar quadrilateral).
     pub fn element_area(&self, index: usize) -> f64 {
         let [a, b, c, d] = self.elements[index].map(|n| self.grids[n]);
         0.5 * ((c[0] - a[0]) * (d[1] - b[1]) - (c[1] - a[1]) * (d[0] - b[0]))
     }
 
-    /// Area-weighted centroid of the mesh [m].
+    /// Area-weighted centroid of the mesh \[m\].
     pub fn centroid(&self) -> [f64; 3] {
         let mut sum = [0.0; 3];
         let mut area = 0.0;

@@ -13,16 +13,16 @@
 //! | field | type | meaning |
 //! |---|---|---|
 //! | `schema` | string | `"asefin-modal/1"` |
-//! | `grids` | `[{id, x, y, z}]` | grid ids (unique, ≥ 1) and positions [m] (x aft, y root→tip, z up) |
+//! | `grids` | `[{id, x, y, z}]` | grid ids (unique, ≥ 1) and positions \[m\] (x aft, y root→tip, z up) |
 //! | `elements` | `[{id, grids: [g1,g2,g3,g4]}]` | optional: quadrilaterals by grid id (used for plots) |
-//! | `hinge_x` | number | hinge axis x [m] |
+//! | `hinge_x` | number | hinge axis x \[m\] |
 //! | `hinge_mode` | integer | 0-based column of the hinge mode in the matrices and shapes |
 //! | `mode_names` | `[string; n]` | e.g. `["hinge", "elastic 1", …]` |
-//! | `elastic_frequencies_hz` | `[number; n−1]` | elastic natural frequencies [Hz], in column order without the hinge column |
+//! | `elastic_frequencies_hz` | `[number; n−1]` | elastic natural frequencies \[Hz\], in column order without the hinge column |
 //! | `mass`, `stiffness`, `damping` | `[[number; n]; n]` | modal M, K, C, row-major; M symmetric positive definite; the hinge row and column of K and C must be zero |
 //! | `shapes` | `[{grid, w: [n], dw_dx: [n], dw_dy: [n]}]` | one entry per grid, in `grids` order: displacement w [m per modal unit] and slopes [1/modal unit] for every mode column |
 //! | `root_rotation` | `[number; n−1]` | fin-root (shaft-top) rotation per elastic mode [rad per modal unit] |
-//! | `total_mass` | number | structural mass [kg] |
+//! | `total_mass` | number | structural mass \[kg\] |
 //!
 //! The hinge mode is w = −(x − x_h) per radian; a point's displacement is Σ_j w_j ζ_j.
 
@@ -36,17 +36,17 @@ use std::collections::HashMap;
 /// Schema tag of the modal JSON file.
 pub const SCHEMA: &str = "asefin-modal/1";
 
-/// A grid point of the modal model [m].
+/// A grid point of the modal model \[m\].
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct GridPoint {
     /// Grid id (1-based for generated meshes).
     pub id: usize,
-    /// x (aft) [m].
+    /// x (aft) \[m\].
     pub x: f64,
-    /// y (spanwise, root → tip) [m].
+    /// y (spanwise, root → tip) \[m\].
     pub y: f64,
-    /// z (up) [m].
+    /// z (up) \[m\].
     pub z: f64,
 }
 
@@ -85,13 +85,13 @@ pub struct ModalModelFile {
     /// Optional element connectivity (for plots).
     #[serde(default)]
     pub elements: Vec<ElementQuad>,
-    /// Hinge axis x [m].
+    /// Hinge axis x \[m\].
     pub hinge_x: f64,
     /// 0-based column of the hinge mode.
     pub hinge_mode: usize,
     /// Mode names, one per column.
     pub mode_names: Vec<String>,
-    /// Elastic natural frequencies [Hz] (columns other than the hinge, in order).
+    /// Elastic natural frequencies \[Hz\] (columns other than the hinge, in order).
     pub elastic_frequencies_hz: Vec<f64>,
     /// Modal mass matrix, row-major.
     pub mass: Vec<Vec<f64>>,
@@ -103,7 +103,7 @@ pub struct ModalModelFile {
     pub shapes: Vec<GridShape>,
     /// Fin-root rotation per elastic mode [rad per modal unit].
     pub root_rotation: Vec<f64>,
-    /// Structural mass [kg].
+    /// Structural mass \[kg\].
     pub total_mass: f64,
 }
 
@@ -424,7 +424,7 @@ impl ModalModel {
         Self::block(&self.damping, 1..n, 1..n)
     }
 
-    /// Elastic natural frequencies [Hz].
+    /// Elastic natural frequencies \[Hz\].
     pub fn elastic_frequencies_hz(&self) -> &[f64] {
         &self.file.elastic_frequencies_hz
     }
@@ -434,12 +434,12 @@ impl ModalModel {
         self.m_cc()
     }
 
-    /// Hinge axis x [m].
+    /// Hinge axis x \[m\].
     pub fn hinge_x(&self) -> f64 {
         self.file.hinge_x
     }
 
-    /// Structural mass [kg].
+    /// Structural mass \[kg\].
     pub fn total_mass(&self) -> f64 {
         self.file.total_mass
     }
@@ -455,7 +455,7 @@ impl ModalModel {
         self.file.grids.iter().map(|g| g.id).collect()
     }
 
-    /// Grid positions [x, y, z] [m], in file order.
+    /// Grid positions [x, y, z] \[m\], in file order.
     pub fn grid_positions(&self) -> Vec<[f64; 3]> {
         self.file.grids.iter().map(|g| [g.x, g.y, g.z]).collect()
     }

@@ -77,7 +77,7 @@ fn covariant_shear_row(xy: &[[f64; 2]; 4], xi: f64, eta: f64, a: usize) -> SVect
 }
 
 /// MITC4 element stiffness matrix [N/m, N, N·m per unit DOF] of the plate of thickness `t`
-/// [m] with corner coordinates `xy` [m] (counter-clockwise seen from +z).
+/// \[m\] with corner coordinates `xy` \[m\] (counter-clockwise seen from +z).
 pub fn mitc4_stiffness(xy: &[[f64; 2]; 4], t: f64, material: &PlateMaterial) -> ElementMatrix {
     let db: Matrix3<f64> = material.plane_stress * (t.powi(3) / 12.0);
     let ds = [

@@ -40,7 +40,7 @@ use serde::{Deserialize, Serialize};
 pub struct PointMass {
     /// Grid id (1-based, see [`crate::mesh`] for the numbering).
     pub grid: usize,
-    /// Mass [kg].
+    /// Mass \[kg\].
     pub mass: f64,
     /// Rotary inertia about the axis through the grid parallel to x [kg·m²].
     #[serde(default)]
@@ -56,10 +56,10 @@ pub struct PointMass {
 pub enum RootAttachment {
     /// Every root-edge grid.
     WholeRootChord,
-    /// Root grids with |x − x_h| ≤ length/2 (a fitting of chordwise `length` [m] centred on
+    /// Root grids with |x − x_h| ≤ length/2 (a fitting of chordwise `length` \[m\] centred on
     /// the hinge axis).
     AroundHinge {
-        /// Chordwise length of the attachment [m].
+        /// Chordwise length of the attachment \[m\].
         length: f64,
     },
 }
@@ -285,7 +285,7 @@ pub struct FinStructure {
 impl FinStructure {
     /// Meshes the trapezoid and assembles K and M.
     ///
-    /// `hinge_x` is the hinge axis x measured from the root leading edge [m]; `shaft = None`
+    /// `hinge_x` is the hinge axis x measured from the root leading edge \[m\]; `shaft = None`
     /// clamps the root edge to the transmission output.
     ///
     /// # Errors
@@ -305,7 +305,7 @@ impl FinStructure {
     }
 
     /// Assembles K and M on an existing mesh; `hinge_axis_x` is the absolute x of the hinge
-    /// axis in the mesh coordinates [m]. The root is the mesh's root edge.
+    /// axis in the mesh coordinates \[m\]. The root is the mesh's root edge.
     ///
     /// # Errors
     /// As [`FinStructure::new`]; also an inverted or degenerate element.
@@ -508,7 +508,7 @@ impl FinStructure {
         &self.mesh
     }
 
-    /// Hinge axis x in mesh coordinates [m].
+    /// Hinge axis x in mesh coordinates \[m\].
     pub fn hinge_axis_x(&self) -> f64 {
         self.hinge_axis_x
     }
@@ -523,18 +523,18 @@ impl FinStructure {
         self.dof_count() - 1
     }
 
-    /// Global stiffness matrix K over the independent DOFs (θ_b last) [SI].
+    /// Global stiffness matrix K over the independent DOFs (θ_b last) \[SI\].
     pub fn stiffness_matrix(&self) -> MatRef<'_, f64> {
         self.stiffness.as_ref()
     }
 
-    /// Global consistent mass matrix M over the independent DOFs (θ_b last) [SI].
+    /// Global consistent mass matrix M over the independent DOFs (θ_b last) \[SI\].
     pub fn mass_matrix(&self) -> MatRef<'_, f64> {
         self.mass.as_ref()
     }
 
     /// Structural mass: plate ρ t A plus point masses (the shaft is given by its inertia
-    /// only) [kg].
+    /// only) \[kg\].
     pub fn total_mass(&self) -> f64 {
         self.total_mass
     }
@@ -562,7 +562,7 @@ impl FinStructure {
             .collect()
     }
 
-    /// Shaft-top rotation θy_s of `q` (the fin-root rotation; θ_b without a shaft) [rad].
+    /// Shaft-top rotation θy_s of `q` (the fin-root rotation; θ_b without a shaft) \[rad\].
     pub fn root_rotation(&self, q: &[f64]) -> f64 {
         match &self.shaft {
             Some(s) => q[s.theta_y],

@@ -49,7 +49,7 @@ use asefin_core::{CoreError, Mat, MatRef, StateSpace, c64};
 /// mass M̄_ss is declared singular.
 const MASS_RCOND_MIN: f64 = 1e-12;
 
-/// Name of the input ζ_c, the fin rotation at the transmission output [rad] (positive nose-up).
+/// Name of the input ζ_c, the fin rotation at the transmission output \[rad\] (positive nose-up).
 pub const ZETA_C: &str = "zeta_c";
 /// Name of the input ζ̇_c [rad/s].
 pub const ZETA_C_DOT: &str = "zeta_c_dot";
@@ -58,7 +58,7 @@ pub const ZETA_C_DDOT: &str = "zeta_c_ddot";
 /// Name of the output T_hinge@fin [N·m] (eq 7: the moment the fin exerts on the transmission
 /// output, positive about +y = nose-up).
 pub const HINGE_MOMENT: &str = "hinge_moment";
-/// Name of the output ζ_c + Σ φ_root,i ζ_s,i, the fin-root rotation [rad] (AEM2 sensor).
+/// Name of the output ζ_c + Σ φ_root,i ζ_s,i, the fin-root rotation \[rad\] (AEM2 sensor).
 pub const FIN_ROOT_ANGLE: &str = "fin_root_angle";
 
 /// Physical displacements of named grid degrees of freedom per mode (eq 12).
@@ -96,7 +96,7 @@ pub struct StructuralPartition {
 /// Roger RFA coefficients (eq 8) of the full (1 + n_s) × (1 + n_s) GAF, index 0 = hinge mode.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RogerCoefficients {
-    /// Reference semichord b of the reduced frequency k = ωb/U [m].
+    /// Reference semichord b of the reduced frequency k = ωb/U \[m\].
     pub reference_semichord: f64,
     /// Lag roots βₙ (> 0, nondimensional: poles at s = −(U/b)βₙ).
     pub lags: Vec<f64>,
@@ -107,7 +107,7 @@ pub struct RogerCoefficients {
 /// Minimum-state RFA coefficients: Q̄(p) = A₀ + A₁p + A₂p² + D (pI − R)⁻¹ E p, R = diag(r).
 #[derive(Debug, Clone, PartialEq)]
 pub struct MinimumStateCoefficients {
-    /// Reference semichord b [m].
+    /// Reference semichord b \[m\].
     pub reference_semichord: f64,
     /// A₀ ((1 + n_s) × (1 + n_s)).
     pub a0: Mat<f64>,
@@ -348,7 +348,7 @@ impl MinimumStateCoefficients {
 
 impl AeroelasticMatrices {
     /// M̄, C̄, K̄ for the structure, the quasi-steady RFA terms A₀, A₁, A₂, the reference
-    /// semichord b [m] and the flight condition (definitions after eq 8).
+    /// semichord b \[m\] and the flight condition (definitions after eq 8).
     ///
     /// # Errors
     /// An invalid structure ([`StructuralPartition::validate`]), a coefficient that is not

@@ -48,7 +48,7 @@ impl FlightCondition {
         }
     }
 
-    /// ISA-1976 density at geometric `altitude` [m], U = `mach` · a(altitude).
+    /// ISA-1976 density at geometric `altitude` \[m\], U = `mach` · a(altitude).
     ///
     /// ```
     /// use asefin_statespace::FlightCondition;
@@ -63,13 +63,13 @@ impl FlightCondition {
         Self::new(atm.density, mach * atm.speed_of_sound)
     }
 
-    /// ISA-1976 density at geometric `altitude` [m] with true airspeed `velocity` [m/s].
+    /// ISA-1976 density at geometric `altitude` \[m\] with true airspeed `velocity` [m/s].
     pub fn from_altitude_velocity(altitude: f64, velocity: f64) -> Result<Self> {
         Self::new(Atmosphere::at_altitude(altitude)?.density, velocity)
     }
 
-    /// ISA-1976 density at geometric `altitude` [m] and the velocity U = √(2q/ρ) that gives
-    /// the dynamic pressure `dynamic_pressure` [Pa].
+    /// ISA-1976 density at geometric `altitude` \[m\] and the velocity U = √(2q/ρ) that gives
+    /// the dynamic pressure `dynamic_pressure` \[Pa\].
     pub fn from_altitude_dynamic_pressure(altitude: f64, dynamic_pressure: f64) -> Result<Self> {
         Self::from_density_dynamic_pressure(
             Atmosphere::at_altitude(altitude)?.density,
@@ -77,7 +77,7 @@ impl FlightCondition {
         )
     }
 
-    /// Density `density` [kg/m³] (> 0) and U = √(2q/ρ) for the dynamic pressure q [Pa].
+    /// Density `density` [kg/m³] (> 0) and U = √(2q/ρ) for the dynamic pressure q \[Pa\].
     pub fn from_density_dynamic_pressure(density: f64, dynamic_pressure: f64) -> Result<Self> {
         if !(density.is_finite() && density > 0.0) {
             return Err(StateSpaceError::InvalidParameter {
@@ -90,7 +90,7 @@ impl FlightCondition {
         Self::new(density, (2.0 * q / density).sqrt())
     }
 
-    /// Dynamic pressure q = ρU²/2 [Pa].
+    /// Dynamic pressure q = ρU²/2 \[Pa\].
     pub fn dynamic_pressure(&self) -> f64 {
         0.5 * self.density * self.velocity * self.velocity
     }

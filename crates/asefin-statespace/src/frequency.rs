@@ -43,7 +43,7 @@ pub struct Bode {
     pub omega: Vec<f64>,
     /// Magnitude |G(iω)| [output unit / input unit].
     pub magnitude: Vec<f64>,
-    /// Phase arg G(iω), unwrapped (continuous along the list, starting in (−180°, 180°]) [deg].
+    /// Phase arg G(iω), unwrapped (continuous along the list, starting in (−180°, 180°]) \[deg\].
     pub phase_deg: Vec<f64>,
 }
 
@@ -219,7 +219,7 @@ pub fn bode(g: &StateSpace, omegas: &[f64], input: usize, output: usize) -> Resu
     FrequencyResponse::new(g)?.bode(omegas, input, output)
 }
 
-/// Removes the ±360° jumps of a phase sequence [deg]: each value is shifted by a multiple of 360° to lie within 180° of the previous one.
+/// Removes the ±360° jumps of a phase sequence \[deg\]: each value is shifted by a multiple of 360° to lie within 180° of the previous one.
 pub fn unwrap_phase_deg(wrapped: &[f64]) -> Vec<f64> {
     let mut out: Vec<f64> = Vec::with_capacity(wrapped.len());
     for &p in wrapped {

@@ -102,7 +102,7 @@ pub struct StepResponse {
     pub topology: Topology,
     /// Whether the power limits were applied.
     pub limited: bool,
-    /// Command amplitude [rad].
+    /// Command amplitude \[rad\].
     pub amplitude: f64,
     /// All signals against time (command, angles, motor speed, current, voltage, hinge
     /// moment, elastic coordinates, corner displacements; `hinge_moment_steady` is the
@@ -116,8 +116,8 @@ pub struct StepResponse {
 /// Name of the steady-aerodynamics hinge-moment estimate added to the step histories [N·m].
 pub const HINGE_MOMENT_STEADY: &str = "hinge_moment_steady";
 
-/// Step response of `topology` to a command of `amplitude` [rad] over `duration` [s], linear
-/// or with the `[actuator]` voltage and current limits (asefin-sim), sampled every `step` [s].
+/// Step response of `topology` to a command of `amplitude` \[rad\] over `duration` \[s\], linear
+/// or with the `[actuator]` voltage and current limits (asefin-sim), sampled every `step` \[s\].
 pub fn step_response(
     pipeline: &Pipeline,
     topology: Topology,
@@ -205,7 +205,7 @@ pub fn step_response_at(
     })
 }
 
-/// Duration [s] and output step [s] of the power-limited rigid-loop steps of
+/// Duration \[s\] and output step \[s\] of the power-limited rigid-loop steps of
 /// [`actuator_report`].
 const LIMITED_CHECK_DURATION: f64 = 0.3;
 const LIMITED_CHECK_SAMPLE: f64 = 5.0e-5;

@@ -175,16 +175,16 @@ enum Command {
         /// Topology.
         #[arg(long, value_enum, default_value = "aem1")]
         topology: TopologyArg,
-        /// Command amplitude [deg].
+        /// Command amplitude \[deg\].
         #[arg(long, default_value_t = 1.0)]
         amplitude_deg: f64,
         /// Linear simulation (no power limits).
         #[arg(long)]
         linear: bool,
-        /// Duration [s].
+        /// Duration \[s\].
         #[arg(long, default_value_t = 0.3)]
         duration: f64,
-        /// Output sample interval [s].
+        /// Output sample interval \[s\].
         #[arg(long, default_value_t = 1.0e-4)]
         sample: f64,
         #[command(flatten)]

@@ -87,21 +87,21 @@ pub enum ModelError {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct FinSection {
-    /// Root chord c_r [m].
+    /// Root chord c_r \[m\].
     pub root_chord: f64,
-    /// Tip chord c_t [m].
+    /// Tip chord c_t \[m\].
     pub tip_chord: f64,
-    /// Span from root to tip [m].
+    /// Span from root to tip \[m\].
     pub span: f64,
-    /// Leading-edge sweep angle [deg].
+    /// Leading-edge sweep angle \[deg\].
     pub le_sweep_deg: f64,
-    /// Uniform plate thickness [m] (ignored when `thickness_per_element` is given).
+    /// Uniform plate thickness \[m\] (ignored when `thickness_per_element` is given).
     #[serde(default)]
     pub thickness: Option<f64>,
-    /// Thickness of each element [m], in element-number order.
+    /// Thickness of each element \[m\], in element-number order.
     #[serde(default)]
     pub thickness_per_element: Option<Vec<f64>>,
-    /// Hinge-axis position x_h measured aft from the root leading edge [m].
+    /// Hinge-axis position x_h measured aft from the root leading edge \[m\].
     pub hinge_x: f64,
 }
 
@@ -109,7 +109,7 @@ pub struct FinSection {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct MaterialSection {
-    /// Young's modulus E [Pa].
+    /// Young's modulus E \[Pa\].
     pub youngs_modulus: f64,
     /// Poisson ratio ν [-], −1 < ν < 0.5.
     pub poisson: f64,
@@ -133,7 +133,7 @@ pub struct ShaftSection {
     /// Mass moment of inertia of the shaft about the hinge axis [kg·m²].
     #[serde(default)]
     pub inertia: f64,
-    /// Chordwise length of the root tied rigidly to the shaft, centred on the hinge [m];
+    /// Chordwise length of the root tied rigidly to the shaft, centred on the hinge \[m\];
     /// absent = the whole root chord.
     #[serde(default)]
     pub attachment_length: Option<f64>,
@@ -173,7 +173,7 @@ impl Default for MeshSection {
 pub struct PointMassSection {
     /// Grid id (the numbering of asefin-modal's mesh).
     pub grid: usize,
-    /// Mass [kg].
+    /// Mass \[kg\].
     pub mass: f64,
     /// Rotary inertia about the x-parallel axis through the grid [kg·m²].
     #[serde(default)]
@@ -225,7 +225,7 @@ fn default_damping_ratio() -> f64 {
 pub struct AeroSection {
     /// Mach number of the GAF table, 0 ≤ M < 1.
     pub mach: f64,
-    /// Reference semichord b [m] of the reduced frequency k = ωb/U; absent = half the mean
+    /// Reference semichord b \[m\] of the reduced frequency k = ωb/U; absent = half the mean
     /// aerodynamic chord of the planform.
     #[serde(default)]
     pub reference_semichord: Option<f64>,
@@ -317,9 +317,9 @@ impl Default for RfaSection {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ActuatorSection {
-    /// Armature resistance R [Ω].
+    /// Armature resistance R \[Ω\].
     pub resistance: f64,
-    /// Armature inductance L [H].
+    /// Armature inductance L \[H\].
     pub inductance: f64,
     /// Torque constant K_t [N·m/A].
     pub torque_constant: f64,
@@ -338,9 +338,9 @@ pub struct ActuatorSection {
     /// Combined transmission efficiency η [-], 0 < η ≤ 1.
     #[serde(default = "default_efficiency")]
     pub efficiency: f64,
-    /// Drive voltage limit [V].
+    /// Drive voltage limit \[V\].
     pub voltage_limit: f64,
-    /// Motor current limit [A].
+    /// Motor current limit \[A\].
     pub current_limit: f64,
 }
 
@@ -356,7 +356,7 @@ pub struct ControllerSection {
     pub kp: f64,
     /// Derivative gain K_D [V·s/rad].
     pub kd: f64,
-    /// Time constant τ of the derivative filter K_D s/(τ s + 1) [s]; absent = ideal PD.
+    /// Time constant τ of the derivative filter K_D s/(τ s + 1) \[s\]; absent = ideal PD.
     #[serde(default)]
     pub derivative_time_constant: Option<f64>,
 }
@@ -365,7 +365,7 @@ pub struct ControllerSection {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct FlightSection {
-    /// Geometric altitude [m] (ISA-1976 density and speed of sound).
+    /// Geometric altitude \[m\] (ISA-1976 density and speed of sound).
     #[serde(default)]
     pub altitude: f64,
     /// Mach number (sets U = M·a); exactly one of mach, velocity, dynamic_pressure.
@@ -374,7 +374,7 @@ pub struct FlightSection {
     /// True airspeed U [m/s].
     #[serde(default)]
     pub velocity: Option<f64>,
-    /// Dynamic pressure q [Pa] (U = √(2q/ρ)).
+    /// Dynamic pressure q \[Pa\] (U = √(2q/ρ)).
     #[serde(default)]
     pub dynamic_pressure: Option<f64>,
 }
@@ -490,7 +490,7 @@ impl ModelFile {
         }
     }
 
-    /// The thickness of every element [m] (uniform or per element).
+    /// The thickness of every element \[m\] (uniform or per element).
     pub fn thickness_is_given(&self) -> bool {
         self.fin.thickness.is_some() || self.fin.thickness_per_element.is_some()
     }

@@ -246,13 +246,13 @@ impl Pipeline {
             .ok_or_else(|| self.model.missing("aero", "for aerodynamics").into())
     }
 
-    /// Mean aerodynamic chord of the trapezoid, c̄ = ⅔(c_r + c_t − c_r c_t/(c_r + c_t)) [m].
+    /// Mean aerodynamic chord of the trapezoid, c̄ = ⅔(c_r + c_t − c_r c_t/(c_r + c_t)) \[m\].
     pub fn mean_aerodynamic_chord(&self) -> f64 {
         let (cr, ct) = (self.model.fin.root_chord, self.model.fin.tip_chord);
         2.0 / 3.0 * (cr + ct - cr * ct / (cr + ct))
     }
 
-    /// Reference semichord b [m]: `[aero] reference_semichord`, else half the mean
+    /// Reference semichord b \[m\]: `[aero] reference_semichord`, else half the mean
     /// aerodynamic chord.
     pub fn reference_semichord(&self) -> Result<f64> {
         Ok(self
@@ -540,7 +540,7 @@ impl Pipeline {
         Ok(self.coefficients.get_or_init(|| c))
     }
 
-    /// Reference semichord of the GAF table in use (computed or imported) [m].
+    /// Reference semichord of the GAF table in use (computed or imported) \[m\].
     pub fn reference_semichord_of_gaf(&self) -> Result<f64> {
         Ok(self.gaf()?.reference_semichord)
     }

@@ -10,13 +10,13 @@ use std::fmt::Write as _;
 /// `asefin modes --json`.
 #[derive(Debug, Clone, Serialize)]
 pub struct ModesReport {
-    /// Elastic natural frequencies (transmission output clamped) [Hz].
+    /// Elastic natural frequencies (transmission output clamped) \[Hz\].
     pub elastic_frequencies_hz: Vec<f64>,
     /// Hinge-mode generalized mass M_cc = mass moment of inertia about the hinge axis [kg·m²].
     pub hinge_inertia: f64,
-    /// Total structural mass (plate + shaft + point masses) [kg].
+    /// Total structural mass (plate + shaft + point masses) \[kg\].
     pub mass: f64,
-    /// Generalized mass of each elastic mode scaled to a unit peak |w| [kg]
+    /// Generalized mass of each elastic mode scaled to a unit peak |w| \[kg\]
     /// (the mode shapes themselves are mass-normalized: φᵀMφ = 1).
     pub modal_masses_unit_peak: Vec<f64>,
     /// Shaft rotation at the fin root per elastic mode [rad per modal unit].

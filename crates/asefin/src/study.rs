@@ -82,13 +82,13 @@ pub struct StudyPoint {
     pub aem1_max_real: Option<f64>,
     /// Largest real part of the AEM2 closed-loop eigenvalues [1/s].
     pub aem2_max_real: Option<f64>,
-    /// Gain margins of FWTF1–3 [dB] (`None` when there is no phase crossover).
+    /// Gain margins of FWTF1–3 \[dB\] (`None` when there is no phase crossover).
     pub gain_margin_db: Option<[Option<f64>; 3]>,
-    /// Phase margins of FWTF1–3 [deg].
+    /// Phase margins of FWTF1–3 \[deg\].
     pub phase_margin_deg: Option<[Option<f64>; 3]>,
-    /// AEM1 power-limited unit step: settling time [s], overshoot [%], steady-state error [%].
+    /// AEM1 power-limited unit step: settling time \[s\], overshoot [%], steady-state error [%].
     pub aem1_step: Option<(Option<f64>, f64, f64)>,
-    /// First flutter crossing: speed [m/s], frequency [Hz].
+    /// First flutter crossing: speed [m/s], frequency \[Hz\].
     pub flutter: Option<(f64, f64)>,
     /// The error of this point, if it failed (the study goes on).
     pub error: Option<String>,
