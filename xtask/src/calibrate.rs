@@ -107,7 +107,28 @@ fn parameters() -> Vec<Parameter> {
 /// (speed [m/s], frequency \[Hz\]) of the target mode's crossing, if any.
 type Crossing = Option<(f64, f64)>;
 
-fn flutter_point(model: &ModelFile) -> Result<(Crossing, Option<f64>), String> {
+/// The flutter point the calibration aims at (default: the paper's Table 2).
+struct Target {
+    /// Branch label, e.g. `elastic 2`.
+    mode: String,
+    /// Flutter speed [m/s].
+    speed: f64,
+    /// Flutter frequency \[Hz\].
+    frequency_hz: f64,
+}
+
+impl Default for Target {
+    fn default() -> Self {
+        Self {
+            mode: TARGET_FLUTTER_MODE.into(),
+            speed: TARGET_FLUTTER_SPEED,
+            frequency_hz: TARGET_FLUTTER_FREQUENCY_HZ,
+        }
+    }
+}
+
+/// The target branch's crossing and the first flutter speed [m/s] of any other branch.
+fn flutter_point(model: &ModelFile, mode: &str) -> Result<(Crossing, Option<f64>), String> {
     let pipeline = Pipeline::new(model.clone());
     let grid = VelocityGrid {
         start: 20.0,
@@ -120,13 +141,13 @@ fn flutter_point(model: &ModelFile) -> Result<(Crossing, Option<f64>), String> {
         .report
         .flutter
         .iter()
-        .find(|c| c.mode == TARGET_FLUTTER_MODE)
+        .find(|c| c.mode == mode)
         .map(|c| (c.velocity, c.frequency_hz));
     let other = result
         .report
         .flutter
         .iter()
-        .filter(|c| c.mode != TARGET_FLUTTER_MODE)
+        .filter(|c| c.mode != mode)
         .map(|c| c.velocity)
         .fold(None, |acc: Option<f64>, v| {
             Some(acc.map_or(v, |a| a.min(v)))
@@ -157,14 +178,13 @@ fn plausible(model: &ModelFile, min_bending_stiffness: f64) -> bool {
         && model.fin.hinge_x < model.fin.root_chord
 }
 
-fn objective(model: &ModelFile, min_bending_stiffness: f64) -> f64 {
+fn objective(model: &ModelFile, target: &Target, min_bending_stiffness: f64) -> f64 {
     if !plausible(model, min_bending_stiffness) {
         return f64::NAN;
     }
-    match flutter_point(model) {
+    match flutter_point(model, &target.mode) {
         Ok((Some((u, f)), other)) => {
-            let mut j = (u / TARGET_FLUTTER_SPEED - 1.0).powi(2)
-                + (f / TARGET_FLUTTER_FREQUENCY_HZ - 1.0).powi(2);
+            let mut j = (u / target.speed - 1.0).powi(2) + (f / target.frequency_hz - 1.0).powi(2);
             if let Some(uo) = other
                 && uo < u
             {
@@ -260,13 +280,15 @@ fn grid_search(base: &ModelFile) -> Result<ExitCode, String> {
 /// Runs the calibration from the values in the reference fin's file.
 ///
 /// Arguments: `--grid` (phase 1 only), `--base FILE` (start from another model file than
-/// `fixtures/reference-fin.toml`), `--min-bending-stiffness K`, and the names of the
+/// `fixtures/reference-fin.toml`), `--mode LABEL`, `--speed U`, `--frequency-hz F` (another
+/// target than Table 2), `--min-bending-stiffness K`, and the names of the
 /// parameters to tune (default: fin.thickness and the three shaft stiffnesses; `fin.span`,
 /// `fin.chord` (both chords and the hinge scaled together) and `fin.hinge_x` may be added).
 pub fn run(args: &[String]) -> Result<ExitCode, String> {
     let mut base_path = crate::reference_fin_path();
     let mut min_bending_stiffness = 0.0;
     let mut grid = false;
+    let mut target = Target::default();
     let mut names: Vec<&String> = Vec::new();
     let mut it = args.iter();
     while let Some(a) = it.next() {
@@ -274,6 +296,21 @@ pub fn run(args: &[String]) -> Result<ExitCode, String> {
             grid = true;
         } else if a == "--base" {
             base_path = it.next().ok_or("--base needs a model file")?.into();
+        } else if a == "--mode" {
+            target.mode = it
+                .next()
+                .ok_or("--mode needs a branch label, e.g. \"elastic 2\"")?
+                .clone();
+        } else if a == "--speed" {
+            target.speed = it
+                .next()
+                .and_then(|v| v.parse().ok())
+                .ok_or("--speed needs a number [m/s]")?;
+        } else if a == "--frequency-hz" {
+            target.frequency_hz = it
+                .next()
+                .and_then(|v| v.parse().ok())
+                .ok_or("--frequency-hz needs a number [Hz]")?;
         } else if a == "--min-bending-stiffness" {
             min_bending_stiffness = it
                 .next()
@@ -316,7 +353,7 @@ pub fn run(args: &[String]) -> Result<ExitCode, String> {
     let (best, value) = asefin_core::optimize::nelder_mead(
         |x| {
             evaluations += 1;
-            let j = objective(&apply(x), min_bending_stiffness);
+            let j = objective(&apply(x), &target, min_bending_stiffness);
             eprintln!(
                 "eval {evaluations:3}  J = {j:.3e}  {}",
                 tuned
@@ -334,7 +371,7 @@ pub fn run(args: &[String]) -> Result<ExitCode, String> {
         1e-6,
     );
     let model = apply(&best);
-    let (target, other) = flutter_point(&model)?;
+    let (crossing, other) = flutter_point(&model, &target.mode)?;
     println!(
         "calibrated in {evaluations} evaluations, {:.1} s, objective {value:.3e}",
         start.elapsed().as_secs_f64()
@@ -342,11 +379,12 @@ pub fn run(args: &[String]) -> Result<ExitCode, String> {
     for (p, v) in tuned.iter().zip(&best) {
         println!("{} = {:.6e}", p.name, v.exp());
     }
-    match target {
+    match crossing {
         Some((u, f)) => println!(
-            "{TARGET_FLUTTER_MODE}: flutter at {u:.2} m/s, {f:.2} Hz (target {TARGET_FLUTTER_SPEED} m/s, {TARGET_FLUTTER_FREQUENCY_HZ} Hz)"
+            "{}: flutter at {u:.2} m/s, {f:.2} Hz (target {} m/s, {} Hz)",
+            target.mode, target.speed, target.frequency_hz
         ),
-        None => println!("{TARGET_FLUTTER_MODE} does not flutter in the range"),
+        None => println!("{} does not flutter in the range", target.mode),
     }
     if let Some(uo) = other {
         println!("another branch flutters at {uo:.2} m/s");

@@ -230,7 +230,7 @@ pub fn run(args: &[String]) -> Result<ExitCode, String> {
     claims.push(Claim {
         id: 2,
         claim: "Flutter at sea level, Mach 0.75 (root locus)",
-        paper: "mode 3, 253.11 m/s, 144.1 Hz, M_eq 0.74".into(),
+        paper: "mode 3 (hinge mode = 1, so elastic 2), 253.11 m/s, 144.1 Hz, M_eq 0.74".into(),
         measured,
         kind: Kind::Quantitative,
         passed,

@@ -81,6 +81,6 @@ pub use margins::{
     margins_from_response,
 };
 pub use pk::{PkOptions, PkProblem, pk_flutter};
-pub use spectrum::{eigenvalues_isolated, spectral_abscissa};
+pub use spectrum::spectral_abscissa;
 pub use sweep::{Progress, run_sweep, run_sweep_with_threads};
 pub use tracking::{ModeLabels, damping_g, modal_assurance};

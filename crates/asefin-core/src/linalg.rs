@@ -349,9 +349,14 @@ pub fn eigen(a: MatRef<'_, f64>, what: &str) -> Result<Eigen> {
 
 /// Eigenvalues of the general real square matrix `a` (no particular order).
 ///
-/// Matrices up to [`SMALL_EIGENVALUE_LIMIT`] states (the aeroelastic and closed-loop models of
-/// a fin, solved thousands of times in a sweep) take asefin's own balanced Hessenberg–Francis
-/// QR (module docs of `small_eigenvalues`), larger ones faer's solver.
+/// States that are structurally decoupled are isolated first, by permutation, as in the first
+/// phase of LAPACK's balancing (`xGEBAL`): an index j whose row or column has no off-diagonal
+/// non-zero inside the remaining set gives the eigenvalue a_jj exactly (the matrix is block
+/// triangular under a permutation) and is removed. (The hinge-held Karpel state space of the
+/// fin has N such hinge-moment lag states.) The coupled rest, up to
+/// [`SMALL_EIGENVALUE_LIMIT`] states (the aeroelastic and closed-loop models of a fin, solved
+/// thousands of times in a sweep), takes asefin's own balanced Hessenberg–Francis QR (module
+/// docs of `small_eigenvalues`), larger ones faer's solver.
 ///
 /// # Errors
 /// A non-square or non-finite `a`, or a QR iteration that does not converge.
@@ -367,14 +372,44 @@ pub fn eigen(a: MatRef<'_, f64>, what: &str) -> Result<Eigen> {
 pub fn eigenvalues(a: MatRef<'_, f64>, what: &str) -> Result<Vec<c64>> {
     ensure_square(a, what)?;
     ensure_finite(a, what)?;
-    let n = a.nrows();
-    if n <= SMALL_EIGENVALUE_LIMIT {
-        let mut h: Vec<f64> = (0..n * n).map(|k| a[(k / n, k % n)]).collect();
-        return crate::small_eigenvalues::eigenvalues_row_major(&mut h, n)
-            .ok_or_else(|| CoreError::NoConvergence { what: what.into() });
+    let (mut out, active) = isolate_decoupled_states(a);
+    let m = active.len();
+    if m == 0 {
+        return Ok(out);
     }
-    a.eigenvalues()
-        .map_err(|_| CoreError::NoConvergence { what: what.into() })
+    if m <= SMALL_EIGENVALUE_LIMIT {
+        let mut h: Vec<f64> = (0..m * m)
+            .map(|k| a[(active[k / m], active[k % m])])
+            .collect();
+        let coupled = crate::small_eigenvalues::eigenvalues_row_major(&mut h, m)
+            .ok_or_else(|| CoreError::NoConvergence { what: what.into() })?;
+        out.extend(coupled);
+        return Ok(out);
+    }
+    let coupled = if m == a.nrows() {
+        a.eigenvalues()
+    } else {
+        Mat::from_fn(m, m, |r, c| a[(active[r], active[c])]).eigenvalues()
+    }
+    .map_err(|_| CoreError::NoConvergence { what: what.into() })?;
+    out.extend(coupled);
+    Ok(out)
+}
+
+/// The eigenvalues of the structurally decoupled states of `a` (see [`eigenvalues`]), in
+/// isolation order, and the indices of the coupled rest.
+fn isolate_decoupled_states(a: MatRef<'_, f64>) -> (Vec<c64>, Vec<usize>) {
+    let n = a.nrows();
+    let mut active: Vec<usize> = (0..n).collect();
+    let mut isolated = Vec::new();
+    while let Some(p) = active.iter().position(|&j| {
+        let column_empty = active.iter().all(|&i| i == j || a[(i, j)] == 0.0);
+        column_empty || active.iter().all(|&i| i == j || a[(j, i)] == 0.0)
+    }) {
+        let j = active.remove(p);
+        isolated.push(c64::new(a[(j, j)], 0.0));
+    }
+    (isolated, active)
 }
 
 pub use crate::small_eigenvalues::SMALL_EIGENVALUE_LIMIT;

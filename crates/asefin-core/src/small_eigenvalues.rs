@@ -532,6 +532,16 @@ mod tests {
         assert!(scales.iter().all(|s| s.is_finite() && *s > 0.0));
     }
 
+    /// Source: a block-triangular matrix [[−1, 5], [0, −2]] has eigenvalues −1, −2 exactly,
+    /// both found by isolation (no QR).
+    #[test]
+    fn triangular_is_fully_isolated() {
+        let a = Mat::from_fn(2, 2, |i, j| [[-1.0, 5.0], [0.0, -2.0]][i][j]);
+        let mut e = crate::linalg::eigenvalues(a.as_ref(), "a").unwrap();
+        e.sort_by(|x, y| x.re.total_cmp(&y.re));
+        assert_eq!(e, vec![c64::new(-2.0, 0.0), c64::new(-1.0, 0.0)]);
+    }
+
     proptest! {
         #![proptest_config(ProptestConfig::with_cases(64))]
         /// Property: the spectrum equals faer's (an independent implementation) on random
@@ -549,6 +559,23 @@ mod tests {
             let trace: f64 = (0..n).map(|i| a[(i, i)]).sum();
             let sum: c64 = got.iter().sum();
             prop_assert!((sum.re - trace).abs() < 1e-10 * scale && sum.im.abs() < 1e-10 * scale);
+        }
+
+        /// Property: isolating decoupled states in `linalg::eigenvalues` does not change the
+        /// spectrum (truth: faer on the whole matrix), for random matrices with random empty
+        /// rows and columns.
+        #[test]
+        fn isolation_preserves_spectrum(
+            entries in proptest::collection::vec(-3.0f64..3.0, 64),
+            empty_cols in proptest::collection::vec(0usize..8, 0..3),
+            empty_rows in proptest::collection::vec(0usize..8, 0..3),
+        ) {
+            let mut a = Mat::from_fn(8, 8, |i, j| entries[i * 8 + j]);
+            for &j in &empty_cols { for i in 0..8 { if i != j { a[(i, j)] = 0.0; } } }
+            for &i in &empty_rows { for j in 0..8 { if i != j { a[(i, j)] = 0.0; } } }
+            let got = crate::linalg::eigenvalues(a.as_ref(), "a").unwrap();
+            let reference = Mat::<f64>::eigenvalues(&a).unwrap();
+            prop_assert!(mismatch(&got, &reference) < 1e-8 * 25.0);
         }
     }
 }
