@@ -1,12 +1,15 @@
-//! `cargo xtask calibrate`: tunes the free structural parameters of the reference fin
-//! (which the paper does not publish) so that its flutter point reproduces the paper's
-//! Table 2: flutter of aeroelastic mode 3 at 253.11 m/s, 144.1 Hz, sea level, Mach 0.75.
+//! `cargo xtask calibrate`: tunes free structural parameters of a fin (the paper does not
+//! publish its own) so that its flutter point reproduces a target, by default the paper's
+//! Table 2: flutter of "aeroelastic mode 3" (= elastic mode 2, [`TARGET_FLUTTER_MODE`]) at
+//! 253.11 m/s, 144.1 Hz, sea level, Mach 0.75.
 //!
 //! Method: Nelder–Mead (asefin-core) on the logarithms of the tuned parameters, starting from
-//! the values in `fixtures/reference-fin.toml`; each evaluation runs the whole chain
-//! (finite elements → modes → DLM GAF → Roger RFA → state-space flutter). The objective is
-//! (U_f/253.11 − 1)² + (f_f/144.1 − 1)² for the crossing of elastic mode 3, plus a penalty
-//! when another branch flutters first or mode 3 does not flutter in the velocity range.
+//! the values in the base model file; each evaluation runs the whole chain (finite elements →
+//! modes → DLM GAF → Roger RFA → state-space flutter). The objective is
+//! (U_f/U_target − 1)² + (f_f/f_target − 1)² for the crossing of the target branch, plus a
+//! penalty when another branch flutters first or the target does not flutter in the velocity
+//! range. With more parameters than the two targets the problem is underdetermined: the
+//! result is the solution Nelder–Mead reaches from the starting point, not a unique one.
 //! The result is printed; the engineer copies it into the model file (so that the file keeps
 //! its comments) and documents it in docs/validation.md.
 
@@ -26,6 +29,13 @@ pub const TARGET_FLUTTER_FREQUENCY_HZ: f64 = 144.1;
 /// is expected", and a fin with a stiff spindle flutters in the bending–pitch coalescence of
 /// its first two elastic modes; docs/theory.md ("Deviations") gives the reasoning.
 pub const TARGET_FLUTTER_MODE: &str = "elastic 2";
+
+/// The parameters tuned when none are named: the documented calibration of the reference fin
+/// (docs/validation.md §1.1).
+const DEFAULT_PARAMETERS: [&str; 3] = ["fin.thickness", "shaft.torsional_stiffness", "fin.span"];
+
+/// Evaluations allowed to Nelder–Mead.
+const MAX_EVALUATIONS: usize = 150;
 
 /// A tuned parameter: (section.key, accessor).
 struct Parameter {
@@ -197,13 +207,13 @@ fn objective(model: &ModelFile, target: &Target, min_bending_stiffness: f64) -> 
     }
 }
 
-/// Phase 1 of the calibration: a coarse grid over thickness and the three shaft stiffnesses,
-/// run in parallel; prints the points whose first flutter crossing is elastic mode 3.
+/// Exploration: a coarse grid over thickness and the three shaft stiffnesses, run in parallel;
+/// prints the modes and the first flutter crossing (branch, speed, frequency) of every point.
 fn grid_search(base: &ModelFile) -> Result<ExitCode, String> {
     let mut points = Vec::new();
     for t in [0.0015, 0.002, 0.0025, 0.003] {
-        for kt in [300.0, 700.0, 1500.0, 3000.0] {
-            for kb in [100.0, 1000.0, 1.0e4] {
+        for kt in [100.0, 200.0, 400.0, 1000.0, 3000.0] {
+            for kb in [100.0, 1000.0, 2.0e4] {
                 for kz in [3.0e4, 1.0e5, 3.0e5, 1.0e7] {
                     points.push([t, kt, kb, kz]);
                 }
@@ -282,8 +292,9 @@ fn grid_search(base: &ModelFile) -> Result<ExitCode, String> {
 /// Arguments: `--grid` (phase 1 only), `--base FILE` (start from another model file than
 /// `fixtures/reference-fin.toml`), `--mode LABEL`, `--speed U`, `--frequency-hz F` (another
 /// target than Table 2), `--min-bending-stiffness K`, and the names of the
-/// parameters to tune (default: fin.thickness and the three shaft stiffnesses; `fin.span`,
-/// `fin.chord` (both chords and the hinge scaled together) and `fin.hinge_x` may be added).
+/// parameters to tune (default [`DEFAULT_PARAMETERS`]: thickness, actuator torsional stiffness
+/// and span; also `shaft.bending_stiffness`, `shaft.translational_stiffness`, `fin.chord` (both
+/// chords and the hinge scaled together) and `fin.hinge_x`).
 pub fn run(args: &[String]) -> Result<ExitCode, String> {
     let mut base_path = crate::reference_fin_path();
     let mut min_bending_stiffness = 0.0;
@@ -305,12 +316,14 @@ pub fn run(args: &[String]) -> Result<ExitCode, String> {
             target.speed = it
                 .next()
                 .and_then(|v| v.parse().ok())
-                .ok_or("--speed needs a number [m/s]")?;
+                .filter(|v: &f64| v.is_finite() && *v > 0.0)
+                .ok_or("--speed needs a positive number [m/s]")?;
         } else if a == "--frequency-hz" {
             target.frequency_hz = it
                 .next()
                 .and_then(|v| v.parse().ok())
-                .ok_or("--frequency-hz needs a number [Hz]")?;
+                .filter(|v: &f64| v.is_finite() && *v > 0.0)
+                .ok_or("--frequency-hz needs a positive number [Hz]")?;
         } else if a == "--min-bending-stiffness" {
             min_bending_stiffness = it
                 .next()
@@ -326,7 +339,9 @@ pub fn run(args: &[String]) -> Result<ExitCode, String> {
     }
     let all = parameters();
     let tuned: Vec<&Parameter> = if names.is_empty() {
-        all.iter().filter(|p| p.name != "fin.hinge_x").collect()
+        all.iter()
+            .filter(|p| DEFAULT_PARAMETERS.contains(&p.name))
+            .collect()
     } else {
         names
             .iter()
@@ -367,14 +382,19 @@ pub fn run(args: &[String]) -> Result<ExitCode, String> {
         },
         &x0,
         0.15,
-        150,
+        MAX_EVALUATIONS,
         1e-6,
     );
     let model = apply(&best);
     let (crossing, other) = flutter_point(&model, &target.mode)?;
     println!(
-        "calibrated in {evaluations} evaluations, {:.1} s, objective {value:.3e}",
-        start.elapsed().as_secs_f64()
+        "calibrated in {evaluations} evaluations, {:.1} s, objective {value:.3e}{}",
+        start.elapsed().as_secs_f64(),
+        if evaluations >= MAX_EVALUATIONS {
+            " (stopped at the evaluation limit)"
+        } else {
+            ""
+        }
     );
     for (p, v) in tuned.iter().zip(&best) {
         println!("{} = {:.6e}", p.name, v.exp());
@@ -384,7 +404,13 @@ pub fn run(args: &[String]) -> Result<ExitCode, String> {
             "{}: flutter at {u:.2} m/s, {f:.2} Hz (target {} m/s, {} Hz)",
             target.mode, target.speed, target.frequency_hz
         ),
-        None => println!("{} does not flutter in the range", target.mode),
+        None => {
+            println!(
+                "{} does not flutter in the range (branch labels are `elastic N`; see `asefin flutter`)",
+                target.mode
+            );
+            return Ok(ExitCode::FAILURE);
+        }
     }
     if let Some(uo) = other {
         println!("another branch flutters at {uo:.2} m/s");

@@ -31,7 +31,7 @@ fn main() -> ExitCode {
         Some("calibrate") => calibrate::run(&args[1..]),
         Some("validate") => validate::run(&args[1..]),
         Some("fixtures") => fixtures(),
-        _ => Err("usage: cargo xtask <fixtures | validate [--out DIR] | calibrate>".to_string()),
+        _ => Err("usage: cargo xtask <fixtures | validate [--out DIR] [--model FILE] | calibrate [--base FILE] [--mode LABEL] [--speed U] [--frequency-hz F] [--grid] [--min-bending-stiffness K] [PARAMETER ...]>".to_string()),
     };
     match result {
         Ok(code) => code,

@@ -44,6 +44,8 @@ const SAMPLE: f64 = 5.0e-5;
 /// Table 1 of the paper.
 const SETTLING_REQUIREMENT: f64 = 0.050;
 const STEADY_STATE_ERROR_REQUIREMENT: f64 = 2.0;
+/// Table 1's settling band [%]: smaller excursions past the final value are not overshoot.
+const SETTLING_BAND_PERCENT: f64 = 2.0;
 
 fn err(e: impl std::fmt::Display) -> String {
     e.to_string()
@@ -326,7 +328,8 @@ pub fn run(args: &[String]) -> Result<ExitCode, String> {
         paper: "overshoot 20-40 %, static deflection ~15 %".into(),
         measured: corner_text.trim_end_matches("; ").into(),
         kind: Kind::Qualitative,
-        passed: overshoots.iter().any(|o| *o > 0.0)
+        // An excursion inside the 2 % settling band is not an overshoot.
+        passed: overshoots.iter().any(|o| *o > SETTLING_BAND_PERCENT)
             && deflections.iter().any(|d| d.abs() > STEADY_STATE_ERROR_REQUIREMENT),
     });
 

@@ -79,7 +79,8 @@ pub struct RequirementCheck {
 }
 
 impl RequirementCheck {
-    fn new(
+    /// A check named `name`, its verdict from `measured` `comparison` `requirement`.
+    pub fn new(
         name: &str,
         description: &str,
         measured: f64,
@@ -234,7 +235,9 @@ pub fn check_requirements(
     })
 }
 
-fn format_amplitude(deg: f64) -> String {
+/// The amplitude part of a step check's name: `15` for 15°, `0p5` for 0.5° (as in
+/// `settling_time_15deg`).
+pub fn format_amplitude(deg: f64) -> String {
     let r = (deg * 1e6).round() / 1e6;
     if r.fract() == 0.0 {
         format!("{}", r as i64)

@@ -25,8 +25,10 @@
 
 use crate::c64;
 
-/// Largest order solved here; larger matrices go to faer (measured crossover on the project
-/// machine: docs/validation.md, asefin-core section).
+/// Largest order solved here; larger matrices go to faer. Measured on random dense matrices
+/// (`benches/eigenvalues.rs`, docs/validation.md §1.3): 2.3–3.8× faster than faer's eigenvalues
+/// from n = 10 to 96; the
+/// limit keeps large problems on faer's blocked algorithms.
 pub const SMALL_EIGENVALUE_LIMIT: usize = 96;
 
 /// Sweeps allowed per eigenvalue before giving up (LAPACK uses 30).
@@ -454,9 +456,9 @@ mod tests {
 
     #[test]
     fn a_multiple_eigenvalue_hit_by_the_shifts_does_not_stall() {
-        // 3·I plus a rank-≤17 integer pattern: eigenvalue 3 with multiplicity ≥ n − 17, which
-        // stalled the iteration before the ε‖H‖ deflation rule (subdiagonals of 2e-15 next
-        // to diagonal entries of 3 were never dropped). Reference: faer.
+        // 3·I plus a rank-≤17 integer pattern: eigenvalue 3 with multiplicity ≥ n − 17. With
+        // the expanded first column of the double-shift polynomial the iteration stalled here
+        // (subdiagonals of 2e-15 next to diagonal entries of 3 never shrank). Reference: faer.
         for n in [40, 60, 90] {
             let a = Mat::from_fn(n, n, |i, j| {
                 ((i * 7 + j * 13) % 17) as f64 - 8.0 + if i == j { 3.0 } else { 0.0 }
@@ -540,6 +542,24 @@ mod tests {
         let mut e = crate::linalg::eigenvalues(a.as_ref(), "a").unwrap();
         e.sort_by(|x, y| x.re.total_cmp(&y.re));
         assert_eq!(e, vec![c64::new(-2.0, 0.0), c64::new(-1.0, 0.0)]);
+    }
+
+    /// Both paths of `linalg::eigenvalues` at the limit: n = 96 (own QR) and 97 (faer), on the
+    /// same kind of random matrix; each against faer directly and the trace.
+    #[test]
+    fn both_sides_of_the_size_limit() {
+        for n in [SMALL_EIGENVALUE_LIMIT, SMALL_EIGENVALUE_LIMIT + 1] {
+            let a = Mat::from_fn(n, n, |i, j| {
+                let x = (i as f64 * 12.9898 + j as f64 * 78.233).sin() * 43758.5453;
+                x - x.floor() - 0.5
+            });
+            let got = crate::linalg::eigenvalues(a.as_ref(), "a").unwrap();
+            let reference = Mat::<f64>::eigenvalues(&a).unwrap();
+            assert!(mismatch(&got, &reference) < 1e-9 * n as f64, "n = {n}");
+            let trace: f64 = (0..n).map(|i| a[(i, i)]).sum();
+            let sum: c64 = got.iter().sum();
+            assert!((sum.re - trace).abs() < 1e-10 * n as f64 && sum.im.abs() < 1e-10 * n as f64);
+        }
     }
 
     proptest! {

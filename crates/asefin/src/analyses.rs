@@ -5,7 +5,7 @@ use crate::pipeline::{Pipeline, Result};
 use asefin_actuator::bode::BodeData;
 use asefin_actuator::design::PdDesignSpec;
 use asefin_actuator::report::ActuatorReport;
-use asefin_actuator::requirements::{Comparison, RequirementCheck, Requirements};
+use asefin_actuator::requirements::{Comparison, RequirementCheck, Requirements, format_amplitude};
 use asefin_actuator::topology::{
     FinModel, THETA_COM, THETA_COM_RATE, Topology, build_topology, power_limited_plant,
 };
@@ -217,7 +217,8 @@ const LIMITED_CHECK_SAMPLE: f64 = 5.0e-5;
 /// drive's power limit: `settling_time_<A>deg_power_limited`, the settling time of the
 /// simulated power-limited rigid-loop step for each amplitude A of Table 1. Table 1's "settling
 /// up to 15°" is a large-signal requirement: a linear loop settles in the same time at every
-/// amplitude, the power-limited one slows down as the voltage saturates.
+/// amplitude, the power-limited one slows down as the voltage saturates. (The gains designed
+/// with `design` are checked on the linear loop only.)
 pub fn actuator_report(pipeline: &Pipeline, design: bool) -> Result<ActuatorReport> {
     let params = pipeline.actuator_parameters()?;
     let rigid = pipeline.rigid_fin_at(&pipeline.flight()?)?;
@@ -239,21 +240,20 @@ pub fn actuator_report(pipeline: &Pipeline, design: bool) -> Result<ActuatorRepo
             LIMITED_CHECK_SAMPLE,
         )?;
         let settling = step.summary.metrics.settling_time.unwrap_or(f64::INFINITY);
-        let deg = amplitude.to_degrees();
-        report.checks.checks.push(RequirementCheck {
-            name: format!("settling_time_{}deg_power_limited", deg.round()),
-            description: format!(
-                "{}-% settling time of the power-limited rigid-loop step to {deg:.3}° ({} V, {} A), simulated",
+        let deg = (amplitude.to_degrees() * 1e6).round() / 1e6;
+        report.checks.checks.push(RequirementCheck::new(
+            &format!("settling_time_{}deg_power_limited", format_amplitude(deg)),
+            &format!(
+                "{}-% settling time of the power-limited rigid-loop step to {deg}° ({} V, {} A), simulated",
                 requirements.settling_band * 100.0,
                 params.limits.voltage_limit,
                 params.limits.current_limit
             ),
-            measured: settling,
-            requirement: requirements.settling_time,
-            unit: "s".into(),
-            comparison: Comparison::AtMost,
-            passed: settling <= requirements.settling_time,
-        });
+            settling,
+            requirements.settling_time,
+            "s",
+            Comparison::AtMost,
+        ));
     }
     report.checks.all_passed = report.checks.checks.iter().all(|c| c.passed);
     Ok(report)

@@ -24,7 +24,23 @@ fn power_limited_settling_is_checked_and_slower_than_linear() {
         limited_1 > linear && limited_15 >= limited_1,
         "{linear} {limited_1} {limited_15}"
     );
-    // The verdict covers the new checks.
-    let all = report.checks.checks.iter().all(|c| c.passed);
-    assert_eq!(report.checks.all_passed, all);
+    assert!(report.checks.all_passed);
+}
+
+/// A PD with too little derivative action for its proportional gain (K_D/K_P = 3 ms against the
+/// reference fin's 7.7 ms) meets the linear settling requirement but not the power-limited 15°
+/// one (about 75 ms), and the report's verdict must say so.
+#[test]
+fn a_pd_too_weak_in_damping_fails_the_power_limited_check() {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/reference-fin.toml");
+    let mut model = asefin::model::ModelFile::from_path(&path).unwrap();
+    let controller = model.controller.as_mut().unwrap();
+    controller.kp = 2000.0;
+    controller.kd = 6.0;
+    let report = actuator_report(&Pipeline::new(model), false).unwrap();
+    let check = |name: &str| report.checks.check(name).unwrap().clone();
+    assert!(check("settling_time_15deg").passed);
+    let limited = check("settling_time_15deg_power_limited");
+    assert!(!limited.passed && limited.measured > 0.06, "{limited:?}");
+    assert!(!report.checks.all_passed);
 }
