@@ -299,34 +299,50 @@ pub fn run(args: &[String]) -> Result<ExitCode, String> {
         passed: meets(&aem1_lin) && meets(&aem1_lim) && ml.overshoot > mn.overshoot,
     });
 
-    // Claim 5: elastic DOF at the outer corners of elements 1 and 42 (equivalent rotations).
+    // Claim 5: elastic DOF at the outer corners of elements 1 and 42: the rotational DOF
+    // θy (local pitch, the "angular position" of the paper's Fig. 8) decides; the rotation
+    // equivalent to the displacement, −w/(x − x_h), is shown alongside.
     let corners = pipeline.corner_grids().map_err(err)?;
     let positions = modal.grid_positions();
     let h1 = &aem1_lim.history;
-    let mut corner_text = String::new();
+    let amplitude = aem1_lim.amplitude;
+    let overshoot_and_deflection = |y: &[f64]| {
+        let fin = tail_mean(y, 0.1);
+        let peak = y.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        (
+            100.0 * (peak - fin) / fin.abs().max(1e-12),
+            100.0 * (fin - amplitude) / amplitude,
+        )
+    };
+    let mut pitch_text = String::new();
+    let mut equivalent_text = String::new();
     let mut overshoots = Vec::new();
     let mut deflections = Vec::new();
     for &(element, grid) in &corners {
-        let x = positions[modal.grid_index(grid).map_err(err)?][0];
-        let name = asefin::pipeline::corner_output_name(element);
-        let angle = corner_angle(h1, &name, x, hinge_x)?;
-        let fin = tail_mean(&angle, 0.1);
-        let peak = angle.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-        let amplitude = aem1_lim.amplitude;
-        let overshoot = 100.0 * (peak - fin) / fin.abs().max(1e-12);
-        let deflection = 100.0 * (fin - amplitude) / amplitude;
+        let pitch = h1
+            .signal(&asefin::pipeline::corner_pitch_output_name(element))
+            .map_err(err)?;
+        let (overshoot, deflection) = overshoot_and_deflection(pitch);
         let _ = write!(
-            corner_text,
+            pitch_text,
             "el. {element}: overshoot {overshoot:.1} %, static {deflection:+.1} %; "
         );
         overshoots.push(overshoot);
         deflections.push(deflection);
+        let x = positions[modal.grid_index(grid).map_err(err)?][0];
+        let name = asefin::pipeline::corner_output_name(element);
+        let (_, equivalent) = overshoot_and_deflection(&corner_angle(h1, &name, x, hinge_x)?);
+        let _ = write!(equivalent_text, "{equivalent:+.1} %, ");
     }
     claims.push(Claim {
         id: 5,
         claim: "AEM1 limited: corners of el. 1/42 overshoot, static elastic deflection (sse not met)",
         paper: "overshoot 20-40 %, static deflection ~15 %".into(),
-        measured: corner_text.trim_end_matches("; ").into(),
+        measured: format!(
+            "rotational DOF: {} (static of -w/arm: {})",
+            pitch_text.trim_end_matches("; "),
+            equivalent_text.trim_end_matches(", ")
+        ),
         kind: Kind::Qualitative,
         // An excursion inside the 2 % settling band is not an overshoot.
         passed: overshoots.iter().any(|o| *o > SETTLING_BAND_PERCENT)
@@ -598,7 +614,24 @@ fn write_figures(
         deg,
         &["theta_com", "transmission_output"],
     )?;
-    // Figure 8: elastic DOF (corner displacements) of AEM1 and the rigid fin.
+    // Figure 8: elastic DOF (corner rotations and displacements) of AEM1 and the rigid fin.
+    let mut rotation_names: Vec<String> = vec!["transmission_output".into()];
+    rotation_names.extend(
+        pipeline
+            .corner_grids()
+            .map_err(err)?
+            .iter()
+            .map(|(e, _)| asefin::pipeline::corner_pitch_output_name(*e)),
+    );
+    let rotation_refs: Vec<&str> = rotation_names.iter().map(String::as_str).collect();
+    plot(
+        &aem1_lim.history,
+        "fig08_aem1_corner_rotations.svg",
+        "AEM1 limited: local pitch rotation at the corners of elements 1 and 42",
+        "angle [deg]",
+        deg,
+        &rotation_refs,
+    )?;
     let corner_names: Vec<String> = pipeline
         .corner_grids()
         .map_err(err)?

@@ -121,6 +121,14 @@ pub fn corner_output_name(element: usize) -> String {
     format!("w_corner_element_{element}")
 }
 
+/// Name of the state-space output "local pitch rotation θy = −∂w/∂x [rad] at the outer corner
+/// grid of `element`" (nose-up positive, equal to ζ_c for the rigid fin): the rotational
+/// degree of freedom of that grid, the "angular position of an elastic DOF" of the paper's
+/// Figure 8.
+pub fn corner_pitch_output_name(element: usize) -> String {
+    format!("pitch_corner_element_{element}")
+}
+
 impl Pipeline {
     /// A pipeline on a checked model file.
     pub fn new(model: ModelFile) -> Self {
@@ -425,7 +433,8 @@ impl Pipeline {
         ])
     }
 
-    /// The partitioned structure of eq (4) with the corner-grid displacement outputs (eq 12).
+    /// The partitioned structure of eq (4) with the corner-grid outputs (eq 12): displacement w
+    /// ([`corner_output_name`]) and local pitch rotation ([`corner_pitch_output_name`]).
     pub fn structural_partition(&self) -> Result<StructuralPartition> {
         let modal = self.modal()?;
         let w = modal.shape_w();
@@ -437,12 +446,22 @@ impl Pipeline {
                 .iter()
                 .map(|&(_, g)| modal.grid_index(g))
                 .collect::<Result<_, _>>()?;
+            let slope = modal.shape_dw_dx();
+            let k = rows.len();
             Some(OutputShapes {
                 names: corners
                     .iter()
                     .map(|&(e, _)| corner_output_name(e))
+                    .chain(corners.iter().map(|&(e, _)| corner_pitch_output_name(e)))
                     .collect(),
-                shapes: Mat::from_fn(rows.len(), w.ncols(), |i, j| w[(rows[i], j)]),
+                // Rows 0..k: w [m]; rows k..2k: θy = −∂w/∂x [rad] per modal unit.
+                shapes: Mat::from_fn(2 * k, w.ncols(), |i, j| {
+                    if i < k {
+                        w[(rows[i], j)]
+                    } else {
+                        -slope[(rows[i - k], j)]
+                    }
+                }),
             })
         };
         Ok(StructuralPartition {
