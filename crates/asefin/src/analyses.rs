@@ -2,6 +2,7 @@
 //! or p-k) and step responses (linear or power limited), so that the binary, the studies and `cargo xtask validate` call one function each.
 
 use crate::pipeline::{Pipeline, Result};
+use asefin_actuator::ActuatorParameters;
 use asefin_actuator::bode::BodeData;
 use asefin_actuator::design::PdDesignSpec;
 use asefin_actuator::report::ActuatorReport;
@@ -147,8 +148,32 @@ pub fn step_response_at(
     duration: f64,
     step: f64,
 ) -> Result<StepResponse> {
+    step_response_with(
+        pipeline,
+        &pipeline.actuator_parameters()?,
+        flight,
+        topology,
+        amplitude,
+        limited,
+        duration,
+        step,
+    )
+}
+
+/// [`step_response_at`] with other actuator parameters than the model file's (e.g. designed
+/// PD gains).
+#[allow(clippy::too_many_arguments)]
+fn step_response_with(
+    pipeline: &Pipeline,
+    params: &ActuatorParameters,
+    flight: &FlightCondition,
+    topology: Topology,
+    amplitude: f64,
+    limited: bool,
+    duration: f64,
+    step: f64,
+) -> Result<StepResponse> {
     let flight = *flight;
-    let params = pipeline.actuator_parameters()?;
     let command = Command::Step {
         amplitude,
         start_time: 0.0,
@@ -163,7 +188,7 @@ pub fn step_response_at(
         }
     };
     let (mut history, sim) = if limited {
-        let plant = power_limited_plant(&params, topology, fin)?;
+        let plant = power_limited_plant(params, topology, fin)?;
         let signals = LoopSignals {
             command_rate: plant
                 .input_index(THETA_COM_RATE)
@@ -174,7 +199,7 @@ pub fn step_response_at(
         let sim = simulate_power_limited(&lp, &command, &options)?;
         (sim.history.clone(), Some(sim))
     } else {
-        let lp = build_topology(&params, topology, fin)?;
+        let lp = build_topology(params, topology, fin)?;
         (
             simulate_linear(&lp.closed_loop, &[(THETA_COM, command)], &options)?,
             None,
@@ -210,6 +235,47 @@ pub fn step_response_at(
 const LIMITED_CHECK_DURATION: f64 = 0.3;
 const LIMITED_CHECK_SAMPLE: f64 = 5.0e-5;
 
+/// `settling_time_<A>deg_power_limited` for each step amplitude A of `requirements`: the
+/// settling time of the simulated power-limited rigid-loop step with the actuator `params`.
+fn power_limited_settling_checks(
+    pipeline: &Pipeline,
+    params: &ActuatorParameters,
+    requirements: &Requirements,
+) -> Result<Vec<RequirementCheck>> {
+    let flight = pipeline.flight()?;
+    requirements
+        .step_amplitudes
+        .iter()
+        .map(|&amplitude| {
+            let step = step_response_with(
+                pipeline,
+                params,
+                &flight,
+                Topology::Rigid,
+                amplitude,
+                true,
+                LIMITED_CHECK_DURATION,
+                LIMITED_CHECK_SAMPLE,
+            )?;
+            let settling = step.summary.metrics.settling_time.unwrap_or(f64::INFINITY);
+            let deg = (amplitude.to_degrees() * 1e6).round() / 1e6;
+            Ok(RequirementCheck::new(
+                &format!("settling_time_{}deg_power_limited", format_amplitude(deg)),
+                &format!(
+                    "{}-% settling time of the power-limited rigid-loop step to {deg}° ({} V, {} A), simulated",
+                    requirements.settling_band * 100.0,
+                    params.limits.voltage_limit,
+                    params.limits.current_limit
+                ),
+                settling,
+                requirements.settling_time,
+                "s",
+                Comparison::AtMost,
+            ))
+        })
+        .collect()
+}
+
 /// `asefin actuator`: the Table 1 checks on the rigid-fin model at the nominal flight
 /// condition, and with `design` the PD gains designed on that model.
 ///
@@ -217,8 +283,8 @@ const LIMITED_CHECK_SAMPLE: f64 = 5.0e-5;
 /// drive's power limit: `settling_time_<A>deg_power_limited`, the settling time of the
 /// simulated power-limited rigid-loop step for each amplitude A of Table 1. Table 1's "settling
 /// up to 15°" is a large-signal requirement: a linear loop settles in the same time at every
-/// amplitude, the power-limited one slows down as the voltage saturates. (The gains designed
-/// with `design` are checked on the linear loop only.)
+/// amplitude, the power-limited one slows down as the voltage saturates. The gains designed
+/// with `design` get the same checks.
 pub fn actuator_report(pipeline: &Pipeline, design: bool) -> Result<ActuatorReport> {
     let params = pipeline.actuator_parameters()?;
     let rigid = pipeline.rigid_fin_at(&pipeline.flight()?)?;
@@ -230,30 +296,16 @@ pub fn actuator_report(pipeline: &Pipeline, design: bool) -> Result<ActuatorRepo
         &requirements,
         design.then_some(&spec),
     )?;
-    for &amplitude in &requirements.step_amplitudes {
-        let step = step_response(
-            pipeline,
-            Topology::Rigid,
-            amplitude,
-            true,
-            LIMITED_CHECK_DURATION,
-            LIMITED_CHECK_SAMPLE,
-        )?;
-        let settling = step.summary.metrics.settling_time.unwrap_or(f64::INFINITY);
-        let deg = (amplitude.to_degrees() * 1e6).round() / 1e6;
-        report.checks.checks.push(RequirementCheck::new(
-            &format!("settling_time_{}deg_power_limited", format_amplitude(deg)),
-            &format!(
-                "{}-% settling time of the power-limited rigid-loop step to {deg}° ({} V, {} A), simulated",
-                requirements.settling_band * 100.0,
-                params.limits.voltage_limit,
-                params.limits.current_limit
-            ),
-            settling,
-            requirements.settling_time,
-            "s",
-            Comparison::AtMost,
-        ));
+    let own = power_limited_settling_checks(pipeline, &params, &requirements)?;
+    report.checks.checks.extend(own);
+    if let Some(designed) = report.design.as_mut() {
+        let designed_params = ActuatorParameters {
+            controller: designed.design.controller,
+            ..params
+        };
+        let checks = power_limited_settling_checks(pipeline, &designed_params, &requirements)?;
+        designed.checks.checks.extend(checks);
+        designed.checks.all_passed = designed.checks.checks.iter().all(|c| c.passed);
     }
     report.checks.all_passed = report.checks.checks.iter().all(|c| c.passed);
     Ok(report)

@@ -554,11 +554,23 @@ fn actuator(model: &Path, design: bool, output: &Output) -> CliResult {
     if output.json {
         return print_json(&report);
     }
+    print_requirement_checks(&report.checks.checks);
+    if let Some(d) = &report.design {
+        println!(
+            "\ndesigned gains: kp = {:.5} V/rad, kd = {:.6} V·s/rad",
+            d.design.controller.kp, d.design.controller.kd
+        );
+        print_requirement_checks(&d.checks.checks);
+    }
+    Ok(())
+}
+
+fn print_requirement_checks(checks: &[asefin_actuator::requirements::RequirementCheck]) {
     println!(
         "{:<34} {:>14} {:>14} {:<10} verdict",
         "requirement", "measured", "required", "unit"
     );
-    for c in &report.checks.checks {
+    for c in checks {
         println!(
             "{:<34} {:>14.5} {:>14.5} {:<10} {}",
             c.name,
@@ -568,13 +580,6 @@ fn actuator(model: &Path, design: bool, output: &Output) -> CliResult {
             if c.passed { "pass" } else { "FAIL" }
         );
     }
-    if let Some(d) = &report.design {
-        println!(
-            "designed gains: kp = {:.5} V/rad, kd = {:.6} V·s/rad",
-            d.design.controller.kp, d.design.controller.kd
-        );
-    }
-    Ok(())
 }
 
 fn bode(model: &Path, loop_: Option<LoopArg>, output: &Output) -> CliResult {
