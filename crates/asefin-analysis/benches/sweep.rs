@@ -8,6 +8,8 @@
 //!   go to the dense solver).
 //! - `dense_35_states`: 5 modes, 5 lags, 35 fully coupled states, A(U) = A₀ + U A₁ + U² A₂ and
 //!   all eigenvalues by the dense solver (no isolation possible), for comparison.
+//! - `reference_fin_coupled_eigenvalues_*`: the eigenvalue solve alone on 100 of the reference
+//!   fin's coupled 30-state matrices, asefin-core's QR against faer's solver.
 //!
 //! Run: `cargo bench -p asefin-analysis --bench sweep`.
 #![allow(clippy::unwrap_used, missing_docs)]
@@ -61,6 +63,46 @@ fn reference_fin_10000_dynamic_pressures(bencher: divan::Bencher, threads: usize
         2 * 5 + (5 + 1) * rfa.lags.len()
     );
     bencher.bench_local(|| run_sweep_with_threads(threads, &qs, point, None).unwrap());
+}
+
+/// The coupled part of the reference fin's state matrix at 100 of the sweep's dynamic
+/// pressures: the leading 2·5 + 5·N states (the N hinge-moment lag states come last and feed
+/// nothing back, so the sweep's isolation removes them).
+fn reference_fin_coupled_matrices() -> Vec<Mat<f64>> {
+    let (st, rfa) = reference_fin();
+    dynamic_pressures()
+        .iter()
+        .step_by(100)
+        .map(|&q| {
+            let flight = FlightCondition::new(DENSITY, (2.0 * q / DENSITY).sqrt()).unwrap();
+            let a = aeroelastic_state_space(&st, &rfa, &flight).unwrap().a;
+            let m = a.nrows() - rfa.lags.len();
+            Mat::from_fn(m, m, |i, j| a[(i, j)])
+        })
+        .collect()
+}
+
+/// Eigenvalues of the reference fin's coupled 30-state matrices (100 per iteration): asefin-core's
+/// own QR, as the sweep uses it.
+#[divan::bench(sample_count = 5, sample_size = 1)]
+fn reference_fin_coupled_eigenvalues_asefin_core(bencher: divan::Bencher) {
+    let mats = reference_fin_coupled_matrices();
+    bencher.bench_local(|| {
+        mats.iter()
+            .map(|a| linalg::eigenvalues(a.as_ref(), "a").unwrap().len())
+            .sum::<usize>()
+    });
+}
+
+/// The same matrices with faer's general eigenvalue solver, for comparison.
+#[divan::bench(sample_count = 5, sample_size = 1)]
+fn reference_fin_coupled_eigenvalues_faer(bencher: divan::Bencher) {
+    let mats = reference_fin_coupled_matrices();
+    bencher.bench_local(|| {
+        mats.iter()
+            .map(|a| a.eigenvalues().unwrap().len())
+            .sum::<usize>()
+    });
 }
 
 const MODES: usize = 5;

@@ -179,9 +179,11 @@ fn step_response_with(
         start_time: 0.0,
     };
     let options = SimOptions::new(duration, step);
+    // The rigid-fin model: the plant of the rigid topology and the steady hinge moment below.
+    let rigid = pipeline.rigid_fin_at(&flight)?;
     let aero;
     let fin = match topology {
-        Topology::Rigid => FinModel::Rigid(pipeline.rigid_fin_at(&flight)?),
+        Topology::Rigid => FinModel::Rigid(rigid),
         Topology::Aem1 | Topology::Aem2 => {
             aero = pipeline.aeroelastic_at(&flight)?;
             FinModel::Aeroelastic(&aero)
@@ -207,7 +209,6 @@ fn step_response_with(
     };
     // Steady-aerodynamics hinge moment for the same transmission-output history: with the
     // GAF convention (force = q·Q·ζ) the moment the fin exerts on the shaft is q·Q_cc(0)·ζ_c.
-    let rigid = pipeline.rigid_fin_at(&flight)?;
     let theta = history.signal("transmission_output")?.to_vec();
     let steady: Vec<f64> = theta
         .iter()
