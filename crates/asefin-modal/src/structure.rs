@@ -35,8 +35,10 @@ use asefin_core::geometry::to_rows;
 use asefin_core::{CoreError, Mat, MatRef, linalg};
 use serde::{Deserialize, Serialize};
 
-/// A concentrated mass at a grid point.
+/// A concentrated mass at a grid point (also the `[[point_masses]]` entries of asefin's model
+/// file).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct PointMass {
     /// Grid id (1-based, see [`crate::mesh`] for the numbering).
     pub grid: usize,

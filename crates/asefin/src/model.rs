@@ -167,22 +167,6 @@ impl Default for MeshSection {
     }
 }
 
-/// `[[point_masses]]`: a concentrated mass at a grid point.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct PointMassSection {
-    /// Grid id (the numbering of asefin-modal's mesh).
-    pub grid: usize,
-    /// Mass \[kg\].
-    pub mass: f64,
-    /// Rotary inertia about the x-parallel axis through the grid [kg·m²].
-    #[serde(default)]
-    pub ixx: f64,
-    /// Rotary inertia about the y-parallel axis through the grid [kg·m²].
-    #[serde(default)]
-    pub iyy: f64,
-}
-
 /// Where a model ingredient comes from.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "kebab-case")]
@@ -396,7 +380,7 @@ pub struct ModelFile {
     pub mesh: MeshSection,
     /// Concentrated masses.
     #[serde(default)]
-    pub point_masses: Vec<PointMassSection>,
+    pub point_masses: Vec<asefin_modal::PointMass>,
     /// Modal reduction.
     pub modes: ModesSection,
     /// Aerodynamics.

@@ -188,16 +188,7 @@ impl Pipeline {
                 None => RootAttachment::WholeRootChord,
             },
         });
-        let point_masses: Vec<PointMass> = m
-            .point_masses
-            .iter()
-            .map(|p| PointMass {
-                grid: p.grid,
-                mass: p.mass,
-                ixx: p.ixx,
-                iyy: p.iyy,
-            })
-            .collect();
+        let point_masses: &[PointMass] = &m.point_masses;
         Ok(FinStructure::new(
             self.planform(),
             Material {
@@ -211,7 +202,7 @@ impl Pipeline {
                 spanwise: m.mesh.spanwise,
             },
             shaft,
-            &point_masses,
+            point_masses,
             m.fin.hinge_x,
         )?)
     }
