@@ -28,7 +28,7 @@ fn reference_fin() -> (StructuralPartition, RogerCoefficients) {
     let read = |name: &str| std::fs::read_to_string(dir.join(name)).unwrap();
     let modal = asefin_modal::ModalModel::from_json_str(&read("reference-fin.modes.json")).unwrap();
     let fit: asefin_rfa::RogerFit = serde_json::from_str(&read("reference-fin.rfa.json")).unwrap();
-    let gaf = asefin_dlm::GafTable::from_json_str(&read("reference-fin.gaf.json")).unwrap();
+    let gaf = asefin_aero::GafTable::from_json_str(&read("reference-fin.gaf.json")).unwrap();
     let st = StructuralPartition {
         m_cc: modal.m_cc(),
         m_cs: modal.m_cs(),

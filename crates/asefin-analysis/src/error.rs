@@ -72,9 +72,9 @@ pub enum AnalysisError {
     /// A failure of the LTI algebra or aeroelastic assembly (asefin-statespace).
     #[error(transparent)]
     StateSpace(#[from] asefin_statespace::StateSpaceError),
-    /// An invalid GAF table (asefin-dlm).
+    /// An invalid GAF table (asefin-aero).
     #[error(transparent)]
-    Gaf(#[from] asefin_dlm::DlmError),
+    Gaf(#[from] asefin_aero::AeroError),
     /// A failure inside a user-supplied model closure (carries its message).
     #[error("model evaluation at {at}: {message}")]
     Model {

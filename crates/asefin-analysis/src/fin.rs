@@ -1,6 +1,6 @@
 //! Flutter of the fin model as the other asefin crates build it: the hinge-held (ζ_c = 0)
 //! Karpel state space of asefin-statespace (paper eq 11, A matrix only) for the root locus,
-//! and the elastic block (ss) of a GAF table of asefin-dlm for the p-k method.
+//! and the elastic block (ss) of a GAF table of asefin-aero for the p-k method.
 //!
 //! Index convention of the partitioned model (DESIGN.md): mode 0 of the GAF table and of the
 //! Roger coefficients is the rigid hinge mode ζ_c; modes 1… are the elastic modes ζ_s computed
@@ -14,7 +14,7 @@ use crate::gaf_interp::GafInterpolant;
 use crate::pk::PkProblem;
 use crate::tracking::ModeLabels;
 use asefin_core::{Mat, c64};
-use asefin_dlm::GafTable;
+use asefin_aero::GafTable;
 use asefin_statespace::{
     FlightCondition, RogerCoefficients, StructuralPartition, aeroelastic_state_space,
 };

@@ -13,7 +13,7 @@
 //!   way.
 //! - **The fin** ([`fin`]): [`fin_state_space_flutter`] runs the root locus on the hinge-held
 //!   Karpel state space of asefin-statespace, [`PkProblem::hinge_held`] takes the elastic
-//!   block of an asefin-dlm GAF table for p-k.
+//!   block of an asefin-aero GAF table for p-k.
 //! - **Flutter, p-k** ([`pk_flutter`]): Nastran's PK method on the tabulated Q(k) directly,
 //!   interpolated by cubic splines in k ([`GafInterpolant`]), independent of the RFA.
 //! - **Stability of loops** ([`loop_stability`], [`margins_from_response`]): gain and phase

@@ -10,8 +10,8 @@ use asefin_analysis::{
     FlightSchedule, PkOptions, PkProblem, elastic_mode_labels, fin_state_space_flutter, pk_flutter,
 };
 use asefin_core::Mat;
-use asefin_dlm::gaf::{BoxShapes, compute_gaf_from_box_shapes};
-use asefin_dlm::{AeroModel, GafTable, LiftingSurface};
+use asefin_aero::{BoxShapes, dlm::compute_gaf_from_box_shapes};
+use asefin_aero::{AeroModel, GafTable, LiftingSurface};
 use asefin_rfa::{RogerOptions, default_lags, fit_roger};
 use asefin_statespace::{RogerCoefficients, StructuralPartition};
 

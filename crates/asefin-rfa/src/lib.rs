@@ -20,7 +20,7 @@
 //! - [`output`]: the `asefin rfa` summary, coefficient JSON and SVG plots of data vs fit.
 //!
 //! The GAF table enters as `reduced_frequencies: &[f64]` and `matrices: &[Mat<c64>]`
-//! (each n_out × n_in), so any source (asefin-dlm, Nastran, CFD) can be fitted.
+//! (each n_out × n_in), so any source (asefin-aero, Nastran, CFD) can be fitted.
 //!
 //! ## References
 //! - K. L. Roger, "Airplane math modeling methods for active control design", AGARD CP-228, 1977.

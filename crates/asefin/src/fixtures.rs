@@ -4,7 +4,7 @@
 //! | file | content |
 //! |---|---|
 //! | `reference-fin.modes.json` | modal model (asefin-modal JSON schema, also the import format) |
-//! | `reference-fin.gaf.json` | GAF table Q(M, k) (asefin-dlm JSON schema, also the import format) |
+//! | `reference-fin.gaf.json` | GAF table Q(M, k) (asefin-aero JSON schema, also the import format) |
 //! | `reference-fin.rfa.json` | RFA coefficients (asefin-rfa JSON) |
 //! | `reference-fin.statespace.json` | aeroelastic state space at the nominal flight condition |
 

@@ -350,7 +350,7 @@ fn gaf(model: &Path, output: &Output) -> CliResult {
             (1.min(n - 1), 1.min(n - 1)),
         ] {
             let path = dir.join(format!("gaf_q{i}{j}.svg"));
-            asefin_dlm::write_gaf_plot_svg(table, i, j, &path).map_err(err)?;
+            asefin_aero::write_gaf_plot_svg(table, i, j, &path).map_err(err)?;
         }
         // Chordwise ΔCp of the mid-span strip for the hinge mode and the first elastic mode,
         // at the highest tabulated reduced frequency (computed GAF only).
@@ -372,7 +372,7 @@ fn gaf(model: &Path, output: &Output) -> CliResult {
                     "delta Cp, mode {} ({}), mid-span strip, k = {k}",
                     mode, table.mode_names[mode]
                 );
-                asefin_dlm::write_pressure_plot_svg(
+                asefin_aero::write_pressure_plot_svg(
                     &model,
                     delta_cp.as_ref(),
                     mode,

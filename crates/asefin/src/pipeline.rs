@@ -2,7 +2,7 @@
 //!
 //! ```text
 //! [fin][material][shaft][mesh][modes] ─► ModalModel       (asefin-modal; or modal JSON import)
-//! [fin][aero]                         ─► GafTable         (asefin-dlm;   or GAF JSON import)
+//! [fin][aero]                         ─► GafTable         (asefin-aero;   or GAF JSON import)
 //! [rfa]                               ─► Roger / minimum-state fit, eq (8) (asefin-rfa)
 //! [flight]                            ─► aeroelastic StateSpace, eqs (9)–(18) (asefin-statespace)
 //! [actuator][controller]              ─► rigid / AEM1 / AEM2 loops, eqs (19)–(24) (asefin-actuator)
@@ -18,7 +18,8 @@ use asefin_actuator::{
     topology::{ActuatorLoop, FinModel, RigidFin, Topology, build_topology},
 };
 use asefin_core::{Mat, StateSpace};
-use asefin_dlm::{AeroModel, GafTable, LiftingSurface, RigidCoefficientTable};
+use asefin_aero::dlm::RigidCoefficientTable;
+use asefin_aero::{AeroModel, GafTable, LiftingSurface};
 use asefin_modal::{
     FinStructure, Material, MeshSpec, ModalModel, Planform, PointMass, RootAttachment, Shaft,
     Thickness,
@@ -42,7 +43,7 @@ pub enum PipelineError {
     Modal(#[from] asefin_modal::ModalError),
     /// The aerodynamics or GAF import failed.
     #[error("aerodynamics: {0}")]
-    Dlm(#[from] asefin_dlm::DlmError),
+    Dlm(#[from] asefin_aero::AeroError),
     /// The rational function approximation failed.
     #[error("rational function approximation: {0}")]
     Rfa(#[from] asefin_rfa::RfaError),
@@ -285,7 +286,7 @@ impl Pipeline {
     /// (`asefin aero`).
     pub fn rigid_coefficients(&self) -> Result<RigidCoefficientTable> {
         let a = self.aero_section()?;
-        Ok(asefin_dlm::rigid_coefficients(
+        Ok(asefin_aero::dlm::rigid_coefficients(
             &self.aero_model()?,
             a.mach,
             self.reference_semichord()?,
@@ -305,7 +306,7 @@ impl Pipeline {
         let table = match a.source {
             Source::Compute => {
                 let names: Vec<String> = modal.mode_names().iter().map(|s| s.to_string()).collect();
-                asefin_dlm::compute_gaf(
+                asefin_aero::dlm::compute_gaf(
                     &self.aero_model()?,
                     &modal.grid_positions(),
                     modal.shape_w().as_ref(),
@@ -346,8 +347,8 @@ impl Pipeline {
             .map(|p| [p[0], p[1]])
             .collect();
         let shapes =
-            asefin_dlm::SurfaceSpline::new(&xy)?.box_shapes(&model, modal.shape_w().as_ref())?;
-        let delta_cp = asefin_dlm::pressure_coefficients(
+            asefin_aero::SurfaceSpline::new(&xy)?.box_shapes(&model, modal.shape_w().as_ref())?;
+        let delta_cp = asefin_aero::dlm::pressure_coefficients(
             &model,
             &shapes,
             a.mach,

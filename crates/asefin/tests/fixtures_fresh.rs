@@ -51,7 +51,7 @@ fn fixtures_round_trip_through_the_importers() {
         &std::fs::read_to_string(dir.join("reference-fin.modes.json")).unwrap(),
     )
     .unwrap();
-    let gaf = asefin_dlm::GafTable::from_json_str(
+    let gaf = asefin_aero::GafTable::from_json_str(
         &std::fs::read_to_string(dir.join("reference-fin.gaf.json")).unwrap(),
     )
     .unwrap();

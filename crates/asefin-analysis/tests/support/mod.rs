@@ -15,7 +15,7 @@
 #![allow(dead_code, unused_imports, clippy::unwrap_used)]
 
 use asefin_core::{Mat, c64, linalg};
-use asefin_dlm::GafTable;
+use asefin_aero::GafTable;
 use asefin_statespace::StructuralPartition;
 use std::f64::consts::PI;
 
@@ -280,7 +280,7 @@ pub fn partition(s: &TypicalSection) -> StructuralPartition {
     }
 }
 
-/// The Theodorsen Q(k) written as an asefin-dlm GAF table (JSON) and read back through the
+/// The Theodorsen Q(k) written as an asefin-aero GAF table (JSON) and read back through the
 /// GAF import, 3 × 3 with the dummy hinge row/column 0.
 pub fn imported_table(s: &TypicalSection) -> GafTable {
     let k = table_k();

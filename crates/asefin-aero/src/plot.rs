@@ -1,15 +1,15 @@
 //! SVG plots of what engineers look at: Re/Im of a GAF entry Q_ij against k, and the chordwise
 //! ΔCp distribution of a strip (plotters, SVG backend: no fonts needed).
 
-use crate::error::{DlmError, Result};
-use crate::gaf::GafTable;
+use crate::error::{AeroError, Result};
+use crate::table::GafTable;
 use crate::geometry::AeroModel;
 use asefin_core::{MatRef, c64};
 use plotters::prelude::*;
 use std::path::Path;
 
-fn plot_error(path: &Path, e: impl std::fmt::Display) -> DlmError {
-    DlmError::Plot {
+fn plot_error(path: &Path, e: impl std::fmt::Display) -> AeroError {
+    AeroError::Plot {
         path: path.display().to_string(),
         message: e.to_string(),
     }
@@ -85,7 +85,7 @@ fn draw_complex(
 /// Writes an SVG plot of Re Q_ij(k) and Im Q_ij(k) against the reduced frequency.
 ///
 /// # Errors
-/// [`DlmError::IndexOutOfRange`] for a mode index ≥ the mode count, [`DlmError::Plot`] when the
+/// [`AeroError::IndexOutOfRange`] for a mode index ≥ the mode count, [`AeroError::Plot`] when the
 /// file cannot be written.
 pub fn write_gaf_plot_svg(
     table: &GafTable,
@@ -96,7 +96,7 @@ pub fn write_gaf_plot_svg(
     let n = table.mode_count();
     for idx in [i, j] {
         if idx >= n {
-            return Err(DlmError::IndexOutOfRange {
+            return Err(AeroError::IndexOutOfRange {
                 what: "GAF mode".into(),
                 index: idx,
                 count: n,
@@ -120,12 +120,12 @@ pub fn write_gaf_plot_svg(
 
 /// Writes an SVG plot of the chordwise pressure jump ΔCp (real and imaginary parts) of strip
 /// `strip` of surface `surface` against x/c, from the pressure jumps `delta_cp` (nbox × nmodes,
-/// e.g. from [`crate::gaf::pressure_coefficients`]) of mode column `mode`.
+/// e.g. from [`crate::dlm::gaf::pressure_coefficients`]) of mode column `mode`.
 ///
 /// # Errors
-/// [`DlmError::IndexOutOfRange`] for a strip or mode that does not exist,
-/// [`DlmError::DimensionMismatch`] when `delta_cp` does not have one row per box,
-/// [`DlmError::Plot`] when the file cannot be written.
+/// [`AeroError::IndexOutOfRange`] for a strip or mode that does not exist,
+/// [`AeroError::DimensionMismatch`] when `delta_cp` does not have one row per box,
+/// [`AeroError::Plot`] when the file cannot be written.
 pub fn write_pressure_plot_svg(
     model: &AeroModel,
     delta_cp: MatRef<'_, c64>,
@@ -136,14 +136,14 @@ pub fn write_pressure_plot_svg(
     path: impl AsRef<Path>,
 ) -> Result<()> {
     if delta_cp.nrows() != model.box_count() {
-        return Err(DlmError::DimensionMismatch {
+        return Err(AeroError::DimensionMismatch {
             what: "delta_cp rows".into(),
             expected: model.box_count().to_string(),
             found: delta_cp.nrows().to_string(),
         });
     }
     if mode >= delta_cp.ncols() {
-        return Err(DlmError::IndexOutOfRange {
+        return Err(AeroError::IndexOutOfRange {
             what: "mode".into(),
             index: mode,
             count: delta_cp.ncols(),
@@ -158,7 +158,7 @@ pub fn write_pressure_plot_svg(
         }
     }
     if x.is_empty() {
-        return Err(DlmError::IndexOutOfRange {
+        return Err(AeroError::IndexOutOfRange {
             what: format!("strip of surface {surface}"),
             index: strip,
             count: 0,

@@ -8,8 +8,8 @@
 //! extent before solving (this leaves the interpolant unchanged: a multiple of r² in the
 //! kernel is absorbed by the linear part under the three constraints).
 
-use crate::error::{DlmError, Result};
-use crate::gaf::BoxShapes;
+use crate::error::{AeroError, Result};
+use crate::shapes::BoxShapes;
 use crate::geometry::AeroModel;
 use asefin_core::linalg::Lu;
 use asefin_core::{Mat, MatRef};
@@ -41,12 +41,12 @@ impl SurfaceSpline {
     /// Builds and factors the spline system on grid points (x, y) \[m\].
     ///
     /// # Errors
-    /// [`DlmError::Spline`] for fewer than 3 points, non-finite or coincident points, or points
+    /// [`AeroError::Spline`] for fewer than 3 points, non-finite or coincident points, or points
     /// on one line (the linear part is then undetermined).
     pub fn new(grid: &[[f64; 2]]) -> Result<SurfaceSpline> {
         let n = grid.len();
         if n < 3 {
-            return Err(DlmError::Spline {
+            return Err(AeroError::Spline {
                 problem: format!("{n} grid points, expected at least 3 not on one line"),
             });
         }
@@ -54,7 +54,7 @@ impl SurfaceSpline {
             .iter()
             .find(|p| !(p[0].is_finite() && p[1].is_finite()))
         {
-            return Err(DlmError::Spline {
+            return Err(AeroError::Spline {
                 problem: format!("grid point {p:?} is not finite"),
             });
         }
@@ -69,7 +69,7 @@ impl SurfaceSpline {
         let center = [0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1])];
         let scale = (hi[0] - lo[0]).max(hi[1] - lo[1]);
         if scale.is_nan() || scale <= 0.0 {
-            return Err(DlmError::Spline {
+            return Err(AeroError::Spline {
                 problem: "all grid points coincide".into(),
             });
         }
@@ -84,7 +84,7 @@ impl SurfaceSpline {
             (false, false) => 0.0,
         });
         let lu = Lu::factor(a.as_ref(), "infinite-plate spline matrix").map_err(|e| {
-            DlmError::Spline {
+            AeroError::Spline {
                 problem: format!("{e} (coincident grid points, or all points on one line?)"),
             }
         })?;
@@ -132,11 +132,11 @@ impl SurfaceSpline {
     /// Mode shapes at the boxes from grid displacements `shapes_w` (ngrid × nmodes) \[m\].
     ///
     /// # Errors
-    /// [`DlmError::DimensionMismatch`] when `shapes_w` does not have one row per grid point,
-    /// [`DlmError::NonFiniteGeometry`] for non-finite shapes.
+    /// [`AeroError::DimensionMismatch`] when `shapes_w` does not have one row per grid point,
+    /// [`AeroError::NonFiniteGeometry`] for non-finite shapes.
     pub fn box_shapes(&self, model: &AeroModel, shapes_w: MatRef<'_, f64>) -> Result<BoxShapes> {
         if shapes_w.nrows() != self.grid.len() {
-            return Err(DlmError::DimensionMismatch {
+            return Err(AeroError::DimensionMismatch {
                 what: "mode shapes (rows = grid points)".into(),
                 expected: self.grid.len().to_string(),
                 found: shapes_w.nrows().to_string(),
@@ -145,7 +145,7 @@ impl SurfaceSpline {
         for j in 0..shapes_w.ncols() {
             for i in 0..shapes_w.nrows() {
                 if !shapes_w[(i, j)].is_finite() {
-                    return Err(DlmError::NonFiniteGeometry {
+                    return Err(AeroError::NonFiniteGeometry {
                         what: format!("mode shape {j} at grid point {i}"),
                         value: shapes_w[(i, j)],
                     });

@@ -4,11 +4,12 @@
 //!
 //! C_L = L/(qS) = Σ ΔCp A / S and C_M = M_hinge/(q S 2b_ref) = Σ φ_pitch ΔCp A / (S 2b_ref)
 //! with φ_pitch = −(x − x_h): the nose-up hinge moment is the generalized force of the pitch
-//! mode (see [`crate::gaf`]). S is the area of the boxes (the mirror image not counted).
+//! mode (see [`crate::table`]). S is the area of the boxes (the mirror image not counted).
 
-use crate::aic::{check_mach, check_semichord};
+use super::aic::{check_mach, check_semichord};
 use crate::error::Result;
-use crate::gaf::{BoxShapes, compute_gaf_from_box_shapes};
+use super::gaf::compute_gaf_from_box_shapes;
+use crate::shapes::BoxShapes;
 use crate::geometry::AeroModel;
 use asefin_core::c64;
 use serde::{Deserialize, Serialize};
@@ -45,7 +46,7 @@ pub struct RigidCoefficientTable {
 /// Rigid plunge/pitch coefficients at each reduced frequency (computed in parallel).
 ///
 /// # Errors
-/// As [`crate::gaf::compute_gaf`].
+/// As [`crate::dlm::gaf::compute_gaf`].
 pub fn rigid_coefficients(
     model: &AeroModel,
     mach: f64,

@@ -1,13 +1,14 @@
-//! Prints the validation tables of docs/validation.md (asefin-dlm section) (markdown).
+//! Prints the validation tables of docs/validation.md (asefin-aero section) (markdown).
 //!
-//! `cargo run --release -p asefin-dlm --example dlm_validation`
+//! `cargo run --release -p asefin-aero --example dlm_validation`
 #![allow(clippy::unwrap_used, missing_docs)]
 
 #[path = "../tests/support/mod.rs"]
 mod support;
 
 use asefin_core::c64;
-use asefin_dlm::{AeroModel, BoxShapes, LiftingSurface, pressure_coefficients, rigid_coefficients};
+use asefin_aero::dlm::{pressure_coefficients, rigid_coefficients};
+use asefin_aero::{AeroModel, BoxShapes, LiftingSurface};
 use std::f64::consts::PI;
 use std::time::Instant;
 

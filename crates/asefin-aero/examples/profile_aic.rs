@@ -1,9 +1,10 @@
 //! Timing breakdown of the 800-box benchmark case: steady AIC, the oscillatory increments of NK
 //! reduced frequencies (default 10) assembled together, and one complex LU.
 //!
-//! `NK=10 cargo run --release -p asefin-dlm --example profile_aic`
+//! `NK=10 cargo run --release -p asefin-aero --example profile_aic`
 #![allow(clippy::unwrap_used, missing_docs)]
-use asefin_dlm::*;
+use asefin_aero::dlm::*;
+use asefin_aero::*;
 use std::time::Instant;
 
 fn main() {

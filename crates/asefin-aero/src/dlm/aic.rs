@@ -9,27 +9,23 @@
 //! Assembly is parallel over sending boxes (rayon, one column of D per task, columns are
 //! contiguous in faer's column-major storage); the kernel loop does not allocate.
 
-use crate::error::{DlmError, Result};
+use crate::error::{AeroError, Result};
 use crate::geometry::{AeroModel, Sender};
-use crate::kernel::{PLANAR_TOLERANCE, Sample, fast_sin_cos, horseshoe_velocity, spanwise_weights};
+use super::kernel::{PLANAR_TOLERANCE, Sample, fast_sin_cos, horseshoe_velocity, spanwise_weights};
 use asefin_core::{Mat, c64};
 use rayon::prelude::*;
 use std::f64::consts::PI;
 
-/// Checks 0 ≤ M < 1.
+/// Checks 0 ≤ M < 1 (the range of [`crate::AeroMethod::DoubletLattice`]).
 pub(crate) fn check_mach(mach: f64) -> Result<()> {
-    if (0.0..1.0).contains(&mach) {
-        Ok(())
-    } else {
-        Err(DlmError::MachOutOfRange { mach })
-    }
+    crate::AeroMethod::DoubletLattice.check_mach(mach)
 }
 
 pub(crate) fn check_semichord(b: f64) -> Result<()> {
     if b.is_finite() && b > 0.0 {
         Ok(())
     } else {
-        Err(DlmError::InvalidReferenceSemichord { value: b })
+        Err(AeroError::InvalidReferenceSemichord { value: b })
     }
 }
 
@@ -37,7 +33,7 @@ pub(crate) fn check_frequency(k: f64) -> Result<()> {
     if k.is_finite() && k >= 0.0 {
         Ok(())
     } else {
-        Err(DlmError::InvalidReducedFrequency { value: k })
+        Err(AeroError::InvalidReducedFrequency { value: k })
     }
 }
 
@@ -161,7 +157,7 @@ fn receivers(model: &AeroModel) -> Vec<([f64; 3], [f64; 3])> {
 /// The vortex-lattice (steady) AIC D⁰(M): normalwash w/U per unit ΔCp \[dimensionless\].
 ///
 /// # Errors
-/// [`DlmError::MachOutOfRange`] unless 0 ≤ M < 1; [`DlmError::SingularInfluence`] when an
+/// [`AeroError::MachOutOfRange`] unless 0 ≤ M < 1; [`AeroError::SingularInfluence`] when an
 /// entry is not finite.
 pub fn steady_aic(model: &AeroModel, mach: f64) -> Result<Mat<f64>> {
     check_mach(mach)?;
@@ -188,7 +184,7 @@ fn check_finite_real(d: &Mat<f64>) -> Result<()> {
     for j in 0..d.ncols() {
         for i in 0..d.nrows() {
             if !d[(i, j)].is_finite() {
-                return Err(DlmError::SingularInfluence {
+                return Err(AeroError::SingularInfluence {
                     receiving: i,
                     sending: j,
                 });
@@ -284,7 +280,7 @@ pub fn oscillatory_aic_increments(
             for i in 0..n {
                 let z = d[(i, j)];
                 if !(z.re.is_finite() && z.im.is_finite()) {
-                    return Err(DlmError::SingularInfluence {
+                    return Err(AeroError::SingularInfluence {
                         receiving: i,
                         sending: j,
                     });
@@ -301,8 +297,8 @@ pub fn oscillatory_aic_increments(
 /// `mach` M (0 ≤ M < 1), `reduced_frequency` k = ωb/U ≥ 0, `reference_semichord` b \[m\].
 ///
 /// # Errors
-/// [`DlmError::MachOutOfRange`] for M ≥ 1 or M < 0, [`DlmError::InvalidReducedFrequency`],
-/// [`DlmError::InvalidReferenceSemichord`], [`DlmError::SingularInfluence`].
+/// [`AeroError::MachOutOfRange`] for M ≥ 1 or M < 0, [`AeroError::InvalidReducedFrequency`],
+/// [`AeroError::InvalidReferenceSemichord`], [`AeroError::SingularInfluence`].
 pub fn aic(
     model: &AeroModel,
     mach: f64,

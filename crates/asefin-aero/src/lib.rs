@@ -1,28 +1,33 @@
-//! # asefin-dlm
+//! # asefin-aero
 //!
-//! Subsonic unsteady aerodynamics of lifting surfaces by the Doublet-Lattice Method
-//! (Albano & Rodden 1969) and its steady limit, the vortex-lattice method; the surface spline
-//! from the structure to the boxes; generalized aerodynamic force (GAF) matrices Q(M, k) — the
-//! paper's "GAF matrices from the DLM in MSC Nastran" — and their JSON import/export.
+//! The aerodynamics of asefin behind one type, the generalized aerodynamic force (GAF) table
+//! Q(M, k) ([`GafTable`]) — the paper's "GAF matrices from the DLM in MSC Nastran" — whatever
+//! method produced it: the subsonic Doublet-Lattice Method (Albano & Rodden 1969) with its
+//! steady limit, the vortex-lattice method ([`dlm`]), or a table imported from JSON (Nastran,
+//! CFD). The choice of method is [`AeroMethod`]; every method turns the panel geometry, the mode
+//! shapes on the boxes, the Mach number and the reduced frequencies into the same table.
 //!
 //! What it owns:
 //! - [`geometry`]: CAERO1-style trapezoidal [`LiftingSurface`]s, their boxes, the
 //!   [`AeroModel`] (optional root reflection, y = 0, symmetric motion).
-//! - [`aic`](mod@aic): the AIC matrix D(M, k), w/U = D ΔCp: steady horseshoe vortices (Prandtl–Glauert)
-//!   plus the oscillatory doublet-lattice increment with the quartic spanwise approximation
-//!   (Rodden, Taylor & McIntosh 1998) and Desmarais' (1982) approximation of the kernel
-//!   integrals; valid for 0 ≤ M < 1; parallel (rayon) over sending boxes.
-//! - [`spline`]: the infinite-plate spline (Harder & Desmarais 1972).
-//! - [`gaf`]: Q_ij = Σ φ_i(force point) ΔCp_j A, w_j/U = ∂φ_j/∂x + i(k/b)φ_j (sign convention
-//!   in that module), [`GafTable`] with its JSON schema; reduced frequencies in parallel.
-//! - [`rigid`]: rigid plunge/pitch lift and hinge-moment coefficients per k (`asefin aero`).
+//! - [`spline`]: the infinite-plate spline (Harder & Desmarais 1972) from the structural grid
+//!   to the boxes; [`shapes`]: the mode shapes on the boxes ([`BoxShapes`]) and the pressure
+//!   integration Q_ij = Σ φ_i(force point) ΔCp_j A ([`generalized_forces`]).
+//! - [`table`]: [`GafTable`] with its JSON schema.
+//! - [`method`]: [`AeroMethod`], its Mach range and its GAF computation.
+//! - [`dlm`]: the AIC matrix D(M, k), w/U = D ΔCp (steady horseshoe vortices with
+//!   Prandtl–Glauert, plus the oscillatory doublet-lattice increment with the quartic spanwise
+//!   approximation of Rodden, Taylor & McIntosh 1998 and Desmarais' 1982 approximation of the
+//!   kernel integrals), valid for 0 ≤ M < 1, parallel (rayon) over sending boxes;
+//!   w_j/U = ∂φ_j/∂x + i(k/b)φ_j (sign convention in [`dlm::gaf`]); rigid plunge/pitch lift and
+//!   hinge-moment coefficients per k ([`dlm::rigid`], `asefin aero`).
 //! - [`plot`]: SVG plots of Q_ij(k) and of chordwise ΔCp.
 //!
 //! Conventions: SI units, radians; axes x aft, y spanwise root → tip, z up; k = ωb/U with b the
 //! reference semichord; time dependence e^{iωt}; generalized aerodynamic force = q Q ζ.
 //!
 //! ```
-//! use asefin_dlm::{AeroModel, LiftingSurface, rigid_coefficients};
+//! use asefin_aero::{AeroModel, LiftingSurface, dlm::rigid_coefficients};
 //! // Rectangular wing of aspect ratio 4 (chord 1 m, semispan 2 m, mirrored at the root).
 //! let wing = LiftingSurface::trapezoid(1.0, 1.0, 2.0, 0.0, 0.0, 4, 8);
 //! let model = AeroModel::new(vec![wing], true).unwrap();
@@ -49,22 +54,19 @@
 
 #![cfg_attr(test, allow(clippy::unwrap_used))]
 
-pub mod aic;
+pub mod dlm;
 mod error;
-pub mod gaf;
 pub mod geometry;
-pub(crate) mod kernel;
+pub mod method;
 pub mod plot;
-pub mod rigid;
+pub mod shapes;
 pub mod spline;
+pub mod table;
 
-pub use aic::{aic, oscillatory_aic_increment, oscillatory_aic_increments, steady_aic};
-pub use error::{DlmError, Result};
-pub use gaf::{
-    BoxShapes, GafTable, compute_gaf, compute_gaf_from_box_shapes, generalized_forces,
-    pressure_coefficients,
-};
+pub use error::{AeroError, Result};
 pub use geometry::{AeroBox, AeroModel, Divisions, LiftingSurface};
+pub use method::AeroMethod;
 pub use plot::{write_gaf_plot_svg, write_pressure_plot_svg};
-pub use rigid::{RigidCoefficientTable, RigidCoefficients, rigid_coefficients};
+pub use shapes::{BoxShapes, generalized_forces};
 pub use spline::SurfaceSpline;
+pub use table::GafTable;

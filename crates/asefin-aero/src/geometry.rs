@@ -14,7 +14,7 @@
 //! With `root_reflection` the model also carries the mirror image of every box in the plane
 //! y = 0 (Nastran's SYMXZ with symmetric motion): a fin on a missile body or a wall.
 
-use crate::error::{DlmError, Result};
+use crate::error::{AeroError, Result};
 use serde::{Deserialize, Serialize};
 
 /// Smallest accepted box aspect ratio (width / chord).
@@ -36,10 +36,10 @@ impl Divisions {
     /// The division fractions 0 = f₀ < … < f_n = 1.
     ///
     /// # Errors
-    /// [`DlmError::InvalidSurface`] for zero divisions or fractions that are not strictly
+    /// [`AeroError::InvalidSurface`] for zero divisions or fractions that are not strictly
     /// increasing from 0 to 1.
     pub fn fractions(&self, surface: usize, what: &str) -> Result<Vec<f64>> {
-        let bad = |problem: String| DlmError::InvalidSurface { surface, problem };
+        let bad = |problem: String| AeroError::InvalidSurface { surface, problem };
         match self {
             Divisions::Uniform(0) => Err(bad(format!("{what} divisions: 0, expected at least 1"))),
             Divisions::Uniform(n) => Ok((0..=*n).map(|i| i as f64 / *n as f64).collect()),
@@ -136,14 +136,14 @@ impl LiftingSurface {
         ];
         for (name, v) in scalars {
             if !v.is_finite() {
-                return Err(DlmError::NonFiniteGeometry {
+                return Err(AeroError::NonFiniteGeometry {
                     what: format!("lifting surface {surface} {name}"),
                     value: v,
                 });
             }
         }
         if self.root_chord < 0.0 || self.tip_chord < 0.0 {
-            return Err(DlmError::InvalidSurface {
+            return Err(AeroError::InvalidSurface {
                 surface,
                 problem: format!(
                     "chords root {} m, tip {} m: expected non-negative chords",
@@ -212,12 +212,12 @@ impl AeroModel {
     /// y = 0 is included in every influence (symmetric motion).
     ///
     /// # Errors
-    /// [`DlmError::EmptyModel`], [`DlmError::NonFiniteGeometry`], [`DlmError::InvalidSurface`]
-    /// (bad divisions, a reflected surface crossing y = 0), [`DlmError::ZeroAreaBox`],
-    /// [`DlmError::BoxAspectRatio`] outside [`MIN_BOX_ASPECT_RATIO`]…[`MAX_BOX_ASPECT_RATIO`].
+    /// [`AeroError::EmptyModel`], [`AeroError::NonFiniteGeometry`], [`AeroError::InvalidSurface`]
+    /// (bad divisions, a reflected surface crossing y = 0), [`AeroError::ZeroAreaBox`],
+    /// [`AeroError::BoxAspectRatio`] outside [`MIN_BOX_ASPECT_RATIO`]…[`MAX_BOX_ASPECT_RATIO`].
     pub fn new(surfaces: Vec<LiftingSurface>, root_reflection: bool) -> Result<AeroModel> {
         if surfaces.is_empty() {
-            return Err(DlmError::EmptyModel);
+            return Err(AeroError::EmptyModel);
         }
         let mut boxes = Vec::new();
         for (s, surf) in surfaces.iter().enumerate() {
@@ -225,7 +225,7 @@ impl AeroModel {
             if root_reflection
                 && (surf.root_leading_edge[1] < -1e-12 || surf.tip_leading_edge[1] < -1e-12)
             {
-                return Err(DlmError::InvalidSurface {
+                return Err(AeroError::InvalidSurface {
                     surface: s,
                     problem: format!(
                         "root_reflection mirrors the model in y = 0, but the surface reaches y = {} m: \
@@ -254,7 +254,7 @@ impl AeroModel {
             let dz = surf.tip_leading_edge[2] - surf.root_leading_edge[2];
             let len = dy.hypot(dz);
             if len.is_nan() || len <= 0.0 {
-                return Err(DlmError::InvalidSurface {
+                return Err(AeroError::InvalidSurface {
                     surface: s,
                     problem:
                         "root and tip leading edges coincide in the y-z plane: expected a span > 0"
@@ -272,7 +272,7 @@ impl AeroModel {
                     let quarter = c0 + 0.25 * (c1 - c0);
                     let area = 0.5 * (chord_at(s0) + chord_at(s1)) * (c1 - c0) * width;
                     if area.is_nan() || area <= 1e-14 * surf.area().max(f64::MIN_POSITIVE) {
-                        return Err(DlmError::ZeroAreaBox {
+                        return Err(AeroError::ZeroAreaBox {
                             surface: s,
                             index,
                             area,
@@ -281,7 +281,7 @@ impl AeroModel {
                     let chord = area / width;
                     let aspect_ratio = width / chord;
                     if !(MIN_BOX_ASPECT_RATIO..=MAX_BOX_ASPECT_RATIO).contains(&aspect_ratio) {
-                        return Err(DlmError::BoxAspectRatio {
+                        return Err(AeroError::BoxAspectRatio {
                             surface: s,
                             index,
                             aspect_ratio,

@@ -1,22 +1,24 @@
-//! The error type of asefin-dlm.
+//! The error type of asefin-aero.
 
 use asefin_core::CoreError;
 use thiserror::Error;
 
-/// Errors of the doublet-lattice model, its spline and its GAF tables.
+/// Errors of the aerodynamic methods, the spline and the GAF tables.
 ///
 /// Every variant carries the offending value and what was expected, so the facade can point
 /// at the key of the model file that caused it.
 #[derive(Debug, Clone, PartialEq, Error)]
 #[non_exhaustive]
-pub enum DlmError {
-    /// The Mach number is outside the subsonic range of the doublet-lattice method.
-    #[error(
-        "Mach number {mach} is outside the range 0 <= M < 1 of the subsonic doublet-lattice method"
-    )]
+pub enum AeroError {
+    /// The Mach number is outside the range of the aerodynamic method.
+    #[error("Mach number {mach} is outside the range {range} of the {method}")]
     MachOutOfRange {
         /// The Mach number given.
         mach: f64,
+        /// The method, as the model file names it (`"doublet-lattice"`).
+        method: &'static str,
+        /// The range the method accepts, e.g. `"0 <= M < 1"`.
+        range: &'static str,
     },
     /// A reduced frequency is negative or not finite.
     #[error("reduced frequency k = {value} is invalid: expected a finite k >= 0")]
@@ -151,5 +153,5 @@ pub enum DlmError {
     LinearAlgebra(#[from] CoreError),
 }
 
-/// Result type of asefin-dlm.
-pub type Result<T, E = DlmError> = std::result::Result<T, E>;
+/// Result type of asefin-aero.
+pub type Result<T, E = AeroError> = std::result::Result<T, E>;

@@ -5,7 +5,8 @@
 mod support;
 
 use asefin_core::{Mat, c64};
-use asefin_dlm::*;
+use asefin_aero::dlm::*;
+use asefin_aero::*;
 
 fn rect(chord: f64, semispan: f64, nc: usize, ns: usize) -> LiftingSurface {
     LiftingSurface::trapezoid(chord, chord, semispan, 0.0, 0.0, nc, ns)
@@ -76,7 +77,7 @@ fn compressible_lift_slope_follows_gothert() {
 /// Theodorsen's strip theory (exact C(k), tests/support): mid-span section of an AR = 20
 /// rectangular wing (8 × 20 boxes per half) in plunge h = b and pitch about the quarter chord.
 /// Lift within 3 %, moment within 8 % (moments converge slowly with chordwise boxes, see
-/// docs/validation.md (asefin-dlm section)).
+/// docs/validation.md (asefin-aero section)).
 #[test]
 fn high_aspect_ratio_wing_approaches_theodorsen() {
     let (c, b, a) = (1.0, 0.5, -0.5);
@@ -397,13 +398,13 @@ fn gaf_json_round_trip_and_errors() {
             .to_string()
             .contains("missing field")
     );
-    let path = std::env::temp_dir().join(format!("asefin-dlm-gaf-{}.json", std::process::id()));
+    let path = std::env::temp_dir().join(format!("asefin-aero-gaf-{}.json", std::process::id()));
     t.write_json(&path).unwrap();
     assert_eq!(GafTable::read_json(&path).unwrap().mode_names, t.mode_names);
     std::fs::remove_file(&path).unwrap();
     assert!(matches!(
         GafTable::read_json(&path),
-        Err(DlmError::Io { .. })
+        Err(AeroError::Io { .. })
     ));
 }
 
@@ -414,34 +415,34 @@ fn bad_input_errors() {
     let m = AeroModel::new(vec![fin.clone()], true).unwrap();
     let e = aic(&m, 1.0, 0.1, 0.1).unwrap_err();
     assert!(
-        matches!(e, DlmError::MachOutOfRange { mach } if mach == 1.0),
+        matches!(e, AeroError::MachOutOfRange { mach, .. } if mach == 1.0),
         "{e}"
     );
     assert!(matches!(
         rigid_coefficients(&m, 1.2, 0.1, 0.0, &[0.1]),
-        Err(DlmError::MachOutOfRange { .. })
+        Err(AeroError::MachOutOfRange { .. })
     ));
     assert!(matches!(
         rigid_coefficients(&m, 0.5, 0.1, 0.0, &[]),
-        Err(DlmError::EmptyFrequencyList)
+        Err(AeroError::EmptyFrequencyList)
     ));
     assert!(matches!(
         rigid_coefficients(&m, 0.5, 0.1, 0.0, &[-0.1]),
-        Err(DlmError::InvalidReducedFrequency { .. })
+        Err(AeroError::InvalidReducedFrequency { .. })
     ));
     assert!(matches!(
         rigid_coefficients(&m, 0.5, 0.0, 0.0, &[0.1]),
-        Err(DlmError::InvalidReferenceSemichord { .. })
+        Err(AeroError::InvalidReferenceSemichord { .. })
     ));
     let mut zero = fin.clone();
     zero.root_chord = 0.0;
     zero.tip_chord = 0.0;
     let e = AeroModel::new(vec![zero], true).unwrap_err();
-    assert!(matches!(e, DlmError::ZeroAreaBox { .. }), "{e}");
+    assert!(matches!(e, AeroError::ZeroAreaBox { .. }), "{e}");
     let skinny = LiftingSurface::trapezoid(0.2, 0.2, 0.15, 0.0, 0.0, 60, 1);
     let e = AeroModel::new(vec![skinny], true).unwrap_err();
     assert!(
-        matches!(e, DlmError::BoxAspectRatio { aspect_ratio, .. } if aspect_ratio > 25.0),
+        matches!(e, AeroError::BoxAspectRatio { aspect_ratio, .. } if aspect_ratio > 25.0),
         "{e}"
     );
     assert!(e.to_string().contains("45.0000"), "{e}");
@@ -449,17 +450,17 @@ fn bad_input_errors() {
     nan.tip_leading_edge[0] = f64::NAN;
     assert!(matches!(
         AeroModel::new(vec![nan], true),
-        Err(DlmError::NonFiniteGeometry { .. })
+        Err(AeroError::NonFiniteGeometry { .. })
     ));
     let mut crossing = fin;
     crossing.root_leading_edge[1] = -0.05;
     assert!(matches!(
         AeroModel::new(vec![crossing], true),
-        Err(DlmError::InvalidSurface { .. })
+        Err(AeroError::InvalidSurface { .. })
     ));
     assert!(matches!(
         AeroModel::new(vec![], true),
-        Err(DlmError::EmptyModel)
+        Err(AeroError::EmptyModel)
     ));
 }
 
@@ -471,7 +472,7 @@ fn plots_are_written() {
     let shapes = BoxShapes::rigid_plunge_pitch(&m, 0.1, 0.05);
     let names = vec!["plunge".to_string(), "hinge".to_string()];
     let t = compute_gaf_from_box_shapes(&m, &shapes, &names, 0.75, 0.1, &[0.0, 0.2, 1.0]).unwrap();
-    let dir = std::env::temp_dir().join(format!("asefin-dlm-plot-{}", std::process::id()));
+    let dir = std::env::temp_dir().join(format!("asefin-aero-plot-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     write_gaf_plot_svg(&t, 1, 1, dir.join("q11.svg")).unwrap();
     assert!(write_gaf_plot_svg(&t, 2, 1, dir.join("bad.svg")).is_err());

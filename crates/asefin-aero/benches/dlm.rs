@@ -3,12 +3,13 @@
 //! trapezoid root chord 1 m, tip chord 0.5 m, span 2 m, LE sweep 30°, no reflection, M = 0.75,
 //! b_ref = 0.5 m, k = 0.1 … 1.0 (10 values).
 //!
-//! `cargo bench -p asefin-dlm --bench dlm` prints medians for 800 boxes at 10 k and the scaling
-//! to 3000 boxes; `cargo bench -p asefin-dlm --bench dlm -- --json NC NS` prints the
+//! `cargo bench -p asefin-aero --bench dlm` prints medians for 800 boxes at 10 k and the scaling
+//! to 3000 boxes; `cargo bench -p asefin-aero --bench dlm -- --json NC NS` prints the
 //! coefficients for a side-by-side comparison with `python3 benches/panelaero_compare.py NC NS quartic`.
 #![allow(clippy::unwrap_used)]
 
-use asefin_dlm::{AeroModel, LiftingSurface, RigidCoefficientTable, rigid_coefficients};
+use asefin_aero::dlm::{RigidCoefficientTable, rigid_coefficients};
+use asefin_aero::{AeroModel, LiftingSurface};
 use std::time::Instant;
 
 fn wing(nc: usize, ns: usize) -> AeroModel {
@@ -78,8 +79,8 @@ fn main() {
             root_chord: 0.5,
             tip_leading_edge: [0.0; 3],
             tip_chord: 1.0,
-            chordwise: asefin_dlm::Divisions::Uniform(nc),
-            spanwise: asefin_dlm::Divisions::Uniform(ns),
+            chordwise: asefin_aero::Divisions::Uniform(nc),
+            spanwise: asefin_aero::Divisions::Uniform(ns),
         };
         let model = AeroModel::new(vec![right, left], false).unwrap();
         let (_, table) = run(&model, &frequencies(10));
@@ -96,7 +97,7 @@ fn main() {
     }
     let threads = rayon::current_num_threads();
     println!(
-        "asefin-dlm benchmark: {threads} rayon threads, load average {}",
+        "asefin-aero benchmark: {threads} rayon threads, load average {}",
         load_average()
     );
     let ks = frequencies(10);

@@ -1,0 +1,99 @@
+//! The choice of aerodynamic method: every method turns the same inputs (the panel geometry
+//! [`AeroModel`], the mode shapes on its boxes [`BoxShapes`], the Mach number and a list of
+//! reduced frequencies) into the same [`GafTable`], so asefin-rfa and everything after it never
+//! asks where a table came from.
+//!
+//! One method today, the subsonic doublet lattice ([`crate::dlm`], 0 ≤ M < 1). A second
+//! method (supersonic piston theory) is a new variant here and a module next to `dlm/`; its
+//! Mach range is refused in [`AeroMethod::check_mach`] like the doublet lattice's.
+
+use crate::error::{AeroError, Result};
+use crate::geometry::AeroModel;
+use crate::shapes::BoxShapes;
+use crate::table::GafTable;
+use serde::{Deserialize, Serialize};
+
+/// An aerodynamic method producing GAF tables Q(M, k). Serialized as the model file's
+/// `[aero] method` key (`"doublet-lattice"`).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+#[non_exhaustive]
+pub enum AeroMethod {
+    /// The doublet-lattice method with its vortex-lattice steady part, 0 ≤ M < 1.
+    #[default]
+    DoubletLattice,
+}
+
+impl AeroMethod {
+    /// The name the model file uses for this method.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::DoubletLattice => "doublet-lattice",
+        }
+    }
+
+    /// The Mach range the method accepts, as text (`"0 <= M < 1"`).
+    pub fn mach_range(self) -> &'static str {
+        match self {
+            Self::DoubletLattice => "0 <= M < 1",
+        }
+    }
+
+    /// Whether `mach` [-] lies in the method's range.
+    pub fn accepts_mach(self, mach: f64) -> bool {
+        match self {
+            Self::DoubletLattice => (0.0..1.0).contains(&mach),
+        }
+    }
+
+    /// `Ok` for a Mach number the method can use.
+    ///
+    /// # Errors
+    /// [`AeroError::MachOutOfRange`] naming the method and its range.
+    ///
+    /// ```
+    /// use asefin_aero::AeroMethod;
+    /// assert!(AeroMethod::DoubletLattice.check_mach(0.75).is_ok());
+    /// let e = AeroMethod::DoubletLattice.check_mach(1.2).unwrap_err();
+    /// assert!(e.to_string().contains("0 <= M < 1"));
+    /// ```
+    pub fn check_mach(self, mach: f64) -> Result<()> {
+        if self.accepts_mach(mach) {
+            Ok(())
+        } else {
+            Err(AeroError::MachOutOfRange {
+                mach,
+                method: self.name(),
+                range: self.mach_range(),
+            })
+        }
+    }
+
+    /// The GAF table of the modes `shapes` (given at the boxes of `model`, names one per mode)
+    /// at Mach `mach` [-], reference semichord `reference_semichord` \[m\] and the reduced
+    /// frequencies `reduced_frequencies` (k = ωb/U, strictly increasing, ≥ 0).
+    ///
+    /// # Errors
+    /// The method's own errors (for the doublet lattice those of
+    /// [`crate::dlm::compute_gaf_from_box_shapes`]).
+    pub fn compute_gaf(
+        self,
+        model: &AeroModel,
+        shapes: &BoxShapes,
+        mode_names: &[String],
+        mach: f64,
+        reference_semichord: f64,
+        reduced_frequencies: &[f64],
+    ) -> Result<GafTable> {
+        match self {
+            Self::DoubletLattice => crate::dlm::compute_gaf_from_box_shapes(
+                model,
+                shapes,
+                mode_names,
+                mach,
+                reference_semichord,
+                reduced_frequencies,
+            ),
+        }
+    }
+}

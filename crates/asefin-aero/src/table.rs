@@ -1,0 +1,249 @@
+//! The generalized aerodynamic force table Q(M, k) and its JSON file: what every aerodynamic
+//! method produces (the doublet lattice of [`crate::dlm`], an imported Nastran or CFD table)
+//! and what asefin-rfa fits.
+//!
+//! Definition (stated once here and in docs/theory.md): the aerodynamic generalized force
+//! vector is f = q · Q(M, k) · ζ, q = ρU²/2, with Q_ij = Σ_boxes φ_i(force point) · ΔCp_j ·
+//! A_box, k = ωb/U, b the reference semichord, time dependence e^{iωt}. Q_ij > 0 means the
+//! pressures of mode j do positive work along mode i. A rigid pitch mode about a hinge ahead
+//! of the centre of pressure has Re Q_cc(k = 0) < 0, a restoring moment.
+
+use crate::error::{AeroError, Result};
+use asefin_core::geometry::{complex_from_rows, complex_to_rows};
+use asefin_core::{Mat, c64};
+use serde::{Deserialize, Serialize};
+
+/// A table of generalized aerodynamic force matrices Q(M, k_l) (computed or imported).
+#[derive(Debug, Clone, PartialEq)]
+pub struct GafTable {
+    /// Mach number M.
+    pub mach: f64,
+    /// Reference semichord b of k = ωb/U \[m\].
+    pub reference_semichord: f64,
+    /// Reduced frequencies k_l, strictly increasing, ≥ 0.
+    pub reduced_frequencies: Vec<f64>,
+    /// Mode names (rows and columns of Q).
+    pub mode_names: Vec<String>,
+    /// Q(M, k_l), one nmodes × nmodes matrix per reduced frequency [m³ per modal unit²].
+    pub matrices: Vec<Mat<c64>>,
+}
+
+/// JSON layout of a [`GafTable`] (the documented file schema).
+///
+/// ```json
+/// { "format": "asefin-gaf", "version": 1, "mach": 0.75, "reference_semichord": 0.1,
+///   "reduced_frequencies": [0.0, 0.1], "mode_names": ["hinge", "mode 1"],
+///   "matrices": [ [[[re, im], [re, im]], [[re, im], [re, im]]], ... ] }
+/// ```
+/// `matrices[l][i][j]` = Q_ij(k_l) as `[re, im]`, rows are the mode receiving the force.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct GafTableFile {
+    #[serde(default = "format_name")]
+    format: String,
+    #[serde(default = "format_version")]
+    version: u32,
+    mach: f64,
+    reference_semichord: f64,
+    reduced_frequencies: Vec<f64>,
+    mode_names: Vec<String>,
+    matrices: Vec<Vec<Vec<[f64; 2]>>>,
+}
+
+fn format_name() -> String {
+    "asefin-gaf".into()
+}
+fn format_version() -> u32 {
+    1
+}
+
+impl Serialize for GafTable {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        GafTableFile {
+            format: format_name(),
+            version: format_version(),
+            mach: self.mach,
+            reference_semichord: self.reference_semichord,
+            reduced_frequencies: self.reduced_frequencies.clone(),
+            mode_names: self.mode_names.clone(),
+            matrices: self
+                .matrices
+                .iter()
+                .map(|m| complex_to_rows(m.as_ref()))
+                .collect(),
+        }
+        .serialize(s)
+    }
+}
+
+impl<'de> Deserialize<'de> for GafTable {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
+        let file = GafTableFile::deserialize(d)?;
+        GafTable::from_file(file).map_err(serde::de::Error::custom)
+    }
+}
+
+fn invalid(field: &str, problem: impl Into<String>) -> AeroError {
+    AeroError::InvalidGafTable {
+        field: field.into(),
+        problem: problem.into(),
+    }
+}
+
+impl GafTable {
+    fn from_file(file: GafTableFile) -> Result<GafTable> {
+        if file.format != "asefin-gaf" {
+            return Err(invalid(
+                "format",
+                format!("\"{}\", expected \"asefin-gaf\"", file.format),
+            ));
+        }
+        if file.version != 1 {
+            return Err(invalid("version", format!("{}, expected 1", file.version)));
+        }
+        let mut matrices = Vec::with_capacity(file.matrices.len());
+        for (l, rows) in file.matrices.iter().enumerate() {
+            let m = complex_from_rows(rows, &format!("matrices[{l}]"))
+                .map_err(|e| invalid(&format!("matrices[{l}]"), e.to_string()))?;
+            matrices.push(m);
+        }
+        let table = GafTable {
+            mach: file.mach,
+            reference_semichord: file.reference_semichord,
+            reduced_frequencies: file.reduced_frequencies,
+            mode_names: file.mode_names,
+            matrices,
+        };
+        table.validate()?;
+        Ok(table)
+    }
+
+    /// Checks the table: Mach finite ≥ 0, b > 0, k's non-empty, finite, ≥ 0 and strictly
+    /// increasing, one square nmodes × nmodes finite matrix per k, one name per mode.
+    ///
+    /// # Errors
+    /// [`AeroError::InvalidGafTable`] naming the JSON field at fault.
+    pub fn validate(&self) -> Result<()> {
+        if !(self.mach.is_finite() && self.mach >= 0.0) {
+            return Err(invalid(
+                "mach",
+                format!("{}, expected a finite Mach number >= 0", self.mach),
+            ));
+        }
+        if !(self.reference_semichord.is_finite() && self.reference_semichord > 0.0) {
+            return Err(invalid(
+                "reference_semichord",
+                format!(
+                    "{} m, expected a finite length > 0",
+                    self.reference_semichord
+                ),
+            ));
+        }
+        if self.reduced_frequencies.is_empty() {
+            return Err(invalid(
+                "reduced_frequencies",
+                "empty, expected at least one k >= 0",
+            ));
+        }
+        for (l, &k) in self.reduced_frequencies.iter().enumerate() {
+            if !(k.is_finite() && k >= 0.0) {
+                return Err(invalid(
+                    &format!("reduced_frequencies[{l}]"),
+                    format!("{k}, expected a finite k >= 0"),
+                ));
+            }
+            if l > 0 && k <= self.reduced_frequencies[l - 1] {
+                return Err(invalid(
+                    &format!("reduced_frequencies[{l}]"),
+                    format!(
+                        "{k} does not exceed the previous value: expected strictly increasing k"
+                    ),
+                ));
+            }
+        }
+        let nm = self.mode_names.len();
+        if nm == 0 {
+            return Err(invalid("mode_names", "empty, expected one name per mode"));
+        }
+        if self.matrices.len() != self.reduced_frequencies.len() {
+            return Err(invalid(
+                "matrices",
+                format!(
+                    "{} matrices for {} reduced frequencies: expected one per k",
+                    self.matrices.len(),
+                    self.reduced_frequencies.len()
+                ),
+            ));
+        }
+        for (l, m) in self.matrices.iter().enumerate() {
+            if m.nrows() != nm || m.ncols() != nm {
+                return Err(invalid(
+                    &format!("matrices[{l}]"),
+                    format!(
+                        "{}x{}, expected {nm}x{nm} (one row/column per entry of mode_names)",
+                        m.nrows(),
+                        m.ncols()
+                    ),
+                ));
+            }
+            for j in 0..nm {
+                for i in 0..nm {
+                    let z = m[(i, j)];
+                    if !(z.re.is_finite() && z.im.is_finite()) {
+                        return Err(invalid(&format!("matrices[{l}][{i}][{j}]"), "not finite"));
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Parses and validates a GAF table from JSON text (schema: see [`GafTable`] docs and
+    /// docs/theory.md).
+    ///
+    /// # Errors
+    /// [`AeroError::Json`] for malformed JSON or missing/unknown fields, [`AeroError::InvalidGafTable`]
+    /// for values that fail [`GafTable::validate`].
+    pub fn from_json_str(text: &str) -> Result<GafTable> {
+        let file: GafTableFile = serde_json::from_str(text).map_err(|e| AeroError::Json {
+            message: e.to_string(),
+        })?;
+        GafTable::from_file(file)
+    }
+
+    /// Pretty-printed JSON text of the table.
+    pub fn to_json_string(&self) -> String {
+        // Serializing plain numbers and strings cannot fail.
+        serde_json::to_string_pretty(self).unwrap_or_default()
+    }
+
+    /// Number of modes.
+    pub fn mode_count(&self) -> usize {
+        self.mode_names.len()
+    }
+
+    /// Reads and validates a GAF table from a JSON file.
+    ///
+    /// # Errors
+    /// [`AeroError::Io`] when the file cannot be read, otherwise as [`GafTable::from_json_str`].
+    pub fn read_json(path: impl AsRef<std::path::Path>) -> Result<GafTable> {
+        let path = path.as_ref();
+        let text = std::fs::read_to_string(path).map_err(|e| AeroError::Io {
+            path: path.display().to_string(),
+            message: e.to_string(),
+        })?;
+        GafTable::from_json_str(&text)
+    }
+
+    /// Writes the table as pretty-printed JSON.
+    ///
+    /// # Errors
+    /// [`AeroError::Io`] when the file cannot be written.
+    pub fn write_json(&self, path: impl AsRef<std::path::Path>) -> Result<()> {
+        let path = path.as_ref();
+        std::fs::write(path, self.to_json_string()).map_err(|e| AeroError::Io {
+            path: path.display().to_string(),
+            message: e.to_string(),
+        })
+    }
+}
