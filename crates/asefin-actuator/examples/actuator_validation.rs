@@ -11,9 +11,8 @@ use asefin_actuator::design::{PdDesignSpec, design_pd};
 use asefin_actuator::requirements::{Requirements, check_requirements, torque_speed_checks};
 use asefin_actuator::topology::{self, RigidFin};
 use asefin_core::Mat;
-use asefin_statespace::{
-    FlightCondition, RogerCoefficients, StructuralPartition, aeroelastic_state_space,
-};
+use asefin_rfa::RfaModel;
+use asefin_statespace::{FlightCondition, StructuralPartition, aeroelastic_state_space};
 
 const J_FIN: f64 = 2e-4;
 
@@ -70,12 +69,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         root_rotation: vec![],
         output_shapes: None,
     };
-    let rfa = RogerCoefficients {
-        reference_semichord: 0.075,
-        lags: vec![],
-        coefficients: vec![Mat::zeros(1, 1); 3],
-    };
-    let aero = aeroelastic_state_space(&structure, &rfa, &FlightCondition::vacuum())?;
+    let rfa = RfaModel::roger(vec![], vec![Mat::zeros(1, 1); 3])?;
+    let aero = aeroelastic_state_space(&structure, &rfa, 0.075, &FlightCondition::vacuum())?;
     let aem1 = topology::aem1(&p, &aero)?;
     let tf = aem1.closed_loop_transfer_function("transmission_output")?;
     println!(

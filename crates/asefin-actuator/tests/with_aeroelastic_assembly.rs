@@ -7,9 +7,8 @@
 use asefin_actuator::ActuatorParameters;
 use asefin_actuator::topology::{self, RigidFin};
 use asefin_core::{Mat, c64};
-use asefin_statespace::{
-    FlightCondition, RogerCoefficients, StructuralPartition, aeroelastic_state_space,
-};
+use asefin_rfa::RfaModel;
+use asefin_statespace::{FlightCondition, StructuralPartition, aeroelastic_state_space};
 
 const J_FIN: f64 = 2e-4;
 
@@ -35,17 +34,21 @@ fn structure(ns: usize) -> StructuralPartition {
     }
 }
 
-fn quasi_steady_rfa(ns: usize, a0_cc: f64) -> RogerCoefficients {
+/// Quasi-steady Roger model (A0 only, A0_cc = `a0_cc`); reference semichord [`SEMICHORD`].
+/// Reference semichord of the test models [m].
+const SEMICHORD: f64 = 0.075;
+
+fn quasi_steady_rfa(ns: usize, a0_cc: f64) -> RfaModel {
     let n = ns + 1;
-    RogerCoefficients {
-        reference_semichord: 0.075,
-        lags: vec![],
-        coefficients: vec![
+    RfaModel::roger(
+        vec![],
+        vec![
             Mat::from_fn(n, n, |i, j| if i == 0 && j == 0 { a0_cc } else { 0.0 }),
             Mat::zeros(n, n),
             Mat::zeros(n, n),
         ],
-    }
+    )
+    .unwrap()
 }
 
 /// Eq (24) value at s, J = J_total@motor (eq 20).
@@ -75,6 +78,7 @@ fn assembled_aem1_without_elastic_modes_in_vacuo_is_eq_24() {
     let aero = aeroelastic_state_space(
         &structure(0),
         &quasi_steady_rfa(0, 0.0),
+        SEMICHORD,
         &FlightCondition::vacuum(),
     )
     .unwrap();
@@ -110,8 +114,13 @@ fn rigid_model_equals_aem1_with_quasi_steady_aero_and_no_elastic_modes() {
     let flight = FlightCondition::new(1.225, 250.0).unwrap();
     let q = 0.5 * 1.225 * 250.0 * 250.0;
     let a0_cc = -1.2e-3; // restoring: Q_cc(0) < 0 [N·m/rad per Pa]
-    let aero =
-        aeroelastic_state_space(&structure(0), &quasi_steady_rfa(0, a0_cc), &flight).unwrap();
+    let aero = aeroelastic_state_space(
+        &structure(0),
+        &quasi_steady_rfa(0, a0_cc),
+        SEMICHORD,
+        &flight,
+    )
+    .unwrap();
     let aem1 = topology::aem1(&p, &aero).unwrap();
     let rigid = topology::rigid(&p, &RigidFin::from_gaf(J_FIN, q, a0_cc)).unwrap();
     let fr = |lp: &topology::ActuatorLoop, name: &str, w: f64| -> c64 {
@@ -145,8 +154,13 @@ fn rigid_model_equals_aem1_with_quasi_steady_aero_and_no_elastic_modes() {
 fn elastic_topologies_on_the_assembled_model() {
     let p = ActuatorParameters::catalogue_example();
     let flight = FlightCondition::new(1.225, 250.0).unwrap();
-    let aero =
-        aeroelastic_state_space(&structure(3), &quasi_steady_rfa(3, -1.2e-3), &flight).unwrap();
+    let aero = aeroelastic_state_space(
+        &structure(3),
+        &quasi_steady_rfa(3, -1.2e-3),
+        SEMICHORD,
+        &flight,
+    )
+    .unwrap();
     let a1 = topology::aem1(&p, &aero).unwrap();
     let a2 = topology::aem2(&p, &aero).unwrap();
     for name in &aero.output_names {

@@ -6,9 +6,9 @@
 #[path = "../tests/support/mod.rs"]
 mod support;
 
-use asefin_core::c64;
 use asefin_aero::dlm::{pressure_coefficients, rigid_coefficients};
 use asefin_aero::{AeroModel, BoxShapes, LiftingSurface};
+use asefin_core::c64;
 use std::f64::consts::PI;
 use std::time::Instant;
 

@@ -2,8 +2,8 @@
 //! ΔCp distribution of a strip (plotters, SVG backend: no fonts needed).
 
 use crate::error::{AeroError, Result};
-use crate::table::GafTable;
 use crate::geometry::AeroModel;
+use crate::table::GafTable;
 use asefin_core::{MatRef, c64};
 use plotters::prelude::*;
 use std::path::Path;

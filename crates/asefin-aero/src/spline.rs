@@ -9,8 +9,8 @@
 //! kernel is absorbed by the linear part under the three constraints).
 
 use crate::error::{AeroError, Result};
-use crate::shapes::BoxShapes;
 use crate::geometry::AeroModel;
+use crate::shapes::BoxShapes;
 use asefin_core::linalg::Lu;
 use asefin_core::{Mat, MatRef};
 

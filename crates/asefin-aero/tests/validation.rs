@@ -4,9 +4,9 @@
 
 mod support;
 
-use asefin_core::{Mat, c64};
 use asefin_aero::dlm::*;
 use asefin_aero::*;
+use asefin_core::{Mat, c64};
 
 fn rect(chord: f64, semispan: f64, nc: usize, ns: usize) -> LiftingSurface {
     LiftingSurface::trapezoid(chord, chord, semispan, 0.0, 0.0, nc, ns)

@@ -3,7 +3,7 @@
 //!
 //! - `reference_fin`: the reference fin from its committed fixtures (1 hinge + 5 elastic
 //!   modes, 4 Roger lags → hinge-held Karpel state space of 2·5 + 4·5 + 4 = 34 states),
-//!   assembled per point by asefin-statespace's `aeroelastic_state_space` exactly as a study
+//!   assembled per point by asefin-statespace's `AeroelasticModel::state_space` exactly as a study
 //!   point would, then [`spectral_abscissa`] (the 4 hinge-moment lag states are isolated, 30
 //!   go to the dense solver).
 //! - `dense_35_states`: 5 modes, 5 lags, 35 fully coupled states, A(U) = A₀ + U A₁ + U² A₂ and
@@ -16,51 +16,36 @@
 
 use asefin_analysis::{run_sweep_with_threads, spectral_abscissa};
 use asefin_core::{Mat, linalg};
-use asefin_statespace::{
-    FlightCondition, RogerCoefficients, StructuralPartition, aeroelastic_state_space,
-};
+use asefin_rfa::{RationalApproximation, RfaModel};
+use asefin_statespace::{AeroelasticModel, FlightCondition, StructuralPartition};
 
 /// The reference fin itself, from its committed fixtures (`cargo xtask fixtures`): the modal
 /// model (1 hinge + 5 elastic modes) and its Roger RFA, so the benchmark measures the
 /// model a user's study sweeps.
-fn reference_fin() -> (StructuralPartition, RogerCoefficients) {
+fn reference_fin() -> AeroelasticModel {
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures");
     let read = |name: &str| std::fs::read_to_string(dir.join(name)).unwrap();
     let modal = asefin_modal::ModalModel::from_json_str(&read("reference-fin.modes.json")).unwrap();
     let fit: asefin_rfa::RogerFit = serde_json::from_str(&read("reference-fin.rfa.json")).unwrap();
     let gaf = asefin_aero::GafTable::from_json_str(&read("reference-fin.gaf.json")).unwrap();
-    let st = StructuralPartition {
-        m_cc: modal.m_cc(),
-        m_cs: modal.m_cs(),
-        m_ss: modal.m_ss(),
-        c_ss: modal.c_ss(),
-        k_ss: modal.k_ss(),
-        root_rotation: modal.root_rotation().to_vec(),
-        output_shapes: None,
-    };
-    let rfa = RogerCoefficients {
-        reference_semichord: gaf.reference_semichord,
-        lags: fit.lags.clone(),
-        coefficients: fit.coefficients.clone(),
-    };
-    (st, rfa)
+    let st = StructuralPartition::from_modal(&modal, None);
+    AeroelasticModel::new(st, RfaModel::Roger(Box::new(fit)), gaf.reference_semichord).unwrap()
 }
 
 #[divan::bench(args = [1, 2], sample_count = 3, sample_size = 1)]
 fn reference_fin_10000_dynamic_pressures(bencher: divan::Bencher, threads: usize) {
-    let (st, rfa) = reference_fin();
+    let fin = reference_fin();
+    let lag_count = fin.rfa().roots().len();
     let qs = dynamic_pressures();
     let point = |&q: &f64| {
         let flight = FlightCondition::new(DENSITY, (2.0 * q / DENSITY).sqrt()).unwrap();
-        let a = aeroelastic_state_space(&st, &rfa, &flight).unwrap().a;
+        let a = fin.state_space(&flight).unwrap().a;
         spectral_abscissa(a.as_ref()).unwrap()
     };
     let flight = FlightCondition::new(DENSITY, 100.0).unwrap();
     assert_eq!(
-        aeroelastic_state_space(&st, &rfa, &flight)
-            .unwrap()
-            .nstates(),
-        2 * 5 + (5 + 1) * rfa.lags.len()
+        fin.state_space(&flight).unwrap().nstates(),
+        2 * 5 + (5 + 1) * lag_count
     );
     bencher.bench_local(|| run_sweep_with_threads(threads, &qs, point, None).unwrap());
 }
@@ -69,14 +54,15 @@ fn reference_fin_10000_dynamic_pressures(bencher: divan::Bencher, threads: usize
 /// pressures: the leading 2·5 + 5·N states (the N hinge-moment lag states come last and feed
 /// nothing back, so the sweep's isolation removes them).
 fn reference_fin_coupled_matrices() -> Vec<Mat<f64>> {
-    let (st, rfa) = reference_fin();
+    let fin = reference_fin();
+    let lag_count = fin.rfa().roots().len();
     dynamic_pressures()
         .iter()
         .step_by(100)
         .map(|&q| {
             let flight = FlightCondition::new(DENSITY, (2.0 * q / DENSITY).sqrt()).unwrap();
-            let a = aeroelastic_state_space(&st, &rfa, &flight).unwrap().a;
-            let m = a.nrows() - rfa.lags.len();
+            let a = fin.state_space(&flight).unwrap().a;
+            let m = a.nrows() - lag_count;
             Mat::from_fn(m, m, |i, j| a[(i, j)])
         })
         .collect()

@@ -11,8 +11,9 @@ use asefin_analysis::{
     FlightSchedule, FlutterAnalysis, PkOptions, PkProblem, elastic_mode_labels,
     fin_state_space_flutter, pk_flutter,
 };
+use asefin_rfa::RfaModel;
 use asefin_rfa::{RogerOptions, fit_roger};
-use asefin_statespace::RogerCoefficients;
+use asefin_statespace::AeroelasticModel;
 use support::{TypicalSection, exact_flutter, imported_table, partition};
 
 fn main() {
@@ -39,13 +40,15 @@ fn main() {
         &RogerOptions::with_lags(lags),
     )
     .unwrap();
-    let rfa = RogerCoefficients {
-        reference_semichord: s.b,
-        lags: fit.lags.clone(),
-        coefficients: fit.coefficients.clone(),
-    };
+
     let labels = elastic_mode_labels(&structure, &table.mode_names[1..]).unwrap();
-    let ss = fin_state_space_flutter(&structure, &rfa, &schedule, &velocities, labels).unwrap();
+    let model = AeroelasticModel::new(
+        structure.clone(),
+        RfaModel::Roger(Box::new(fit.clone())),
+        s.b,
+    )
+    .unwrap();
+    let ss = fin_state_space_flutter(&model, &schedule, &velocities, labels).unwrap();
 
     println!(
         "| U/(bω_θ) | p-k plunge ω/ω_θ | p-k plunge g | p-k pitch ω/ω_θ | p-k pitch g | SS plunge ω/ω_θ | SS plunge g | SS pitch ω/ω_θ | SS pitch g |"

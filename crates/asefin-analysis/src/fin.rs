@@ -13,11 +13,9 @@ use crate::flutter::{FlutterAnalysis, StateSpaceFlutterOptions, state_space_flut
 use crate::gaf_interp::GafInterpolant;
 use crate::pk::PkProblem;
 use crate::tracking::ModeLabels;
-use asefin_core::{Mat, c64};
 use asefin_aero::GafTable;
-use asefin_statespace::{
-    FlightCondition, RogerCoefficients, StructuralPartition, aeroelastic_state_space,
-};
+use asefin_core::{Mat, c64};
+use asefin_statespace::{AeroelasticModel, FlightCondition, StructuralPartition};
 
 /// In-vacuo labels of the elastic modes of `structure` (K_ss φ = ω² M_ss φ, ascending), named
 /// by `names` (one per elastic mode) or "elastic 1", "elastic 2", … when `names` is empty.
@@ -36,23 +34,22 @@ pub fn elastic_mode_labels(
 }
 
 /// State-space flutter (root locus with mode tracking) of the hinge-held fin: A(U) of
-/// [`aeroelastic_state_space`] at each velocity, displacement states ζ_s = rows 0…n_s − 1.
-/// The Roger coefficients are those of one Mach number (for matched point, iterate with
+/// [`AeroelasticModel::state_space`] at each velocity, displacement states ζ_s = rows
+/// 0…n_s − 1. The RFA is that of one Mach number (for matched point, iterate with
 /// [`crate::iterate_matched_point`]).
 ///
 /// # Errors
 /// Those of [`state_space_flutter`] and of the state-space assembly.
 pub fn fin_state_space_flutter(
-    structure: &StructuralPartition,
-    rfa: &RogerCoefficients,
+    model: &AeroelasticModel,
     schedule: &FlightSchedule,
     velocities: &[f64],
     labels: ModeLabels,
 ) -> Result<FlutterAnalysis> {
-    let ns = structure.n_elastic();
+    let ns = model.structure().n_elastic();
     let system = |p: &FlightPoint| -> Result<Mat<f64>> {
         let flight = FlightCondition::new(p.density, p.velocity)?;
-        Ok(aeroelastic_state_space(structure, rfa, &flight)?.a)
+        Ok(model.state_space(&flight)?.a)
     };
     let options = StateSpaceFlutterOptions::new(0..ns, labels);
     state_space_flutter(system, schedule, velocities, &options)

@@ -8,9 +8,8 @@ use asefin_actuator::ActuatorParameters;
 use asefin_actuator::topology::{RigidFin, aem1, aem2, rigid};
 use asefin_analysis::{MarginOptions, loop_stability};
 use asefin_core::{Mat, c64};
-use asefin_statespace::{
-    FlightCondition, RogerCoefficients, StructuralPartition, aeroelastic_state_space,
-};
+use asefin_rfa::RfaModel;
+use asefin_statespace::{FlightCondition, StructuralPartition, aeroelastic_state_space};
 
 fn same_spectrum(mine: &[c64], theirs: &[c64]) {
     assert_eq!(mine.len(), theirs.len(), "pole counts");
@@ -51,14 +50,20 @@ fn aeroelastic() -> asefin_core::StateSpace {
         root_rotation: vec![0.05, -0.02],
         output_shapes: None,
     };
-    let rfa = RogerCoefficients {
-        reference_semichord: 0.075,
-        lags: vec![0.2, 0.8],
-        coefficients: (0..5)
+    let rfa = RfaModel::roger(
+        vec![0.2, 0.8],
+        (0..5)
             .map(|t| Mat::from_fn(3, 3, |i, j| 1e-4 * ((i + 2 * j + t) as f64 * 0.37).sin()))
             .collect(),
-    };
-    aeroelastic_state_space(&st, &rfa, &FlightCondition::new(1.225, 150.0).unwrap()).unwrap()
+    )
+    .unwrap();
+    aeroelastic_state_space(
+        &st,
+        &rfa,
+        0.075,
+        &FlightCondition::new(1.225, 150.0).unwrap(),
+    )
+    .unwrap()
 }
 
 #[test]

@@ -6,14 +6,15 @@
 //! the state space only the RFA); the issue requires agreement within 2 %.
 #![allow(clippy::unwrap_used)]
 
+use asefin_aero::{AeroModel, GafTable, LiftingSurface};
+use asefin_aero::{BoxShapes, dlm::compute_gaf_from_box_shapes};
 use asefin_analysis::{
     FlightSchedule, PkOptions, PkProblem, elastic_mode_labels, fin_state_space_flutter, pk_flutter,
 };
 use asefin_core::Mat;
-use asefin_aero::{BoxShapes, dlm::compute_gaf_from_box_shapes};
-use asefin_aero::{AeroModel, GafTable, LiftingSurface};
+use asefin_rfa::RfaModel;
 use asefin_rfa::{RogerOptions, default_lags, fit_roger};
-use asefin_statespace::{RogerCoefficients, StructuralPartition};
+use asefin_statespace::{AeroelasticModel, StructuralPartition};
 
 const B: f64 = 0.075;
 
@@ -99,13 +100,10 @@ fn state_space_and_pk_agree_on_dlm_fin() {
         &RogerOptions::with_lags(lags),
     )
     .unwrap();
-    let rfa = RogerCoefficients {
-        reference_semichord: B,
-        lags: fit.lags.clone(),
-        coefficients: fit.coefficients.clone(),
-    };
+
     let labels = elastic_mode_labels(&st, &table.mode_names[1..]).unwrap();
-    let ss = fin_state_space_flutter(&st, &rfa, &schedule, &velocities, labels).unwrap();
+    let model = AeroelasticModel::new(st.clone(), RfaModel::Roger(Box::new(fit)), B).unwrap();
+    let ss = fin_state_space_flutter(&model, &schedule, &velocities, labels).unwrap();
     eprintln!("p-k: {:?}\nss: {:?}", pk.report, ss.report);
     let (fp, fs) = (
         pk.report.first_flutter().unwrap(),

@@ -15,8 +15,9 @@ use asefin_analysis::{
     state_space_flutter,
 };
 use asefin_core::Mat;
+use asefin_rfa::RfaModel;
 use asefin_rfa::{RogerOptions, fit_roger};
-use asefin_statespace::RogerCoefficients;
+use asefin_statespace::AeroelasticModel;
 use support::{
     TypicalSection, bessel, exact_flutter, imported_table, karpel_matrix, partition, roger_fit,
     table_k, theodorsen,
@@ -163,19 +164,20 @@ fn state_space_flutter_speed_and_frequency() {
         &RogerOptions::with_lags(lags()),
     )
     .unwrap();
-    let rfa = RogerCoefficients {
-        reference_semichord: table.reference_semichord,
-        lags: fit.lags.clone(),
-        coefficients: fit.coefficients.clone(),
-    };
+
     let structure = partition(&s);
     let labels = elastic_mode_labels(&structure, &table.mode_names[1..]).unwrap();
+    let model = AeroelasticModel::new(
+        structure.clone(),
+        RfaModel::Roger(Box::new(fit)),
+        table.reference_semichord,
+    )
+    .unwrap();
     let schedule = FlightSchedule::Fixed {
         density: s.rho,
         mach: 0.0,
     };
-    let result =
-        fin_state_space_flutter(&structure, &rfa, &schedule, &velocity_grid(&s), labels).unwrap();
+    let result = fin_state_space_flutter(&model, &schedule, &velocity_grid(&s), labels).unwrap();
     let f = result.report.first_flutter().unwrap();
     let (u_exact, w_exact) = exact_flutter(&s);
     let v = s.reduced_velocity(f.velocity);

@@ -13,6 +13,8 @@
 //! - [`geometry`]: small fixed-size geometry on nalgebra and the two conversions between
 //!   nalgebra and faer matrices.
 //! - [`atmosphere`]: the ISA-1976 standard atmosphere (0–84.852 km geopotential).
+//! - [`flight`]: the one flight-condition type (altitude, ρ, a, U, M, q) and the `[flight]`
+//!   section it is built from.
 //! - [`state_space`]: the LTI [`StateSpace`] type with named signals (its algebra lives in
 //!   `asefin-statespace`).
 //! - [`optimize`]: the Nelder–Mead simplex minimizer (lag-root optimization, calibration).
@@ -36,6 +38,7 @@
 
 pub mod atmosphere;
 mod error;
+pub mod flight;
 pub mod geometry;
 pub mod linalg;
 pub mod optimize;

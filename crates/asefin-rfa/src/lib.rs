@@ -89,7 +89,7 @@ pub trait RationalApproximation {
 }
 
 /// A fitted approximation of either method: what the facade stores and asefin-statespace
-/// consumes. JSON: the fit's fields plus `"method": "roger" | "minimum-state"`.
+/// builds the aeroelastic model from (`AeroelasticModel::new`). JSON: the fit's fields plus `"method": "roger" | "minimum-state"`.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(tag = "method", rename_all = "kebab-case")]
 pub enum RfaModel {
@@ -100,7 +100,19 @@ pub enum RfaModel {
 }
 
 impl RfaModel {
-    fn inner(&self) -> &dyn RationalApproximation {
+    /// A Roger model from its lags and coefficients ([`RogerFit::from_coefficients`]).
+    ///
+    /// # Errors
+    /// As [`RogerFit::from_coefficients`].
+    pub fn roger(lags: Vec<f64>, coefficients: Vec<Mat<f64>>) -> Result<Self> {
+        Ok(Self::Roger(Box::new(RogerFit::from_coefficients(
+            lags,
+            coefficients,
+        )?)))
+    }
+
+    /// The fit as the common interface of both methods (evaluate, report, roots).
+    pub fn approximation(&self) -> &dyn RationalApproximation {
         match self {
             Self::Roger(f) => f.as_ref(),
             Self::MinimumState(f) => f.as_ref(),
@@ -110,13 +122,13 @@ impl RfaModel {
 
 impl RationalApproximation for RfaModel {
     fn method(&self) -> &'static str {
-        self.inner().method()
+        self.approximation().method()
     }
     fn evaluate(&self, p: c64) -> Mat<c64> {
-        self.inner().evaluate(p)
+        self.approximation().evaluate(p)
     }
     fn aero_states(&self) -> usize {
-        self.inner().aero_states()
+        self.approximation().aero_states()
     }
     fn roots(&self) -> &[f64] {
         match self {

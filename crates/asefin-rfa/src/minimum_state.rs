@@ -212,6 +212,34 @@ impl TryFrom<MinimumStateFitData> for MinimumStateFit {
 }
 
 impl MinimumStateFit {
+    /// A minimum-state model Q̂(p) = A0 + A1·p + A2·p² + D·(p·I − R)⁻¹·E·p, R = diag(−γ_j), given
+    /// by its roots γ_j > 0 [-] and matrices instead of fitted; its report is
+    /// [`FitReport::not_fitted`], `iterations` 0 and `converged` true.
+    ///
+    /// # Errors
+    /// As reading a fit: non-positive roots, inconsistent shapes.
+    pub fn from_coefficients(
+        roots: Vec<f64>,
+        a0: Mat<f64>,
+        a1: Mat<f64>,
+        a2: Mat<f64>,
+        d: Mat<f64>,
+        e: Mat<f64>,
+    ) -> Result<Self> {
+        let report = FitReport::not_fitted(a0.nrows(), a0.ncols());
+        Self::try_from(MinimumStateFitData {
+            roots,
+            a0,
+            a1,
+            a2,
+            d,
+            e,
+            iterations: 0,
+            converged: true,
+            report,
+        })
+    }
+
     /// Q̂(p) = A0 + A1·p + A2·p² + D·(p·I − R)⁻¹·E·p.
     pub fn evaluate(&self, p: c64) -> Mat<c64> {
         evaluate_ms(

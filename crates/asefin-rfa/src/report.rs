@@ -81,6 +81,23 @@ pub struct FitReport {
 }
 
 impl FitReport {
+    /// The report of a model given by its coefficients rather than fitted to a table
+    /// (`rows` × `cols` elements): every error measure is zero (the model is its own
+    /// reference), the condition estimate is 1 and there are no warnings.
+    pub fn not_fitted(rows: usize, cols: usize) -> Self {
+        Self {
+            element_max_error: Mat::zeros(rows, cols),
+            element_rms_error: Mat::zeros(rows, cols),
+            max_error: 0.0,
+            rms_error: 0.0,
+            worst_element: (0, 0),
+            worst_reduced_frequency: 0.0,
+            weighted_residual: 0.0,
+            condition_estimate: 1.0,
+            warnings: Vec::new(),
+        }
+    }
+
     /// Evaluates `model` (Q̂ at p = i·k) against the table and fills every error measure.
     pub(crate) fn measure(
         table: &Table<'_>,

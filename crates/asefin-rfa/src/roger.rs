@@ -174,6 +174,22 @@ impl TryFrom<RogerFitData> for RogerFit {
 }
 
 impl RogerFit {
+    /// A Roger model given by its lag roots β_n [-] and coefficients A_0 … A_{N+2} (each
+    /// n_out × n_in) instead of fitted to a table; its report is [`FitReport::not_fitted`].
+    ///
+    /// # Errors
+    /// As reading a fit: non-positive or repeated lags, not N + 3 matrices of one non-empty shape.
+    pub fn from_coefficients(lags: Vec<f64>, coefficients: Vec<Mat<f64>>) -> Result<Self> {
+        let (rows, cols) = coefficients
+            .first()
+            .map_or((0, 0), |a| (a.nrows(), a.ncols()));
+        Self::try_from(RogerFitData {
+            lags,
+            coefficients,
+            report: FitReport::not_fitted(rows, cols),
+        })
+    }
+
     /// Q̂(p) = A0 + A1·p + A2·p² + Σ_n A_{n+2}·p/(p + β_n) at the dimensionless Laplace variable p.
     pub fn evaluate(&self, p: c64) -> Mat<c64> {
         evaluate_roger(&self.coefficients, &self.lags, p)

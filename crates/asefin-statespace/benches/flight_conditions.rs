@@ -6,10 +6,11 @@
 #![allow(clippy::unwrap_used, missing_docs)]
 
 use asefin_core::Mat;
+use asefin_rfa::RfaModel;
 use asefin_statespace::*;
 
 /// Paper-sized model: 5 elastic modes, 4 lags (n = 2·5 + 4·6 = 34 states), 6 grid outputs.
-fn model() -> (StructuralPartition, RogerCoefficients) {
+fn model() -> AeroelasticModel {
     let ns = 5;
     let mut state = 42u64;
     let mut rnd = move || {
@@ -36,14 +37,11 @@ fn model() -> (StructuralPartition, RogerCoefficients) {
         }),
     };
     let lags = vec![0.1, 0.3, 0.7, 1.5];
-    let rfa = RogerCoefficients {
-        reference_semichord: 0.075,
-        coefficients: (0..lags.len() + 3)
-            .map(|_| Mat::from_fn(ns + 1, ns + 1, |_, _| 1e-3 * rnd()))
-            .collect(),
-        lags,
-    };
-    (st, rfa)
+    let coefficients = (0..lags.len() + 3)
+        .map(|_| Mat::from_fn(ns + 1, ns + 1, |_, _| 1e-3 * rnd()))
+        .collect();
+    let rfa = RfaModel::roger(lags, coefficients).unwrap();
+    AeroelasticModel::new(st, rfa, 0.075).unwrap()
 }
 
 fn flights() -> Vec<FlightCondition> {
@@ -57,24 +55,20 @@ fn flights() -> Vec<FlightCondition> {
 
 #[divan::bench]
 fn assemble_1000_flight_conditions(bencher: divan::Bencher) {
-    let (st, rfa) = model();
+    let fin = model();
     let f = flights();
     bencher.bench(|| {
         for flight in &f {
-            divan::black_box(aeroelastic_state_space(&st, &rfa, flight).unwrap());
+            divan::black_box(fin.state_space(flight).unwrap());
         }
     });
 }
 
 #[divan::bench]
 fn frequency_response_1000_points(bencher: divan::Bencher) {
-    let (st, rfa) = model();
-    let g = aeroelastic_state_space(
-        &st,
-        &rfa,
-        &FlightCondition::from_altitude_mach(0.0, 0.75).unwrap(),
-    )
-    .unwrap();
+    let g = model()
+        .state_space(&FlightCondition::from_altitude_mach(0.0, 0.75).unwrap())
+        .unwrap();
     let omegas: Vec<f64> = (0..1000)
         .map(|i| 10f64.powf(i as f64 * 4.0 / 999.0))
         .collect();

@@ -5,10 +5,10 @@
 //! later stage (actuator topologies AEM1/AEM2, simulation, analysis) builds on.
 //!
 //! What it owns:
-//! - **Aeroelastic assembly** ([`aeroelastic_state_space`], [`aeroelastic_state_space_minimum_state`]):
-//!   from the partitioned modal model ([`StructuralPartition`], eq 4), Roger coefficients
-//!   ([`RogerCoefficients`], eq 8 — pole s + (U/b)βₙ) or minimum-state coefficients
-//!   ([`MinimumStateCoefficients`]) and a [`FlightCondition`] (ρ, U), the aeroelastic matrices
+//! - **Aeroelastic assembly** ([`AeroelasticModel`], [`aeroelastic_state_space`]):
+//!   from the partitioned modal model ([`StructuralPartition::from_modal`] of asefin-modal's
+//!   `ModalModel`, eq 4), the RFA of asefin-rfa (`RfaModel`: Roger, eq 8 — pole s + (U/b)βₙ — or
+//!   minimum state) and a [`FlightCondition`] (asefin-core's: ρ, U), the aeroelastic matrices
 //!   M̄, C̄, K̄ ([`AeroelasticMatrices`], definitions after eq 8), the lag states (eqs 9–10), the
 //!   state equation (eq 11) with input u = [ζ_c, ζ̇_c, ζ̈_c], and the outputs ζ_s, grid
 //!   displacements (eq 12), fin-root angle and hinge moment T_hinge@fin = −T_fin (eqs 7, 13–18).
@@ -28,6 +28,7 @@
 //!
 //! ```
 //! use asefin_core::Mat;
+//! use asefin_rfa::RfaModel;
 //! use asefin_statespace::*;
 //! // Rigid fin (no elastic modes), J_fin = 1e-3 kg·m², quasi-steady aerodynamics only.
 //! let structure = StructuralPartition {
@@ -35,11 +36,10 @@
 //!     k_ss: Mat::zeros(0, 0), root_rotation: vec![], output_shapes: None,
 //! };
 //! let a0 = Mat::from_fn(1, 1, |_, _| -2.0e-4); // m³/rad: restoring
-//! let rfa = RogerCoefficients {
-//!     reference_semichord: 0.05, lags: vec![], coefficients: vec![a0, Mat::zeros(1, 1), Mat::zeros(1, 1)],
-//! };
+//! let rfa = RfaModel::roger(vec![], vec![a0, Mat::zeros(1, 1), Mat::zeros(1, 1)]).unwrap();
+//! let model = AeroelasticModel::new(structure, rfa, 0.05).unwrap(); // b = 0.05 m
 //! let flight = FlightCondition::from_density_dynamic_pressure(1.225, 5.0e4).unwrap();
-//! let fin = aeroelastic_state_space(&structure, &rfa, &flight).unwrap();
+//! let fin = model.state_space(&flight).unwrap();
 //! let h = fin.output_index(HINGE_MOMENT).unwrap();
 //! // Steady hinge moment per radian: q·A0,cc = −10 N·m/rad.
 //! assert!((dc_gain(&fin).unwrap()[(h, 0)] + 10.0).abs() < 1e-12);
@@ -47,19 +47,18 @@
 #![cfg_attr(test, allow(clippy::unwrap_used))]
 mod aeroelastic;
 mod error;
-mod flight;
 mod frequency;
 mod interconnect;
 mod minimal;
 mod transfer_function;
 
 pub use aeroelastic::{
-    AeroelasticMatrices, FIN_ROOT_ANGLE, HINGE_MOMENT, MinimumStateCoefficients, OutputShapes,
-    RogerCoefficients, StructuralPartition, ZETA_C, ZETA_C_DDOT, ZETA_C_DOT,
-    aeroelastic_state_space, aeroelastic_state_space_minimum_state,
+    AeroelasticMatrices, AeroelasticModel, FIN_ROOT_ANGLE, HINGE_MOMENT, OutputShapes,
+    StructuralPartition, ZETA_C, ZETA_C_DDOT, ZETA_C_DOT, aeroelastic_state_space,
 };
+/// The flight condition (owned by asefin-core, re-exported where the state space takes it).
+pub use asefin_core::flight::FlightCondition;
 pub use error::{Result, StateSpaceError};
-pub use flight::FlightCondition;
 pub use frequency::{
     Bode, FrequencyResponse, FrequencyResponseWorkspace, balance, bode, dc_gain, poles,
     unwrap_phase_deg,

@@ -6,6 +6,7 @@
 #![allow(clippy::unwrap_used)]
 
 use asefin_core::{Mat, StateSpace, c64, linalg};
+use asefin_rfa::{MinimumStateFit, RfaModel, RogerFit};
 use asefin_statespace::*;
 
 struct Lcg(u64);
@@ -52,19 +53,44 @@ fn structure(rng: &mut Lcg, ns: usize) -> StructuralPartition {
     }
 }
 
-fn roger(rng: &mut Lcg, ns: usize) -> RogerCoefficients {
+/// A synthetic Roger model (coefficients given, not fitted) of reference semichord [`SEMICHORD`].
+fn roger(rng: &mut Lcg, ns: usize) -> RogerFit {
     let n = ns + 1;
-    RogerCoefficients {
-        reference_semichord: SEMICHORD,
-        lags: LAGS.to_vec(),
-        coefficients: (0..LAGS.len() + 3)
+    RogerFit::from_coefficients(
+        LAGS.to_vec(),
+        (0..LAGS.len() + 3)
             .map(|i| rng.mat(n, n, if i == 2 { 0.5 } else { 1.0 }))
             .collect(),
-    }
+    )
+    .unwrap()
+}
+
+/// The state space of `st` with the Roger model `rfa` of reference semichord `b` \[m\].
+fn roger_ss(
+    st: &StructuralPartition,
+    rfa: &RogerFit,
+    b: f64,
+    flight: &FlightCondition,
+) -> Result<StateSpace> {
+    aeroelastic_state_space(st, &RfaModel::Roger(Box::new(rfa.clone())), b, flight)
+}
+
+/// The state space of `st` with the minimum-state model `ms` of semichord [`SEMICHORD`].
+fn minimum_state_ss(
+    st: &StructuralPartition,
+    ms: &MinimumStateFit,
+    flight: &FlightCondition,
+) -> Result<StateSpace> {
+    aeroelastic_state_space(
+        st,
+        &RfaModel::MinimumState(Box::new(ms.clone())),
+        SEMICHORD,
+        flight,
+    )
 }
 
 /// Q̄(p) of eq (8) written out independently: A₀ + A₁p + A₂p² + Σ A_{n+2} p/(p + βₙ).
-fn roger_q(rfa: &RogerCoefficients, p: c64) -> Mat<c64> {
+fn roger_q(rfa: &RogerFit, p: c64) -> Mat<c64> {
     let c = &rfa.coefficients;
     let n = c[0].nrows();
     let mut q = Mat::<c64>::zeros(n, n);
@@ -176,7 +202,7 @@ fn roger_model_matches_direct_solution_of_eqs_5_6() {
         let (worst_before, worst_eq5_before) = (worst, worst_eq5);
         worst = 0.0;
         worst_eq5 = 0.0;
-        let g = aeroelastic_state_space(&st, &rfa, &flight).unwrap();
+        let g = roger_ss(&st, &rfa, SEMICHORD, &flight).unwrap();
         assert_eq!(g.nstates(), 2 * ns + LAGS.len() * (ns + 1));
         assert_eq!(g.output_index(HINGE_MOMENT), Some(g.noutputs() - 1));
         let fr = FrequencyResponse::new(&g).unwrap();
@@ -214,19 +240,19 @@ fn minimum_state_model_matches_direct_solution() {
     let st = structure(&mut rng, ns);
     let nl = 4;
     let n = ns + 1;
-    let ms = MinimumStateCoefficients {
-        reference_semichord: SEMICHORD,
-        a0: rng.mat(n, n, 1.0),
-        a1: rng.mat(n, n, 1.0),
-        a2: rng.mat(n, n, 0.5),
-        d: rng.mat(n, nl, 1.0),
-        r: vec![-0.1, -0.35, -0.9, -2.0],
-        e: rng.mat(nl, n, 1.0),
-    };
+    let ms = MinimumStateFit::from_coefficients(
+        vec![0.1, 0.35, 0.9, 2.0],
+        rng.mat(n, n, 1.0),
+        rng.mat(n, n, 1.0),
+        rng.mat(n, n, 0.5),
+        rng.mat(n, nl, 1.0),
+        rng.mat(nl, n, 1.0),
+    )
+    .unwrap();
     let mut worst = 0.0_f64;
     for flight in flights() {
         let q = flight.dynamic_pressure();
-        let g = aeroelastic_state_space_minimum_state(&st, &ms, &flight).unwrap();
+        let g = minimum_state_ss(&st, &ms, &flight).unwrap();
         assert_eq!(g.nstates(), 2 * ns + nl);
         let fr = FrequencyResponse::new(&g).unwrap();
         for omega in omegas().into_iter().step_by(3) {
@@ -236,7 +262,7 @@ fn minimum_state_model_matches_direct_solution() {
                 let mut v =
                     c64::new(ms.a0[(i, j)], 0.0) + p * ms.a1[(i, j)] + p * p * ms.a2[(i, j)];
                 for l in 0..nl {
-                    v += ms.d[(i, l)] * ms.e[(l, j)] * p / (p - ms.r[l]);
+                    v += ms.d[(i, l)] * ms.e[(l, j)] * p / (p + ms.roots[l]);
                 }
                 v
             });
@@ -261,20 +287,18 @@ fn roger_as_minimum_state_gives_the_same_model() {
     let st = structure(&mut rng, ns);
     let rfa = roger(&mut rng, ns);
     let nl = LAGS.len() * n;
-    let ms = MinimumStateCoefficients {
-        reference_semichord: SEMICHORD,
-        a0: rfa.coefficients[0].clone(),
-        a1: rfa.coefficients[1].clone(),
-        a2: rfa.coefficients[2].clone(),
-        d: Mat::from_fn(n, nl, |i, j| if j % n == i { 1.0 } else { 0.0 }),
-        r: (0..nl).map(|j| -LAGS[j / n]).collect(),
-        e: Mat::from_fn(nl, n, |i, j| rfa.coefficients[3 + i / n][(i % n, j)]),
-    };
+    let ms = MinimumStateFit::from_coefficients(
+        (0..nl).map(|j| LAGS[j / n]).collect(),
+        rfa.coefficients[0].clone(),
+        rfa.coefficients[1].clone(),
+        rfa.coefficients[2].clone(),
+        Mat::from_fn(n, nl, |i, j| if j % n == i { 1.0 } else { 0.0 }),
+        Mat::from_fn(nl, n, |i, j| rfa.coefficients[3 + i / n][(i % n, j)]),
+    )
+    .unwrap();
     let flight = FlightCondition::from_altitude_mach(2000.0, 0.7).unwrap();
-    let a = FrequencyResponse::new(&aeroelastic_state_space(&st, &rfa, &flight).unwrap()).unwrap();
-    let b =
-        FrequencyResponse::new(&aeroelastic_state_space_minimum_state(&st, &ms, &flight).unwrap())
-            .unwrap();
+    let a = FrequencyResponse::new(&roger_ss(&st, &rfa, SEMICHORD, &flight).unwrap()).unwrap();
+    let b = FrequencyResponse::new(&minimum_state_ss(&st, &ms, &flight).unwrap()).unwrap();
     for omega in [3.0, 90.0, 700.0, 1500.0, 4000.0] {
         let (ha, hb) = (a.eval(omega).unwrap(), b.eval(omega).unwrap());
         for j in 0..3 {
@@ -294,7 +318,7 @@ fn zero_dynamic_pressure_gives_in_vacuo_poles() {
     let st = structure(&mut rng, ns);
     let rfa = roger(&mut rng, ns);
     let flight = FlightCondition::new(0.0, 200.0).unwrap();
-    let g = aeroelastic_state_space(&st, &rfa, &flight).unwrap();
+    let g = roger_ss(&st, &rfa, SEMICHORD, &flight).unwrap();
     let mut p = poles(&g).unwrap();
     let mut expected = Vec::new();
     for i in 0..ns {
@@ -325,7 +349,7 @@ fn zero_dynamic_pressure_gives_in_vacuo_poles() {
     }
     eprintln!("in-vacuo poles: worst relative distance {worst_pole:.2e}");
     // In vacuo (ρ = U = 0), the hinge moment is purely inertial: −(M_cc s² + M_cs s² ζ_s(s)).
-    let vac = aeroelastic_state_space(&st, &rfa, &FlightCondition::vacuum()).unwrap();
+    let vac = roger_ss(&st, &rfa, SEMICHORD, &FlightCondition::vacuum()).unwrap();
     let h = vac.output_index(HINGE_MOMENT).unwrap();
     assert!(
         (vac.d[(h, 2)] + st.m_cc
@@ -357,7 +381,7 @@ fn rigid_fin_hinge_moment() {
     let rfa = roger(&mut rng, 0);
     for flight in flights() {
         let q = flight.dynamic_pressure();
-        let g = aeroelastic_state_space(&st, &rfa, &flight).unwrap();
+        let g = roger_ss(&st, &rfa, SEMICHORD, &flight).unwrap();
         assert_eq!(g.nstates(), LAGS.len());
         assert_eq!(
             g.output_names,
@@ -392,13 +416,9 @@ fn hinge_moment_sign_worked_example() {
     };
     let mut coefficients = vec![Mat::<f64>::zeros(1, 1); 3];
     coefficients[0][(0, 0)] = -2.0e-4;
-    let rfa = RogerCoefficients {
-        reference_semichord: 0.05,
-        lags: vec![],
-        coefficients,
-    };
+    let rfa = RogerFit::from_coefficients(vec![], coefficients).unwrap();
     let flight = FlightCondition::from_density_dynamic_pressure(1.225, 5.0e4).unwrap();
-    let g = aeroelastic_state_space(&st, &rfa, &flight).unwrap();
+    let g = roger_ss(&st, &rfa, 0.05, &flight).unwrap();
     let h = g.output_index(HINGE_MOMENT).unwrap();
     let steady = dc_gain(&g).unwrap()[(h, 0)] * 0.01;
     assert!((steady + 0.1).abs() < 1e-12, "steady hinge moment {steady}");
@@ -415,12 +435,12 @@ fn invalid_inputs_are_reported() {
     let flight = FlightCondition::from_altitude_velocity(0.0, 100.0).unwrap();
     let mut bad = rfa.clone();
     bad.lags[1] = 0.0;
-    let e = aeroelastic_state_space(&st, &bad, &flight).unwrap_err();
+    let e = roger_ss(&st, &bad, SEMICHORD, &flight).unwrap_err();
     assert!(e.to_string().contains("lag root"), "{e}");
     let mut bad = rfa.clone();
     bad.coefficients.pop();
     assert!(matches!(
-        aeroelastic_state_space(&st, &bad, &flight),
+        roger_ss(&st, &bad, SEMICHORD, &flight),
         Err(StateSpaceError::DimensionMismatch { .. })
     ));
     let scale = 0.5 * flight.density * SEMICHORD * SEMICHORD;
@@ -429,11 +449,11 @@ fn invalid_inputs_are_reported() {
             rfa.coefficients[2][(i + 1, j + 1)] = st.m_ss[(i, j)] / scale;
         }
     }
-    let e = aeroelastic_state_space(&st, &rfa, &flight).unwrap_err();
+    let e = roger_ss(&st, &rfa, SEMICHORD, &flight).unwrap_err();
     assert!(e.to_string().contains("aeroelastic mass"), "{e}");
     let mut bad_st = st.clone();
     bad_st.m_cc = -1.0;
-    assert!(aeroelastic_state_space(&bad_st, &roger(&mut rng, 2), &flight).is_err());
+    assert!(roger_ss(&bad_st, &roger(&mut rng, 2), SEMICHORD, &flight).is_err());
 }
 
 /// The assembled model plugs into the LTI algebra: closing a stiff spring on ζ_c through
@@ -443,9 +463,10 @@ fn model_signals_are_named_for_connect() {
     let mut rng = Lcg(2);
     let st = structure(&mut rng, 2);
     let rfa = roger(&mut rng, 2);
-    let g: StateSpace = aeroelastic_state_space(
+    let g: StateSpace = roger_ss(
         &st,
         &rfa,
+        SEMICHORD,
         &FlightCondition::from_altitude_mach(0.0, 0.5).unwrap(),
     )
     .unwrap();
@@ -512,12 +533,8 @@ fn motor_and_rigid_fin_loop_reproduces_eq_22() {
         root_rotation: vec![],
         output_shapes: None,
     };
-    let rfa = RogerCoefficients {
-        reference_semichord: 0.05,
-        lags: vec![],
-        coefficients: vec![Mat::zeros(1, 1); 3],
-    };
-    let fin = aeroelastic_state_space(&st, &rfa, &FlightCondition::vacuum()).unwrap();
+    let rfa = RogerFit::from_coefficients(vec![], vec![Mat::zeros(1, 1); 3]).unwrap();
+    let fin = roger_ss(&st, &rfa, 0.05, &FlightCondition::vacuum()).unwrap();
     let plant = connect(&[&motor, &fin], &[], &["voltage"], &[ZETA_C, HINGE_MOMENT]).unwrap();
     let j_total = jm + j_fin / (n * n * eta);
     let fr = FrequencyResponse::new(&plant).unwrap();
@@ -555,7 +572,7 @@ proptest::proptest! {
         rfa.coefficients.truncate(nlag + 3);
         let flight = FlightCondition::from_altitude_velocity(altitude, velocity).unwrap();
         let q = flight.dynamic_pressure();
-        let g = aeroelastic_state_space(&st, &rfa, &flight).unwrap();
+        let g = roger_ss(&st, &rfa, SEMICHORD, &flight).unwrap();
         let fr = FrequencyResponse::new(&g).unwrap();
         for omega in [0.5, 40.0, 333.0, 900.0, 1700.0, 5000.0] {
             let s = c64::new(0.0, omega);
@@ -577,7 +594,7 @@ fn aeroelastic_model_minimal_realization() {
     let st = structure(&mut rng, ns);
     let rfa = roger(&mut rng, ns);
     let flight = FlightCondition::from_altitude_mach(0.0, 0.6).unwrap();
-    let g = aeroelastic_state_space(&st, &rfa, &flight).unwrap();
+    let g = roger_ss(&st, &rfa, SEMICHORD, &flight).unwrap();
     let min = minimal_realization(&g, 1e-10).unwrap();
     assert_eq!(min.nstates(), g.nstates());
     // G + G realized with 2n states has the order-n realization 2G.

@@ -78,11 +78,11 @@ pub fn flutter(
     Ok(match method {
         FlutterMethod::StateSpace => {
             let ns = structure.n_elastic();
-            // Build the RFA once, before the (possibly parallel) sweep.
-            pipeline.rfa()?;
+            // Build the aeroelastic model once, before the (possibly parallel) sweep.
+            let fin = pipeline.aeroelastic_model()?;
             let system = |p: &FlightPoint| -> Result<Mat<f64>> {
                 let flight = FlightCondition::new(p.density, p.velocity)?;
-                Ok(pipeline.aeroelastic_with(&structure, &flight)?.a)
+                Ok(fin.state_space(&flight)?.a)
             };
             let options = StateSpaceFlutterOptions::new(0..ns, labels);
             state_space_flutter(system, &schedule, &velocities, &options)?
@@ -422,17 +422,15 @@ pub fn matched_point_flutter(
     mach_tolerance: f64,
 ) -> Result<Option<MatchedPoint>> {
     let altitude = pipeline.model().flight.as_ref().map_or(0.0, |f| f.altitude);
+    // The modes do not depend on the Mach number: built once, shared by every iteration.
+    pipeline.modal()?;
     let point = iterate_matched_point(
         altitude,
         pipeline.mach()?,
         mach_tolerance,
         20,
         |_density, mach| {
-            let mut model = pipeline.model().clone();
-            if let Some(a) = model.aero.as_mut() {
-                a.mach = mach;
-            }
-            let at_mach = Pipeline::new(model);
+            let at_mach = pipeline.at_mach(mach);
             let result = flutter(&at_mach, method, grid).map_err(|e| AnalysisError::Model {
                 at: format!("Mach {mach:.4}"),
                 message: e.to_string(),

@@ -345,23 +345,10 @@ pub struct ControllerSection {
     pub derivative_time_constant: Option<f64>,
 }
 
-/// `[flight]`: the flight condition of the state-space model.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct FlightSection {
-    /// Geometric altitude \[m\] (ISA-1976 density and speed of sound).
-    #[serde(default)]
-    pub altitude: f64,
-    /// Mach number (sets U = M·a); exactly one of mach, velocity, dynamic_pressure.
-    #[serde(default)]
-    pub mach: Option<f64>,
-    /// True airspeed U [m/s].
-    #[serde(default)]
-    pub velocity: Option<f64>,
-    /// Dynamic pressure q \[Pa\] (U = √(2q/ρ)).
-    #[serde(default)]
-    pub dynamic_pressure: Option<f64>,
-}
+/// `[flight]`: the flight condition of the state-space model (altitude and exactly one of
+/// mach, velocity, dynamic_pressure): asefin-core's [`asefin_core::flight::FlightSpec`], which
+/// also resolves it.
+pub use asefin_core::flight::FlightSpec as FlightSection;
 
 /// A whole model file.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

@@ -17,18 +17,16 @@ use asefin_actuator::{
     ActuatorParameters, DcMotor, PdController, PowerLimits, Transmission,
     topology::{ActuatorLoop, FinModel, RigidFin, Topology, build_topology},
 };
-use asefin_core::{Mat, StateSpace};
 use asefin_aero::dlm::RigidCoefficientTable;
 use asefin_aero::{AeroModel, GafTable, LiftingSurface};
+use asefin_core::{Mat, StateSpace};
 use asefin_modal::{
     FinStructure, Material, MeshSpec, ModalModel, Planform, PointMass, RootAttachment, Shaft,
     Thickness,
 };
-use asefin_rfa::{MinimumStateFit, MinimumStateOptions, RogerFit, RogerOptions};
-use asefin_statespace::{
-    FlightCondition, MinimumStateCoefficients, OutputShapes, RogerCoefficients, StructuralPartition,
-};
-use std::sync::OnceLock;
+use asefin_rfa::{MinimumStateOptions, RfaModel, RogerOptions};
+use asefin_statespace::{AeroelasticModel, FlightCondition, OutputShapes, StructuralPartition};
+use std::sync::{Arc, OnceLock};
 use thiserror::Error;
 
 /// Errors of the pipeline: a model-file error, or the error of one stage (named).
@@ -53,6 +51,9 @@ pub enum PipelineError {
     /// The actuator model failed.
     #[error("actuator: {0}")]
     Actuator(#[from] asefin_actuator::ActuatorError),
+    /// A shared operation (flight condition, atmosphere, linear algebra) failed.
+    #[error("{0}")]
+    Core(#[from] asefin_core::CoreError),
     /// The time simulation failed.
     #[error("simulation: {0}")]
     Sim(#[from] asefin_sim::SimError),
@@ -75,45 +76,18 @@ pub enum PipelineError {
 /// Result of the pipeline.
 pub type Result<T, E = PipelineError> = std::result::Result<T, E>;
 
-/// The rational function approximation of the GAF, by either method.
-#[derive(Debug, Clone)]
-pub enum Rfa {
-    /// Roger's method (eq 8).
-    Roger(Box<RogerFit>),
-    /// Karpel's minimum-state method.
-    MinimumState(Box<MinimumStateFit>),
-}
-
-impl Rfa {
-    /// The fit as the common interface of both methods (evaluate, report, roots).
-    pub fn approximation(&self) -> &dyn asefin_rfa::RationalApproximation {
-        match self {
-            Rfa::Roger(f) => f.as_ref(),
-            Rfa::MinimumState(f) => f.as_ref(),
-        }
-    }
-
-    /// Q̄ at the reduced Laplace variable p = s·b/U.
-    pub fn evaluate(&self, p: asefin_core::c64) -> Mat<asefin_core::c64> {
-        self.approximation().evaluate(p)
-    }
-}
+/// The rational function approximation of the GAF, by either method: asefin-rfa's
+/// [`RfaModel`] (named here for the pipeline's callers; one type).
+pub use asefin_rfa::RfaModel as Rfa;
 
 /// A model file with its lazily computed stages.
 #[derive(Debug)]
 pub struct Pipeline {
     model: ModelFile,
-    modal: OnceLock<ModalModel>,
+    modal: OnceLock<Arc<ModalModel>>,
     gaf: OnceLock<GafTable>,
     rfa: OnceLock<Rfa>,
-    coefficients: OnceLock<StateSpaceCoefficients>,
-}
-
-/// The RFA coefficients as asefin-statespace takes them.
-#[derive(Debug)]
-enum StateSpaceCoefficients {
-    Roger(RogerCoefficients),
-    MinimumState(Box<MinimumStateCoefficients>),
+    aeroelastic_model: OnceLock<AeroelasticModel>,
 }
 
 /// Names of the physical outputs added to the aeroelastic model: the z-displacement of the
@@ -138,8 +112,24 @@ impl Pipeline {
             modal: OnceLock::new(),
             gaf: OnceLock::new(),
             rfa: OnceLock::new(),
-            coefficients: OnceLock::new(),
+            aeroelastic_model: OnceLock::new(),
         }
+    }
+
+    /// The same model with the aerodynamics at Mach `mach` [-] (`[aero] mach`): the modal model
+    /// is shared, not recomputed (it does not depend on the Mach number); the GAF, the RFA and
+    /// the aeroelastic model are computed afresh when needed. The matched-point iteration
+    /// evaluates one of these per Mach number.
+    pub fn at_mach(&self, mach: f64) -> Self {
+        let mut model = self.model.clone();
+        if let Some(a) = model.aero.as_mut() {
+            a.mach = mach;
+        }
+        let at_mach = Self::new(model);
+        if let Some(modal) = self.modal.get() {
+            let _ = at_mach.modal.set(Arc::clone(modal));
+        }
+        at_mach
     }
 
     /// Reads a model file and builds its pipeline.
@@ -214,6 +204,8 @@ impl Pipeline {
         if let Some(m) = self.modal.get() {
             return Ok(m);
         }
+        #[cfg(test)]
+        tests::MODAL_BUILDS.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
         let modes = &self.model.modes;
         let modal = match modes.source {
             Source::Compute => self
@@ -224,7 +216,7 @@ impl Pipeline {
                 ModalModel::from_json_str(&text)?
             }
         };
-        Ok(self.modal.get_or_init(|| modal))
+        Ok(self.modal.get_or_init(|| Arc::new(modal)))
     }
 
     fn file_of(&self, section: &str, path: Option<&std::path::Path>) -> Result<std::path::PathBuf> {
@@ -387,7 +379,7 @@ impl Pipeline {
                 } else {
                     asefin_rfa::fit_roger(k, &gaf.matrices, &options)?
                 };
-                Rfa::Roger(Box::new(fit))
+                RfaModel::Roger(Box::new(fit))
             }
             RfaMethod::MinimumState => {
                 let options = MinimumStateOptions {
@@ -395,7 +387,7 @@ impl Pipeline {
                     initial_roots: section.lags.clone().unwrap_or_default(),
                     ..MinimumStateOptions::default()
                 };
-                Rfa::MinimumState(Box::new(asefin_rfa::fit_minimum_state(
+                RfaModel::MinimumState(Box::new(asefin_rfa::fit_minimum_state(
                     k,
                     &gaf.matrices,
                     &options,
@@ -456,15 +448,7 @@ impl Pipeline {
                 }),
             })
         };
-        Ok(StructuralPartition {
-            m_cc: modal.m_cc(),
-            m_cs: modal.m_cs(),
-            m_ss: modal.m_ss(),
-            c_ss: modal.c_ss(),
-            k_ss: modal.k_ss(),
-            root_rotation: modal.root_rotation().to_vec(),
-            output_shapes,
-        })
+        Ok(StructuralPartition::from_modal(modal, output_shapes))
     }
 
     /// The nominal flight condition of `[flight]`.
@@ -474,25 +458,12 @@ impl Pipeline {
             .flight
             .as_ref()
             .ok_or_else(|| self.model.missing("flight", "for the flight condition"))?;
-        let fc = match (f.mach, f.velocity, f.dynamic_pressure) {
-            (Some(m), None, None) => FlightCondition::from_altitude_mach(f.altitude, m)?,
-            (None, Some(v), None) => FlightCondition::from_altitude_velocity(f.altitude, v)?,
-            (None, None, Some(q)) => {
-                FlightCondition::from_altitude_dynamic_pressure(f.altitude, q)?
-            }
-            _ => {
-                return Err(self
-                    .model
-                    .invalid(
-                        "flight",
-                        "mach",
-                        "?",
-                        "expected exactly one of mach, velocity, dynamic_pressure",
-                    )
-                    .into());
-            }
-        };
-        Ok(fc)
+        f.condition().map_err(|e| {
+            let key = f.speed_key().unwrap_or("mach");
+            self.model
+                .invalid("flight", key, "?", &e.to_string())
+                .into()
+        })
     }
 
     /// The aeroelastic state space (eqs 11–18) at the nominal flight condition.
@@ -500,55 +471,24 @@ impl Pipeline {
         self.aeroelastic_at(&self.flight()?)
     }
 
-    /// The aeroelastic state space at any flight condition (GAF and RFA reused).
+    /// The aeroelastic state space at any flight condition (modes, partition, GAF, RFA and
+    /// their checks reused: only the flight scaling is computed).
     pub fn aeroelastic_at(&self, flight: &FlightCondition) -> Result<StateSpace> {
-        let structure = self.structural_partition()?;
-        self.aeroelastic_with(&structure, flight)
+        Ok(self.aeroelastic_model()?.state_space(flight)?)
     }
 
-    /// The aeroelastic state space from a given structural partition (for sweeps that build
-    /// the partition once).
-    pub fn aeroelastic_with(
-        &self,
-        structure: &StructuralPartition,
-        flight: &FlightCondition,
-    ) -> Result<StateSpace> {
-        Ok(match self.state_space_coefficients()? {
-            StateSpaceCoefficients::Roger(c) => {
-                asefin_statespace::aeroelastic_state_space(structure, c, flight)?
-            }
-            StateSpaceCoefficients::MinimumState(c) => {
-                asefin_statespace::aeroelastic_state_space_minimum_state(structure, c, flight)?
-            }
-        })
-    }
-
-    /// The RFA in the form the state-space assembly takes (with the GAF's reference
-    /// semichord), built once: a sweep over flight conditions copies nothing per point.
-    fn state_space_coefficients(&self) -> Result<&StateSpaceCoefficients> {
-        if let Some(c) = self.coefficients.get() {
-            return Ok(c);
+    /// The flight-independent aeroelastic model (structural partition with its outputs, RFA,
+    /// the GAF's reference semichord), built and checked once per pipeline.
+    pub fn aeroelastic_model(&self) -> Result<&AeroelasticModel> {
+        if let Some(m) = self.aeroelastic_model.get() {
+            return Ok(m);
         }
-        let b = self.reference_semichord_of_gaf()?;
-        let c = match self.rfa()? {
-            Rfa::Roger(fit) => StateSpaceCoefficients::Roger(RogerCoefficients {
-                reference_semichord: b,
-                lags: fit.lags.clone(),
-                coefficients: fit.coefficients.clone(),
-            }),
-            Rfa::MinimumState(fit) => {
-                StateSpaceCoefficients::MinimumState(Box::new(MinimumStateCoefficients {
-                    reference_semichord: b,
-                    a0: fit.a0.clone(),
-                    a1: fit.a1.clone(),
-                    a2: fit.a2.clone(),
-                    d: fit.d.clone(),
-                    r: fit.roots.iter().map(|gamma| -gamma).collect(),
-                    e: fit.e.clone(),
-                }))
-            }
-        };
-        Ok(self.coefficients.get_or_init(|| c))
+        let model = AeroelasticModel::new(
+            self.structural_partition()?,
+            self.rfa()?.clone(),
+            self.reference_semichord_of_gaf()?,
+        )?;
+        Ok(self.aeroelastic_model.get_or_init(|| model))
     }
 
     /// Reference semichord of the GAF table in use (computed or imported) \[m\].
@@ -600,7 +540,10 @@ impl Pipeline {
     /// stiffness q·Re Q_cc(k = 0) (the PD design model, FWTF1).
     pub fn rigid_fin_at(&self, flight: &FlightCondition) -> Result<RigidFin> {
         let hinge = self.modal()?.hinge_mode_index();
-        let q0 = self.rfa()?.evaluate(asefin_core::c64::new(0.0, 0.0));
+        let q0 = self
+            .rfa()?
+            .approximation()
+            .evaluate(asefin_core::c64::new(0.0, 0.0));
         Ok(RigidFin::from_gaf(
             self.modal()?.m_cc(),
             flight.dynamic_pressure(),
@@ -640,4 +583,69 @@ pub fn read_text(path: &std::path::Path) -> Result<String> {
         path: path.display().to_string(),
         message: e.to_string(),
     })
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+pub(crate) mod tests {
+    use super::*;
+    use std::sync::Mutex;
+    use std::sync::atomic::{AtomicUsize, Ordering};
+
+    /// How many times any pipeline of this test binary computed or imported a modal model.
+    pub(crate) static MODAL_BUILDS: AtomicUsize = AtomicUsize::new(0);
+    /// Held by every test that builds modes, so the counts of one test are its own.
+    pub(crate) static COUNTING: Mutex<()> = Mutex::new(());
+
+    fn reference_fin() -> Pipeline {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../../fixtures/reference-fin.toml");
+        Pipeline::from_path(&path).unwrap()
+    }
+
+    /// Modes built by `f` (under the counting lock).
+    pub(crate) fn modal_builds_of(f: impl FnOnce()) -> usize {
+        let _guard = COUNTING.lock().unwrap_or_else(|e| e.into_inner());
+        let before = MODAL_BUILDS.load(Ordering::SeqCst);
+        f();
+        MODAL_BUILDS.load(Ordering::SeqCst) - before
+    }
+
+    /// The matched-point iteration (several Mach numbers, each with its own GAF and RFA) solves
+    /// the finite-element modes once.
+    #[test]
+    fn matched_point_iteration_builds_the_modes_once() {
+        let builds = modal_builds_of(|| {
+            let pipeline = reference_fin();
+            let grid = crate::analyses::VelocityGrid::default_for(&pipeline).unwrap();
+            let point = crate::analyses::matched_point_flutter(
+                &pipeline,
+                asefin_analysis::FlutterMethod::StateSpace,
+                &grid,
+                1e-3,
+            )
+            .unwrap()
+            .unwrap();
+            assert!(point.iterations >= 2, "{point:?}");
+        });
+        assert_eq!(builds, 1);
+    }
+
+    /// Every stage reuses the modes: the partition, the GAF, the aeroelastic model at two flight
+    /// conditions and both coupled topologies.
+    #[test]
+    fn one_pipeline_builds_the_modes_once() {
+        let builds = modal_builds_of(|| {
+            let pipeline = reference_fin();
+            let flight = pipeline.flight().unwrap();
+            pipeline.aeroelastic_at(&flight).unwrap();
+            pipeline
+                .aeroelastic_at(&FlightCondition::new(flight.density, 100.0).unwrap())
+                .unwrap();
+            pipeline.topology(Topology::Aem1).unwrap();
+            pipeline.topology(Topology::Aem2).unwrap();
+            pipeline.topology(Topology::Rigid).unwrap();
+        });
+        assert_eq!(builds, 1);
+    }
 }

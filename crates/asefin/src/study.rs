@@ -200,8 +200,8 @@ impl Study {
         let shared = Pipeline::new(self.model.clone());
         let flight_sweep = matches!(parameter, "dynamic_pressure" | "velocity" | "altitude");
         if flight_sweep {
-            // Build the GAF and the RFA once, before the parallel sweep.
-            shared.rfa()?;
+            // Build the modes, GAF, RFA and aeroelastic model once, before the parallel sweep.
+            shared.aeroelastic_model()?;
         }
         let points = asefin_analysis::run_sweep(
             &self.values,
@@ -247,7 +247,7 @@ impl Study {
                     (_, _, Some(q)) => (2.0 * q / atm.density).sqrt(),
                     _ => base.velocity,
                 };
-                FlightCondition::new(atm.density, velocity)?
+                FlightCondition::from_atmosphere_velocity(&atm, velocity)?
             }
         };
         self.analyse(pipeline, &flight, value)
@@ -507,14 +507,44 @@ mod tests {
 
     /// A model-parameter point equals the model file with that key edited by hand: the
     /// shaft-torsion sweep value reaches the finite-element model (hinge-held eigenvalues
-    /// differ between two stiffnesses, and equal those of a pipeline built directly).
+    /// differ between two stiffnesses, and equal those of a pipeline built directly). Each
+    /// point solves the modes once, although it runs the aeroelastic model, both coupled loops
+    /// and the flutter analysis.
     #[test]
     fn model_parameter_points_rebuild_the_model() {
+        let builds = crate::pipeline::tests::modal_builds_of(model_parameter_points);
+        assert_eq!(builds, 3, "two study points and one direct pipeline");
+    }
+
+    /// A flight-condition study (three dynamic pressures) solves the modes once for all points.
+    #[test]
+    fn flight_points_share_one_modal_model() {
+        let d = tmp("flight-count");
+        let p = study_file(
+            &d,
+            &format!(
+                "[study]\nmodel = \"{}\"\nparameter = \"dynamic_pressure\"\nvalues = [1.0e4, 2.0e4, 3.0e4]\nanalyses = [\"stability\"]\n",
+                model_path()
+            ),
+        );
+        let study = Study::from_path(&p).unwrap();
+        let builds = crate::pipeline::tests::modal_builds_of(|| {
+            let points = study.run(None).unwrap();
+            assert!(
+                points
+                    .iter()
+                    .all(|p| p.error.is_none() && p.aem1_max_real.is_some())
+            );
+        });
+        assert_eq!(builds, 1);
+    }
+
+    fn model_parameter_points() {
         let d = tmp("param");
         let p = study_file(
             &d,
             &format!(
-                "[study]\nmodel = \"{}\"\nparameter = \"shaft.torsional_stiffness\"\nvalues = [300.0, 600.0]\nanalyses = [\"stability\"]\n",
+                "[study]\nmodel = \"{}\"\nparameter = \"shaft.torsional_stiffness\"\nvalues = [300.0, 600.0]\nanalyses = [\"stability\", \"flutter\"]\n",
                 model_path()
             ),
         );

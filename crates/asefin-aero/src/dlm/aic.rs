@@ -9,9 +9,9 @@
 //! Assembly is parallel over sending boxes (rayon, one column of D per task, columns are
 //! contiguous in faer's column-major storage); the kernel loop does not allocate.
 
+use super::kernel::{PLANAR_TOLERANCE, Sample, fast_sin_cos, horseshoe_velocity, spanwise_weights};
 use crate::error::{AeroError, Result};
 use crate::geometry::{AeroModel, Sender};
-use super::kernel::{PLANAR_TOLERANCE, Sample, fast_sin_cos, horseshoe_velocity, spanwise_weights};
 use asefin_core::{Mat, c64};
 use rayon::prelude::*;
 use std::f64::consts::PI;

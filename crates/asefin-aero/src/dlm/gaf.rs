@@ -183,4 +183,3 @@ pub fn compute_gaf(
         reduced_frequencies,
     )
 }
-

@@ -7,10 +7,10 @@
 //! mode (see [`crate::table`]). S is the area of the boxes (the mirror image not counted).
 
 use super::aic::{check_mach, check_semichord};
-use crate::error::Result;
 use super::gaf::compute_gaf_from_box_shapes;
-use crate::shapes::BoxShapes;
+use crate::error::Result;
 use crate::geometry::AeroModel;
+use crate::shapes::BoxShapes;
 use asefin_core::c64;
 use serde::{Deserialize, Serialize};
 

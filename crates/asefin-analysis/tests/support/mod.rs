@@ -14,8 +14,8 @@
 //! m_θ = −(1/2 − a) ik + (1/8 + a²) k² + (1 + 2a) C (1 + (1/2 − a) ik).
 #![allow(dead_code, unused_imports, clippy::unwrap_used)]
 
-use asefin_core::{Mat, c64, linalg};
 use asefin_aero::GafTable;
+use asefin_core::{Mat, c64, linalg};
 use asefin_statespace::StructuralPartition;
 use std::f64::consts::PI;
 

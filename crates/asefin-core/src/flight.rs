@@ -1,0 +1,279 @@
+//! The flight condition: the one type every crate uses for "where the fin flies" — altitude,
+//! air density ρ, speed of sound a, true airspeed U, Mach number M and dynamic pressure
+//! q = ρU²/2 — and the one resolution of a model file's `[flight]` section (altitude with
+//! exactly one of Mach number, velocity or dynamic pressure), [`FlightSpec`].
+//!
+//! The aeroelastic matrices of the paper (after eq 8) take ρ and U (q = ρU²/2, lag poles
+//! (U/b)βₙ); the aerodynamics take the Mach number. A condition built from the standard
+//! atmosphere is *matched*: M = U/a(h). A classical non-matched (fixed-Mach) flutter sweep
+//! holds the Mach number of its GAF table while U varies; its conditions carry that Mach
+//! ([`FlightCondition::with_mach`]) and [`FlightCondition::is_matched`] says they are not.
+//!
+//! ```
+//! use asefin_core::flight::{FlightCondition, FlightSpec};
+//! // The paper's Table 2: sea level, Mach 0.75.
+//! let f = FlightCondition::from_altitude_mach(0.0, 0.75).unwrap();
+//! assert!((f.velocity - 0.75 * 340.294).abs() < 1e-2);
+//! assert!((f.dynamic_pressure() - 0.5 * 1.225 * f.velocity.powi(2)).abs() < 1.0);
+//! assert!(f.is_matched(1e-12));
+//! // A [flight] section: altitude and exactly one of mach, velocity, dynamic_pressure.
+//! let spec: FlightSpec = toml_like(0.0, None, Some(220.0), None);
+//! assert!((spec.condition().unwrap().mach.unwrap() - 220.0 / 340.294).abs() < 1e-5);
+//! # fn toml_like(altitude: f64, mach: Option<f64>, velocity: Option<f64>, dynamic_pressure: Option<f64>) -> FlightSpec {
+//! #     FlightSpec { altitude, mach, velocity, dynamic_pressure }
+//! # }
+//! ```
+
+use crate::atmosphere::Atmosphere;
+use crate::{CoreError, Result};
+use serde::{Deserialize, Serialize};
+
+/// One flight condition.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct FlightCondition {
+    /// Geometric altitude h \[m\] of the ISA-1976 state, when the condition came from one.
+    pub altitude: Option<f64>,
+    /// Air density ρ [kg/m³].
+    pub density: f64,
+    /// Speed of sound a [m/s], when known (from the altitude).
+    pub speed_of_sound: Option<f64>,
+    /// True airspeed U [m/s].
+    pub velocity: f64,
+    /// Mach number M [-] of the aerodynamics: U/a for a matched condition, the GAF table's
+    /// Mach in a fixed-Mach sweep; `None` when neither was given.
+    pub mach: Option<f64>,
+}
+
+fn non_negative(what: &str, value: f64) -> Result<f64> {
+    if value.is_finite() && value >= 0.0 {
+        Ok(value)
+    } else {
+        Err(CoreError::OutOfRange {
+            what: what.into(),
+            value,
+            range: "finite and >= 0".into(),
+        })
+    }
+}
+
+impl FlightCondition {
+    /// From density ρ [kg/m³] and velocity U [m/s] (both finite and ≥ 0); no altitude, speed of
+    /// sound or Mach number.
+    ///
+    /// # Errors
+    /// [`CoreError::OutOfRange`] naming the bad value.
+    pub fn new(density: f64, velocity: f64) -> Result<Self> {
+        Ok(Self {
+            altitude: None,
+            density: non_negative("density [kg/m³]", density)?,
+            speed_of_sound: None,
+            velocity: non_negative("velocity [m/s]", velocity)?,
+            mach: None,
+        })
+    }
+
+    /// In vacuo: ρ = 0, U = 0 (q = 0, no aerodynamic terms at all).
+    pub fn vacuum() -> Self {
+        Self {
+            altitude: None,
+            density: 0.0,
+            speed_of_sound: None,
+            velocity: 0.0,
+            mach: None,
+        }
+    }
+
+    /// The matched condition at the ISA-1976 state `atmosphere` and velocity `velocity` [m/s]:
+    /// M = U/a.
+    ///
+    /// # Errors
+    /// [`CoreError::OutOfRange`] for a negative or non-finite velocity.
+    pub fn from_atmosphere_velocity(atmosphere: &Atmosphere, velocity: f64) -> Result<Self> {
+        let velocity = non_negative("velocity [m/s]", velocity)?;
+        Ok(Self {
+            altitude: Some(atmosphere.altitude),
+            density: atmosphere.density,
+            speed_of_sound: Some(atmosphere.speed_of_sound),
+            velocity,
+            mach: Some(velocity / atmosphere.speed_of_sound),
+        })
+    }
+
+    /// ISA-1976 state at geometric `altitude` \[m\], U = `mach` · a(altitude).
+    ///
+    /// # Errors
+    /// Altitude outside the ISA range, negative or non-finite Mach number.
+    pub fn from_altitude_mach(altitude: f64, mach: f64) -> Result<Self> {
+        let atm = Atmosphere::at_altitude(altitude)?;
+        let mach = non_negative("Mach number [-]", mach)?;
+        Ok(Self {
+            mach: Some(mach),
+            ..Self::from_atmosphere_velocity(&atm, mach * atm.speed_of_sound)?
+        })
+    }
+
+    /// ISA-1976 state at geometric `altitude` \[m\] with true airspeed `velocity` [m/s].
+    ///
+    /// # Errors
+    /// Altitude outside the ISA range, negative or non-finite velocity.
+    pub fn from_altitude_velocity(altitude: f64, velocity: f64) -> Result<Self> {
+        Self::from_atmosphere_velocity(&Atmosphere::at_altitude(altitude)?, velocity)
+    }
+
+    /// ISA-1976 state at geometric `altitude` \[m\] and the velocity U = √(2q/ρ) that gives the
+    /// dynamic pressure `dynamic_pressure` \[Pa\].
+    ///
+    /// # Errors
+    /// Altitude outside the ISA range, negative or non-finite dynamic pressure.
+    pub fn from_altitude_dynamic_pressure(altitude: f64, dynamic_pressure: f64) -> Result<Self> {
+        let atm = Atmosphere::at_altitude(altitude)?;
+        let q = non_negative("dynamic pressure [Pa]", dynamic_pressure)?;
+        Self::from_atmosphere_velocity(&atm, (2.0 * q / atm.density).sqrt())
+    }
+
+    /// Density `density` [kg/m³] (> 0) and U = √(2q/ρ) for the dynamic pressure q \[Pa\].
+    ///
+    /// # Errors
+    /// A density that is not finite and > 0, a negative or non-finite dynamic pressure.
+    pub fn from_density_dynamic_pressure(density: f64, dynamic_pressure: f64) -> Result<Self> {
+        if !(density.is_finite() && density > 0.0) {
+            return Err(CoreError::OutOfRange {
+                what: "density [kg/m³] (with a dynamic pressure)".into(),
+                value: density,
+                range: "finite and > 0".into(),
+            });
+        }
+        let q = non_negative("dynamic pressure [Pa]", dynamic_pressure)?;
+        Self::new(density, (2.0 * q / density).sqrt())
+    }
+
+    /// The same condition with the aerodynamics taken at Mach `mach` [-] (a fixed-Mach,
+    /// non-matched analysis; [`FlightCondition::is_matched`] then compares it with U/a).
+    pub fn with_mach(self, mach: f64) -> Self {
+        Self {
+            mach: Some(mach),
+            ..self
+        }
+    }
+
+    /// Dynamic pressure q = ρU²/2 \[Pa\].
+    pub fn dynamic_pressure(&self) -> f64 {
+        0.5 * self.density * self.velocity * self.velocity
+    }
+
+    /// Flight Mach number U/a [-], when the speed of sound is known.
+    pub fn flight_mach(&self) -> Option<f64> {
+        self.speed_of_sound.map(|a| self.velocity / a)
+    }
+
+    /// Whether the Mach number of the aerodynamics equals U/a within `tolerance` (false when
+    /// either is unknown).
+    pub fn is_matched(&self, tolerance: f64) -> bool {
+        matches!((self.mach, self.flight_mach()), (Some(m), Some(f)) if (m - f).abs() <= tolerance)
+    }
+}
+
+/// A `[flight]` section: altitude and exactly one of Mach number, velocity, dynamic pressure
+/// (the model file deserializes into this type).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FlightSpec {
+    /// Geometric altitude \[m\] (ISA-1976 density and speed of sound); default sea level.
+    #[serde(default)]
+    pub altitude: f64,
+    /// Mach number [-] (sets U = M·a).
+    #[serde(default)]
+    pub mach: Option<f64>,
+    /// True airspeed U [m/s].
+    #[serde(default)]
+    pub velocity: Option<f64>,
+    /// Dynamic pressure q \[Pa\] (U = √(2q/ρ)).
+    #[serde(default)]
+    pub dynamic_pressure: Option<f64>,
+}
+
+impl FlightSpec {
+    /// The key of the speed that is given (`"mach"`, `"velocity"`, `"dynamic_pressure"`), or
+    /// `None` unless exactly one is.
+    pub fn speed_key(&self) -> Option<&'static str> {
+        match (self.mach, self.velocity, self.dynamic_pressure) {
+            (Some(_), None, None) => Some("mach"),
+            (None, Some(_), None) => Some("velocity"),
+            (None, None, Some(_)) => Some("dynamic_pressure"),
+            _ => None,
+        }
+    }
+
+    /// The flight condition of the section.
+    ///
+    /// # Errors
+    /// [`CoreError::OutOfRange`] when not exactly one speed is given, for an altitude outside
+    /// the ISA range or a negative or non-finite speed.
+    pub fn condition(&self) -> Result<FlightCondition> {
+        match (self.mach, self.velocity, self.dynamic_pressure) {
+            (Some(m), None, None) => FlightCondition::from_altitude_mach(self.altitude, m),
+            (None, Some(v), None) => FlightCondition::from_altitude_velocity(self.altitude, v),
+            (None, None, Some(q)) => {
+                FlightCondition::from_altitude_dynamic_pressure(self.altitude, q)
+            }
+            _ => Err(CoreError::OutOfRange {
+                what: "[flight] mach, velocity, dynamic_pressure (how many are given)".into(),
+                value: [self.mach, self.velocity, self.dynamic_pressure]
+                    .iter()
+                    .filter(|v| v.is_some())
+                    .count() as f64,
+                range: "exactly one".into(),
+            }),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// ISA-1976 sea level ρ = 1.2250 kg/m³, a = 340.29 m/s (DESIGN.md reference values); the
+    /// constructors agree with each other and q round-trips.
+    #[test]
+    fn constructors_agree() {
+        let a = FlightCondition::from_altitude_velocity(0.0, 253.11).unwrap();
+        assert!((a.density - 1.2250).abs() < 1e-4);
+        assert!((a.mach.unwrap() - 253.11 / 340.294).abs() < 1e-5);
+        let b = FlightCondition::from_altitude_dynamic_pressure(0.0, a.dynamic_pressure()).unwrap();
+        assert!((b.velocity - 253.11).abs() < 1e-10);
+        let c = FlightCondition::from_density_dynamic_pressure(1.0, 5000.0).unwrap();
+        assert!((c.velocity - 100.0).abs() < 1e-12);
+        assert!(c.mach.is_none() && !c.is_matched(1.0));
+        assert!(FlightCondition::new(-1.0, 10.0).is_err());
+        assert!(FlightCondition::new(1.0, f64::NAN).is_err());
+        assert!(FlightCondition::from_density_dynamic_pressure(0.0, 1.0).is_err());
+        assert!(FlightCondition::from_altitude_mach(1e6, 0.5).is_err());
+        assert_eq!(FlightCondition::vacuum().dynamic_pressure(), 0.0);
+        let fixed = a.with_mach(0.75);
+        assert!(!fixed.is_matched(1e-3) && a.is_matched(1e-12));
+    }
+
+    #[test]
+    fn spec_needs_exactly_one_speed() {
+        let none = FlightSpec::default();
+        assert_eq!(none.speed_key(), None);
+        assert!(
+            none.condition()
+                .unwrap_err()
+                .to_string()
+                .contains("exactly one")
+        );
+        let two = FlightSpec {
+            mach: Some(0.5),
+            velocity: Some(100.0),
+            ..FlightSpec::default()
+        };
+        assert!(two.condition().is_err());
+        let q = FlightSpec {
+            dynamic_pressure: Some(1.0e4),
+            ..FlightSpec::default()
+        };
+        assert_eq!(q.speed_key(), Some("dynamic_pressure"));
+        assert!((q.condition().unwrap().dynamic_pressure() - 1.0e4).abs() < 1e-8);
+    }
+}
