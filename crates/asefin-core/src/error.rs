@@ -37,6 +37,17 @@ pub enum CoreError {
         /// The decomposition.
         what: String,
     },
+    /// An eigenvalue that must be positive is not (e.g. a Ritz value ω² ≤ 0 of K φ = ω² M φ:
+    /// the structure is a mechanism).
+    #[error("{what}: eigenvalue {index} is {eigenvalue:.6e} (expected > 0)")]
+    NonPositiveEigenvalue {
+        /// The eigenproblem.
+        what: String,
+        /// 1-based index of the eigenvalue, ascending.
+        index: usize,
+        /// The eigenvalue found.
+        eigenvalue: f64,
+    },
     /// An input contains NaN or infinity.
     #[error("{what} contains a non-finite value")]
     NonFinite {

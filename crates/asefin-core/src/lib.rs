@@ -7,7 +7,8 @@
 //! What it owns:
 //! - [`linalg`]: dense real and complex linear algebra on [faer] — LU solve ([`linalg::Lu`],
 //!   [`linalg::ComplexLu`]), Cholesky, the symmetric generalized eigenproblem
-//!   K φ = ω² M φ (eq 2 of the paper with F = 0), general real eigenvalues, least squares,
+//!   K φ = ω² M φ (eq 2 of the paper with F = 0; all modes, or the lowest ones by subspace
+//!   iteration, [`linalg::eigen`]), general real eigenvalues, least squares,
 //!   the matrix exponential, Hessenberg reduction and shifted Hessenberg solves (the
 //!   frequency-response kernel of the LTI algebra).
 //! - [`geometry`]: small fixed-size geometry on nalgebra and the two conversions between
@@ -15,6 +16,8 @@
 //! - [`atmosphere`]: the ISA-1976 standard atmosphere (0–84.852 km geopotential).
 //! - [`state_space`]: the LTI [`StateSpace`] type with named signals (its algebra lives in
 //!   `asefin-statespace`).
+//! - [`check`]: the one implementation of the scalar range checks (finite, > 0, ≥ 0) that
+//!   every crate's input validation uses.
 //! - [`optimize`]: the Nelder–Mead simplex minimizer (lag-root optimization, calibration).
 //! - [`units`]: degree/radian conversions used at the input/output edges.
 //! - [`CoreError`]: the error type of these operations.
@@ -35,11 +38,11 @@
 #![cfg_attr(test, allow(clippy::unwrap_used))]
 
 pub mod atmosphere;
+pub mod check;
 mod error;
 pub mod geometry;
 pub mod linalg;
 pub mod optimize;
-mod small_eigenvalues;
 pub mod state_space;
 pub mod units;
 

@@ -1,6 +1,6 @@
 //! The error type of asefin-modal.
 
-use asefin_core::CoreError;
+use asefin_core::{CoreError, check};
 use thiserror::Error;
 
 /// Errors of mesh generation, finite-element assembly, modal reduction and modal import.
@@ -86,28 +86,39 @@ pub enum ModalError {
 /// Result type of asefin-modal.
 pub type Result<T, E = ModalError> = std::result::Result<T, E>;
 
-/// `Ok(())` when `value` is finite and > 0, else [`ModalError::InvalidParameter`] naming `field`.
-pub(crate) fn positive(field: &str, value: f64, unit: &str) -> Result<()> {
-    if value.is_finite() && value > 0.0 {
-        Ok(())
-    } else {
-        Err(ModalError::InvalidParameter {
-            field: field.into(),
+/// Maps a failed [`asefin_core::check`] onto [`ModalError::InvalidParameter`]: the field is
+/// the check's `what`, the expectation its range text followed by `[unit]`.
+fn invalid_parameter(e: CoreError, unit: &str) -> ModalError {
+    match e {
+        CoreError::OutOfRange { what, value, range } => ModalError::InvalidParameter {
+            field: what,
             value,
-            expected: format!("a finite value > 0 [{unit}]"),
-        })
+            expected: format!("{range} [{unit}]"),
+        },
+        other => ModalError::Core(other),
     }
 }
 
-/// `Ok(())` when `value` is finite and ≥ 0, else [`ModalError::InvalidParameter`].
+/// `Ok(())` when `value` is finite and > 0 ([`check::positive`]), else
+/// [`ModalError::InvalidParameter`] naming `field`.
+pub(crate) fn positive(field: &str, value: f64, unit: &str) -> Result<()> {
+    check::positive(field, value)
+        .map(drop)
+        .map_err(|e| invalid_parameter(e, unit))
+}
+
+/// `Ok(())` when `value` is finite and ≥ 0 ([`check::non_negative`]), else
+/// [`ModalError::InvalidParameter`] naming `field`.
 pub(crate) fn non_negative(field: &str, value: f64, unit: &str) -> Result<()> {
-    if value.is_finite() && value >= 0.0 {
-        Ok(())
-    } else {
-        Err(ModalError::InvalidParameter {
-            field: field.into(),
-            value,
-            expected: format!("a finite value >= 0 [{unit}]"),
-        })
-    }
+    check::non_negative(field, value)
+        .map(drop)
+        .map_err(|e| invalid_parameter(e, unit))
+}
+
+/// `Ok(())` when `value` is finite ([`check::finite`]), else
+/// [`ModalError::InvalidParameter`] naming `field`.
+pub(crate) fn finite(field: &str, value: f64, unit: &str) -> Result<()> {
+    check::finite(field, value)
+        .map(drop)
+        .map_err(|e| invalid_parameter(e, unit))
 }

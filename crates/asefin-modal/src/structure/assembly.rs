@@ -1,0 +1,327 @@
+//! Assembly of the fin structure: the independent DOFs left by the root attachment (the
+//! rigid ties of [`super`]'s module docs), the MITC4 element matrices summed into dense K
+//! and M, point masses and the shaft springs and inertia; the hinge mode φ_c and the grid
+//! displacements of eq 12.
+
+use super::{DofTerms, FinStructure, PointMass, RootAttachment, Shaft, ShaftDofs};
+use crate::error::{ModalError, Result, finite, non_negative};
+use crate::material::{Material, Thickness};
+use crate::mesh::{Mesh, MeshSpec, Planform};
+use crate::plate::{centre_jacobian, mitc4_mass, mitc4_stiffness};
+use asefin_core::{Mat, MatRef};
+
+impl FinStructure {
+    /// Meshes the trapezoid and assembles K and M.
+    ///
+    /// `hinge_x` is the hinge axis x measured from the root leading edge \[m\]; `shaft = None`
+    /// clamps the root edge to the transmission output.
+    ///
+    /// # Errors
+    /// [`ModalError`] naming the offending key for a bad dimension, material, thickness, mesh
+    /// size, shaft or point mass.
+    pub fn new(
+        planform: Planform,
+        material: Material,
+        thickness: Thickness,
+        mesh: MeshSpec,
+        shaft: Option<Shaft>,
+        point_masses: &[PointMass],
+        hinge_x: f64,
+    ) -> Result<Self> {
+        let mesh = Mesh::trapezoid(&planform, mesh)?;
+        Self::from_mesh(mesh, material, &thickness, shaft, point_masses, hinge_x)
+    }
+
+    /// Assembles K and M on an existing mesh; `hinge_axis_x` is the absolute x of the hinge
+    /// axis in the mesh coordinates \[m\]. The root is the mesh's root edge.
+    ///
+    /// # Errors
+    /// As [`FinStructure::new`]; also an inverted or degenerate element.
+    pub fn from_mesh(
+        mesh: Mesh,
+        material: Material,
+        thickness: &Thickness,
+        shaft: Option<Shaft>,
+        point_masses: &[PointMass],
+        hinge_axis_x: f64,
+    ) -> Result<Self> {
+        let plate = material.plate_material()?;
+        thickness.validate(mesh.element_count())?;
+        finite("fin.hinge_x", hinge_axis_x, "m")?;
+        if let Some(s) = &shaft {
+            s.validate()?;
+        }
+        let ngrid = mesh.grid_count();
+        for (k, pm) in point_masses.iter().enumerate() {
+            if pm.grid == 0 || pm.grid > ngrid {
+                return Err(ModalError::UnknownGrid {
+                    field: format!("point_masses[{k}].grid"),
+                    grid: pm.grid,
+                    max_grid: ngrid,
+                });
+            }
+            non_negative(&format!("point_masses[{k}].mass"), pm.mass, "kg")?;
+            non_negative(&format!("point_masses[{k}].ixx"), pm.ixx, "kg.m2")?;
+            non_negative(&format!("point_masses[{k}].iyy"), pm.iyy, "kg.m2")?;
+        }
+        let xy_of = |e: usize| mesh.elements()[e].map(|n| [mesh.grids()[n][0], mesh.grids()[n][1]]);
+        for e in 0..mesh.element_count() {
+            let det = centre_jacobian(&xy_of(e));
+            if det.is_nan() || det <= 0.0 {
+                return Err(ModalError::InvalidParameter {
+                    field: format!("mesh element {}", e + 1),
+                    value: det,
+                    expected: "a counter-clockwise, non-degenerate quadrilateral (Jacobian > 0)"
+                        .into(),
+                });
+            }
+        }
+
+        // Which root grids are tied, and the DOF map.
+        let tied: Vec<bool> = {
+            let mut tied = vec![false; ngrid];
+            match shaft.map(|s| s.attachment) {
+                None | Some(RootAttachment::WholeRootChord) => {
+                    for &g in mesh.root_grids() {
+                        tied[g] = true;
+                    }
+                }
+                Some(RootAttachment::AroundHinge { length }) => {
+                    let tol = 1e-9 * (1.0 + length);
+                    for &g in mesh.root_grids() {
+                        tied[g] = (mesh.grids()[g][0] - hinge_axis_x).abs() <= 0.5 * length + tol;
+                    }
+                    if !tied.iter().any(|&t| t) {
+                        let nearest = mesh
+                            .root_grids()
+                            .iter()
+                            .map(|&g| (mesh.grids()[g][0] - hinge_axis_x).abs())
+                            .fold(f64::INFINITY, f64::min);
+                        return Err(ModalError::InvalidParameter {
+                            field: "shaft.attachment_length".into(),
+                            value: length,
+                            expected: format!(
+                                "a length that reaches at least one root grid (nearest at |x - x_h| = {nearest:.6} m)"
+                            ),
+                        });
+                    }
+                }
+            }
+            tied
+        };
+        let mut dof_map = vec![DofTerms::default(); 3 * ngrid];
+        let mut next = 0;
+        for g in 0..ngrid {
+            if !tied[g] {
+                for k in 0..3 {
+                    dof_map[3 * g + k] = DofTerms::one(next, 1.0);
+                    next += 1;
+                }
+            }
+        }
+        let shaft_dofs = shaft.map(|s| {
+            let mut take = || {
+                next += 1;
+                next - 1
+            };
+            let w = s.translational_stiffness.map(|_| take());
+            let theta_x = s.bending_stiffness.map(|_| take());
+            let theta_y = take();
+            ShaftDofs {
+                w,
+                theta_x,
+                theta_y,
+            }
+        });
+        let base = next;
+        let ndof = base + 1;
+        for g in 0..ngrid {
+            if tied[g] {
+                let arm = mesh.grids()[g][0] - hinge_axis_x;
+                match &shaft_dofs {
+                    None => {
+                        dof_map[3 * g] = DofTerms::one(base, -arm);
+                        dof_map[3 * g + 2] = DofTerms::one(base, 1.0);
+                    }
+                    Some(s) => {
+                        let mut w = DofTerms::default();
+                        if let Some(ws) = s.w {
+                            w.push(ws, 1.0);
+                        }
+                        w.push(s.theta_y, -arm);
+                        dof_map[3 * g] = w;
+                        if let Some(tx) = s.theta_x {
+                            dof_map[3 * g + 1] = DofTerms::one(tx, 1.0);
+                        }
+                        dof_map[3 * g + 2] = DofTerms::one(s.theta_y, 1.0);
+                    }
+                }
+            }
+        }
+
+        // Assembly.
+        let mut stiffness = Mat::<f64>::zeros(ndof, ndof);
+        let mut mass = Mat::<f64>::zeros(ndof, ndof);
+        let mut total_mass = 0.0;
+        for (e, nodes) in mesh.elements().iter().enumerate() {
+            let xy = xy_of(e);
+            let t = thickness.of_element(e);
+            let ke = mitc4_stiffness(&xy, t, &plate);
+            let me = mitc4_mass(&xy, t, plate.density);
+            total_mass += plate.density * t * mesh.element_area(e);
+            for a in 0..12 {
+                let ta = dof_map[3 * nodes[a / 3] + a % 3];
+                for b in 0..12 {
+                    let tb = dof_map[3 * nodes[b / 3] + b % 3];
+                    for p in 0..ta.len {
+                        for r in 0..tb.len {
+                            let c = ta.coeff[p] * tb.coeff[r];
+                            stiffness[(ta.index[p], tb.index[r])] += c * ke[(a, b)];
+                            mass[(ta.index[p], tb.index[r])] += c * me[(a, b)];
+                        }
+                    }
+                }
+            }
+        }
+        for pm in point_masses {
+            let g = pm.grid - 1;
+            for (k, value) in [(0, pm.mass), (1, pm.ixx), (2, pm.iyy)] {
+                let t = dof_map[3 * g + k];
+                for p in 0..t.len {
+                    for r in 0..t.len {
+                        mass[(t.index[p], t.index[r])] += t.coeff[p] * t.coeff[r] * value;
+                    }
+                }
+            }
+            total_mass += pm.mass;
+        }
+        if let (Some(s), Some(d)) = (&shaft, &shaft_dofs) {
+            let (ty, kt) = (d.theta_y, s.torsional_stiffness);
+            stiffness[(ty, ty)] += kt;
+            stiffness[(base, base)] += kt;
+            stiffness[(ty, base)] -= kt;
+            stiffness[(base, ty)] -= kt;
+            if let (Some(i), Some(k)) = (d.theta_x, s.bending_stiffness) {
+                stiffness[(i, i)] += k;
+            }
+            if let (Some(i), Some(k)) = (d.w, s.translational_stiffness) {
+                stiffness[(i, i)] += k;
+            }
+            let j = s.inertia;
+            mass[(ty, ty)] += j / 3.0;
+            mass[(base, base)] += j / 3.0;
+            mass[(ty, base)] += j / 6.0;
+            mass[(base, ty)] += j / 6.0;
+        }
+        Ok(Self {
+            mesh,
+            hinge_axis_x,
+            dof_map,
+            tied,
+            shaft: shaft_dofs,
+            stiffness,
+            mass,
+            total_mass,
+        })
+    }
+
+    /// The mesh.
+    pub fn mesh(&self) -> &Mesh {
+        &self.mesh
+    }
+
+    /// Hinge axis x in mesh coordinates \[m\].
+    pub fn hinge_axis_x(&self) -> f64 {
+        self.hinge_axis_x
+    }
+
+    /// Number of independent DOFs, the transmission output θ_b included (it is the last).
+    pub fn dof_count(&self) -> usize {
+        self.stiffness.nrows()
+    }
+
+    /// Index of the transmission-output rotation θ_b (the last DOF).
+    pub fn base_dof(&self) -> usize {
+        self.dof_count() - 1
+    }
+
+    /// Global stiffness matrix K over the independent DOFs (θ_b last) \[SI\].
+    pub fn stiffness_matrix(&self) -> MatRef<'_, f64> {
+        self.stiffness.as_ref()
+    }
+
+    /// Global consistent mass matrix M over the independent DOFs (θ_b last) \[SI\].
+    pub fn mass_matrix(&self) -> MatRef<'_, f64> {
+        self.mass.as_ref()
+    }
+
+    /// Structural mass: plate ρ t A plus point masses (the shaft is given by its inertia
+    /// only) \[kg\].
+    pub fn total_mass(&self) -> f64 {
+        self.total_mass
+    }
+
+    /// The rigid hinge mode φ_c over the independent DOFs (θ_b = 1).
+    pub fn hinge_mode(&self) -> Vec<f64> {
+        let mut q = vec![0.0; self.dof_count()];
+        for g in (0..self.mesh.grid_count()).filter(|&g| !self.tied[g]) {
+            let arm = self.mesh.grids()[g][0] - self.hinge_axis_x;
+            q[self.dof_map[3 * g].index[0]] = -arm;
+            q[self.dof_map[3 * g + 2].index[0]] = 1.0;
+        }
+        if let Some(s) = &self.shaft {
+            q[s.theta_y] = 1.0;
+        }
+        let base = self.base_dof();
+        q[base] = 1.0;
+        q
+    }
+
+    /// (w, θx, θy) at every grid [m, rad, rad] for the independent-DOF vector `q`.
+    pub fn grid_displacements(&self, q: &[f64]) -> Vec<[f64; 3]> {
+        (0..self.mesh.grid_count())
+            .map(|g| [0, 1, 2].map(|k| self.dof_map[3 * g + k].eval(q)))
+            .collect()
+    }
+
+    /// Shaft-top rotation θy_s of `q` (the fin-root rotation; θ_b without a shaft) \[rad\].
+    pub fn root_rotation(&self, q: &[f64]) -> f64 {
+        match &self.shaft {
+            Some(s) => q[s.theta_y],
+            None => q[self.base_dof()],
+        }
+    }
+}
+
+/// Stiffness and mass of the plate mesh with no constraint at all (3 DOFs (w, θx, θy) per
+/// grid in grid order): the free-free plate, singular with the three rigid motions
+/// w = a + b x + c y in its null space.
+///
+/// # Errors
+/// Material or thickness errors as in [`FinStructure::new`].
+pub fn assemble_unconstrained(
+    mesh: &Mesh,
+    material: &Material,
+    thickness: &Thickness,
+) -> Result<(Mat<f64>, Mat<f64>)> {
+    let plate = material.plate_material()?;
+    thickness.validate(mesh.element_count())?;
+    let n = 3 * mesh.grid_count();
+    let mut k = Mat::<f64>::zeros(n, n);
+    let mut m = Mat::<f64>::zeros(n, n);
+    for (e, nodes) in mesh.elements().iter().enumerate() {
+        let xy = nodes.map(|g| [mesh.grids()[g][0], mesh.grids()[g][1]]);
+        let t = thickness.of_element(e);
+        let ke = mitc4_stiffness(&xy, t, &plate);
+        let me = mitc4_mass(&xy, t, plate.density);
+        for a in 0..12 {
+            let ia = 3 * nodes[a / 3] + a % 3;
+            for b in 0..12 {
+                let ib = 3 * nodes[b / 3] + b % 3;
+                k[(ia, ib)] += ke[(a, b)];
+                m[(ia, ib)] += me[(a, b)];
+            }
+        }
+    }
+    Ok((k, m))
+}

@@ -1,0 +1,77 @@
+//! The hinge shaft between the fin root and the transmission output, how the root is tied to
+//! it, and the concentrated masses at grid points (the shaft springs and inertia of the
+//! root attachment described in [`super`]).
+
+use crate::error::{Result, non_negative, positive};
+use serde::{Deserialize, Serialize};
+
+/// A concentrated mass at a grid point (also the `[[point_masses]]` entries of asefin's model
+/// file).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PointMass {
+    /// Grid id (1-based, see [`crate::mesh`] for the numbering).
+    pub grid: usize,
+    /// Mass \[kg\].
+    pub mass: f64,
+    /// Rotary inertia about the axis through the grid parallel to x [kg·m²].
+    #[serde(default)]
+    pub ixx: f64,
+    /// Rotary inertia about the axis through the grid parallel to y [kg·m²].
+    #[serde(default)]
+    pub iyy: f64,
+}
+
+/// Which root grids are rigidly tied to the shaft top.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RootAttachment {
+    /// Every root-edge grid.
+    WholeRootChord,
+    /// Root grids with |x − x_h| ≤ length/2 (a fitting of chordwise `length` \[m\] centred on
+    /// the hinge axis).
+    AroundHinge {
+        /// Chordwise length of the attachment \[m\].
+        length: f64,
+    },
+}
+
+/// The hinge shaft between the fin root and the transmission output.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Shaft {
+    /// Torsional stiffness K_θ about the hinge axis [N·m/rad].
+    pub torsional_stiffness: f64,
+    /// Bending stiffness K_φ for rotation about x at the shaft top [N·m/rad]; `None` = rigid.
+    pub bending_stiffness: Option<f64>,
+    /// Translational stiffness K_z in z at the shaft top [N/m]; `None` = rigid.
+    pub translational_stiffness: Option<f64>,
+    /// Mass moment of inertia J_s of the shaft about its axis [kg·m²].
+    pub inertia: f64,
+    /// How the fin root is tied to the shaft top.
+    pub attachment: RootAttachment,
+}
+
+impl Shaft {
+    /// Checks stiffnesses > 0, inertia ≥ 0, attachment length > 0.
+    ///
+    /// # Errors
+    /// [`ModalError::InvalidParameter`] naming the `shaft.*` key.
+    pub fn validate(&self) -> Result<()> {
+        positive(
+            "shaft.torsional_stiffness",
+            self.torsional_stiffness,
+            "N.m/rad",
+        )?;
+        if let Some(k) = self.bending_stiffness {
+            positive("shaft.bending_stiffness", k, "N.m/rad")?;
+        }
+        if let Some(k) = self.translational_stiffness {
+            positive("shaft.translational_stiffness", k, "N/m")?;
+        }
+        non_negative("shaft.inertia", self.inertia, "kg.m2")?;
+        if let RootAttachment::AroundHinge { length } = self.attachment {
+            positive("shaft.attachment_length", length, "m")?;
+        }
+        Ok(())
+    }
+}
