@@ -6,9 +6,12 @@
 //!   `fixtures/reference-fin.toml`, runs every analysis of the paper and prints the claims
 //!   table (exit code 1 when a claim fails);
 //! - `cargo xtask calibrate` searches the free structural parameters of the reference fin
-//!   so that its flutter point matches the paper's Table 2 (see docs/validation.md).
+//!   so that its flutter point matches the paper's Table 2 (see docs/validation.md);
+//! - `cargo xtask tidy` checks the workspace's shape (no ignored test, no file past 800
+//!   lines, dependencies pointing down, documented public items; also a test).
 
 mod calibrate;
+mod tidy;
 mod validate;
 
 use std::path::PathBuf;
@@ -31,7 +34,8 @@ fn main() -> ExitCode {
         Some("calibrate") => calibrate::run(&args[1..]),
         Some("validate") => validate::run(&args[1..]),
         Some("fixtures") => fixtures(),
-        _ => Err("usage: cargo xtask <fixtures | validate [--out DIR] [--model FILE] | calibrate [--base FILE] [--mode LABEL] [--speed U] [--frequency-hz F] [--grid] [--min-bending-stiffness K] [PARAMETER ...]>".to_string()),
+        Some("tidy") => tidy::run(),
+        _ => Err("usage: cargo xtask <fixtures | tidy | validate [--out DIR] [--model FILE] | calibrate [--base FILE] [--mode LABEL] [--speed U] [--frequency-hz F] [--grid] [--min-bending-stiffness K] [PARAMETER ...]>".to_string()),
     };
     match result {
         Ok(code) => code,

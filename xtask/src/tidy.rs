@@ -1,0 +1,385 @@
+//! `cargo xtask tidy` and the `tidy` tests: checks of the workspace's shape that no compiler
+//! makes (after rust-analyzer's tidy test). Each check reads the sources as text:
+//!
+//! - no ignored test: no `#[ignore` attribute in any Rust file;
+//! - no file past [`MAX_LINES`] lines (split a file by concept before it gets there);
+//! - dependencies point one way: every `asefin-*` crate depends (under `[dependencies]`) only
+//!   on crates of a strictly lower layer of [`LAYERS`] (DESIGN.md, "Dependencies point one way");
+//! - every public item of a library crate's `src/` has a doc comment (`///` above it, or `//!`
+//!   at the top of the module file a `pub mod` declares).
+//!
+//! `cargo test -p xtask` runs them on the tree, and on planted violations to show that each
+//! can fail.
+
+use std::path::{Path, PathBuf};
+
+/// The longest a Rust source file may be [lines].
+pub const MAX_LINES: usize = 800;
+
+/// Known violations still to be mended (a ratchet: each entry must still be a violation, so
+/// the list can only shrink). Paths relative to the workspace root.
+pub const KNOWN_VIOLATIONS: &[(&str, &str)] = &[
+    ("crates/asefin/src/model.rs", "lines"),
+    ("crates/asefin-aero/src/dlm/kernel.rs", "lines"),
+    ("crates/asefin-sim/src/power_limited.rs", "lines"),
+    (
+        "crates/asefin-sim/Cargo.toml",
+        "depends on `asefin-actuator`",
+    ),
+];
+
+/// The crate layers, lowest first: a crate may depend only on crates of a lower layer.
+pub const LAYERS: &[&[&str]] = &[
+    &["asefin-core", "asefin-testing"],
+    &["asefin-modal", "asefin-aero", "asefin-rfa"],
+    &["asefin-statespace"],
+    &["asefin-sim"],
+    &["asefin-actuator", "asefin-analysis"],
+    &["asefin-nastran"],
+    &["asefin"],
+    &["xtask"],
+];
+
+/// One finding: the file (and line, 1-based, 0 for the whole file) and what is wrong.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Finding {
+    /// The file.
+    pub path: PathBuf,
+    /// 1-based line, 0 when the finding is about the whole file.
+    pub line: usize,
+    /// What is wrong.
+    pub message: String,
+}
+
+impl std::fmt::Display for Finding {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}:{}: {}", self.path.display(), self.line, self.message)
+    }
+}
+
+/// Every `.rs` file below `dir` (skipping `target` and hidden folders), sorted.
+fn rust_files(dir: &Path) -> Vec<PathBuf> {
+    let mut out = Vec::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        let Ok(entries) = std::fs::read_dir(&d) else {
+            continue;
+        };
+        for entry in entries.flatten() {
+            let path = entry.path();
+            let name = entry.file_name().to_string_lossy().to_string();
+            if path.is_dir() {
+                if name != "target" && !name.starts_with('.') {
+                    stack.push(path);
+                }
+            } else if name.ends_with(".rs") {
+                out.push(path);
+            }
+        }
+    }
+    out.sort();
+    out
+}
+
+/// `#[ignore` anywhere, and files longer than [`MAX_LINES`], below `root`.
+pub fn check_sources(root: &Path) -> Vec<Finding> {
+    let ignore = ["#[", "ignore"].concat();
+    let mut findings = Vec::new();
+    for path in rust_files(root) {
+        let Ok(text) = std::fs::read_to_string(&path) else {
+            continue;
+        };
+        for (i, line) in text.lines().enumerate() {
+            if line.trim_start().starts_with(&ignore) {
+                findings.push(Finding {
+                    path: path.clone(),
+                    line: i + 1,
+                    message: "ignored test: a test runs or is deleted".into(),
+                });
+            }
+        }
+        let lines = text.lines().count();
+        if lines > MAX_LINES {
+            findings.push(Finding {
+                path,
+                line: 0,
+                message: format!("{lines} lines, more than {MAX_LINES}: split it by concept"),
+            });
+        }
+    }
+    findings
+}
+
+fn layer_of(name: &str) -> Option<usize> {
+    LAYERS.iter().position(|layer| layer.contains(&name))
+}
+
+/// The `asefin-*` names under `[dependencies]` of a Cargo.toml text.
+fn normal_dependencies(manifest: &str) -> Vec<(usize, String)> {
+    let mut section = String::new();
+    let mut out = Vec::new();
+    for (i, line) in manifest.lines().enumerate() {
+        let t = line.trim();
+        if t.starts_with('[') {
+            section = t.to_string();
+            continue;
+        }
+        if section == "[dependencies]" {
+            let name = t.split(['.', '=', ' ']).next().unwrap_or("");
+            if name.starts_with("asefin") {
+                out.push((i + 1, name.to_string()));
+            }
+        }
+    }
+    out
+}
+
+/// Upward or unknown dependencies of the crates `root/crates/*` and `root/xtask`.
+pub fn check_layers(root: &Path) -> Vec<Finding> {
+    let mut manifests: Vec<PathBuf> = std::fs::read_dir(root.join("crates"))
+        .map(|entries| {
+            entries
+                .flatten()
+                .map(|e| e.path().join("Cargo.toml"))
+                .filter(|p| p.exists())
+                .collect()
+        })
+        .unwrap_or_default();
+    manifests.push(root.join("xtask").join("Cargo.toml"));
+    manifests.sort();
+    let mut findings = Vec::new();
+    for path in manifests {
+        let Ok(text) = std::fs::read_to_string(&path) else {
+            continue;
+        };
+        let name = text
+            .lines()
+            .find_map(|l| l.trim().strip_prefix("name = "))
+            .map(|n| n.trim_matches('"').to_string())
+            .unwrap_or_default();
+        let Some(own) = layer_of(&name) else {
+            findings.push(Finding {
+                path: path.clone(),
+                line: 0,
+                message: format!("crate `{name}` is in no layer of xtask/src/tidy.rs LAYERS"),
+            });
+            continue;
+        };
+        for (line, dep) in normal_dependencies(&text) {
+            match layer_of(&dep) {
+                Some(l) if l < own => {}
+                Some(_) => findings.push(Finding {
+                    path: path.clone(),
+                    line,
+                    message: format!(
+                        "`{name}` depends on `{dep}`, which is not below it (LAYERS in xtask/src/tidy.rs)"
+                    ),
+                }),
+                None => findings.push(Finding {
+                    path: path.clone(),
+                    line,
+                    message: format!("dependency `{dep}` is in no layer"),
+                }),
+            }
+        }
+    }
+    findings
+}
+
+/// Whether `line` declares a public item (not `pub(crate)`, not a re-export).
+fn declares_public_item(line: &str) -> bool {
+    let t = line.trim_start();
+    let Some(rest) = t.strip_prefix("pub ") else {
+        return false;
+    };
+    let rest = rest
+        .trim_start_matches("unsafe ")
+        .trim_start_matches("async ");
+    [
+        "fn ", "struct ", "enum ", "trait ", "type ", "const ", "static ", "mod ",
+    ]
+    .iter()
+    .any(|k| rest.starts_with(k))
+}
+
+/// Public items without a doc comment in the library sources `root/crates/*/src`.
+pub fn check_docs(root: &Path) -> Vec<Finding> {
+    let mut findings = Vec::new();
+    for path in rust_files(&root.join("crates")) {
+        if !path.components().any(|c| c.as_os_str() == "src") {
+            continue;
+        }
+        let Ok(text) = std::fs::read_to_string(&path) else {
+            continue;
+        };
+        let lines: Vec<&str> = text.lines().collect();
+        for (i, line) in lines.iter().enumerate() {
+            if !declares_public_item(line) {
+                continue;
+            }
+            let mut j = i;
+            let mut documented = false;
+            while j > 0 {
+                j -= 1;
+                let prev = lines[j].trim_start();
+                if prev.starts_with("#[") || prev.starts_with(")]") || prev.ends_with(")]") {
+                    continue;
+                }
+                documented = prev.starts_with("///") || prev.starts_with("#[doc");
+                break;
+            }
+            if !documented && line.trim_start().starts_with("pub mod ") && line.ends_with(';') {
+                documented = module_file_has_docs(&path, line);
+            }
+            if !documented {
+                findings.push(Finding {
+                    path: path.clone(),
+                    line: i + 1,
+                    message: format!("public item without a doc comment: `{}`", line.trim()),
+                });
+            }
+        }
+    }
+    findings
+}
+
+/// Whether the file of `pub mod name;` (declared in `declaring`) opens with `//!`.
+fn module_file_has_docs(declaring: &Path, line: &str) -> bool {
+    let name = line
+        .trim()
+        .trim_start_matches("pub mod ")
+        .trim_end_matches(';')
+        .trim();
+    let dir = declaring.parent().unwrap_or(Path::new("."));
+    let stem = declaring.file_stem().and_then(|s| s.to_str()).unwrap_or("");
+    let base = if matches!(stem, "lib" | "main" | "mod") {
+        dir.to_path_buf()
+    } else {
+        dir.join(stem)
+    };
+    [
+        base.join(format!("{name}.rs")),
+        base.join(name).join("mod.rs"),
+    ]
+    .iter()
+    .filter_map(|p| std::fs::read_to_string(p).ok())
+    .any(|t| t.trim_start().starts_with("//!"))
+}
+
+/// Every check on the workspace at `root`, with the [`KNOWN_VIOLATIONS`] left out, and a
+/// finding for every known violation that is mended but still listed.
+pub fn check(root: &Path) -> Vec<Finding> {
+    let mut findings = check_sources(&root.join("crates"));
+    findings.extend(check_sources(&root.join("xtask")));
+    findings.extend(check_layers(root));
+    findings.extend(check_docs(root));
+    let known = |f: &Finding, (path, what): &(&str, &str)| {
+        f.path.ends_with(path) && f.message.contains(what)
+    };
+    let mut out: Vec<Finding> = findings
+        .iter()
+        .filter(|f| !KNOWN_VIOLATIONS.iter().any(|k| known(f, k)))
+        .cloned()
+        .collect();
+    for k in KNOWN_VIOLATIONS {
+        if !findings.iter().any(|f| known(f, k)) {
+            out.push(Finding {
+                path: root.join(k.0),
+                line: 0,
+                message: format!(
+                    "mended (`{}`): remove it from KNOWN_VIOLATIONS in xtask/src/tidy.rs",
+                    k.1
+                ),
+            });
+        }
+    }
+    out
+}
+
+/// `cargo xtask tidy`: prints the findings; failure when there are any.
+pub fn run() -> Result<std::process::ExitCode, String> {
+    let findings = check(&crate::project_root());
+    for f in &findings {
+        println!("{f}");
+    }
+    if findings.is_empty() {
+        println!("tidy: no findings");
+        Ok(std::process::ExitCode::SUCCESS)
+    } else {
+        Err(format!("tidy: {} findings", findings.len()))
+    }
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+
+    fn scratch(name: &str) -> PathBuf {
+        let d = std::env::temp_dir().join(format!("asefin-tidy-{name}-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&d);
+        std::fs::create_dir_all(d.join("crates/asefin-core/src")).unwrap();
+        std::fs::create_dir_all(d.join("xtask")).unwrap();
+        std::fs::write(
+            d.join("xtask/Cargo.toml"),
+            "[package]\nname = \"xtask\"\n[dependencies]\nasefin.workspace = true\n",
+        )
+        .unwrap();
+        d
+    }
+
+    /// The workspace itself is tidy.
+    #[test]
+    fn workspace_is_tidy() {
+        let findings = check(&crate::project_root());
+        let text: Vec<String> = findings.iter().map(ToString::to_string).collect();
+        assert!(findings.is_empty(), "tidy findings:\n{}", text.join("\n"));
+    }
+
+    /// A planted ignored test and a planted 801-line file are found.
+    #[test]
+    fn planted_ignore_and_long_file_are_found() {
+        let d = scratch("sources");
+        let attribute = ["#[", "ignore]"].concat();
+        std::fs::write(
+            d.join("crates/asefin-core/src/a.rs"),
+            format!("{attribute}\n#[test]\nfn t() {{}}\n"),
+        )
+        .unwrap();
+        std::fs::write(d.join("crates/asefin-core/src/b.rs"), "//\n".repeat(801)).unwrap();
+        let findings = check_sources(&d.join("crates"));
+        assert_eq!(findings.len(), 2, "{findings:?}");
+        assert!(findings[0].message.contains("ignored"));
+        assert!(findings[1].message.contains("801 lines"));
+    }
+
+    /// A planted upward dependency (core on the facade) is found.
+    #[test]
+    fn planted_upward_dependency_is_found() {
+        let d = scratch("layers");
+        std::fs::write(
+            d.join("crates/asefin-core/Cargo.toml"),
+            "[package]\nname = \"asefin-core\"\n[dependencies]\nasefin.workspace = true\n[dev-dependencies]\nasefin-modal.workspace = true\n",
+        )
+        .unwrap();
+        let findings = check_layers(&d);
+        assert_eq!(findings.len(), 1, "{findings:?}");
+        assert!(findings[0].message.contains("depends on `asefin`"));
+        assert_eq!(findings[0].line, 4);
+    }
+
+    /// A planted undocumented public function is found; a documented one and a `pub(crate)`
+    /// one are not.
+    #[test]
+    fn planted_undocumented_item_is_found() {
+        let d = scratch("docs");
+        std::fs::write(
+            d.join("crates/asefin-core/src/lib.rs"),
+            "/// Documented.\n#[inline]\npub fn a() {}\npub(crate) fn b() {}\npub fn c() {}\n",
+        )
+        .unwrap();
+        let findings = check_docs(&d);
+        assert_eq!(findings.len(), 1, "{findings:?}");
+        assert_eq!(findings[0].line, 5);
+    }
+}
