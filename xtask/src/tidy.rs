@@ -19,8 +19,6 @@ pub const MAX_LINES: usize = 800;
 /// Known violations still to be mended (a ratchet: each entry must still be a violation, so
 /// the list can only shrink). Paths relative to the workspace root.
 pub const KNOWN_VIOLATIONS: &[(&str, &str)] = &[
-    ("crates/asefin/src/model.rs", "lines"),
-    ("crates/asefin-aero/src/dlm/kernel.rs", "lines"),
     ("crates/asefin-sim/src/power_limited.rs", "lines"),
     (
         "crates/asefin-sim/Cargo.toml",

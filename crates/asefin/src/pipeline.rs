@@ -73,6 +73,10 @@ pub enum PipelineError {
     },
 }
 
+/// Largest difference between `[aero] mach` and the Mach number of an imported GAF table [-]
+/// (a table's Mach is written with its digits; anything larger is another table).
+pub const MACH_TOLERANCE: f64 = 1e-9;
+
 /// Result of the pipeline.
 pub type Result<T, E = PipelineError> = std::result::Result<T, E>;
 
@@ -298,10 +302,10 @@ impl Pipeline {
         let table = match a.source {
             Source::Compute => {
                 let names: Vec<String> = modal.mode_names().iter().map(|s| s.to_string()).collect();
-                asefin_aero::dlm::compute_gaf(
-                    &self.aero_model()?,
-                    &modal.grid_positions(),
-                    modal.shape_w().as_ref(),
+                let model = self.aero_model()?;
+                a.method.compute_gaf(
+                    &model,
+                    &self.box_shapes(&model)?,
                     &names,
                     a.mach,
                     self.reference_semichord()?,
@@ -310,7 +314,23 @@ impl Pipeline {
             }
             Source::File => {
                 let text = read_text(&self.file_of("aero", a.path.as_deref())?)?;
-                GafTable::from_json_str(&text)?
+                let table = GafTable::from_json_str(&text)?;
+                if (table.mach - a.mach).abs() > MACH_TOLERANCE {
+                    return Err(self
+                        .model
+                        .invalid(
+                            "aero",
+                            "mach",
+                            a.mach,
+                            &format!(
+                                "the imported GAF table {} is at Mach {}: set [aero] mach to the table's Mach number",
+                                a.path.as_deref().unwrap_or(std::path::Path::new("?")).display(),
+                                table.mach
+                            ),
+                        )
+                        .into());
+                }
+                table
             }
         };
         let n = modal.elastic_count() + 1;
@@ -324,6 +344,18 @@ impl Pipeline {
         Ok(self.gaf.get_or_init(|| table))
     }
 
+    /// The modal model's shapes on the boxes of `model` (the infinite-plate spline of the grid's
+    /// x, y positions).
+    fn box_shapes(&self, model: &AeroModel) -> Result<asefin_aero::BoxShapes> {
+        let modal = self.modal()?;
+        let xy: Vec<[f64; 2]> = modal
+            .grid_positions()
+            .iter()
+            .map(|p| [p[0], p[1]])
+            .collect();
+        Ok(asefin_aero::SurfaceSpline::new(&xy)?.box_shapes(model, modal.shape_w().as_ref())?)
+    }
+
     /// Pressure-jump coefficients ΔCp (boxes × modes) of every mode at `reduced_frequency`,
     /// with the doublet-lattice model they belong to (for the ΔCp plots of `asefin gaf`).
     pub fn pressure_distribution(
@@ -331,15 +363,8 @@ impl Pipeline {
         reduced_frequency: f64,
     ) -> Result<(AeroModel, Mat<asefin_core::c64>)> {
         let a = self.aero_section()?;
-        let modal = self.modal()?;
         let model = self.aero_model()?;
-        let xy: Vec<[f64; 2]> = modal
-            .grid_positions()
-            .iter()
-            .map(|p| [p[0], p[1]])
-            .collect();
-        let shapes =
-            asefin_aero::SurfaceSpline::new(&xy)?.box_shapes(&model, modal.shape_w().as_ref())?;
+        let shapes = self.box_shapes(&model)?;
         let delta_cp = asefin_aero::dlm::pressure_coefficients(
             &model,
             &shapes,

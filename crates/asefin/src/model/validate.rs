@@ -1,0 +1,296 @@
+//! The physical-range checks of a parsed model file: every value outside its range is an
+//! error naming `[section] key = value`, the file and the key's line, before any computation.
+
+use super::{ModelError, ModelFile, RfaMethod, Source};
+
+impl ModelFile {
+    /// Checks every section (called once by [`ModelFile::from_toml_str`]).
+    pub(super) fn validate(&self) -> Result<(), ModelError> {
+        let positive = |section: &str, key: &str, v: f64| -> Result<(), ModelError> {
+            if v.is_finite() && v > 0.0 {
+                Ok(())
+            } else {
+                Err(self.invalid(section, key, v, "expected a positive finite number"))
+            }
+        };
+        let non_negative = |section: &str, key: &str, v: f64| -> Result<(), ModelError> {
+            if v.is_finite() && v >= 0.0 {
+                Ok(())
+            } else {
+                Err(self.invalid(section, key, v, "expected a non-negative finite number"))
+            }
+        };
+        let f = &self.fin;
+        positive("fin", "root_chord", f.root_chord)?;
+        positive("fin", "tip_chord", f.tip_chord)?;
+        positive("fin", "span", f.span)?;
+        if !(f.le_sweep_deg.is_finite() && f.le_sweep_deg.abs() < 80.0) {
+            return Err(self.invalid(
+                "fin",
+                "le_sweep_deg",
+                f.le_sweep_deg,
+                "expected |sweep| < 80 deg",
+            ));
+        }
+        if !(f.hinge_x.is_finite()) {
+            return Err(self.invalid("fin", "hinge_x", f.hinge_x, "expected a finite number"));
+        }
+        if let Some(t) = f.thickness {
+            positive("fin", "thickness", t)?;
+        }
+        if let Some(ts) = &f.thickness_per_element {
+            let n = self.mesh.chordwise * self.mesh.spanwise;
+            if ts.len() != n {
+                return Err(self.invalid(
+                    "fin",
+                    "thickness_per_element",
+                    format!("[{} values]", ts.len()),
+                    &format!("expected one thickness per element ({n})"),
+                ));
+            }
+            if let Some(bad) = ts.iter().find(|t| !(t.is_finite() && **t > 0.0)) {
+                return Err(self.invalid(
+                    "fin",
+                    "thickness_per_element",
+                    bad,
+                    "expected positive thicknesses",
+                ));
+            }
+        }
+        if let Some(m) = &self.material {
+            positive("material", "youngs_modulus", m.youngs_modulus)?;
+            positive("material", "density", m.density)?;
+            if !(m.poisson.is_finite() && m.poisson > -1.0 && m.poisson < 0.5) {
+                return Err(self.invalid(
+                    "material",
+                    "poisson",
+                    m.poisson,
+                    "expected -1 < poisson < 0.5",
+                ));
+            }
+        }
+        if let Some(s) = &self.shaft {
+            positive("shaft", "torsional_stiffness", s.torsional_stiffness)?;
+            if let Some(b) = s.bending_stiffness {
+                positive("shaft", "bending_stiffness", b)?;
+            }
+            if let Some(k) = s.translational_stiffness {
+                positive("shaft", "translational_stiffness", k)?;
+            }
+            non_negative("shaft", "inertia", s.inertia)?;
+            if let Some(a) = s.attachment_length {
+                positive("shaft", "attachment_length", a)?;
+            }
+        }
+        if self.mesh.chordwise == 0 {
+            return Err(self.invalid("mesh", "chordwise", 0, "expected at least one element"));
+        }
+        if self.mesh.spanwise == 0 {
+            return Err(self.invalid("mesh", "spanwise", 0, "expected at least one element"));
+        }
+        for pm in &self.point_masses {
+            positive("point_masses", "mass", pm.mass)?;
+        }
+        let modes = &self.modes;
+        if !(modes.damping_ratio.is_finite() && (0.0..1.0).contains(&modes.damping_ratio)) {
+            return Err(self.invalid(
+                "modes",
+                "damping_ratio",
+                modes.damping_ratio,
+                "expected 0 <= damping_ratio < 1",
+            ));
+        }
+        match modes.source {
+            Source::Compute => {
+                if self.material.is_none() {
+                    return Err(self.missing(
+                        "material",
+                        "when [modes] are computed (source = \"compute\")",
+                    ));
+                }
+                if !self.thickness_is_given() {
+                    return Err(self.invalid(
+                        "fin",
+                        "thickness",
+                        "(absent)",
+                        "expected thickness or thickness_per_element",
+                    ));
+                }
+                if modes.count == 0 {
+                    return Err(self.invalid(
+                        "modes",
+                        "count",
+                        0,
+                        "expected at least one elastic mode",
+                    ));
+                }
+            }
+            Source::File => {
+                if modes.path.is_none() {
+                    return Err(self.invalid(
+                        "modes",
+                        "path",
+                        "(absent)",
+                        "source = \"file\" needs a path",
+                    ));
+                }
+            }
+        }
+        if let Some(a) = &self.aero {
+            if !a.method.accepts_mach(a.mach) {
+                return Err(self.invalid(
+                    "aero",
+                    "mach",
+                    a.mach,
+                    &format!(
+                        "expected {} (the range of method = \"{}\")",
+                        a.method.mach_range(),
+                        a.method.name()
+                    ),
+                ));
+            }
+            if let Some(b) = a.reference_semichord {
+                positive("aero", "reference_semichord", b)?;
+            }
+            if a.chordwise_panels == 0 {
+                return Err(self.invalid(
+                    "aero",
+                    "chordwise_panels",
+                    0,
+                    "expected at least one box",
+                ));
+            }
+            if a.spanwise_panels == 0 {
+                return Err(self.invalid(
+                    "aero",
+                    "spanwise_panels",
+                    0,
+                    "expected at least one box",
+                ));
+            }
+            if a.reduced_frequencies.is_empty() {
+                return Err(self.invalid(
+                    "aero",
+                    "reduced_frequencies",
+                    "[]",
+                    "expected at least one reduced frequency",
+                ));
+            }
+            if let Some(k) = a
+                .reduced_frequencies
+                .iter()
+                .find(|k| !(k.is_finite() && **k >= 0.0))
+            {
+                return Err(self.invalid(
+                    "aero",
+                    "reduced_frequencies",
+                    k,
+                    "expected reduced frequencies >= 0",
+                ));
+            }
+            if a.source == Source::File && a.path.is_none() {
+                return Err(self.invalid(
+                    "aero",
+                    "path",
+                    "(absent)",
+                    "source = \"file\" needs a path",
+                ));
+            }
+        }
+        if let Some(r) = &self.rfa {
+            if let Some(lags) = &r.lags {
+                if let Some(b) = lags.iter().find(|b| !(b.is_finite() && **b > 0.0)) {
+                    return Err(self.invalid("rfa", "lags", b, "expected lag roots > 0"));
+                }
+                let mut sorted = lags.clone();
+                sorted.sort_by(f64::total_cmp);
+                if sorted.windows(2).any(|w| w[1] - w[0] <= 1e-12 * w[1].abs()) {
+                    return Err(self.invalid(
+                        "rfa",
+                        "lags",
+                        format!("{lags:?}"),
+                        "expected distinct lag roots",
+                    ));
+                }
+            }
+            if r.lag_count == 0 && r.lags.is_none() {
+                return Err(self.invalid("rfa", "lag_count", 0, "expected at least one lag root"));
+            }
+            if r.method == RfaMethod::MinimumState && r.states == 0 {
+                return Err(self.invalid(
+                    "rfa",
+                    "states",
+                    0,
+                    "expected at least one aerodynamic state",
+                ));
+            }
+        }
+        if let Some(a) = &self.actuator {
+            positive("actuator", "resistance", a.resistance)?;
+            positive("actuator", "inductance", a.inductance)?;
+            positive("actuator", "torque_constant", a.torque_constant)?;
+            positive("actuator", "back_emf_constant", a.back_emf_constant)?;
+            positive("actuator", "rotor_inertia", a.rotor_inertia)?;
+            non_negative("actuator", "gear_inertia", a.gear_inertia)?;
+            non_negative("actuator", "viscous_damping", a.viscous_damping)?;
+            positive("actuator", "gear_ratio", a.gear_ratio)?;
+            if !(a.efficiency.is_finite() && a.efficiency > 0.0 && a.efficiency <= 1.0) {
+                return Err(self.invalid(
+                    "actuator",
+                    "efficiency",
+                    a.efficiency,
+                    "expected 0 < efficiency <= 1",
+                ));
+            }
+            positive("actuator", "voltage_limit", a.voltage_limit)?;
+            positive("actuator", "current_limit", a.current_limit)?;
+        }
+        if let Some(c) = &self.controller {
+            if !(c.kp.is_finite()) {
+                return Err(self.invalid("controller", "kp", c.kp, "expected a finite gain"));
+            }
+            if !(c.kd.is_finite()) {
+                return Err(self.invalid("controller", "kd", c.kd, "expected a finite gain"));
+            }
+            if let Some(t) = c.derivative_time_constant {
+                positive("controller", "derivative_time_constant", t)?;
+            }
+        }
+        if let Some(fl) = &self.flight {
+            if !(fl.altitude.is_finite() && (-5000.0..=86_000.0).contains(&fl.altitude)) {
+                return Err(self.invalid(
+                    "flight",
+                    "altitude",
+                    fl.altitude,
+                    "expected -5000 <= altitude <= 86000 m",
+                ));
+            }
+            let given = [
+                fl.mach.is_some(),
+                fl.velocity.is_some(),
+                fl.dynamic_pressure.is_some(),
+            ]
+            .iter()
+            .filter(|g| **g)
+            .count();
+            if given != 1 {
+                return Err(self.invalid(
+                    "flight",
+                    "mach",
+                    format!("({given} of mach, velocity, dynamic_pressure given)"),
+                    "expected exactly one of mach, velocity, dynamic_pressure",
+                ));
+            }
+            for (key, v) in [
+                ("mach", fl.mach),
+                ("velocity", fl.velocity),
+                ("dynamic_pressure", fl.dynamic_pressure),
+            ] {
+                if let Some(v) = v {
+                    non_negative("flight", key, v)?;
+                }
+            }
+        }
+        Ok(())
+    }
+}
