@@ -8,7 +8,7 @@
 //! - [`linalg`]: dense real and complex linear algebra on [faer] — LU solve ([`linalg::Lu`],
 //!   [`linalg::ComplexLu`]), Cholesky, the symmetric generalized eigenproblem
 //!   K φ = ω² M φ (eq 2 of the paper with F = 0; all modes, or the lowest ones by subspace
-//!   iteration, [`linalg::eigen`]), general real eigenvalues, least squares,
+//!   iteration, [`linalg::eigen`](mod@linalg::eigen)), general real eigenvalues, least squares,
 //!   the matrix exponential, Hessenberg reduction and shifted Hessenberg solves (the
 //!   frequency-response kernel of the LTI algebra).
 //! - [`geometry`]: small fixed-size geometry on nalgebra and the two conversions between

@@ -55,7 +55,7 @@ impl Shaft {
     /// Checks stiffnesses > 0, inertia ≥ 0, attachment length > 0.
     ///
     /// # Errors
-    /// [`ModalError::InvalidParameter`] naming the `shaft.*` key.
+    /// [`ModalError::InvalidParameter`](crate::ModalError::InvalidParameter) naming the `shaft.*` key.
     pub fn validate(&self) -> Result<()> {
         positive(
             "shaft.torsional_stiffness",
