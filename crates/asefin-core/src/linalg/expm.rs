@@ -7,7 +7,6 @@ use super::lu::solve;
 use crate::Result;
 use faer::{Mat, MatRef};
 
-
 /// Matrix exponential e^A by scaling and squaring with a degree-13 Padé approximant
 /// (Higham, "The scaling and squaring method for the matrix exponential revisited",
 /// SIAM J. Matrix Anal. Appl. 26, 2005, Algorithm 2.3 with the degree-13 branch).

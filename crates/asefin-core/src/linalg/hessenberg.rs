@@ -6,7 +6,6 @@ use super::matrix::max_abs;
 use crate::{CoreError, Result, c64};
 use faer::{Mat, MatMut, MatRef};
 
-
 /// Orthogonal reduction to upper Hessenberg form A = Q H Qᵀ (Householder reflections).
 ///
 /// Once reduced, shifted systems (s I − A) x = b are solved in O(n²) each by

@@ -3,9 +3,9 @@
 
 use super::checks::{check_rows, singular_threshold, triangular_rcond};
 use crate::{CoreError, Result, c64};
+use faer::Mat;
 use faer::MatRef;
 use faer::linalg::solvers::{ColPivQr, SolveLstsq};
-use faer::Mat;
 
 /// Solution of a linear least-squares problem min ‖A X − B‖₂.
 #[derive(Debug, Clone)]

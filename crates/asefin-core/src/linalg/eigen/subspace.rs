@@ -217,8 +217,8 @@ mod tests {
     fn spring_mass_chain_matches_the_closed_form() {
         let (n, k, m) = (60, 2.0e4, 0.3);
         let (kk, mm) = chain(n, k, m);
-        let modes = subspace_iteration(kk.as_ref(), mm.as_ref(), &SubspaceOptions::new(4, n))
-            .unwrap();
+        let modes =
+            subspace_iteration(kk.as_ref(), mm.as_ref(), &SubspaceOptions::new(4, n)).unwrap();
         assert_eq!(modes.eigenvalues.len(), 4);
         assert_eq!(modes.eigenvectors.ncols(), 4);
         for j in 0..4 {
