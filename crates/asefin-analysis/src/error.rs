@@ -125,12 +125,10 @@ pub(crate) fn check_increasing(values: &[f64], what: &str, minimum: usize) -> Re
 
 /// Checks that `value` is finite and > 0.
 pub(crate) fn check_positive(value: f64, what: &str) -> Result<()> {
-    if !(value.is_finite() && value > 0.0) {
-        return Err(AnalysisError::InvalidValue {
-            what: what.into(),
-            value,
-            expected: "a finite value > 0".into(),
-        });
-    }
+    asefin_core::check::positive(what, value).map_err(|_| AnalysisError::InvalidValue {
+        what: what.into(),
+        value,
+        expected: asefin_core::check::POSITIVE.into(),
+    })?;
     Ok(())
 }

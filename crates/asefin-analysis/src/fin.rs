@@ -8,14 +8,15 @@
 //! block: M_ss, C_ss, K_ss and Q_ss(k).
 
 use crate::error::{AnalysisError, Result};
-use crate::flight::{FlightPoint, FlightSchedule};
+use crate::flight::FlightSchedule;
 use crate::flutter::{FlutterAnalysis, StateSpaceFlutterOptions, state_space_flutter};
 use crate::gaf_interp::GafInterpolant;
 use crate::pk::PkProblem;
 use crate::tracking::ModeLabels;
 use asefin_aero::GafTable;
+use asefin_core::flight::FlightCondition;
 use asefin_core::{Mat, c64};
-use asefin_statespace::{AeroelasticModel, FlightCondition, StructuralPartition};
+use asefin_statespace::{AeroelasticModel, StructuralPartition};
 
 /// In-vacuo labels of the elastic modes of `structure` (K_ss φ = ω² M_ss φ, ascending), named
 /// by `names` (one per elastic mode) or "elastic 1", "elastic 2", … when `names` is empty.
@@ -47,10 +48,8 @@ pub fn fin_state_space_flutter(
     labels: ModeLabels,
 ) -> Result<FlutterAnalysis> {
     let ns = model.structure().n_elastic();
-    let system = |p: &FlightPoint| -> Result<Mat<f64>> {
-        let flight = FlightCondition::new(p.density, p.velocity)?;
-        Ok(model.state_space(&flight)?.a)
-    };
+    let system =
+        |flight: &FlightCondition| -> Result<Mat<f64>> { Ok(model.state_space(flight)?.a) };
     let options = StateSpaceFlutterOptions::new(0..ns, labels);
     state_space_flutter(system, schedule, velocities, &options)
 }

@@ -5,25 +5,8 @@
 
 use crate::error::{AnalysisError, Result, check_positive};
 use asefin_core::atmosphere::Atmosphere;
+use asefin_core::flight::FlightCondition;
 use serde::{Deserialize, Serialize};
-
-/// One flight condition at which the aeroelastic model is evaluated.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct FlightPoint {
-    /// True airspeed U [m/s].
-    pub velocity: f64,
-    /// Air density ρ [kg/m³].
-    pub density: f64,
-    /// Mach number M [-] at which the aerodynamics are taken.
-    pub mach: f64,
-}
-
-impl FlightPoint {
-    /// Dynamic pressure q = ρU²/2 \[Pa\].
-    pub fn dynamic_pressure(&self) -> f64 {
-        0.5 * self.density * self.velocity * self.velocity
-    }
-}
 
 /// How velocity maps to a flight condition along a root locus / V-g sweep.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -86,20 +69,14 @@ impl FlightSchedule {
     ///
     /// # Errors
     /// Altitude outside the ISA range.
-    pub fn at_velocity(&self, velocity: f64) -> Result<FlightPoint> {
+    pub fn at_velocity(&self, velocity: f64) -> Result<FlightCondition> {
         match *self {
-            Self::Fixed { density, mach } => Ok(FlightPoint {
-                velocity,
-                density,
-                mach,
-            }),
+            Self::Fixed { density, mach } => {
+                Ok(FlightCondition::new(density, velocity)?.with_mach(mach))
+            }
             Self::MatchedAltitude { altitude } => {
                 let atm = Atmosphere::at_altitude(altitude)?;
-                Ok(FlightPoint {
-                    velocity,
-                    density: atm.density,
-                    mach: atm.mach(velocity),
-                })
+                Ok(FlightCondition::from_atmosphere_velocity(&atm, velocity)?)
             }
         }
     }
@@ -217,7 +194,7 @@ mod tests {
     fn schedule_points_and_errors() {
         let s = FlightSchedule::MatchedAltitude { altitude: 0.0 };
         let p = s.at_velocity(340.294).unwrap();
-        assert!((p.mach - 1.0).abs() < 1e-4);
+        assert!((p.mach.unwrap() - 1.0).abs() < 1e-4);
         assert!((p.dynamic_pressure() - 0.5 * 1.225 * 340.294f64.powi(2)).abs() < 100.0);
         let bad = FlightSchedule::Fixed {
             density: -1.0,

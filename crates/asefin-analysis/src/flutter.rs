@@ -11,12 +11,13 @@
 //! it is refined by bisection. Both to `velocity_tolerance` (default 10⁻³ m/s).
 
 use crate::error::{AnalysisError, Result, check_increasing, check_positive};
-use crate::flight::{FlightPoint, FlightSchedule};
+use crate::flight::FlightSchedule;
 use crate::roots::{bisect_switch, brent};
 use crate::tracking::{
     BranchState, Candidate, ModeLabels, assign, candidates, cost, damping_g, initial_assignment,
     modal_assurance, onset_brackets, reference_scale,
 };
+use asefin_core::flight::FlightCondition;
 use asefin_core::{Mat, c64};
 use serde::{Deserialize, Serialize};
 use std::fmt::Display;
@@ -91,11 +92,16 @@ pub struct BranchPoint {
 }
 
 impl BranchPoint {
-    pub(crate) fn new(point: &FlightPoint, lambda: c64, reduced_frequency: Option<f64>) -> Self {
+    pub(crate) fn new(
+        point: &FlightCondition,
+        lambda: c64,
+        reduced_frequency: Option<f64>,
+    ) -> Self {
         Self {
             velocity: point.velocity,
             dynamic_pressure: point.dynamic_pressure(),
-            mach: point.mach,
+            // Schedules always set the Mach number of the aerodynamics.
+            mach: point.mach.unwrap_or(f64::NAN),
             eigenvalue_real: lambda.re,
             eigenvalue_imag: lambda.im,
             frequency_hz: lambda.im / (2.0 * std::f64::consts::PI),
@@ -170,9 +176,9 @@ fn system_at<F, E>(
     schedule: &FlightSchedule,
     velocity: f64,
     min_size: usize,
-) -> Result<(FlightPoint, Mat<f64>)>
+) -> Result<(FlightCondition, Mat<f64>)>
 where
-    F: Fn(&FlightPoint) -> std::result::Result<Mat<f64>, E>,
+    F: Fn(&FlightCondition) -> std::result::Result<Mat<f64>, E>,
     E: Display,
 {
     let point = schedule.at_velocity(velocity)?;
@@ -226,7 +232,7 @@ pub(crate) fn track_single(
 /// use asefin_core::Mat;
 /// // One mode ẍ + c(U) ẋ + ω² x = 0 with c(U) = 2ζω(1 − U/100): flutter at 100 m/s.
 /// let w = 10.0_f64;
-/// let system = |p: &asefin_analysis::FlightPoint| -> Result<Mat<f64>, String> {
+/// let system = |p: &asefin_analysis::FlightCondition| -> Result<Mat<f64>, String> {
 ///     let c = 0.1 * w * (1.0 - p.velocity / 100.0);
 ///     Ok(Mat::from_fn(2, 2, |i, j| [[0.0, 1.0], [-w * w, -c]][i][j]))
 /// };
@@ -249,7 +255,7 @@ pub fn state_space_flutter<F, E>(
     options: &StateSpaceFlutterOptions,
 ) -> Result<FlutterAnalysis>
 where
-    F: Fn(&FlightPoint) -> std::result::Result<Mat<f64>, E>,
+    F: Fn(&FlightCondition) -> std::result::Result<Mat<f64>, E>,
     E: Display,
 {
     check_increasing(velocities, "velocities [m/s]", 1)?;
@@ -281,7 +287,8 @@ where
     let omega_ref = reference_scale(&branches.iter().map(|b| b.lambda).collect::<Vec<_>>());
 
     // Accepted points: (flight point, det sign, branch states).
-    let mut history: Vec<(FlightPoint, f64, Vec<BranchState>)> = vec![(p0, s0, branches.clone())];
+    let mut history: Vec<(FlightCondition, f64, Vec<BranchState>)> =
+        vec![(p0, s0, branches.clone())];
     for w in velocities.windows(2) {
         let min_step = (w[1] - w[0]) / f64::powi(2.0, options.max_subdivisions as i32);
         let mut targets = vec![w[1]];

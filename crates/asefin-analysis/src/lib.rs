@@ -34,7 +34,7 @@
 //! use asefin_core::Mat;
 //! // Two modes whose frequencies cross (ω₁ rises, ω₂ falls) and whose damping becomes
 //! // negative for mode 2 above 60 m/s; tracking keeps the labels through the crossing.
-//! let system = |p: &asefin_analysis::FlightPoint| -> Result<Mat<f64>, String> {
+//! let system = |p: &asefin_analysis::FlightCondition| -> Result<Mat<f64>, String> {
 //!     let u = p.velocity;
 //!     let (w1, w2) = (10.0 + 0.1 * u, 20.0 - 0.1 * u);
 //!     let (c1, c2) = (0.5, 0.5 * (1.0 - u / 60.0));
@@ -68,9 +68,10 @@ pub mod spectrum;
 pub mod sweep;
 pub mod tracking;
 
+pub use asefin_core::flight::FlightCondition;
 pub use error::{AnalysisError, Result};
 pub use fin::{elastic_mode_labels, fin_state_space_flutter};
-pub use flight::{FlightPoint, FlightSchedule, MatchedPoint, iterate_matched_point};
+pub use flight::{FlightSchedule, MatchedPoint, iterate_matched_point};
 pub use flutter::{
     BranchPoint, FlutterAnalysis, FlutterCrossing, FlutterMethod, FlutterReport, ModeBranch,
     StateSpaceFlutterOptions, state_space_flutter,

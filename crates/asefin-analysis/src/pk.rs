@@ -21,7 +21,7 @@
 //! determinant iteration", J. Aircraft 8 (1971).
 
 use crate::error::{AnalysisError, Result, check_increasing, check_positive};
-use crate::flight::{FlightPoint, FlightSchedule};
+use crate::flight::FlightSchedule;
 use crate::flutter::{
     BranchPoint, FlutterAnalysis, FlutterCrossing, FlutterMethod, FlutterReport, ModeBranch,
 };
@@ -31,6 +31,7 @@ use crate::tracking::{
     BranchState, ModeLabels, candidates, cost, damping_g, determinant_sign, modal_assurance,
     onset_brackets, reference_scale,
 };
+use asefin_core::flight::FlightCondition;
 use asefin_core::linalg::{self, Lu};
 use asefin_core::{Mat, c64};
 
@@ -80,7 +81,7 @@ impl Default for PkOptions {
 
 /// One velocity of the p-k history: flight point, sign of the static determinant, and each
 /// branch's state with its reduced frequency.
-type PkHistoryPoint = (FlightPoint, f64, Vec<(BranchState, f64)>);
+type PkHistoryPoint = (FlightCondition, f64, Vec<(BranchState, f64)>);
 
 /// A converged p-k root.
 #[derive(Debug, Clone)]
@@ -106,7 +107,7 @@ impl Solver<'_> {
     }
 
     /// First-order system matrix A(k) at flight point `point`.
-    fn system(&self, point: &FlightPoint, k: f64, q_buf: &mut Mat<c64>) -> Mat<f64> {
+    fn system(&self, point: &FlightCondition, k: f64, q_buf: &mut Mat<c64>) -> Mat<f64> {
         let n = self.n();
         let p = self.problem;
         let q = point.dynamic_pressure();
@@ -131,7 +132,7 @@ impl Solver<'_> {
     }
 
     /// Iterates k to consistency for the branch described by `from` (its prediction at U).
-    fn root(&self, point: &FlightPoint, from: &BranchState, k_start: f64) -> Result<PkRoot> {
+    fn root(&self, point: &FlightCondition, from: &BranchState, k_start: f64) -> Result<PkRoot> {
         let n = self.n();
         let b = self.problem.semichord;
         let u = point.velocity;
@@ -193,13 +194,13 @@ impl Solver<'_> {
     }
 
     /// Sign of det(K − q Q_R(0)).
-    fn static_sign(&self, point: &FlightPoint) -> Result<f64> {
+    fn static_sign(&self, point: &FlightCondition) -> Result<f64> {
         let a = self.static_matrix(point);
         let e = linalg::eigenvalues(a.as_ref(), "static aeroelastic stiffness")?;
         Ok(determinant_sign(&e))
     }
 
-    fn static_matrix(&self, point: &FlightPoint) -> Mat<f64> {
+    fn static_matrix(&self, point: &FlightCondition) -> Mat<f64> {
         let p = self.problem;
         let q0 = p.gaf.eval(0.0);
         let q = point.dynamic_pressure();
@@ -406,7 +407,11 @@ pub fn pk_flutter(
 
 /// Label of a static divergence: the in-vacuo mode best correlated with the null vector of
 /// K − q Q_R(0) (eigenvector of M⁻¹K̃ with the eigenvalue nearest zero).
-fn static_label(solver: &Solver<'_>, point: &FlightPoint, labels: &ModeLabels) -> Result<String> {
+fn static_label(
+    solver: &Solver<'_>,
+    point: &FlightCondition,
+    labels: &ModeLabels,
+) -> Result<String> {
     let k = solver.static_matrix(point);
     let a = solver.mass_lu.solve(k.as_ref());
     let e = linalg::eigen(a.as_ref(), "static aeroelastic stiffness")?;

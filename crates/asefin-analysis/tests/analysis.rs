@@ -9,7 +9,7 @@ use asefin_analysis::output::{
     write_crossings_csv, write_margins_csv,
 };
 use asefin_analysis::{
-    AnalysisError, FlightPoint, FlightSchedule, MarginOptions, ModeLabels,
+    AnalysisError, FlightCondition, FlightSchedule, MarginOptions, ModeLabels,
     StateSpaceFlutterOptions, loop_stability, run_sweep, run_sweep_with_threads,
     state_space_flutter,
 };
@@ -19,7 +19,7 @@ use support::{TypicalSection, karpel_matrix, roger_fit, table_k};
 /// Two uncoupled modes in rotated coordinates: ω₁ = 10 + 0.1U rises, ω₂ = 20 − 0.1U falls
 /// (they cross at U = 50 m/s), mode 2's damping 2ζω₂(1 − U/80) goes negative at 80 m/s.
 /// Displacements q = R η with R a 30° rotation, so the in-vacuo shapes are R's columns.
-fn crossing_system(p: &FlightPoint) -> Result<Mat<f64>, String> {
+fn crossing_system(p: &FlightCondition) -> Result<Mat<f64>, String> {
     let u = p.velocity;
     let (w1, w2) = (10.0 + 0.1 * u, 20.0 - 0.1 * u);
     let (c1, c2) = (0.04 * w1, 0.04 * w2 * (1.0 - u / 80.0));
@@ -87,7 +87,7 @@ fn mode_tracking_survives_frequency_crossing() {
 /// Source: analytic divergence — ẍ + 0.2ẋ + (100 − U) x = 0 diverges at U = 100 m/s.
 #[test]
 fn divergence_is_found_by_determinant_sign() {
-    let system = |p: &FlightPoint| -> Result<Mat<f64>, String> {
+    let system = |p: &FlightCondition| -> Result<Mat<f64>, String> {
         Ok(Mat::from_fn(2, 2, |i, j| {
             [[0.0, 1.0], [-(100.0 - p.velocity), -0.2]][i][j]
         }))
@@ -240,7 +240,7 @@ fn bad_input_gives_clear_errors() {
     let bad = StateSpaceFlutterOptions::new(0..3, crossing_labels());
     assert!(state_space_flutter(crossing_system, &schedule, &[1.0], &bad).is_err());
     let failing =
-        |_: &FlightPoint| -> Result<Mat<f64>, String> { Err("no GAF at this Mach".into()) };
+        |_: &FlightCondition| -> Result<Mat<f64>, String> { Err("no GAF at this Mach".into()) };
     let err = state_space_flutter(failing, &schedule, &[1.0], &options).unwrap_err();
     assert!(err.to_string().contains("no GAF at this Mach") && err.to_string().contains("U = 1"));
     let err = run_sweep(&[] as &[f64], |x| *x, None).unwrap_err();
@@ -323,8 +323,8 @@ fn json_fields_and_outputs() {
 /// at Mach 0.5; on a matched-point schedule at 5 km it flutters at U = 0.5·a(5 km).
 #[test]
 fn matched_altitude_schedule_passes_mach_to_the_model() {
-    let system = |p: &FlightPoint| -> Result<Mat<f64>, String> {
-        let c = 2.0 * 0.05 * 30.0 * (1.0 - p.mach / 0.5);
+    let system = |p: &FlightCondition| -> Result<Mat<f64>, String> {
+        let c = 2.0 * 0.05 * 30.0 * (1.0 - p.mach.unwrap() / 0.5);
         Ok(Mat::from_fn(2, 2, |i, j| [[0.0, 1.0], [-900.0, -c]][i][j]))
     };
     let schedule = FlightSchedule::MatchedAltitude { altitude: 5000.0 };

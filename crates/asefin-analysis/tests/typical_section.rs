@@ -10,7 +10,7 @@
 mod support;
 
 use asefin_analysis::{
-    FlightPoint, FlightSchedule, GafInterpolant, ModeLabels, PkOptions, PkProblem,
+    FlightCondition, FlightSchedule, GafInterpolant, ModeLabels, PkOptions, PkProblem,
     StateSpaceFlutterOptions, elastic_mode_labels, fin_state_space_flutter, pk_flutter,
     state_space_flutter,
 };
@@ -219,7 +219,7 @@ fn state_space_flutter_own_assembly() {
     let q: Vec<_> = k.iter().map(|&x| s.gaf(x)).collect();
     let lags = lags();
     let rfa = roger_fit(&k, &q, &lags);
-    let system = |p: &FlightPoint| -> Result<Mat<f64>, String> {
+    let system = |p: &FlightCondition| -> Result<Mat<f64>, String> {
         Ok(karpel_matrix(&s, &rfa, &lags, p.velocity))
     };
     let schedule = FlightSchedule::Fixed {

@@ -44,17 +44,7 @@ pub struct FlightCondition {
     pub mach: Option<f64>,
 }
 
-fn non_negative(what: &str, value: f64) -> Result<f64> {
-    if value.is_finite() && value >= 0.0 {
-        Ok(value)
-    } else {
-        Err(CoreError::OutOfRange {
-            what: what.into(),
-            value,
-            range: "finite and >= 0".into(),
-        })
-    }
-}
+use crate::check::non_negative;
 
 impl FlightCondition {
     /// From density ρ [kg/m³] and velocity U [m/s] (both finite and ≥ 0); no altitude, speed of
@@ -136,13 +126,7 @@ impl FlightCondition {
     /// # Errors
     /// A density that is not finite and > 0, a negative or non-finite dynamic pressure.
     pub fn from_density_dynamic_pressure(density: f64, dynamic_pressure: f64) -> Result<Self> {
-        if !(density.is_finite() && density > 0.0) {
-            return Err(CoreError::OutOfRange {
-                what: "density [kg/m³] (with a dynamic pressure)".into(),
-                value: density,
-                range: "finite and > 0".into(),
-            });
-        }
+        let density = crate::check::positive("density [kg/m³] (with a dynamic pressure)", density)?;
         let q = non_negative("dynamic pressure [Pa]", dynamic_pressure)?;
         Self::new(density, (2.0 * q / density).sqrt())
     }

@@ -15,7 +15,7 @@ use asefin_analysis::{
     loop_stability,
 };
 use asefin_analysis::{
-    FlightPoint, FlightSchedule, FlutterAnalysis, FlutterMethod, PkOptions, PkProblem,
+    FlightCondition, FlightSchedule, FlutterAnalysis, FlutterMethod, PkOptions, PkProblem,
     StateSpaceFlutterOptions, fin::elastic_mode_labels, pk_flutter, state_space_flutter,
 };
 use asefin_core::Mat;
@@ -23,7 +23,6 @@ use asefin_sim::{
     Command, LimitCycleOptions, LoopSignals, PlotOptions, PowerLimitedLoop, SimOptions,
     StepSummary, TimeHistory, plot_time_histories, simulate_linear, simulate_power_limited,
 };
-use asefin_statespace::FlightCondition;
 
 /// The velocity grid of a flutter analysis [m/s].
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -80,10 +79,8 @@ pub fn flutter(
             let ns = structure.n_elastic();
             // Build the aeroelastic model once, before the (possibly parallel) sweep.
             let fin = pipeline.aeroelastic_model()?;
-            let system = |p: &FlightPoint| -> Result<Mat<f64>> {
-                let flight = FlightCondition::new(p.density, p.velocity)?;
-                Ok(fin.state_space(&flight)?.a)
-            };
+            let system =
+                |flight: &FlightCondition| -> Result<Mat<f64>> { Ok(fin.state_space(flight)?.a) };
             let options = StateSpaceFlutterOptions::new(0..ns, labels);
             state_space_flutter(system, &schedule, &velocities, &options)?
         }

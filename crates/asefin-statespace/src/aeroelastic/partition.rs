@@ -162,12 +162,11 @@ pub(super) fn check_shape(m: MatRef<'_, f64>, what: &str, r: usize, c: usize) ->
 }
 
 pub(super) fn check_semichord(b: f64) -> Result<()> {
-    if !(b.is_finite() && b > 0.0) {
-        return Err(StateSpaceError::InvalidParameter {
-            what: "reference semichord [m]".into(),
-            value: b,
-            expected: "a finite value > 0".into(),
-        });
-    }
+    let what = "reference semichord [m]";
+    asefin_core::check::positive(what, b).map_err(|_| StateSpaceError::InvalidParameter {
+        what: what.into(),
+        value: b,
+        expected: asefin_core::check::POSITIVE.into(),
+    })?;
     Ok(())
 }

@@ -6,19 +6,16 @@ use super::{ModelError, ModelFile, RfaMethod, Source};
 impl ModelFile {
     /// Checks every section (called once by [`ModelFile::from_toml_str`]).
     pub(super) fn validate(&self) -> Result<(), ModelError> {
+        use asefin_core::check;
         let positive = |section: &str, key: &str, v: f64| -> Result<(), ModelError> {
-            if v.is_finite() && v > 0.0 {
-                Ok(())
-            } else {
-                Err(self.invalid(section, key, v, "expected a positive finite number"))
-            }
+            check::positive(key, v)
+                .map(|_| ())
+                .map_err(|_| self.invalid(section, key, v, "expected a positive finite number"))
         };
         let non_negative = |section: &str, key: &str, v: f64| -> Result<(), ModelError> {
-            if v.is_finite() && v >= 0.0 {
-                Ok(())
-            } else {
-                Err(self.invalid(section, key, v, "expected a non-negative finite number"))
-            }
+            check::non_negative(key, v)
+                .map(|_| ())
+                .map_err(|_| self.invalid(section, key, v, "expected a non-negative finite number"))
         };
         let f = &self.fin;
         positive("fin", "root_chord", f.root_chord)?;
