@@ -11,9 +11,10 @@
 
 use asefin::Pipeline;
 use asefin::analyses::{self, StepResponse, VelocityGrid};
+use asefin::plot::{PlotOptions, plot_time_histories};
 use asefin_actuator::topology::Topology;
 use asefin_analysis::FlutterMethod;
-use asefin_sim::{PlotOptions, TimeHistory, Trend, plot_time_histories};
+use asefin_sim::{TimeHistory, Trend};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -559,7 +560,7 @@ fn write_figures(
         .map(|t| analyses::forward_path_bode(pipeline, *t))
         .collect::<Result<_, _>>()
         .map_err(err)?;
-    asefin_actuator::bode::write_bode_svg(
+    asefin::plot::write_bode_svg(
         &dir.join("fig06_bode_fwtf.svg"),
         "Forward path transfer functions",
         &curves,
@@ -759,19 +760,19 @@ fn write_figures(
             .map_err(err)?;
     }
     // Flutter (Table 2): V-g, V-f, root locus.
-    asefin_analysis::output::plot_vg_svg(
+    asefin::plot::plot_vg_svg(
         &dir.join("table2_vg.svg"),
         "V-g, sea level, Mach 0.75",
         &flutter.branches,
     )
     .map_err(err)?;
-    asefin_analysis::output::plot_vf_svg(
+    asefin::plot::plot_vf_svg(
         &dir.join("table2_vf.svg"),
         "V-f, sea level, Mach 0.75",
         &flutter.branches,
     )
     .map_err(err)?;
-    asefin_analysis::output::plot_root_locus_svg(
+    asefin::plot::plot_root_locus_svg(
         &dir.join("table2_root_locus.svg"),
         "Root locus",
         &flutter.branches,

@@ -1,14 +1,11 @@
 //! Forward-path frequency response (FWTF1/2/3 of the paper's Figure 6) on a logarithmic
-//! grid, in dB and degrees, and a Bode-plot SVG writer (plotters' SVG backend, no fonts
-//! needed).
+//! grid, in dB and degrees (the `asefin` facade draws the Bode plot).
 
 use crate::topology::ActuatorLoop;
 use crate::{ActuatorError, Result};
 use asefin_core::units::{magnitude_db, rad_per_s_to_hz};
 use asefin_statespace::unwrap_phase_deg;
-use plotters::prelude::*;
 use serde::{Deserialize, Serialize};
-use std::path::Path;
 
 /// `count` logarithmically spaced angular frequencies from `omega_min` to `omega_max`
 /// [rad/s], both included.
@@ -57,120 +54,6 @@ pub fn forward_path_bode(lp: &ActuatorLoop, omegas: &[f64]) -> Result<BodeData> 
         magnitude_db: g.iter().map(|z| magnitude_db(z.norm())).collect(),
         phase_deg: unwrap_phase_deg(&wrapped),
     })
-}
-
-fn plot_error(path: &Path, e: impl std::fmt::Display) -> ActuatorError {
-    ActuatorError::Output {
-        path: path.display().to_string(),
-        message: e.to_string(),
-    }
-}
-
-fn finite_range(values: impl Iterator<Item = f64>, pad: f64) -> (f64, f64) {
-    let (lo, hi) = values
-        .filter(|v| v.is_finite())
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
-            (a.min(v), b.max(v))
-        });
-    if !lo.is_finite() {
-        return (-1.0, 1.0);
-    }
-    let span = (hi - lo).max(1e-9);
-    (lo - pad * span, hi + pad * span)
-}
-
-/// Writes a two-panel Bode plot (magnitude \[dB\] and phase \[deg\] against frequency \[Hz\], log
-/// axis) of `curves` to the SVG file `path`.
-///
-/// # Errors
-/// [`ActuatorError::Output`] when the file cannot be written or there is nothing to plot.
-pub fn write_bode_svg(path: &Path, title: &str, curves: &[BodeData]) -> Result<()> {
-    let (f_lo, f_hi) = curves
-        .iter()
-        .flat_map(|c| c.frequency_hz.iter().copied())
-        .filter(|f| f.is_finite() && *f > 0.0)
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), f| {
-            (a.min(f), b.max(f))
-        });
-    if !(f_lo.is_finite() && f_hi > f_lo) {
-        return Err(plot_error(path, "no frequency range to plot"));
-    }
-    let (m_lo, m_hi) = finite_range(
-        curves.iter().flat_map(|c| c.magnitude_db.iter().copied()),
-        0.05,
-    );
-    let (p_lo, p_hi) = finite_range(
-        curves.iter().flat_map(|c| c.phase_deg.iter().copied()),
-        0.05,
-    );
-    let root = SVGBackend::new(path, (900, 700)).into_drawing_area();
-    root.fill(&WHITE).map_err(|e| plot_error(path, e))?;
-    let root = root
-        .titled(title, ("sans-serif", 20))
-        .map_err(|e| plot_error(path, e))?;
-    let panels = root.split_evenly((2, 1));
-    let colors = [BLUE, RED, GREEN, MAGENTA, CYAN, BLACK];
-    let specs = [
-        ("magnitude [dB]", m_lo, m_hi, 0usize),
-        ("phase [deg]", p_lo, p_hi, 1usize),
-    ];
-    for (panel, (label, lo, hi, which)) in panels.iter().zip(specs) {
-        let mut chart = ChartBuilder::on(panel)
-            .margin(10)
-            .x_label_area_size(35)
-            .y_label_area_size(60)
-            .build_cartesian_2d((f_lo..f_hi).log_scale(), lo..hi)
-            .map_err(|e| plot_error(path, e))?;
-        chart
-            .configure_mesh()
-            .x_desc("frequency [Hz]")
-            .y_desc(label)
-            .draw()
-            .map_err(|e| plot_error(path, e))?;
-        for (k, c) in curves.iter().enumerate() {
-            let color = colors[k % colors.len()];
-            let ys = if which == 0 {
-                &c.magnitude_db
-            } else {
-                &c.phase_deg
-            };
-            let series = chart
-                .draw_series(LineSeries::new(
-                    c.frequency_hz
-                        .iter()
-                        .zip(ys.iter())
-                        .filter(|(f, y)| y.is_finite() && **f > 0.0)
-                        .map(|(f, y)| (*f, *y)),
-                    color.stroke_width(2),
-                ))
-                .map_err(|e| plot_error(path, e))?;
-            series
-                .label(c.name.clone())
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
-        }
-        if which == 0 {
-            // 0 dB line for the crossover, −180° line in the phase panel below.
-            chart
-                .draw_series(LineSeries::new([(f_lo, 0.0), (f_hi, 0.0)], BLACK.mix(0.4)))
-                .map_err(|e| plot_error(path, e))?;
-        } else {
-            chart
-                .draw_series(LineSeries::new(
-                    [(f_lo, -180.0), (f_hi, -180.0)],
-                    BLACK.mix(0.4),
-                ))
-                .map_err(|e| plot_error(path, e))?;
-        }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::LowerLeft)
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .draw()
-            .map_err(|e| plot_error(path, e))?;
-    }
-    root.present().map_err(|e| plot_error(path, e))?;
-    Ok(())
 }
 
 #[cfg(test)]

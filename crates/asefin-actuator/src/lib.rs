@@ -20,7 +20,7 @@
 //!   exact linear step metrics.
 //! - [`requirements`]: Table 1 as data — each check returns measured value, requirement,
 //!   unit and pass/fail (serde-serializable for `asefin actuator --json`).
-//! - [`bode`]: forward-path frequency response on a log grid in dB/deg and an SVG Bode plot.
+//! - [`bode`]: forward-path frequency response on a log grid in dB/deg.
 //! - [`report`]: what the command line prints — `asefin actuator --json [--design]`
 //!   ([`report::actuator_report`]) and `asefin bode --loop fwtf1|fwtf2|fwtf3`
 //!   ([`report::forward_path_bode_for`]).

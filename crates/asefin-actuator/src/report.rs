@@ -1,6 +1,6 @@
 //! The library side of the command line: `asefin actuator MODEL.toml --json [--design]`
 //! ([`actuator_report`]) and `asefin bode MODEL.toml --loop fwtf1|fwtf2|fwtf3`
-//! ([`forward_path_bode_for`], [`default_bode_grid`], [`crate::bode::write_bode_svg`]).
+//! ([`forward_path_bode_for`], [`default_bode_grid`]; the facade draws the plot).
 //! Everything returned is serde-serializable; SI units throughout (phase and magnitude in
 //! deg and dB only where the names say so).
 

@@ -3,7 +3,7 @@
 
 #![allow(clippy::unwrap_used)]
 
-use asefin_actuator::bode::{forward_path_bode, log_frequency_grid, write_bode_svg};
+use asefin_actuator::bode::{forward_path_bode, log_frequency_grid};
 use asefin_actuator::design::{
     PdDesignSpec, design_pd, place_dominant_pair, rigid_step_metrics, step_metrics,
 };
@@ -492,13 +492,6 @@ fn bode_of_fwtf1_and_svg() {
         "{}",
         bode.phase_deg[0]
     );
-    let dir = std::env::temp_dir().join(format!("asefin-actuator-bode-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join("fwtf1.svg");
-    write_bode_svg(&path, "forward path", &[bode]).unwrap();
-    let text = std::fs::read_to_string(&path).unwrap();
-    assert!(text.starts_with("<svg") && text.contains("FWTF1") && text.contains("polyline"));
-    std::fs::remove_dir_all(&dir).unwrap();
 }
 
 /// The placement formula puts the dominant pair exactly where asked, also with an

@@ -130,14 +130,6 @@ pub enum AeroError {
         /// The operating system's message.
         message: String,
     },
-    /// A plot could not be drawn or written.
-    #[error("plot {path}: {message}")]
-    Plot {
-        /// The output path.
-        path: String,
-        /// What went wrong.
-        message: String,
-    },
     /// A mode or box index is out of range.
     #[error("{what} index {index} is out of range (count {count})")]
     IndexOutOfRange {

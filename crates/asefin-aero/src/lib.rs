@@ -21,7 +21,8 @@
 //!   kernel integrals), valid for 0 ≤ M < 1, parallel (rayon) over sending boxes;
 //!   w_j/U = ∂φ_j/∂x + i(k/b)φ_j (sign convention in [`dlm::gaf`]); rigid plunge/pitch lift and
 //!   hinge-moment coefficients per k ([`dlm::rigid`], `asefin aero`).
-//! - [`plot`]: SVG plots of Q_ij(k) and of chordwise ΔCp.
+//! - [`series`]: the data of the aerodynamic figures (a GAF element against k, the chordwise
+//!   ΔCp of a strip); the `asefin` facade draws them.
 //!
 //! Conventions: SI units, radians; axes x aft, y spanwise root → tip, z up; k = ωb/U with b the
 //! reference semichord; time dependence e^{iωt}; generalized aerodynamic force = q Q ζ.
@@ -58,7 +59,7 @@ pub mod dlm;
 mod error;
 pub mod geometry;
 pub mod method;
-pub mod plot;
+pub mod series;
 pub mod shapes;
 pub mod spline;
 pub mod table;
@@ -66,7 +67,6 @@ pub mod table;
 pub use error::{AeroError, Result};
 pub use geometry::{AeroBox, AeroModel, Divisions, LiftingSurface};
 pub use method::AeroMethod;
-pub use plot::{write_gaf_plot_svg, write_pressure_plot_svg};
 pub use shapes::{BoxShapes, generalized_forces};
 pub use spline::SurfaceSpline;
 pub use table::GafTable;

@@ -6,6 +6,7 @@ mod support;
 
 use asefin_core::{Mat, c64};
 use asefin_aero::dlm::*;
+use asefin_aero::series::{chordwise_pressure, gaf_element};
 use asefin_aero::*;
 
 fn rect(chord: f64, semispan: f64, nc: usize, ns: usize) -> LiftingSurface {
@@ -464,32 +465,27 @@ fn bad_input_errors() {
     ));
 }
 
-/// Plots are written as SVG files.
+/// The figure series: a GAF element against k (a mode outside the table refused) and the
+/// chordwise ΔCp of a strip, x/c inside (0, 1) and increasing (a strip that does not exist refused).
 #[test]
-fn plots_are_written() {
+fn figure_series() {
     let fin = LiftingSurface::trapezoid(0.2, 0.1, 0.15, 0.5, 0.0, 4, 2);
     let m = AeroModel::new(vec![fin], true).unwrap();
     let shapes = BoxShapes::rigid_plunge_pitch(&m, 0.1, 0.05);
     let names = vec!["plunge".to_string(), "hinge".to_string()];
     let t = compute_gaf_from_box_shapes(&m, &shapes, &names, 0.75, 0.1, &[0.0, 0.2, 1.0]).unwrap();
-    let dir = std::env::temp_dir().join(format!("asefin-aero-plot-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    write_gaf_plot_svg(&t, 1, 1, dir.join("q11.svg")).unwrap();
-    assert!(write_gaf_plot_svg(&t, 2, 1, dir.join("bad.svg")).is_err());
+    let q11 = gaf_element(&t, 1, 1).unwrap();
+    assert_eq!(q11.len(), 3);
+    assert_eq!(q11[2], t.matrices[2][(1, 1)]);
+    assert!(gaf_element(&t, 2, 1).is_err());
     let cp = pressure_coefficients(&m, &shapes, 0.75, 0.1, 0.5).unwrap();
-    write_pressure_plot_svg(
-        &m,
-        cp.as_ref(),
-        1,
-        0,
-        0,
-        "pitch, k = 0.5",
-        dir.join("cp.svg"),
-    )
-    .unwrap();
-    let svg = std::fs::read_to_string(dir.join("q11.svg")).unwrap();
-    assert!(svg.contains("<svg") && svg.contains("real part"));
-    std::fs::remove_dir_all(&dir).unwrap();
+    let strip = chordwise_pressure(&m, cp.as_ref(), 1, 0, 0).unwrap();
+    assert_eq!(strip.x_over_c.len(), strip.delta_cp.len());
+    assert!(!strip.x_over_c.is_empty());
+    assert!(strip.x_over_c.windows(2).all(|w| w[0] < w[1]));
+    assert!(strip.x_over_c.iter().all(|&x| x > 0.0 && x < 1.0));
+    assert!(chordwise_pressure(&m, cp.as_ref(), 1, 0, 99).is_err());
+    assert!(chordwise_pressure(&m, cp.as_ref(), 5, 0, 0).is_err());
 }
 
 proptest::proptest! {

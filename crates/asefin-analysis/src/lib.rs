@@ -23,8 +23,8 @@
 //!   facade's TOML studies (results in input order, identical for any thread count), and the
 //!   per-point stability kernel [`spectral_abscissa`] (eigenvalues with decoupled states
 //!   isolated first, [`spectrum`]).
-//! - **Output** ([`output`]): CSV tables and SVG plots (V-g, V-f, root locus, margins vs a
-//!   parameter) with plotters' SVG backend.
+//! - **Output** ([`output`]): CSV tables (V-g-f branches, crossings, margins vs a parameter);
+//!   the `asefin` facade draws the figures.
 //!
 //! Conventions: SI units, radians inside; GAF force = q Q(k) ζ with k = ωb/U and e^{iωt};
 //! eigenvalues λ [1/s] of e^{λt}; damping g = 2 Re λ/|λ| (positive = unstable).

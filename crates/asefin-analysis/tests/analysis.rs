@@ -4,10 +4,7 @@
 
 mod support;
 
-use asefin_analysis::output::{
-    plot_margins_svg, plot_root_locus_svg, plot_vf_svg, plot_vg_svg, write_branches_csv,
-    write_crossings_csv, write_margins_csv,
-};
+use asefin_analysis::output::{write_branches_csv, write_crossings_csv, write_margins_csv};
 use asefin_analysis::{
     AnalysisError, FlightPoint, FlightSchedule, MarginOptions, ModeLabels,
     StateSpaceFlutterOptions, loop_stability, run_sweep, run_sweep_with_threads,
@@ -289,11 +286,6 @@ fn json_fields_and_outputs() {
     write_crossings_csv(&mut csv, &r.report).unwrap();
     assert!(String::from_utf8(csv).unwrap().contains("flutter,torsion,"));
 
-    let dir = std::env::temp_dir().join(format!("asefin-analysis-test-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    plot_vg_svg(&dir.join("vg.svg"), "V-g", &r.branches).unwrap();
-    plot_vf_svg(&dir.join("vf.svg"), "V-f", &r.branches).unwrap();
-    plot_root_locus_svg(&dir.join("rl.svg"), "root locus", &r.branches).unwrap();
     let l = companion(4.0, [1.0, 3.0, 3.0]);
     let m = vec![
         loop_stability(&l, &MarginOptions::default())
@@ -301,7 +293,6 @@ fn json_fields_and_outputs() {
             .margins;
         2
     ];
-    plot_margins_svg(&dir.join("m.svg"), "margins", "gain", &[1.0, 2.0], &m).unwrap();
     let mut csv = Vec::new();
     write_margins_csv(&mut csv, "gain", &[1.0, 2.0], &m).unwrap();
     assert!(
@@ -309,14 +300,6 @@ fn json_fields_and_outputs() {
             .unwrap()
             .starts_with("gain,gain_margin_db")
     );
-    for f in ["vg.svg", "vf.svg", "rl.svg", "m.svg"] {
-        let svg = std::fs::read_to_string(dir.join(f)).unwrap();
-        assert!(
-            svg.contains("<svg") && svg.contains("polyline") || svg.contains("circle"),
-            "{f}"
-        );
-    }
-    std::fs::remove_dir_all(&dir).unwrap();
 }
 
 /// Source: ISA-1976 via asefin-core — a one-mode model whose damping 2ζω(1 − M/0.5) vanishes

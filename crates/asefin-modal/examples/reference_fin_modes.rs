@@ -1,12 +1,10 @@
 //! Modes of a reference-like fin (0.20/0.10 m trapezoid, 6 mm aluminium, on a shaft):
-//! prints frequencies, M_cc, M_cs, root rotations and writes the modal JSON and SVG plots.
+//! prints frequencies, M_cc, M_cs, root rotations and writes the modal JSON
+//! (`asefin modes MODEL --out DIR` draws the mode shapes).
 //!
 //! Run: `cargo run -p asefin-modal --example reference_fin_modes -- [OUT_DIR]`
 
-use asefin_modal::{
-    FinStructure, Material, MeshSpec, Planform, RootAttachment, Shaft, Thickness,
-    write_mode_shape_svg,
-};
+use asefin_modal::{FinStructure, Material, MeshSpec, Planform, RootAttachment, Shaft, Thickness};
 use std::path::PathBuf;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -56,9 +54,6 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         );
     }
     std::fs::write(out.join("modes.json"), model.to_json_string()?)?;
-    for mode in 0..=model.elastic_count() {
-        write_mode_shape_svg(&model, mode, &out.join(format!("mode-{mode}.svg")))?;
-    }
     println!("wrote {}", out.display());
     Ok(())
 }

@@ -70,14 +70,6 @@ pub enum ModalError {
         /// The eigenvalue ω² [rad²/s²].
         eigenvalue: f64,
     },
-    /// Writing a plot failed.
-    #[error("plot {path}: {message}")]
-    Plot {
-        /// The output path.
-        path: String,
-        /// The backend's message.
-        message: String,
-    },
     /// A linear-algebra operation failed (e.g. the mass matrix is not positive definite).
     #[error(transparent)]
     Core(#[from] CoreError),

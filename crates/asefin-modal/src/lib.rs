@@ -19,7 +19,6 @@
 //! - [`model`]: the reduced [`ModalModel`] (M_cc, M_cs, M_sc, M_ss, K_ss, C_ss, shapes at
 //!   every grid, fin-root rotation per mode) and its JSON file format, which is also the
 //!   import format for modes computed elsewhere (Nastran, …).
-//! - [`plot`]: a plan-view SVG of a mode shape.
 //!
 //! Conventions: SI units; x aft, y root → tip, z up; node DOFs (w, θx, θy) with
 //! θx = ∂w/∂y, θy = −∂w/∂x; a nose-up hinge rotation θ about +y moves a point by
@@ -68,14 +67,12 @@ pub mod material;
 pub mod mesh;
 pub mod model;
 pub mod plate;
-pub mod plot;
 pub mod structure;
 
 pub use error::{ModalError, Result};
 pub use material::{Material, PlateMaterial, Thickness};
 pub use mesh::{Mesh, MeshSpec, Planform};
 pub use model::{ModalModel, ModalModelFile};
-pub use plot::write_mode_shape_svg;
 pub use structure::{
     EigenSolver, FinStructure, PointMass, RootAttachment, Shaft, assemble_unconstrained,
 };

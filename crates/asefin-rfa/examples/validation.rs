@@ -1,5 +1,6 @@
-//! Prints the validation tables of docs/validation.md (asefin-rfa section) and writes example
-//! plots: `cargo run -p asefin-rfa --example validation [PLOT_DIR]`.
+//! Prints the validation tables of docs/validation.md (asefin-rfa section) and writes the fitted
+//! coefficients: `cargo run -p asefin-rfa --example validation [OUT_DIR]` (`asefin rfa MODEL
+//! --out DIR` draws the data-vs-fit plots).
 #![allow(clippy::unwrap_used)]
 
 #[path = "../tests/support/mod.rs"]
@@ -177,14 +178,14 @@ fn main() {
     );
     if let (Some(dir), Some(ms)) = (plot_dir, ms_plot) {
         let dir = std::path::PathBuf::from(dir);
-        let paths = output::write_plots(&dir.join("minimum-state"), &k, &q, &ms).unwrap();
+        std::fs::create_dir_all(&dir).unwrap();
+        output::write_coefficients(&dir.join("minimum-state.json"), &ms).unwrap();
         let roger = fit_roger(&k, &q, &RogerOptions::default()).unwrap();
-        output::write_plots(&dir.join("roger"), &k, &q, &roger).unwrap();
         output::write_coefficients(&dir.join("roger.json"), &roger).unwrap();
         println!(
             "\n{}",
             serde_json::to_string(&output::summary(&ms as &dyn RationalApproximation)).unwrap()
         );
-        println!("wrote {} plots to {}", 2 * paths.len(), dir.display());
+        println!("wrote the coefficients to {}", dir.display());
     }
 }

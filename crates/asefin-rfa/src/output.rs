@@ -1,18 +1,13 @@
 //! What `asefin rfa` prints and writes: the JSON summary (`--json`), the coefficients (JSON) and
-//! SVG plots of data vs fit (Re and Im of Q_ij against k) for `--out DIR`.
-//!
-//! Plots use plotters' SVG backend, which needs no fonts (text is written as SVG `<text>`).
+//! the data-vs-fit series of a GAF element ([`element_fit_series`]) that the facade draws for
+//! `--out DIR`.
 
 use crate::RationalApproximation;
 use crate::error::{Result, RfaError};
 use crate::report::FitWarning;
 use asefin_core::{Mat, c64};
-use plotters::prelude::*;
 use serde::{Deserialize, Serialize};
-use std::path::{Path, PathBuf};
-
-/// Picks the real or imaginary part of a complex value.
-type Part = fn(c64) -> f64;
+use std::path::Path;
 
 /// The summary printed by `asefin rfa --json`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -66,19 +61,35 @@ pub fn write_coefficients<T: Serialize>(path: &Path, fit: &T) -> Result<()> {
     std::fs::write(path, text).map_err(|e| output_error(path, e))
 }
 
-/// SVG (as text) of element (i, j): Re and Im of the table's Q_ij(k) (markers) and of the fit
-/// Q̂_ij(i·k) (lines, 201 points over 0 … k_max), one panel each.
+/// The series of a data-vs-fit figure of one GAF element: the table's samples and the fit
+/// evaluated on a fine grid.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ElementFitSeries {
+    /// Reduced frequencies of the table [-].
+    pub table_k: Vec<f64>,
+    /// The table's Q_ij at `table_k` (GAF units).
+    pub table_q: Vec<c64>,
+    /// 201 reduced frequencies evenly spaced over 0 … k_max of the table [-].
+    pub fit_k: Vec<f64>,
+    /// The fit's Q̂_ij(i·k) at `fit_k` (GAF units).
+    pub fit_q: Vec<c64>,
+    /// The largest positive tabulated reduced frequency (the fine grid's end) [-].
+    pub k_max: f64,
+}
+
+/// Element (row, col) of the table Q(k) and of the fit Q̂(i·k) (201 points over 0 … k_max),
+/// for the figure of `asefin rfa --out`.
 ///
 /// # Errors
-/// [`RfaError::InvalidOption`] for an element outside the table, [`RfaError::Output`] when
-/// drawing fails.
-pub fn element_plot_svg(
+/// The errors of the table checks ([`RfaError::CountMismatch`], [`RfaError::InvalidReducedFrequency`], …), and
+/// [`RfaError::InvalidOption`] for an element outside the table.
+pub fn element_fit_series(
     reduced_frequencies: &[f64],
     matrices: &[Mat<c64>],
     fit: &dyn RationalApproximation,
     row: usize,
     col: usize,
-) -> Result<String> {
+) -> Result<ElementFitSeries> {
     let table = crate::data::Table::new(reduced_frequencies, matrices)?;
     if row >= table.rows || col >= table.cols {
         return Err(RfaError::InvalidOption {
@@ -88,94 +99,19 @@ pub fn element_plot_svg(
         });
     }
     let k_max = table.positive_range().1.max(1e-12);
-    let curve: Vec<(f64, c64)> = (0..=200)
+    let (fit_k, fit_q) = (0..=200)
         .map(|n| {
             let k = k_max * n as f64 / 200.0;
             (k, fit.evaluate(c64::new(0.0, k))[(row, col)])
         })
-        .collect();
-    let data: Vec<(f64, c64)> = table
-        .k
-        .iter()
-        .zip(table.q)
-        .map(|(&k, q)| (k, q[(row, col)]))
-        .collect();
-    let mut svg = String::new();
-    let draw_error = |e: &dyn std::fmt::Display| RfaError::Output {
-        path: format!("plot of Q[{row}][{col}]"),
-        message: e.to_string(),
-    };
-    {
-        let root = SVGBackend::with_string(&mut svg, (720, 720)).into_drawing_area();
-        root.fill(&WHITE).map_err(|e| draw_error(&e))?;
-        let panels = root.split_evenly((2, 1));
-        let parts: [(&str, Part); 2] = [("Re", |z| z.re), ("Im", |z| z.im)];
-        for (panel, (name, part)) in panels.iter().zip(parts) {
-            let values = curve.iter().chain(&data).map(|(_, z)| part(*z));
-            let (lo, hi) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
-                (a.min(v), b.max(v))
-            });
-            let pad = ((hi - lo) * 0.08).max(1e-12 * hi.abs().max(1.0));
-            let mut chart = ChartBuilder::on(panel)
-                .caption(
-                    format!(
-                        "{name} Q[{row}][{col}] ({}: line, table: circles)",
-                        fit.method()
-                    ),
-                    ("sans-serif", 18),
-                )
-                .margin(12)
-                .x_label_area_size(36)
-                .y_label_area_size(64)
-                .build_cartesian_2d(0.0..k_max, (lo - pad)..(hi + pad))
-                .map_err(|e| draw_error(&e))?;
-            chart
-                .configure_mesh()
-                .x_desc("reduced frequency k")
-                .y_desc(format!("{name} Q"))
-                .draw()
-                .map_err(|e| draw_error(&e))?;
-            chart
-                .draw_series(LineSeries::new(
-                    curve.iter().map(|(k, z)| (*k, part(*z))),
-                    BLUE.stroke_width(2),
-                ))
-                .map_err(|e| draw_error(&e))?;
-            chart
-                .draw_series(
-                    data.iter()
-                        .map(|(k, z)| Circle::new((*k, part(*z)), 4, RED.filled())),
-                )
-                .map_err(|e| draw_error(&e))?;
-        }
-        root.present().map_err(|e| draw_error(&e))?;
-    }
-    Ok(svg)
-}
-
-/// Writes `q_<i>_<j>.svg` for every element into `dir` (created if missing); returns the paths.
-///
-/// # Errors
-/// [`RfaError::Output`] when the directory or a file cannot be written, and the errors of
-/// [`element_plot_svg`].
-pub fn write_plots(
-    dir: &Path,
-    reduced_frequencies: &[f64],
-    matrices: &[Mat<c64>],
-    fit: &dyn RationalApproximation,
-) -> Result<Vec<PathBuf>> {
-    std::fs::create_dir_all(dir).map_err(|e| output_error(dir, e))?;
-    let table = crate::data::Table::new(reduced_frequencies, matrices)?;
-    let mut paths = Vec::with_capacity(table.rows * table.cols);
-    for i in 0..table.rows {
-        for j in 0..table.cols {
-            let svg = element_plot_svg(reduced_frequencies, matrices, fit, i, j)?;
-            let path = dir.join(format!("q_{i}_{j}.svg"));
-            std::fs::write(&path, svg).map_err(|e| output_error(&path, e))?;
-            paths.push(path);
-        }
-    }
-    Ok(paths)
+        .unzip();
+    Ok(ElementFitSeries {
+        table_k: table.k.to_vec(),
+        table_q: table.q.iter().map(|q| q[(row, col)]).collect(),
+        fit_k,
+        fit_q,
+        k_max,
+    })
 }
 
 #[cfg(test)]
@@ -212,21 +148,22 @@ mod tests {
         assert_eq!(s.max_error, fit.report.max_error);
     }
 
-    /// The SVG has both panels' captions and one circle per table sample per panel.
+    /// The data-vs-fit series: the table's samples of the element and 201 fit points over
+    /// 0 … k_max; an element outside the table is refused; the coefficients are written as JSON
+    /// that reads back.
     #[test]
-    fn plot_svg_shows_data_and_fit() {
+    fn element_series_and_coefficients() {
         let (k, q) = sample();
         let fit = fit_roger(&k, &q, &RogerOptions::with_lags(vec![0.2])).unwrap();
-        let svg = element_plot_svg(&k, &q, &fit, 1, 0).unwrap();
-        assert!(
-            svg.starts_with("<svg") && svg.contains("Re Q[1][0]") && svg.contains("Im Q[1][0]")
-        );
-        assert_eq!(svg.matches("<circle").count(), 2 * k.len());
-        assert!(svg.contains("<polyline"));
-        assert!(element_plot_svg(&k, &q, &fit, 2, 0).is_err());
-        let dir = std::env::temp_dir().join(format!("asefin-rfa-plots-{}", std::process::id()));
-        let paths = write_plots(&dir, &k, &q, &fit).unwrap();
-        assert_eq!(paths.len(), 4);
+        let s = element_fit_series(&k, &q, &fit, 1, 0).unwrap();
+        assert_eq!(s.table_k, k);
+        assert_eq!(s.table_q[3], q[3][(1, 0)]);
+        assert_eq!((s.fit_k.len(), s.fit_q.len()), (201, 201));
+        assert!((s.k_max - 1.8).abs() < 1e-12 && (s.fit_k[200] - s.k_max).abs() < 1e-12);
+        assert_eq!(s.fit_q[0], fit.evaluate(c64::new(0.0, 0.0))[(1, 0)]);
+        assert!(element_fit_series(&k, &q, &fit, 2, 0).is_err());
+        let dir = std::env::temp_dir().join(format!("asefin-rfa-output-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
         write_coefficients(&dir.join("rfa.json"), &fit).unwrap();
         let back: crate::RogerFit =
             serde_json::from_str(&std::fs::read_to_string(dir.join("rfa.json")).unwrap()).unwrap();

@@ -1,5 +1,6 @@
 //! Prints the convergence tables of docs/validation.md (asefin-sim section):
-//! `cargo run -p asefin-sim --example convergence_table [plot_dir]`.
+//! `cargo run -p asefin-sim --example convergence_table [out_dir]` (out_dir: CSV and JSON of the
+//! limited runs; `asefin step --out DIR` draws step-response plots).
 //!
 //! Plants: the 5-state motor + flexible-fin test plant (tests/support) and the 37-state
 //! AEM1-sized plant of the benchmark (benches/support/aem_like.rs).
@@ -174,35 +175,6 @@ fn main() {
         if let Some(dir) = &plot_dir {
             let dir = std::path::Path::new(dir);
             std::fs::create_dir_all(dir).unwrap();
-            let t = lin.time.as_slice();
-            let curves: Vec<Curve<'_>> = vec![
-                ("linear", t, lin.signal("transmission_angle").unwrap()),
-                (
-                    "24 V / 10 A",
-                    t,
-                    lim.history.signal("transmission_angle").unwrap(),
-                ),
-                ("command", t, lim.history.signal("command").unwrap()),
-            ];
-            let po = PlotOptions {
-                title: format!("AEM1-sized plant, {deg}° step"),
-                y_label: "transmission output [deg]".into(),
-                y_scale: 180.0 / std::f64::consts::PI,
-                ..PlotOptions::default()
-            };
-            plot_curves(&curves, &dir.join(format!("step_{deg}deg.svg")), &po).unwrap();
-            let po = PlotOptions {
-                title: format!("{deg}° step: drive"),
-                y_label: "V [V], i [A]".into(),
-                ..PlotOptions::default()
-            };
-            plot_time_histories(
-                &lim.history,
-                &["voltage_applied", "current"],
-                &dir.join(format!("drive_{deg}deg.svg")),
-                &po,
-            )
-            .unwrap();
             lim.history
                 .write_csv_path(&dir.join(format!("limited_{deg}deg.csv")))
                 .unwrap();

@@ -89,14 +89,6 @@ pub enum SimError {
     /// JSON serialization failed.
     #[error("JSON: {0}")]
     Json(#[from] serde_json::Error),
-    /// Drawing a plot failed.
-    #[error("plot {path}: {reason}")]
-    Plot {
-        /// The output path.
-        path: String,
-        /// What went wrong.
-        reason: String,
-    },
 }
 
 /// Result type of asefin-sim.

@@ -14,7 +14,7 @@
 //!   Taylor series of the switching functions;
 //! - commands ([`Command`]: step, ramp, doublet, sampled/CSV);
 //! - [`StepMetrics`], [`detect_limit_cycle`] ([`LimitCycle`]), [`StepSummary`] (the JSON of
-//!   `asefin step`), CSV/JSON writers on [`TimeHistory`], SVG plots ([`plot_time_histories`]).
+//!   `asefin step`), CSV/JSON writers on [`TimeHistory`] (the `asefin` facade draws the plots).
 //!
 //! The power limit of the paper is 24 V / 10 A ([`PowerLimits::PAPER`]).
 //!
@@ -53,7 +53,6 @@ mod history;
 mod linear;
 mod metrics;
 mod options;
-mod plot;
 pub mod power_limited;
 
 pub use command::{Command, PiecewiseLinear};
@@ -64,7 +63,6 @@ pub use metrics::{
     LimitCycle, LimitCycleOptions, StepMetrics, StepSummary, Trend, detect_limit_cycle,
 };
 pub use options::{Hold, SimOptions};
-pub use plot::{Curve, PlotOptions, plot_curves, plot_time_histories};
 pub use power_limited::{
     LimitedSimulation, LimiterRegime, LoopSignals, PowerLimitedLoop, PowerLimits, RegimeSwitch,
     simulate_power_limited,

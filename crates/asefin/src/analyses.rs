@@ -2,6 +2,7 @@
 //! or p-k) and step responses (linear or power limited), so that the binary, the studies and `cargo xtask validate` call one function each.
 
 use crate::pipeline::{Pipeline, Result};
+use crate::plot::{PlotOptions, plot_time_histories};
 use asefin_actuator::ActuatorParameters;
 use asefin_actuator::bode::BodeData;
 use asefin_actuator::design::PdDesignSpec;
@@ -20,8 +21,8 @@ use asefin_analysis::{
 };
 use asefin_core::Mat;
 use asefin_sim::{
-    Command, LimitCycleOptions, LoopSignals, PlotOptions, PowerLimitedLoop, SimOptions,
-    StepSummary, TimeHistory, plot_time_histories, simulate_linear, simulate_power_limited,
+    Command, LimitCycleOptions, LoopSignals, PowerLimitedLoop, SimOptions, StepSummary,
+    TimeHistory, simulate_linear, simulate_power_limited,
 };
 use asefin_statespace::FlightCondition;
 

@@ -2,8 +2,8 @@
 //!
 //! The facade of the asefin workspace: the model-file schema ([`model`]), the pipeline that
 //! turns a model file into every model of the paper (finite elements → modes → doublet-lattice
-//! GAF → Roger RFA → Karpel state space → actuator topologies), studies, and the `asefin`
-//! command line. Users start here; the physics lives in the crates re-exported below.
+//! GAF → Roger RFA → Karpel state space → actuator topologies), studies, every figure
+//! ([`plot`]), and the `asefin` command line. Users start here; the physics lives in the crates re-exported below.
 //!
 //! Method: Nalcı & Kayran, "Development of an aeroservoelastic mathematical model of a missile
 //! control fin" (the paper in `shared/paper`), eqs (1)–(24).
@@ -14,6 +14,7 @@ pub mod analyses;
 pub mod fixtures;
 pub mod model;
 pub mod pipeline;
+pub mod plot;
 pub mod report;
 pub mod study;
 

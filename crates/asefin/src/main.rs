@@ -292,7 +292,7 @@ fn modes(model: &Path, output: &Output) -> CliResult {
         )?;
         for mode in 0..=modal.elastic_count() {
             let path = dir.join(format!("mode_{mode}.svg"));
-            asefin::modal::write_mode_shape_svg(modal, mode, &path).map_err(err)?;
+            asefin::plot::write_mode_shape_svg(modal, mode, &path).map_err(err)?;
         }
     }
     if output.json {
@@ -350,7 +350,7 @@ fn gaf(model: &Path, output: &Output) -> CliResult {
             (1.min(n - 1), 1.min(n - 1)),
         ] {
             let path = dir.join(format!("gaf_q{i}{j}.svg"));
-            asefin_aero::write_gaf_plot_svg(table, i, j, &path).map_err(err)?;
+            asefin::plot::write_gaf_plot_svg(table, i, j, &path).map_err(err)?;
         }
         // Chordwise ΔCp of the mid-span strip for the hinge mode and the first elastic mode,
         // at the highest tabulated reduced frequency (computed GAF only).
@@ -372,7 +372,7 @@ fn gaf(model: &Path, output: &Output) -> CliResult {
                     "delta Cp, mode {} ({}), mid-span strip, k = {k}",
                     mode, table.mode_names[mode]
                 );
-                asefin_aero::write_pressure_plot_svg(
+                asefin::plot::write_pressure_plot_svg(
                     &model,
                     delta_cp.as_ref(),
                     mode,
@@ -430,7 +430,7 @@ fn rfa(model: &Path, output: &Output) -> CliResult {
         let gaf = pipeline.gaf().map_err(err)?;
         let n = gaf.mode_count();
         for (i, j) in [(0, 0), (0, 1.min(n - 1)), (1.min(n - 1), 1.min(n - 1))] {
-            let svg = asefin_rfa::output::element_plot_svg(
+            let svg = asefin::plot::element_plot_svg(
                 &gaf.reduced_frequencies,
                 &gaf.matrices,
                 fit.approximation(),
@@ -489,11 +489,11 @@ fn flutter(
             .map_err(err)?;
         asefin_analysis::output::write_crossings_csv(csv("flutter_crossings.csv")?, &result.report)
             .map_err(err)?;
-        asefin_analysis::output::plot_vg_svg(&dir.join("vg.svg"), "V-g", &result.branches)
+        asefin::plot::plot_vg_svg(&dir.join("vg.svg"), "V-g", &result.branches)
             .map_err(err)?;
-        asefin_analysis::output::plot_vf_svg(&dir.join("vf.svg"), "V-f", &result.branches)
+        asefin::plot::plot_vf_svg(&dir.join("vf.svg"), "V-f", &result.branches)
             .map_err(err)?;
-        asefin_analysis::output::plot_root_locus_svg(
+        asefin::plot::plot_root_locus_svg(
             &dir.join("root_locus.svg"),
             "Root locus",
             &result.branches,
@@ -594,7 +594,7 @@ fn bode(model: &Path, loop_: Option<LoopArg>, output: &Output) -> CliResult {
         .collect::<Result<_, _>>()
         .map_err(err)?;
     if let Some(dir) = out_dir(output)? {
-        asefin_actuator::bode::write_bode_svg(
+        asefin::plot::write_bode_svg(
             &dir.join("bode.svg"),
             "Forward path transfer functions",
             &curves,

@@ -59,6 +59,9 @@ pub enum PipelineError {
     /// An analysis failed.
     #[error("analysis: {0}")]
     Analysis(#[from] asefin_analysis::AnalysisError),
+    /// A figure could not be drawn.
+    #[error(transparent)]
+    Plot(#[from] crate::plot::PlotError),
     /// Two ingredients do not fit together (e.g. an imported GAF with another mode count).
     #[error("{0}")]
     Inconsistent(String),

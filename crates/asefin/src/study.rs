@@ -411,25 +411,25 @@ pub fn plot(study: &Study, points: &[StudyPoint], dir: &Path) -> Result<()> {
     let aero = series(|p| p.aeroelastic_max_real);
     let aem1 = series(|p| p.aem1_max_real);
     let aem2 = series(|p| p.aem2_max_real);
-    let curves: Vec<asefin_sim::Curve<'_>> = [
+    let curves: Vec<crate::plot::Curve<'_>> = [
         ("hinge-held aeroelastic", &aero),
         ("AEM1", &aem1),
         ("AEM2", &aem2),
     ]
     .into_iter()
     .filter(|(_, y)| y.iter().any(|v| v.is_finite()))
-    .map(|(name, y)| (name, x.as_slice(), y.as_slice()))
+    .map(|(name, y)| crate::plot::Curve::new(name, &x, y))
     .collect();
     if !curves.is_empty() {
-        let options = asefin_sim::PlotOptions {
+        let options = crate::plot::PlotOptions {
             title: format!(
                 "largest eigenvalue real part vs {}",
                 study.section.parameter
             ),
             y_label: "max Re(lambda) [1/s]".into(),
-            ..asefin_sim::PlotOptions::default()
+            ..crate::plot::PlotOptions::default()
         };
-        asefin_sim::plot_curves(&curves, &dir.join("study_stability.svg"), &options)?;
+        crate::plot::plot_curves(&curves, &dir.join("study_stability.svg"), &options)?;
     }
     let margins: Vec<asefin_analysis::Margins> = points
         .iter()
@@ -443,7 +443,7 @@ pub fn plot(study: &Study, points: &[StudyPoint], dir: &Path) -> Result<()> {
         })
         .collect();
     if points.iter().any(|p| p.gain_margin_db.is_some()) {
-        asefin_analysis::output::plot_margins_svg(
+        crate::plot::plot_margins_svg(
             &dir.join("study_margins.svg"),
             "FWTF3 margins",
             &study.section.parameter,

@@ -1,8 +1,9 @@
 //! Writes example SVG plots for the reference fin: Re/Im Q_cc(k) of the rigid hinge mode and
 //! the chordwise ΔCp of the root strip in pitch at k = 0.5.
 //!
-//! `cargo run --release -p asefin-aero --example gaf_plots -- OUT_DIR`
+//! `cargo run --release -p asefin --example gaf_plots -- OUT_DIR`
 #![allow(clippy::unwrap_used, missing_docs)]
+use asefin::plot::{write_gaf_plot_svg, write_pressure_plot_svg};
 use asefin_aero::dlm::*;
 use asefin_aero::*;
 

@@ -1,10 +1,12 @@
-//! SVG time-history plots (plotters' SVG backend: no fonts needed).
+//! Time-history figures: curves against time \[s\], e.g. the signals of an
+//! `asefin_sim::TimeHistory` (`asefin step`, `cargo xtask validate`) or study results against
+//! the swept quantity.
 
-use crate::error::{Result, SimError};
-use crate::history::TimeHistory;
+use super::{Curve, Result, draw_error, padded_range};
+use asefin_sim::TimeHistory;
 use plotters::prelude::*;
 
-/// What to draw in [`plot_time_histories`].
+/// What to draw in [`plot_curves`] and [`plot_time_histories`].
 #[derive(Debug, Clone, PartialEq)]
 pub struct PlotOptions {
     /// Title above the chart.
@@ -28,6 +30,7 @@ impl Default for PlotOptions {
     }
 }
 
+/// Line colours of the time histories (matplotlib's tab10), in curve order.
 const COLORS: [RGBColor; 8] = [
     RGBColor(31, 119, 180),
     RGBColor(214, 39, 40),
@@ -39,47 +42,40 @@ const COLORS: [RGBColor; 8] = [
     RGBColor(23, 190, 207),
 ];
 
-/// One curve: a label, its times \[s\] and values.
-pub type Curve<'a> = (&'a str, &'a [f64], &'a [f64]);
-
-/// Draws curves (label, time \[s\], values) against time into an SVG file at `path`.
+/// Draws curves (label, x = time \[s\], y = values) against time into an SVG file at `path`;
+/// the x axis is labelled "time \[s\]", y values are multiplied by `options.y_scale`.
 ///
 /// # Errors
-/// [`SimError::Plot`] when there is nothing finite to draw or the file cannot be written.
+/// [`super::PlotError::Draw`] when there is nothing finite to draw or the file cannot be
+/// written.
 pub fn plot_curves(
     curves: &[Curve<'_>],
     path: &std::path::Path,
     options: &PlotOptions,
 ) -> Result<()> {
-    let err = |reason: String| SimError::Plot {
-        path: path.display().to_string(),
-        reason,
+    let scale = options.y_scale;
+    let finite = || {
+        curves.iter().flat_map(|c| {
+            c.x.iter()
+                .zip(c.y)
+                .map(move |(&t, &y)| (t, y * scale))
+                .filter(|(t, v)| t.is_finite() && v.is_finite())
+        })
     };
-    let (mut t0, mut t1, mut y0, mut y1) = (
-        f64::INFINITY,
-        f64::NEG_INFINITY,
-        f64::INFINITY,
-        f64::NEG_INFINITY,
-    );
-    for (_, t, y) in curves {
-        for (&ti, &yi) in t.iter().zip(y.iter()) {
-            let v = yi * options.y_scale;
-            if ti.is_finite() && v.is_finite() {
-                t0 = t0.min(ti);
-                t1 = t1.max(ti);
-                y0 = y0.min(v);
-                y1 = y1.max(v);
-            }
+    let (t0, t1) = finite().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), (t, _)| {
+        (a.min(t), b.max(t))
+    });
+    let y_range = padded_range(finite().map(|(_, v)| v), 0.05);
+    let (y0, y1) = match y_range {
+        Some(r) if t0.is_finite() && t1 > t0 => r,
+        _ => {
+            return Err(draw_error(
+                path,
+                "no finite samples spanning a time interval",
+            ));
         }
-    }
-    if !(t0.is_finite() && t1 > t0 && y0.is_finite()) {
-        return Err(err("no finite samples spanning a time interval".into()));
-    }
-    let pad = if y1 > y0 {
-        0.05 * (y1 - y0)
-    } else {
-        0.5 * y0.abs().max(1.0)
     };
+    let err = |e: String| draw_error(path, e);
     let root = SVGBackend::new(path, options.size).into_drawing_area();
     root.fill(&WHITE).map_err(|e| err(e.to_string()))?;
     let mut chart = ChartBuilder::on(&root)
@@ -87,7 +83,7 @@ pub fn plot_curves(
         .margin(12)
         .x_label_area_size(40)
         .y_label_area_size(70)
-        .build_cartesian_2d(t0..t1, (y0 - pad)..(y1 + pad))
+        .build_cartesian_2d(t0..t1, y0..y1)
         .map_err(|e| err(e.to_string()))?;
     chart
         .configure_mesh()
@@ -95,16 +91,15 @@ pub fn plot_curves(
         .y_desc(options.y_label.as_str())
         .draw()
         .map_err(|e| err(e.to_string()))?;
-    for (k, (label, t, y)) in curves.iter().enumerate() {
+    for (k, c) in curves.iter().enumerate() {
         let color = COLORS[k % COLORS.len()];
-        let scale = options.y_scale;
         chart
             .draw_series(LineSeries::new(
-                t.iter().zip(y.iter()).map(|(&a, &b)| (a, b * scale)),
+                c.x.iter().zip(c.y.iter()).map(|(&a, &b)| (a, b * scale)),
                 color.stroke_width(2),
             ))
             .map_err(|e| err(e.to_string()))?
-            .label(*label)
+            .label(c.label)
             .legend(move |(x, y)| {
                 PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
             });
@@ -119,10 +114,10 @@ pub fn plot_curves(
     Ok(())
 }
 
-/// Draws the named signals of one history against time into an SVG file at `path`.
+/// Draws the named signals of one history against its time \[s\] into an SVG file at `path`.
 ///
 /// # Errors
-/// [`SimError::UnknownSignal`] for a name not in the history; see [`plot_curves`].
+/// [`super::PlotError::Sim`] for a name not in the history; see [`plot_curves`].
 pub fn plot_time_histories(
     history: &TimeHistory,
     signals: &[&str],
@@ -131,7 +126,11 @@ pub fn plot_time_histories(
 ) -> Result<()> {
     let mut curves = Vec::with_capacity(signals.len());
     for name in signals {
-        curves.push((*name, history.time.as_slice(), history.signal(name)?));
+        curves.push(Curve::new(
+            name,
+            history.time.as_slice(),
+            history.signal(name)?,
+        ));
     }
     plot_curves(&curves, path, options)
 }
@@ -141,10 +140,10 @@ mod tests {
     use super::*;
 
     /// Source: the SVG format — the file is an SVG document with one polyline per curve and the
-    /// legend labels as text.
+    /// legend labels as text; nothing finite to draw is an error.
     #[test]
     fn writes_an_svg_with_curves_and_labels() {
-        let dir = std::env::temp_dir().join(format!("asefin-sim-plot-{}", std::process::id()));
+        let dir = std::env::temp_dir().join(format!("asefin-plot-time-{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();
         let path = dir.join("p.svg");
         let t: Vec<f64> = (0..100).map(|k| k as f64 * 1e-3).collect();
@@ -156,7 +155,10 @@ mod tests {
             ..PlotOptions::default()
         };
         plot_curves(
-            &[("alpha_curve", &t, &a), ("beta_curve", &t, &b)],
+            &[
+                Curve::new("alpha_curve", &t, &a),
+                Curve::new("beta_curve", &t, &b),
+            ],
             &path,
             &po,
         )
@@ -166,7 +168,7 @@ mod tests {
         assert!(svg.contains("alpha_curve") && svg.contains("beta_curve") && svg.contains("demo"));
         assert!(svg.matches("<polyline").count() >= 2);
         let empty: Vec<f64> = Vec::new();
-        assert!(plot_curves(&[("x", &empty, &empty)], &path, &po).is_err());
+        assert!(plot_curves(&[Curve::new("x", &empty, &empty)], &path, &po).is_err());
         std::fs::remove_dir_all(&dir).ok();
     }
 }

@@ -1,11 +1,11 @@
-//! Plan-view mode-shape plot (SVG via plotters).
+//! Plan-view mode-shape figure of an `asefin_modal::ModalModel`.
 //!
 //! Each element (or, for an imported model without elements, each grid) is filled with a
 //! diverging colour of the mode's displacement w normalized by its peak |w|: blue = −1,
 //! white = 0, red = +1; x to the right, y (root → tip) up, equal scales.
 
-use crate::error::{ModalError, Result};
-use crate::model::ModalModel;
+use super::{PlotError, Result, draw_error};
+use asefin_modal::ModalModel;
 use plotters::prelude::*;
 use std::path::Path;
 
@@ -23,21 +23,18 @@ fn colour(v: f64) -> RGBColor {
 /// plan view to `path` (SVG, 640 px wide).
 ///
 /// # Errors
-/// [`ModalError::InvalidCount`] naming `mode` for a mode that does not exist,
-/// [`ModalError::Plot`] when the file cannot be written.
+/// [`PlotError::OutOfRange`] naming `mode` for a mode that does not exist,
+/// [`PlotError::Draw`] when the file cannot be written.
 pub fn write_mode_shape_svg(model: &ModalModel, mode: usize, path: &Path) -> Result<()> {
     let nm = model.elastic_count() + 1;
     if mode >= nm {
-        return Err(ModalError::InvalidCount {
-            field: "mode".into(),
-            value: mode,
+        return Err(PlotError::OutOfRange {
+            what: "mode".into(),
+            index: mode,
             expected: format!("a mode index in 0..{nm} (0 = hinge)"),
         });
     }
-    let plot_err = |e: String| ModalError::Plot {
-        path: path.display().to_string(),
-        message: e,
-    };
+    let plot_err = |e: String| draw_error(path, e);
     let pos = model.grid_positions();
     let w = model.shape_w();
     let peak = (0..pos.len())
@@ -125,7 +122,7 @@ pub fn write_mode_shape_svg(model: &ModalModel, mode: usize, path: &Path) -> Res
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::{FinStructure, Material, MeshSpec, Planform, Thickness};
+    use asefin_modal::{FinStructure, Material, MeshSpec, Planform, Thickness};
 
     /// The SVG is written, has one filled polygon per element, and a bad mode index is an
     /// error naming `mode`.
@@ -148,7 +145,7 @@ mod tests {
         )
         .unwrap();
         let model = fin.modal_model(2, 0.02).unwrap();
-        let dir = std::env::temp_dir().join(format!("asefin-modal-plot-{}", std::process::id()));
+        let dir = std::env::temp_dir().join(format!("asefin-plot-modes-{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();
         let path = dir.join("mode1.svg");
         write_mode_shape_svg(&model, 1, &path).unwrap();

@@ -1,0 +1,258 @@
+//! Flutter and stability figures of `asefin_analysis` results: V-g (damping against velocity),
+//! V-f (frequency against velocity), the root locus (Im λ/2π against Re λ) and gain/phase
+//! margins against a swept parameter.
+
+use super::{Curve, PALETTE, Result, draw_error, padded_range};
+use asefin_analysis::{AnalysisError, BranchPoint, Margins, ModeBranch};
+use plotters::prelude::*;
+use std::path::Path;
+
+/// Line (or marker) plot of several curves into an SVG file (900 × 600 px); points with a
+/// non-finite coordinate are left out.
+fn xy_plot(
+    path: &Path,
+    title: &str,
+    x_desc: &str,
+    y_desc: &str,
+    curves: &[Curve<'_>],
+    markers: bool,
+    zero_line: bool,
+) -> Result<()> {
+    let err = |e: &dyn std::fmt::Display| draw_error(path, e);
+    let (x0, x1) = padded_range(curves.iter().flat_map(|c| c.x.iter().copied()), 0.05)
+        .ok_or_else(|| err(&"no finite data to plot"))?;
+    let (y0, y1) = padded_range(curves.iter().flat_map(|c| c.y.iter().copied()), 0.05)
+        .ok_or_else(|| err(&"no finite data to plot"))?;
+    let root = SVGBackend::new(path, (900, 600)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| err(&e))?;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(title, ("sans-serif", 20))
+        .margin(10)
+        .x_label_area_size(40)
+        .y_label_area_size(70)
+        .build_cartesian_2d(x0..x1, y0..y1)
+        .map_err(|e| err(&e))?;
+    chart
+        .configure_mesh()
+        .x_desc(x_desc)
+        .y_desc(y_desc)
+        .draw()
+        .map_err(|e| err(&e))?;
+    if zero_line && y0 < 0.0 && y1 > 0.0 {
+        chart
+            .draw_series(LineSeries::new([(x0, 0.0), (x1, 0.0)], BLACK.mix(0.4)))
+            .map_err(|e| err(&e))?;
+    }
+    for (i, c) in curves.iter().enumerate() {
+        let color = PALETTE[i % PALETTE.len()];
+        let finite: Vec<(f64, f64)> =
+            c.x.iter()
+                .copied()
+                .zip(c.y.iter().copied())
+                .filter(|p| p.0.is_finite() && p.1.is_finite())
+                .collect();
+        let series = if markers {
+            chart
+                .draw_series(finite.iter().map(|&p| Circle::new(p, 2, color.filled())))
+                .map_err(|e| err(&e))?
+        } else {
+            chart
+                .draw_series(LineSeries::new(finite, color.stroke_width(2)))
+                .map_err(|e| err(&e))?
+        };
+        series
+            .label(c.label)
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
+    }
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperLeft)
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .draw()
+        .map_err(|e| err(&e))?;
+    root.present().map_err(|e| err(&e))?;
+    Ok(())
+}
+
+/// The (x, y) series of each branch, with its mode label.
+type Series = (String, Vec<f64>, Vec<f64>);
+
+fn branch_series(
+    branches: &[ModeBranch],
+    x: impl Fn(&BranchPoint) -> f64,
+    y: impl Fn(&BranchPoint) -> f64,
+) -> Vec<Series> {
+    branches
+        .iter()
+        .map(|b| {
+            (
+                b.mode.clone(),
+                b.points.iter().map(&x).collect(),
+                b.points.iter().map(&y).collect(),
+            )
+        })
+        .collect()
+}
+
+fn curves(series: &[Series]) -> Vec<Curve<'_>> {
+    series
+        .iter()
+        .map(|(label, x, y)| Curve::new(label, x, y))
+        .collect()
+}
+
+/// V-g plot: damping g \[-\] against velocity \[m/s\], one curve per branch, zero line marked.
+///
+/// # Errors
+/// [`super::PlotError::Draw`] if the file cannot be written or there is no data.
+pub fn plot_vg_svg(path: &Path, title: &str, branches: &[ModeBranch]) -> Result<()> {
+    let s = branch_series(branches, |p| p.velocity, |p| p.damping);
+    xy_plot(
+        path,
+        title,
+        "velocity [m/s]",
+        "damping g [-]",
+        &curves(&s),
+        false,
+        true,
+    )
+}
+
+/// V-f plot: frequency \[Hz\] against velocity \[m/s\], one curve per branch.
+///
+/// # Errors
+/// [`super::PlotError::Draw`] if the file cannot be written or there is no data.
+pub fn plot_vf_svg(path: &Path, title: &str, branches: &[ModeBranch]) -> Result<()> {
+    let s = branch_series(branches, |p| p.velocity, |p| p.frequency_hz);
+    xy_plot(
+        path,
+        title,
+        "velocity [m/s]",
+        "frequency [Hz]",
+        &curves(&s),
+        false,
+        false,
+    )
+}
+
+/// Root locus: Im λ / 2π \[Hz\] against Re λ \[1/s\], markers per branch point.
+///
+/// # Errors
+/// [`super::PlotError::Draw`] if the file cannot be written or there is no data.
+pub fn plot_root_locus_svg(path: &Path, title: &str, branches: &[ModeBranch]) -> Result<()> {
+    let s = branch_series(branches, |p| p.eigenvalue_real, |p| p.frequency_hz);
+    xy_plot(
+        path,
+        title,
+        "Re λ [1/s]",
+        "Im λ / 2π [Hz]",
+        &curves(&s),
+        true,
+        false,
+    )
+}
+
+/// Gain margin \[dB\] and phase margin \[deg\] against a swept parameter `values` (two curves on
+/// one axis; missing margins are left out).
+///
+/// # Errors
+/// [`super::PlotError::Analysis`] ([`AnalysisError::DimensionMismatch`]) for unequal lengths,
+/// [`super::PlotError::Draw`] if the file cannot be written or there is no data.
+pub fn plot_margins_svg(
+    path: &Path,
+    title: &str,
+    parameter: &str,
+    values: &[f64],
+    margins: &[Margins],
+) -> Result<()> {
+    if values.len() != margins.len() {
+        return Err(AnalysisError::DimensionMismatch {
+            what: "margins vs parameter".into(),
+            expected: format!("{} margin sets", values.len()),
+            found: format!("{}", margins.len()),
+        }
+        .into());
+    }
+    let (gm_x, gm_y): (Vec<f64>, Vec<f64>) = values
+        .iter()
+        .zip(margins)
+        .filter_map(|(v, m)| m.gain_margin_db.map(|g| (*v, g)))
+        .unzip();
+    let (pm_x, pm_y): (Vec<f64>, Vec<f64>) = values
+        .iter()
+        .zip(margins)
+        .filter_map(|(v, m)| m.phase_margin_deg.map(|p| (*v, p)))
+        .unzip();
+    let curves = [
+        Curve::new("gain margin [dB]", &gm_x, &gm_y),
+        Curve::new("phase margin [deg]", &pm_x, &pm_y),
+    ];
+    xy_plot(
+        path,
+        title,
+        parameter,
+        "margin [dB] / [deg]",
+        &curves,
+        false,
+        true,
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn branch(mode: &str, sign: f64) -> ModeBranch {
+        let points = (1..=10)
+            .map(|i| {
+                let u = 10.0 * f64::from(i);
+                BranchPoint {
+                    velocity: u,
+                    dynamic_pressure: 0.6 * u * u,
+                    mach: u / 340.0,
+                    frequency_hz: 20.0 + sign * 0.1 * u,
+                    damping: sign * (u - 50.0) * 1e-3,
+                    eigenvalue_real: sign * (u - 50.0) * 0.1,
+                    eigenvalue_imag: 2.0 * std::f64::consts::PI * (20.0 + sign * 0.1 * u),
+                    reduced_frequency: None,
+                }
+            })
+            .collect();
+        ModeBranch {
+            mode: mode.into(),
+            points,
+        }
+    }
+
+    /// Source: the SVG format — V-g, V-f and root locus files are SVGs with the branch labels
+    /// (lines, markers for the root locus); margins of unequal length are refused.
+    #[test]
+    fn flutter_and_margin_plots_are_written() {
+        let branches = vec![branch("bending", 1.0), branch("torsion", -1.0)];
+        let dir = std::env::temp_dir().join(format!("asefin-plot-flutter-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        plot_vg_svg(&dir.join("vg.svg"), "V-g", &branches).unwrap();
+        plot_vf_svg(&dir.join("vf.svg"), "V-f", &branches).unwrap();
+        plot_root_locus_svg(&dir.join("rl.svg"), "root locus", &branches).unwrap();
+        for f in ["vg.svg", "vf.svg"] {
+            let svg = std::fs::read_to_string(dir.join(f)).unwrap();
+            assert!(svg.contains("torsion") && svg.contains("<polyline"), "{f}");
+        }
+        let svg = std::fs::read_to_string(dir.join("rl.svg")).unwrap();
+        assert!(svg.matches("<circle").count() >= 20);
+        let m = Margins {
+            gain_margin_db: Some(6.0),
+            phase_crossover_omega: None,
+            phase_margin_deg: Some(45.0),
+            gain_crossover_omega: None,
+            gain_crossovers: Vec::new(),
+            phase_crossovers: Vec::new(),
+        };
+        let ms = vec![m.clone(), m];
+        plot_margins_svg(&dir.join("m.svg"), "margins", "gain", &[1.0, 2.0], &ms).unwrap();
+        assert!(plot_margins_svg(&dir.join("m.svg"), "margins", "gain", &[1.0], &ms).is_err());
+        assert!(plot_vg_svg(&dir.join("none.svg"), "V-g", &[]).is_err());
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+}

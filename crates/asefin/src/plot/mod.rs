@@ -1,0 +1,148 @@
+//! Every figure asefin draws, in one place: the physics crates return series and tables, this
+//! module turns them into SVG files (plotters' SVG backend, which needs no fonts: text is
+//! written as SVG `<text>`).
+//!
+//! | figure | module | data from |
+//! |---|---|---|
+//! | plan-view mode shape | [`modes`] | `asefin_modal::ModalModel` |
+//! | Re/Im Q_ij(k), chordwise ΔCp | [`gaf`] | [`asefin_aero::series`] |
+//! | RFA data vs fit | [`rfa`] | [`asefin_rfa::output::element_fit_series`] |
+//! | time histories | [`time`] | `asefin_sim::TimeHistory` |
+//! | Bode (forward path) | [`bode`] | `asefin_actuator::bode::BodeData` |
+//! | V-g, V-f, root locus, margins vs a parameter | [`flutter`] | `asefin_analysis` branches and margins |
+//!
+//! Shared here: one [`Curve`] (a labelled x–y series), one padded axis range
+//! ([`padded_range`]) and one error type ([`PlotError`]).
+
+pub mod bode;
+pub mod flutter;
+pub mod gaf;
+pub mod modes;
+pub mod rfa;
+pub mod time;
+
+pub use bode::write_bode_svg;
+pub use flutter::{plot_margins_svg, plot_root_locus_svg, plot_vf_svg, plot_vg_svg};
+pub use gaf::{write_gaf_plot_svg, write_pressure_plot_svg};
+pub use modes::write_mode_shape_svg;
+pub use rfa::{element_plot_svg, write_plots};
+pub use time::{PlotOptions, plot_curves, plot_time_histories};
+
+use plotters::style::RGBColor;
+use std::path::Path;
+
+/// Errors of drawing a figure: the data could not be taken from its owner (a mode, GAF element,
+/// strip or signal that does not exist), or the SVG could not be drawn or written.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum PlotError {
+    /// Drawing or writing the SVG failed, or there was nothing finite to draw.
+    #[error("plot {path}: {message}")]
+    Draw {
+        /// The SVG file (or the figure, when drawn into a string).
+        path: String,
+        /// What went wrong.
+        message: String,
+    },
+    /// A figure index (e.g. the mode of a mode-shape plot) outside what the data holds.
+    #[error("{what} = {index}: expected {expected}")]
+    OutOfRange {
+        /// The index's name (e.g. `mode`).
+        what: String,
+        /// The index asked for.
+        index: usize,
+        /// What would have been accepted.
+        expected: String,
+    },
+    /// The aerodynamic data of a GAF or ΔCp figure could not be extracted.
+    #[error(transparent)]
+    Aero(#[from] asefin_aero::AeroError),
+    /// The data-vs-fit series of an RFA figure could not be evaluated.
+    #[error(transparent)]
+    Rfa(#[from] asefin_rfa::RfaError),
+    /// A time-history signal to draw does not exist.
+    #[error(transparent)]
+    Sim(#[from] asefin_sim::SimError),
+    /// Margins and parameter values of unequal length.
+    #[error(transparent)]
+    Analysis(#[from] asefin_analysis::AnalysisError),
+}
+
+/// Result of drawing a figure.
+pub type Result<T> = std::result::Result<T, PlotError>;
+
+/// The [`PlotError::Draw`] of file `path`.
+pub(crate) fn draw_error(path: &Path, message: impl std::fmt::Display) -> PlotError {
+    PlotError::Draw {
+        path: path.display().to_string(),
+        message: message.to_string(),
+    }
+}
+
+/// One labelled series of a figure: `y[i]` against `x[i]` (units as the figure's axes say).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Curve<'a> {
+    /// Legend label.
+    pub label: &'a str,
+    /// Abscissae (e.g. time \[s\], velocity \[m/s\]).
+    pub x: &'a [f64],
+    /// Ordinates, one per abscissa.
+    pub y: &'a [f64],
+}
+
+impl<'a> Curve<'a> {
+    /// The curve `label`: `y` against `x`.
+    pub fn new(label: &'a str, x: &'a [f64], y: &'a [f64]) -> Self {
+        Self { label, x, y }
+    }
+}
+
+/// The axis range of `values` with a margin: \[lo − pad, hi + pad\] over the finite values,
+/// pad = `fraction`·(hi − lo), or 0.5·max(|lo|, 1) when every finite value is the same.
+/// `None` when no value is finite.
+pub fn padded_range(values: impl IntoIterator<Item = f64>, fraction: f64) -> Option<(f64, f64)> {
+    let (lo, hi) = values
+        .into_iter()
+        .filter(|v| v.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+            (a.min(v), b.max(v))
+        });
+    if !lo.is_finite() {
+        return None;
+    }
+    let pad = if hi > lo {
+        fraction * (hi - lo)
+    } else {
+        0.5 * lo.abs().max(1.0)
+    };
+    Some((lo - pad, hi + pad))
+}
+
+/// Line colours of the multi-curve figures (Bode, V-g-f, margins), in curve order.
+pub(crate) const PALETTE: [RGBColor; 7] = [
+    plotters::style::BLUE,
+    plotters::style::RED,
+    plotters::style::GREEN,
+    plotters::style::MAGENTA,
+    plotters::style::CYAN,
+    plotters::style::BLACK,
+    RGBColor(255, 140, 0),
+];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The padded range: 5 % each side of a spread, ±0.5·max(|v|, 1) around a constant,
+    /// non-finite values ignored, nothing finite → `None`.
+    #[test]
+    fn padded_range_pads_and_ignores_non_finite() {
+        assert_eq!(
+            padded_range([0.0, 10.0, f64::NAN], 0.05),
+            Some((-0.5, 10.5))
+        );
+        assert_eq!(padded_range([4.0, 4.0], 0.05), Some((2.0, 6.0)));
+        assert_eq!(padded_range([0.2], 0.05), Some((-0.3, 0.7)));
+        assert_eq!(padded_range([f64::INFINITY, f64::NAN], 0.05), None);
+    }
+}
