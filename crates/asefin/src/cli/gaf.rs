@@ -1,0 +1,83 @@
+//! `asefin gaf MODEL`: the GAF table Q(M, k); with `--out`, the table (JSON), Re/Im plots of
+//! four elements and the chordwise ΔCp of the mid-span strip (computed GAF only).
+
+use super::{CliResult, Output, err, out_dir, write_file};
+use asefin::Pipeline;
+use std::path::Path;
+
+/// Prints the GAF table of `model` (summary table or JSON); with `--out`, `gaf.json`,
+/// `gaf_q<i><j>.svg` and, for a computed GAF, `delta_cp_mode<m>.svg`.
+pub fn run(model: &Path, output: &Output) -> CliResult {
+    let pipeline = Pipeline::from_path(model).map_err(err)?;
+    let table = pipeline.gaf().map_err(err)?;
+    if let Some(dir) = out_dir(output)? {
+        write_file(&dir.join("gaf.json"), &table.to_json_string())?;
+        let n = table.mode_count();
+        for (i, j) in [
+            (0, 0),
+            (0, 1.min(n - 1)),
+            (1.min(n - 1), 0),
+            (1.min(n - 1), 1.min(n - 1)),
+        ] {
+            let path = dir.join(format!("gaf_q{i}{j}.svg"));
+            asefin::plot::write_gaf_plot_svg(table, i, j, &path).map_err(err)?;
+        }
+        // Chordwise ΔCp of the mid-span strip for the hinge mode and the first elastic mode,
+        // at the highest tabulated reduced frequency (computed GAF only).
+        if pipeline
+            .model()
+            .aero
+            .as_ref()
+            .is_some_and(|a| a.source == asefin::model::Source::Compute)
+        {
+            let k = table.reduced_frequencies.last().copied().unwrap_or(0.0);
+            let (model, delta_cp) = pipeline.pressure_distribution(k).map_err(err)?;
+            let strip = pipeline
+                .model()
+                .aero
+                .as_ref()
+                .map_or(0, |a| a.spanwise_panels / 2);
+            for mode in 0..n.min(2) {
+                let title = format!(
+                    "delta Cp, mode {} ({}), mid-span strip, k = {k}",
+                    mode, table.mode_names[mode]
+                );
+                asefin::plot::write_pressure_plot_svg(
+                    &model,
+                    delta_cp.as_ref(),
+                    mode,
+                    0,
+                    strip,
+                    &title,
+                    dir.join(format!("delta_cp_mode{mode}.svg")),
+                )
+                .map_err(err)?;
+            }
+        }
+    }
+    if output.json {
+        println!("{}", table.to_json_string());
+        return Ok(());
+    }
+    println!(
+        "GAF table: Mach {:.3}, b = {:.4} m, {} modes ({}), {} reduced frequencies",
+        table.mach,
+        table.reference_semichord,
+        table.mode_count(),
+        table.mode_names.join(", "),
+        table.reduced_frequencies.len()
+    );
+    println!("{:>7} {:>26} {:>26}", "k", "Q_cc (hinge, hinge)", "Q_11");
+    for (k, q) in table.reduced_frequencies.iter().zip(&table.matrices) {
+        let j = 1.min(table.mode_count() - 1);
+        println!(
+            "{:>7.3} {:>12.5e} {:+12.5e}i {:>12.5e} {:+12.5e}i",
+            k,
+            q[(0, 0)].re,
+            q[(0, 0)].im,
+            q[(j, j)].re,
+            q[(j, j)].im
+        );
+    }
+    Ok(())
+}

@@ -1,0 +1,55 @@
+//! `asefin rfa MODEL`: the rational function approximation of the GAF table; with `--out`, the
+//! coefficients (JSON) and data-vs-fit plots of three elements.
+
+use super::{CliResult, Output, err, out_dir, print_json, write_file};
+use asefin::Pipeline;
+use std::path::Path;
+
+/// Prints the RFA summary of `model` (table or JSON); with `--out`, `rfa.json` and
+/// `rfa_q<i><j>.svg`.
+pub fn run(model: &Path, output: &Output) -> CliResult {
+    let pipeline = Pipeline::from_path(model).map_err(err)?;
+    let fit = pipeline.rfa().map_err(err)?;
+    let summary = asefin_rfa::output::summary(fit.approximation());
+    if let Some(dir) = out_dir(output)? {
+        let path = dir.join("rfa.json");
+        match fit {
+            asefin::pipeline::Rfa::Roger(f) => {
+                asefin_rfa::output::write_coefficients(&path, f.as_ref())
+            }
+            asefin::pipeline::Rfa::MinimumState(f) => {
+                asefin_rfa::output::write_coefficients(&path, f)
+            }
+        }
+        .map_err(err)?;
+        let gaf = pipeline.gaf().map_err(err)?;
+        let n = gaf.mode_count();
+        for (i, j) in [(0, 0), (0, 1.min(n - 1)), (1.min(n - 1), 1.min(n - 1))] {
+            let svg = asefin::plot::element_plot_svg(
+                &gaf.reduced_frequencies,
+                &gaf.matrices,
+                fit.approximation(),
+                i,
+                j,
+            )
+            .map_err(err)?;
+            write_file(&dir.join(format!("rfa_q{i}{j}.svg")), &svg)?;
+        }
+    }
+    if output.json {
+        return print_json(&summary);
+    }
+    println!("method        {}", summary.method);
+    println!("lags          {:?}", summary.lags);
+    println!("aero states   {}", summary.aero_states);
+    println!("max error     {:.4e}", summary.max_error);
+    println!("rms error     {:.4e}", summary.rms_error);
+    println!(
+        "worst element ({}, {}) at k = {}",
+        summary.worst_element.0, summary.worst_element.1, summary.worst_reduced_frequency
+    );
+    for w in &summary.warnings {
+        println!("warning: {w:?}");
+    }
+    Ok(())
+}
