@@ -278,7 +278,7 @@ pub fn run(args: &[String]) -> Result<ExitCode, String> {
     let meets = |r: &StepResponse| {
         let m = &r.summary.metrics;
         m.settling_time.is_some_and(|t| t <= SETTLING_REQUIREMENT)
-            && m.steady_state_error <= STEADY_STATE_ERROR_REQUIREMENT
+            && m.steady_state_error_percent() <= STEADY_STATE_ERROR_REQUIREMENT
     };
     let (ml, mn) = (&aem1_lin.summary.metrics, &aem1_lim.summary.metrics);
     let ms = |t: Option<f64>| t.map_or("-".into(), |t| format!("{:.1} ms", 1e3 * t));
@@ -289,14 +289,14 @@ pub fn run(args: &[String]) -> Result<ExitCode, String> {
         measured: format!(
             "linear ts {} os {:.1} % sse {:.2} %; limited ts {} os {:.1} % sse {:.2} %",
             ms(ml.settling_time),
-            ml.overshoot,
-            ml.steady_state_error,
+            ml.overshoot_percent(),
+            ml.steady_state_error_percent(),
             ms(mn.settling_time),
-            mn.overshoot,
-            mn.steady_state_error
+            mn.overshoot_percent(),
+            mn.steady_state_error_percent()
         ),
         kind: Kind::Qualitative,
-        passed: meets(&aem1_lin) && meets(&aem1_lim) && ml.overshoot > mn.overshoot,
+        passed: meets(&aem1_lin) && meets(&aem1_lim) && ml.overshoot_percent() > mn.overshoot_percent(),
     });
 
     // Claim 5: elastic DOF at the outer corners of elements 1 and 42: the rotational DOF
@@ -414,12 +414,12 @@ pub fn run(args: &[String]) -> Result<ExitCode, String> {
         paper: "no overshoot; longer saturation".into(),
         measured: format!(
             "overshoot {:.2} %; saturated {:.1} ms (15 deg) vs {:.1} ms (1 deg)",
-            m15.overshoot,
+            m15.overshoot_percent(),
             1e3 * m15.voltage_saturated_time,
             1e3 * mn.voltage_saturated_time
         ),
         kind: Kind::Qualitative,
-        passed: m15.overshoot <= 0.5 && m15.voltage_saturated_time > mn.voltage_saturated_time,
+        passed: m15.overshoot_percent() <= 0.5 && m15.voltage_saturated_time > mn.voltage_saturated_time,
     });
 
     // Claim 9: AEM2 linear unit step grows without bound.

@@ -106,9 +106,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         println!(
             "| {:.0}° | {:.3} | {:.3} | {:.3} | {:.1e} |",
             m.amplitude.to_degrees(),
-            m.settling_time * 1e3,
-            m.overshoot * 100.0,
-            m.rise_time * 1e3,
+            m.settling_time.unwrap_or(f64::INFINITY) * 1e3,
+            m.overshoot_percent(),
+            m.rise_time.unwrap_or(f64::INFINITY) * 1e3,
             m.steady_state_error
         );
     }
@@ -122,7 +122,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         ds.controller.kp,
         ds.controller.kd,
         ds.natural_frequency,
-        ds.step_metrics[1].settling_time * 1e3,
+        ds.step_metrics[1].settling_time.unwrap_or(f64::INFINITY) * 1e3,
         ds.step_metrics[1].steady_state_error * 100.0
     );
 

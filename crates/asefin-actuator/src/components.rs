@@ -1,5 +1,6 @@
 //! The servo-actuator components of the paper's Figure 1 and eqs (19)–(23): DC motor,
-//! transmission, PD controller and the power limits of the nonlinear simulation.
+//! transmission, PD controller, and the power limits of the nonlinear simulation
+//! ([`PowerLimits`], asefin-sim's type, re-exported).
 //!
 //! Each component is plain public parameters (what the nonlinear simulator integrates) and,
 //! where it is dynamic, an LTI [`StateSpace`] with named signals:
@@ -22,6 +23,8 @@
 
 use crate::{ActuatorError, Result};
 use asefin_core::{Mat, StateSpace};
+/// The drive's power limits: asefin-sim's type (the simulator that enforces them owns it).
+pub use asefin_sim::PowerLimits;
 use asefin_statespace::connect;
 use serde::{Deserialize, Serialize};
 
@@ -361,29 +364,6 @@ impl PdController {
     }
 }
 
-/// Power-source limits of the nonlinear simulation (the paper: 24 V, 10 A).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct PowerLimits {
-    /// Drive voltage limit |V| ≤ V_lim \[V\].
-    pub voltage_limit: f64,
-    /// Armature current limit |i| ≤ i_lim \[A\].
-    pub current_limit: f64,
-}
-
-impl PowerLimits {
-    /// The paper's power limits: 24 V and 10 A.
-    pub const PAPER: PowerLimits = PowerLimits {
-        voltage_limit: 24.0,
-        current_limit: 10.0,
-    };
-
-    /// Checks both limits > 0.
-    pub fn validate(&self) -> Result<()> {
-        positive("actuator.voltage_limit [V]", self.voltage_limit)?;
-        positive("actuator.current_limit [A]", self.current_limit)
-    }
-}
-
 /// The whole servo actuator: motor, transmission, controller and power limits.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct ActuatorParameters {
@@ -441,7 +421,10 @@ impl ActuatorParameters {
         self.motor.validate()?;
         self.transmission.validate()?;
         self.controller.validate()?;
-        self.limits.validate()
+        // The limits as the model file names them (asefin-sim checks them again, under its
+        // own names, when it builds a power-limited loop).
+        positive("actuator.voltage_limit [V]", self.limits.voltage_limit)?;
+        positive("actuator.current_limit [A]", self.limits.current_limit)
     }
 
     /// Motor-shaft inertia of the coupled topologies, J_rotor + J_gear@motor [kg·m²] (the fin

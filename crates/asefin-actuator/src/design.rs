@@ -1,4 +1,5 @@
-//! PD design on the rigid-fin model (eqs 20, 22–24) and linear step metrics.
+//! PD design on the rigid-fin model (eqs 20, 22–24) and its linear step metrics (asefin-sim's
+//! exact [`StepMetrics`]).
 //!
 //! **Method (pole placement of the dominant pair).** With the ideal PD, the rigid loop's
 //! characteristic polynomial is p(s) = P₀(s) + K_t (K_D s + K_P) with
@@ -8,130 +9,18 @@
 //! K_D = −Im P₀(s_d)/(K_t Im s_d), K_P = −Re P₀(s_d)/K_t − K_D Re s_d; the third pole follows
 //! from the fixed s² coefficient. The natural frequency is chosen by a scan: the smallest
 //! ω_n on a geometric grid whose *exact* linear step response (1° and 15°, see
-//! [`step_metrics`]) settles to the band within the target time, has steady-state error
+//! [`StepMetrics::exact`]) settles to the band within the target time, has steady-state error
 //! within the requirement and is stable (with the derivative filter, if any, in the loop).
 //! The smallest such ω_n demands the least voltage.
 
 use crate::components::{ActuatorParameters, PdController};
-use crate::lti;
 use crate::topology::{self, ActuatorLoop, RigidFin, THETA_COM};
 use crate::{ActuatorError, Result};
 use asefin_core::c64;
+/// The step metrics of the design: asefin-sim's one type (fractions, exact evaluator).
+pub use asefin_sim::StepMetrics;
+use asefin_sim::format_poles;
 use serde::{Deserialize, Serialize};
-
-/// Step-response metrics of a linear closed loop.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct StepMetrics {
-    /// Step amplitude \[rad\].
-    pub amplitude: f64,
-    /// Final value y(∞) = DC gain × amplitude \[rad\].
-    pub final_value: f64,
-    /// Steady-state error |amplitude − y(∞)|/|amplitude| [-].
-    pub steady_state_error: f64,
-    /// Time after which |y − y(∞)| ≤ band·|y(∞)| for good \[s\] (sample resolution `dt`).
-    pub settling_time: f64,
-    /// Overshoot max(y − y(∞))/|y(∞)| [-] (0 when none).
-    pub overshoot: f64,
-    /// 10 %–90 % rise time \[s\].
-    pub rise_time: f64,
-    /// Largest |y| in the horizon \[rad\].
-    pub peak: f64,
-}
-
-/// Exact linear step metrics of `sys` from input `input` to `output` (amplitude \[rad\],
-/// settling `band` as a fraction, e.g. 0.02).
-///
-/// The response is sampled exactly (matrix exponential of the augmented system
-/// [[A, B], [0, 0]]·dt, Van Loan 1978) at 50 000 steps over the horizon 10/|Re p_slowest|
-/// (clamped to [0.05 s, 20 s]); the settling time is the exit from the band after the last
-/// sample outside it, located by bisection on the exact response between the two samples
-/// (to ~1e-15 relative). Overshoot, rise time and peak are from the samples.
-///
-/// # Errors
-/// [`ActuatorError::Unstable`] if a pole has Re ≥ 0 (no steady state).
-pub fn step_metrics(
-    sys: &asefin_core::StateSpace,
-    input: &str,
-    output: &str,
-    amplitude: f64,
-    band: f64,
-) -> Result<StepMetrics> {
-    let iu = lti::input_index(sys, "step response", input)?;
-    let iy = lti::output_index(sys, "step response", output)?;
-    let poles = asefin_statespace::poles(sys)?;
-    let max_re = poles.iter().map(|p| p.re).fold(f64::NEG_INFINITY, f64::max);
-    if max_re >= 0.0 {
-        return Err(ActuatorError::Unstable {
-            what: "step response system".into(),
-            max_real_part: max_re,
-            poles: format_poles(&poles),
-        });
-    }
-    let slowest = poles.iter().map(|p| -p.re).fold(f64::INFINITY, f64::min);
-    let horizon = if slowest.is_finite() {
-        (10.0_f64 / slowest).clamp(0.05, 20.0)
-    } else {
-        0.05
-    };
-    let steps = 50_000;
-    let dt = horizon / steps as f64;
-    let y = lti::step_response(sys, iu, iy, amplitude, dt, steps)?;
-    let final_value = asefin_statespace::dc_gain(sys)?[(iy, iu)] * amplitude;
-    let tol = band * final_value.abs();
-    let last_out = y.iter().rposition(|v| (v - final_value).abs() > tol);
-    let settling_time = match last_out {
-        None => 0.0,
-        // The band is left for good between t_k and t_{k+1}: locate the crossing by
-        // bisection on the exact response y(t) (one matrix exponential per evaluation).
-        Some(k) if k + 1 < y.len() => {
-            let (mut lo, mut hi) = (k as f64 * dt, (k + 1) as f64 * dt);
-            for _ in 0..60 {
-                let mid = 0.5 * (lo + hi);
-                let ym = lti::step_value(sys, iu, iy, amplitude, mid)?;
-                if (ym - final_value).abs() > tol {
-                    lo = mid;
-                } else {
-                    hi = mid;
-                }
-                if hi - lo <= 1e-15 * hi {
-                    break;
-                }
-            }
-            hi
-        }
-        Some(_) => f64::INFINITY,
-    };
-    let sign = final_value.signum();
-    let overshoot = y
-        .iter()
-        .map(|v| (v - final_value) * sign)
-        .fold(0.0_f64, f64::max)
-        / final_value.abs().max(f64::MIN_POSITIVE);
-    let t10 = y.iter().position(|v| v * sign >= 0.1 * final_value.abs());
-    let t90 = y.iter().position(|v| v * sign >= 0.9 * final_value.abs());
-    let rise_time = match (t10, t90) {
-        (Some(a), Some(b)) => (b - a) as f64 * dt,
-        _ => f64::INFINITY,
-    };
-    let peak = y.iter().map(|v| v.abs()).fold(0.0, f64::max);
-    Ok(StepMetrics {
-        amplitude,
-        final_value,
-        steady_state_error: ((amplitude - final_value) / amplitude).abs(),
-        settling_time,
-        overshoot,
-        rise_time,
-        peak,
-    })
-}
-
-pub(crate) fn format_poles(poles: &[c64]) -> String {
-    poles
-        .iter()
-        .map(|p| format!("{:.6e}{:+.6e}i", p.re, p.im))
-        .collect::<Vec<_>>()
-        .join(", ")
-}
 
 /// What the PD design aims at.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -262,15 +151,16 @@ pub fn design_pd(
         let mut metrics = Vec::with_capacity(spec.step_amplitudes.len());
         let mut ok = true;
         for &a in &spec.step_amplitudes {
-            let sm = step_metrics(
+            let sm = StepMetrics::exact(
                 &lp.closed_loop,
                 THETA_COM,
                 "transmission_output",
                 a,
                 spec.settling_band,
             )?;
-            best = best.min(sm.settling_time);
-            ok &= sm.settling_time <= spec.settling_time_target
+            let settling = sm.settling_time.unwrap_or(f64::INFINITY);
+            best = best.min(settling);
+            ok &= settling <= spec.settling_time_target
                 && sm.steady_state_error <= spec.steady_state_error;
             metrics.push(sm);
         }
@@ -318,7 +208,7 @@ pub fn rigid_step_metrics(
     }
     let mut out = Vec::with_capacity(amplitudes.len());
     for &a in amplitudes {
-        out.push(step_metrics(
+        out.push(StepMetrics::exact(
             &lp.closed_loop,
             THETA_COM,
             "transmission_output",

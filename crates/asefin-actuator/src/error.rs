@@ -1,6 +1,7 @@
 //! The error type of asefin-actuator.
 
 use asefin_core::CoreError;
+use asefin_sim::SimError;
 use asefin_statespace::StateSpaceError;
 use thiserror::Error;
 
@@ -90,6 +91,55 @@ pub enum ActuatorError {
     /// An LTI operation of asefin-statespace failed.
     #[error(transparent)]
     StateSpace(#[from] StateSpaceError),
+    /// A failure of asefin-sim (step response) that has no variant of its own here.
+    #[error("step response: {message}")]
+    Simulation {
+        /// The asefin-sim error, as text.
+        message: String,
+    },
+}
+
+/// asefin-sim's errors in this crate's terms: an unstable system, an unknown signal
+/// (the system is called `step response`), a bad parameter, core and LTI failures map to the
+/// variants of the same meaning; anything else becomes [`ActuatorError::Simulation`].
+impl From<SimError> for ActuatorError {
+    fn from(e: SimError) -> Self {
+        match e {
+            SimError::Unstable {
+                what,
+                max_real_part,
+                poles,
+            } => ActuatorError::Unstable {
+                what,
+                max_real_part,
+                poles,
+            },
+            SimError::UnknownSignal {
+                kind,
+                name,
+                available,
+            } => ActuatorError::MissingSignal {
+                system: "step response".into(),
+                kind,
+                signal: name,
+                available,
+            },
+            SimError::InvalidParameter {
+                name,
+                value,
+                expected,
+            } => ActuatorError::InvalidParameter {
+                name,
+                value,
+                expected,
+            },
+            SimError::Core(e) => ActuatorError::Core(e),
+            SimError::StateSpace(e) => ActuatorError::StateSpace(e),
+            other => ActuatorError::Simulation {
+                message: other.to_string(),
+            },
+        }
+    }
 }
 
 /// Result type of asefin-actuator.

@@ -5,7 +5,7 @@
 //! 3–5, Table 1). What it owns:
 //!
 //! - [`components`]: [`DcMotor`], [`Transmission`] (eqs 19–21), [`PdController`] (eq 23,
-//!   ideal or with a derivative filter), [`PowerLimits`], gathered in [`ActuatorParameters`]
+//!   ideal or with a derivative filter), [`PowerLimits`] (asefin-sim's), gathered in [`ActuatorParameters`]
 //!   (with [`ActuatorParameters::catalogue_example`]); each as plain public parameters (what
 //!   the nonlinear simulator integrates) and as a named-signal state space.
 //! - [`topology`]: the rigid-fin steady-aerodynamics design model (eqs 20, 22, 24, forward
@@ -17,7 +17,7 @@
 //!   power-limited simulation of asefin-sim (inputs θ_com, θ̇_com, applied voltage; output
 //!   the PD's `voltage_demand`).
 //! - [`design`]: PD design by placement of the dominant closed-loop pair on the rigid model,
-//!   exact linear step metrics.
+//!   checked by asefin-sim's exact linear step metrics ([`asefin_sim::StepMetrics::exact`]).
 //! - [`requirements`]: Table 1 as data — each check returns measured value, requirement,
 //!   unit and pass/fail (serde-serializable for `asefin actuator --json`).
 //! - [`bode`]: forward-path frequency response on a log grid in dB/deg and an SVG Bode plot.
@@ -26,8 +26,8 @@
 //!   ([`report::forward_path_bode_for`]).
 //!
 //! The LTI algebra (interconnection with exact algebraic loops, poles, frequency response,
-//! transfer functions) is asefin-statespace's; this crate adds only the exact step response
-//! of its linear step metrics.
+//! transfer functions) is asefin-statespace's; step responses, their metrics and the power
+//! limits ([`PowerLimits`], re-exported) are asefin-sim's, on which this crate builds.
 //!
 //! Conventions: SI units, radians inside; positive torques and angles about +y (nose up);
 //! the fin inertia enters once (J_total@motor in the rigid model, M_cc through the hinge

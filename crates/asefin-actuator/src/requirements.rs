@@ -4,7 +4,7 @@
 //! | check | measured | how |
 //! |---|---|---|
 //! | `rigid_loop_stable` | max Re(pole) of the rigid loop [1/s] | eigenvalues, must be < 0 |
-//! | `settling_time_<A>deg` | 2 % settling time of the exact linear step of A° on the rigid loop \[s\] | [`crate::design::step_metrics`] |
+//! | `settling_time_<A>deg` | 2 % settling time of the exact linear step of A° on the rigid loop \[s\] | [`StepMetrics::exact`] (asefin-sim) |
 //! | `steady_state_error` | |1 − y(∞)/θ_com| [-] | DC gain of the rigid loop |
 //! | `max_load_torque` | largest fin torque N η K_t min(V_lim/R, i_lim) [N·m] | stall torque at the voltage limit, capped by the current limit, through eq 21 |
 //! | `fin_speed_at_max_load` | steady fin speed at the voltage limit against T_max at the fin [rad/s] | T_m = T_max/(N η) (eq 21), ω_m = (K_t V_lim − R T_m)/(K_t K_b + R c) (motor steady state; = (V_lim − R T_m/K_t)/K_b for c = 0), fin speed ω_m/N (eq 19) |
@@ -12,8 +12,8 @@
 
 use crate::Result;
 use crate::components::ActuatorParameters;
-use crate::design::{format_poles, step_metrics};
 use crate::topology::{self, RigidFin, THETA_COM};
+use asefin_sim::{StepMetrics, format_poles};
 use serde::{Deserialize, Serialize};
 
 /// The requirements of Table 1 (SI units).
@@ -193,7 +193,7 @@ pub fn check_requirements(
     let mut worst_error = if stable { 0.0 } else { f64::INFINITY };
     for &a in &req.step_amplitudes {
         let ts = if stable {
-            let sm = step_metrics(
+            let sm = StepMetrics::exact(
                 &lp.closed_loop,
                 THETA_COM,
                 "transmission_output",
@@ -201,7 +201,7 @@ pub fn check_requirements(
                 req.settling_band,
             )?;
             worst_error = f64::max(worst_error, sm.steady_state_error);
-            sm.settling_time
+            sm.settling_time.unwrap_or(f64::INFINITY)
         } else {
             f64::INFINITY
         };

@@ -5,7 +5,7 @@
 
 use asefin_actuator::bode::{forward_path_bode, log_frequency_grid, write_bode_svg};
 use asefin_actuator::design::{
-    PdDesignSpec, design_pd, place_dominant_pair, rigid_step_metrics, step_metrics,
+    PdDesignSpec, StepMetrics, design_pd, place_dominant_pair, rigid_step_metrics,
 };
 use asefin_actuator::requirements::{Requirements, check_requirements, torque_speed_checks};
 use asefin_actuator::topology::{self, RigidFin, THETA_COM};
@@ -329,7 +329,7 @@ fn designed_gains_meet_table_1() {
     assert!((design.controller.kd / p.controller.kd - 1.0).abs() < 1e-3);
     for sm in &design.step_metrics {
         assert!(
-            sm.settling_time <= 0.050 && sm.steady_state_error <= 0.02,
+            sm.settling_time.unwrap() <= 0.050 && sm.steady_state_error <= 0.02,
             "{sm:?}"
         );
     }
@@ -444,7 +444,8 @@ fn step_metrics_agree_with_partial_fractions() {
         }
         v.re
     };
-    let sm = step_metrics(&lp.closed_loop, THETA_COM, "transmission_output", 1.0, 0.02).unwrap();
+    let sm =
+        StepMetrics::exact(&lp.closed_loop, THETA_COM, "transmission_output", 1.0, 0.02).unwrap();
     assert!(
         (y(10.0) - sm.final_value).abs() < 1e-12,
         "{} vs {} ({tf:?})",
@@ -453,7 +454,7 @@ fn step_metrics_agree_with_partial_fractions() {
     );
     // the settling time is where |y − 1| = 0.02 for the last time (bisection on the
     // partial-fraction response), and the response stays inside afterwards
-    let t_s = sm.settling_time;
+    let t_s = sm.settling_time.unwrap();
     assert!(
         ((y(t_s) - 1.0).abs() - 0.02).abs() < 1e-10,
         "band not met at t_s: {}",

@@ -165,8 +165,8 @@ fn main() {
                 "| {deg}° | {label} | {} | {} | {:.2} | {:.2} | {:.1} | {:.1} | {lco} |",
                 ms(m.rise_time),
                 ms(m.settling_time),
-                m.overshoot,
-                m.steady_state_error,
+                m.overshoot_percent(),
+                m.steady_state_error_percent(),
                 1e3 * m.voltage_saturated_time,
                 1e3 * m.current_limited_time
             );

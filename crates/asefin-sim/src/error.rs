@@ -75,6 +75,19 @@ pub enum SimError {
         /// Time \[s\] of the first non-finite state.
         time: f64,
     },
+    /// A system whose step response was asked for has a pole with Re ≥ 0 (no steady state).
+    #[error("{what} is unstable: largest pole real part {max_real_part:.6e} 1/s (poles: {poles})")]
+    Unstable {
+        /// The system.
+        what: String,
+        /// Largest real part of its poles \[1/s\].
+        max_real_part: f64,
+        /// The poles, as text.
+        poles: String,
+    },
+    /// An LTI operation of asefin-statespace failed (poles, DC gain).
+    #[error(transparent)]
+    StateSpace(#[from] asefin_statespace::StateSpaceError),
     /// A linear-algebra failure of asefin-core (matrix exponential, shapes).
     #[error(transparent)]
     Core(#[from] asefin_core::CoreError),

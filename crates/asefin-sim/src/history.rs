@@ -142,6 +142,17 @@ pub fn write_json_path<T: Serialize>(value: &T, path: &std::path::Path) -> Resul
     buf.flush().map_err(io)
 }
 
+/// Interpolated time where `y` (sampled at `time`) crosses `level` between samples k and
+/// k + 1 \[s\] (linear interpolation; `time[k]` for a flat segment).
+pub(crate) fn crossing(time: &[f64], y: &[f64], k: usize, level: f64) -> f64 {
+    let (y0, y1) = (y[k], y[k + 1]);
+    if y1 == y0 {
+        time[k]
+    } else {
+        time[k] + (time[k + 1] - time[k]) * (level - y0) / (y1 - y0)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

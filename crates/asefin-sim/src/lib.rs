@@ -13,10 +13,14 @@
 //!   matrix exponentials, regime switches located to machine precision by Newton's method on
 //!   Taylor series of the switching functions;
 //! - commands ([`Command`]: step, ramp, doublet, sampled/CSV);
-//! - [`StepMetrics`], [`detect_limit_cycle`] ([`LimitCycle`]), [`StepSummary`] (the JSON of
-//!   `asefin step`), CSV/JSON writers on [`TimeHistory`], SVG plots ([`plot_time_histories`]).
+//! - [`StepMetrics`] ([`step`]): the one step-metrics type, evaluated exactly from a state space
+//!   ([`StepMetrics::exact`], the PD design and Table 1 checks of asefin-actuator) or from a
+//!   simulated history ([`StepMetrics::from_history`], [`StepMetrics::from_limited`]);
+//! - [`detect_limit_cycle`] ([`LimitCycle`]), [`StepSummary`] (the JSON of `asefin step`),
+//!   CSV/JSON writers on [`TimeHistory`], SVG plots ([`plot_time_histories`]).
 //!
-//! The power limit of the paper is 24 V / 10 A ([`PowerLimits::PAPER`]).
+//! The power limit of the paper is 24 V / 10 A ([`PowerLimits::PAPER`]; this crate owns the
+//! type, asefin-actuator re-exports it).
 //!
 //! ```
 //! use asefin_core::{Mat, StateSpace};
@@ -41,7 +45,7 @@
 //! assert!(v.iter().all(|v| v.abs() <= 24.0 + 1e-9) && i.iter().all(|i| i.abs() <= 10.0 + 1e-9));
 //! assert!(sim.voltage_saturated_time > 0.0);
 //! let m = StepMetrics::from_limited(&sim, "fin_angle", 15f64.to_radians(), 0.0).unwrap();
-//! assert!(m.steady_state_error < 2.0);
+//! assert!(m.steady_state_error_percent() < 2.0);
 //! ```
 
 #![cfg_attr(test, allow(clippy::unwrap_used))]
@@ -50,22 +54,22 @@ mod command;
 mod error;
 mod exact;
 mod history;
+mod limit_cycle;
 mod linear;
-mod metrics;
 mod options;
 mod plot;
 pub mod power_limited;
+pub mod step;
 
 pub use command::{Command, PiecewiseLinear};
 pub use error::{Result, SimError};
 pub use history::{Signal, TimeHistory, write_json_path};
+pub use limit_cycle::{LimitCycle, LimitCycleOptions, Trend, detect_limit_cycle};
 pub use linear::{simulate_linear, simulate_linear_piecewise};
-pub use metrics::{
-    LimitCycle, LimitCycleOptions, StepMetrics, StepSummary, Trend, detect_limit_cycle,
-};
 pub use options::{Hold, SimOptions};
 pub use plot::{Curve, PlotOptions, plot_curves, plot_time_histories};
 pub use power_limited::{
     LimitedSimulation, LimiterRegime, LoopSignals, PowerLimitedLoop, PowerLimits, RegimeSwitch,
     simulate_power_limited,
 };
+pub use step::{DEFAULT_SETTLING_BAND, StepMetrics, StepSummary, format_poles};

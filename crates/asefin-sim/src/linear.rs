@@ -24,6 +24,16 @@ pub(crate) fn input_index(sys: &StateSpace, name: &str) -> Result<usize> {
         })
 }
 
+/// Looks up an output by name, with the available names in the error.
+pub(crate) fn output_index(sys: &StateSpace, name: &str) -> Result<usize> {
+    sys.output_index(name)
+        .ok_or_else(|| SimError::UnknownSignal {
+            kind: "output".into(),
+            name: name.into(),
+            available: sys.output_names.join(", "),
+        })
+}
+
 /// Simulates `sys` from x(0) = 0 with the given commands on named inputs (inputs not named
 /// are held at zero).
 ///

@@ -54,8 +54,38 @@ use crate::options::SimOptions;
 use asefin_core::{Mat, StateSpace};
 use serde::{Deserialize, Serialize};
 
-/// The drive's power limits (the paper: 24 V and 10 A): the one type of asefin-actuator.
-pub use asefin_actuator::PowerLimits;
+/// The drive's power limits (the paper: 24 V and 10 A): the supply voltage V_lim and the
+/// current I_lim that the current-limiting drive holds.
+///
+/// Semantics (module docs, "Limiter semantics"): the applied voltage never exceeds
+/// |V| ≤ V_lim; the current is held at |i| = I_lim whenever holding it needs at most V_lim,
+/// otherwise it exceeds I_lim and the run reports the over-current time. Used by
+/// [`PowerLimitedLoop`]; asefin-actuator's `ActuatorParameters` carries one (re-exported
+/// as `asefin_actuator::PowerLimits`) for the torque–speed checks of Table 1.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct PowerLimits {
+    /// Drive voltage limit |V| ≤ V_lim \[V\].
+    pub voltage_limit: f64,
+    /// Armature current limit |i| ≤ i_lim \[A\].
+    pub current_limit: f64,
+}
+
+impl PowerLimits {
+    /// The paper's power limits: 24 V and 10 A.
+    pub const PAPER: PowerLimits = PowerLimits {
+        voltage_limit: 24.0,
+        current_limit: 10.0,
+    };
+
+    /// Checks both limits are finite and > 0.
+    ///
+    /// # Errors
+    /// [`SimError::InvalidParameter`] naming `voltage_limit [V]` or `current_limit [A]`.
+    pub fn validate(&self) -> Result<()> {
+        positive("voltage_limit [V]", self.voltage_limit)?;
+        positive("current_limit [A]", self.current_limit)
+    }
+}
 
 /// Names of the plant signals that the limiter uses.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -268,8 +298,7 @@ impl PowerLimitedLoop {
     /// the limiter), or the voltage does not drive the current state directly
     /// (B\[current, voltage\] ≤ 0); [`SimError::InvalidParameter`] for non-positive limits.
     pub fn new(plant: StateSpace, signals: &LoopSignals, limits: PowerLimits) -> Result<Self> {
-        positive("voltage_limit [V]", limits.voltage_limit)?;
-        positive("current_limit [A]", limits.current_limit)?;
+        limits.validate()?;
         let command_input = input_index(&plant, &signals.command)?;
         let command_rate_input = signals
             .command_rate
@@ -335,8 +364,7 @@ impl PowerLimitedLoop {
 
     /// The same loop with other limits.
     pub fn with_limits(mut self, limits: PowerLimits) -> Result<Self> {
-        positive("voltage_limit [V]", limits.voltage_limit)?;
-        positive("current_limit [A]", limits.current_limit)?;
+        limits.validate()?;
         self.limits = limits;
         Ok(self)
     }

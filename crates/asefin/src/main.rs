@@ -716,8 +716,8 @@ fn step(
     );
     println!("rise time            {}", opt(m.rise_time));
     println!("settling time (2 %)  {}", opt(m.settling_time));
-    println!("overshoot            {:.2} %", m.overshoot);
-    println!("steady-state error   {:.3} %", m.steady_state_error);
+    println!("overshoot            {:.2} %", m.overshoot_percent());
+    println!("steady-state error   {:.3} %", m.steady_state_error_percent());
     println!(
         "voltage saturated    {:.2} ms",
         1e3 * m.voltage_saturated_time

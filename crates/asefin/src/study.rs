@@ -336,7 +336,11 @@ impl Study {
                 1e-4,
             )?;
             let m = r.summary.metrics;
-            p.aem1_step = Some((m.settling_time, m.overshoot, m.steady_state_error));
+            p.aem1_step = Some((
+                m.settling_time,
+                m.overshoot_percent(),
+                m.steady_state_error_percent(),
+            ));
         }
         Ok(p)
     }
