@@ -1,0 +1,145 @@
+//! `cargo xtask validate [--out DIR]`: the AEM1/AEM2 validation suite.
+//!
+//! Rebuilds the reference fin from `fixtures/reference-fin.toml` (structure → modes → DLM GAF →
+//! RFA → state space → actuator → rigid/AEM1/AEM2), runs every analysis of the paper, and
+//! prints the table of the paper's claims with the measured values and a verdict. Every
+//! number is measured here; nothing is hard-coded but the paper's own values and the
+//! tolerances stated in docs/validation.md. Exit code 1 when any claim fails.
+//!
+//! With `--out DIR` it writes the figures corresponding to the paper's Figures 6–17 (SVG)
+//! and the numbers behind them (CSV, JSON).
+//!
+//! Modules: `claims` (one function per claim), `signals` (the measures on the histories),
+//! `table` (the row type, the printed table, `claims.json`), `figures` (`--out`).
+
+mod claims;
+mod figures;
+mod signals;
+mod table;
+
+use asefin::Pipeline;
+use asefin::analyses::{self, StepResponse, VelocityGrid};
+use asefin_actuator::topology::Topology;
+use asefin_analysis::FlutterMethod;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+/// Duration of the step simulations \[s\] and their sample interval \[s\]. The paper's figures
+/// span 0.3 s; the power-limited AEM2 run is longer (`AEM2_DURATION`) so that the oscillation
+/// has reached its limit cycle before the tail is analysed.
+const DURATION: f64 = 0.3;
+const AEM2_DURATION: f64 = 0.6;
+const SAMPLE: f64 = 5.0e-5;
+/// Table 1 of the paper.
+const SETTLING_REQUIREMENT: f64 = 0.050;
+const STEADY_STATE_ERROR_REQUIREMENT: f64 = 2.0;
+/// Table 1's settling band [%]: smaller excursions past the final value are not overshoot.
+const SETTLING_BAND_PERCENT: f64 = 2.0;
+
+fn err(e: impl std::fmt::Display) -> String {
+    e.to_string()
+}
+
+/// The step responses the claims 4–10 and the figures share, each simulated once.
+struct Steps {
+    aem1_lin: StepResponse,
+    aem1_lim: StepResponse,
+    aem1_15: StepResponse,
+    aem2_lin: StepResponse,
+    aem2_lim: StepResponse,
+    rigid_lim: StepResponse,
+}
+
+impl Steps {
+    /// AEM1 1° linear and limited, AEM1 15° limited, AEM2 1° linear and limited (longer),
+    /// rigid 1° limited, sampled every [`SAMPLE`].
+    fn simulate(pipeline: &Pipeline) -> Result<Self, String> {
+        let sim_for = |t: Topology,
+                       amp_deg: f64,
+                       limited: bool,
+                       duration: f64|
+         -> Result<StepResponse, String> {
+            analyses::step_response(pipeline, t, amp_deg.to_radians(), limited, duration, SAMPLE)
+                .map_err(err)
+        };
+        let sim = |t: Topology, amp_deg: f64, limited: bool| sim_for(t, amp_deg, limited, DURATION);
+        Ok(Self {
+            aem1_lin: sim(Topology::Aem1, 1.0, false)?,
+            aem1_lim: sim(Topology::Aem1, 1.0, true)?,
+            aem1_15: sim(Topology::Aem1, 15.0, true)?,
+            aem2_lin: sim(Topology::Aem2, 1.0, false)?,
+            aem2_lim: sim_for(Topology::Aem2, 1.0, true, AEM2_DURATION)?,
+            rigid_lim: sim(Topology::Rigid, 1.0, true)?,
+        })
+    }
+}
+
+/// The command line: `--out DIR`, `--model FILE`.
+fn parse_args(args: &[String]) -> Result<(Option<PathBuf>, PathBuf), String> {
+    const USAGE: &str = "usage: cargo xtask validate [--out DIR] [--model FILE]";
+    let mut out: Option<PathBuf> = None;
+    let mut path = crate::reference_fin_path();
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        match a.as_str() {
+            "--out" => out = Some(PathBuf::from(it.next().ok_or(USAGE)?)),
+            "--model" => path = PathBuf::from(it.next().ok_or(USAGE)?),
+            _ => return Err(USAGE.into()),
+        }
+    }
+    Ok((out, path))
+}
+
+/// Runs the suite.
+pub fn run(args: &[String]) -> Result<ExitCode, String> {
+    let (out, path) = parse_args(args)?;
+    if let Some(dir) = &out {
+        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    }
+    let start = std::time::Instant::now();
+    let pipeline = Pipeline::from_path(&path).map_err(err)?;
+    pipeline.modal().map_err(err)?;
+    let flight = pipeline.flight().map_err(err)?;
+    let mut claims = vec![claims::claim_01(&pipeline)?];
+    let grid = VelocityGrid {
+        start: 20.0,
+        stop: 450.0,
+        count: 87,
+    };
+    let ss = analyses::flutter(&pipeline, FlutterMethod::StateSpace, &grid).map_err(err)?;
+    claims.push(claims::claim_02(&pipeline, &grid, &ss)?);
+    claims.push(claims::claim_03(&pipeline)?);
+    let steps = Steps::simulate(&pipeline)?;
+    claims.push(claims::claim_04(&steps)?);
+    claims.push(claims::claim_05(&pipeline, &steps)?);
+    claims.push(claims::claim_06(&steps)?);
+    claims.push(claims::claim_07(&steps)?);
+    claims.push(claims::claim_08(&steps)?);
+    claims.push(claims::claim_09(&steps)?);
+    claims.push(claims::claim_10(&steps)?);
+
+    let elapsed = start.elapsed().as_secs_f64();
+    table::print_table(&claims, &pipeline, &path, flight.velocity, elapsed);
+    if let Some(dir) = &out {
+        let s = &steps;
+        figures::write_figures(
+            dir,
+            &pipeline,
+            &[
+                &s.aem1_lin,
+                &s.aem1_lim,
+                &s.aem1_15,
+                &s.aem2_lin,
+                &s.aem2_lim,
+                &s.rigid_lim,
+            ],
+            &ss,
+        )?;
+        std::fs::write(dir.join("claims.json"), table::claims_json(&claims)?).map_err(err)?;
+    }
+    Ok(if claims.iter().all(|c| c.passed) {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::FAILURE
+    })
+}

@@ -1,0 +1,77 @@
+//! The claims table of `cargo xtask validate`: the row type, the printed table and the
+//! `claims.json` written with `--out`.
+
+use super::err;
+use asefin::Pipeline;
+
+/// Whether a claim is checked against the paper's number or only qualitatively.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum Kind {
+    /// Checked against the paper's number.
+    Quantitative,
+    /// Checked qualitatively.
+    Qualitative,
+}
+
+/// One row of the claims table.
+pub(super) struct Claim {
+    pub(super) id: usize,
+    pub(super) claim: &'static str,
+    pub(super) paper: String,
+    pub(super) measured: String,
+    pub(super) kind: Kind,
+    pub(super) passed: bool,
+}
+
+fn verdict(passed: bool) -> &'static str {
+    if passed { "pass" } else { "FAIL" }
+}
+
+/// Prints the claims table: the header line (fin, nominal flight), one row per claim, the
+/// count of passed claims and the elapsed time \[s\].
+pub(super) fn print_table(
+    claims: &[Claim],
+    pipeline: &Pipeline,
+    path: &std::path::Path,
+    velocity: f64,
+    elapsed: f64,
+) {
+    println!(
+        "asefin validation: fin {} — nominal flight: sea level, U = {:.1} m/s, Mach {:.2} GAF",
+        path.strip_prefix(crate::project_root())
+            .unwrap_or(path)
+            .display(),
+        velocity,
+        pipeline.mach().unwrap_or(f64::NAN)
+    );
+    println!(
+        "{:<3} {:<4} {:<82} | {:<46} | {:<70} | verdict",
+        "#", "kind", "claim", "paper", "asefin"
+    );
+    for c in claims {
+        println!(
+            "{:<3} {:<4} {:<82} | {:<46} | {:<70} | {}",
+            c.id,
+            if c.kind == Kind::Quantitative {
+                "num"
+            } else {
+                "qual"
+            },
+            c.claim,
+            c.paper,
+            c.measured,
+            verdict(c.passed)
+        );
+    }
+    let passed = claims.iter().filter(|c| c.passed).count();
+    println!("{passed} of {} claims pass ({elapsed:.2} s)", claims.len());
+}
+
+/// The claims as the rows of `claims.json` (`--out`).
+pub(super) fn claims_json(claims: &[Claim]) -> Result<String, String> {
+    let rows: Vec<serde_json::Value> = claims
+        .iter()
+        .map(|c| serde_json::json!({"claim": c.id, "text": c.claim, "paper": c.paper, "asefin": c.measured, "kind": format!("{:?}", c.kind), "passed": c.passed}))
+        .collect();
+    serde_json::to_string_pretty(&rows).map_err(err)
+}
