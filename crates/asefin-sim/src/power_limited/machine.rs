@@ -74,48 +74,7 @@ impl Machine {
                 }
             }),
         );
-        let c = |alpha: f64, f: &Affine, k: f64| f.scaled(alpha, k);
-        let boundaries = REGIMES
-            .iter()
-            .map(|r| match r {
-                LimiterRegime::Linear => vec![
-                    c(-1.0, &vd, v_lim),
-                    c(1.0, &vd, v_lim),
-                    c(-1.0, &cur, i_lim),
-                    c(1.0, &cur, i_lim),
-                ],
-                LimiterRegime::VoltagePositive => vec![
-                    c(1.0, &vd, -v_lim),
-                    c(-1.0, &cur, i_lim),
-                    c(1.0, &cur, i_lim),
-                ],
-                LimiterRegime::VoltageNegative => vec![
-                    c(-1.0, &vd, -v_lim),
-                    c(-1.0, &cur, i_lim),
-                    c(1.0, &cur, i_lim),
-                ],
-                LimiterRegime::CurrentPositive => {
-                    vec![
-                        Affine::combine(1.0, &vd, -1.0, &vh, 0.0),
-                        c(-1.0, &vh, v_lim),
-                        c(1.0, &vh, v_lim),
-                    ]
-                }
-                LimiterRegime::CurrentNegative => {
-                    vec![
-                        Affine::combine(-1.0, &vd, 1.0, &vh, 0.0),
-                        c(1.0, &vh, v_lim),
-                        c(-1.0, &vh, v_lim),
-                    ]
-                }
-                LimiterRegime::OverCurrentPositive => {
-                    vec![c(1.0, &cur, -i_lim), c(-1.0, &vh, -v_lim)]
-                }
-                LimiterRegime::OverCurrentNegative => {
-                    vec![c(-1.0, &cur, -i_lim), c(1.0, &vh, -v_lim)]
-                }
-            })
-            .collect();
+        let boundaries = regime_boundaries(&vd, &vh, &cur, v_lim, i_lim);
         Self {
             n,
             rc,
@@ -201,4 +160,54 @@ impl Machine {
             .zip(armed)
             .any(|(g, &a)| a && g.eval(x, u) < 0.0)
     }
+}
+
+/// The boundaries g > 0 of each regime (index = [`LimiterRegime::index`]): the switching
+/// functions of the limiter semantics, from the demanded voltage `vd`, the hold voltage `vh`
+/// and the current `cur`, with the limits V_lim \[V\] and I_lim \[A\].
+fn regime_boundaries(
+    vd: &Affine,
+    vh: &Affine,
+    cur: &Affine,
+    v_lim: f64,
+    i_lim: f64,
+) -> Vec<Vec<Affine>> {
+    let c = |alpha: f64, f: &Affine, k: f64| f.scaled(alpha, k);
+    REGIMES
+        .iter()
+        .map(|r| match r {
+            LimiterRegime::Linear => vec![
+                c(-1.0, vd, v_lim),
+                c(1.0, vd, v_lim),
+                c(-1.0, cur, i_lim),
+                c(1.0, cur, i_lim),
+            ],
+            LimiterRegime::VoltagePositive => {
+                vec![c(1.0, vd, -v_lim), c(-1.0, cur, i_lim), c(1.0, cur, i_lim)]
+            }
+            LimiterRegime::VoltageNegative => {
+                vec![c(-1.0, vd, -v_lim), c(-1.0, cur, i_lim), c(1.0, cur, i_lim)]
+            }
+            LimiterRegime::CurrentPositive => {
+                vec![
+                    Affine::combine(1.0, vd, -1.0, vh, 0.0),
+                    c(-1.0, vh, v_lim),
+                    c(1.0, vh, v_lim),
+                ]
+            }
+            LimiterRegime::CurrentNegative => {
+                vec![
+                    Affine::combine(-1.0, vd, 1.0, vh, 0.0),
+                    c(1.0, vh, v_lim),
+                    c(-1.0, vh, v_lim),
+                ]
+            }
+            LimiterRegime::OverCurrentPositive => {
+                vec![c(1.0, cur, -i_lim), c(-1.0, vh, -v_lim)]
+            }
+            LimiterRegime::OverCurrentNegative => {
+                vec![c(-1.0, cur, -i_lim), c(1.0, vh, -v_lim)]
+            }
+        })
+        .collect()
 }
