@@ -18,13 +18,7 @@ pub const MAX_LINES: usize = 800;
 
 /// Known violations still to be mended (a ratchet: each entry must still be a violation, so
 /// the list can only shrink). Paths relative to the workspace root.
-pub const KNOWN_VIOLATIONS: &[(&str, &str)] = &[
-    ("crates/asefin-sim/src/power_limited.rs", "lines"),
-    (
-        "crates/asefin-sim/Cargo.toml",
-        "depends on `asefin-actuator`",
-    ),
-];
+pub const KNOWN_VIOLATIONS: &[(&str, &str)] = &[];
 
 /// The crate layers, lowest first: a crate may depend only on crates of a lower layer.
 pub const LAYERS: &[&[&str]] = &[
