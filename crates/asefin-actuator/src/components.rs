@@ -311,14 +311,20 @@ impl Transmission {
 /// ideal PD of the paper (improper alone) is realized exactly together with the armature
 /// ([`DcMotor::state_space_with_ideal_pd`]).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct PdController {
     /// Proportional gain K_P [V/rad].
     pub kp: f64,
     /// Derivative gain K_D [V·s/rad].
     pub kd: f64,
     /// Derivative filter time constant τ \[s\]; `None` = ideal PD (the paper's eq 23).
-    /// (Also read as `derivative_time_constant`, the model file's key.)
-    #[serde(default, alias = "derivative_time_constant")]
+    /// Serialized under the model file's key `derivative_time_constant` (the field's own name
+    /// is also read).
+    #[serde(
+        default,
+        rename = "derivative_time_constant",
+        alias = "derivative_filter_time_constant"
+    )]
     pub derivative_filter_time_constant: Option<f64>,
 }
 
@@ -362,6 +368,13 @@ impl PdController {
             &["voltage"],
         )
     }
+}
+
+/// The power limits as the model file names them (asefin-sim checks them again, under its own
+/// names, when it builds a power-limited loop).
+pub(crate) fn check_limits(limits: &PowerLimits) -> Result<()> {
+    positive("actuator.voltage_limit [V]", limits.voltage_limit)?;
+    positive("actuator.current_limit [A]", limits.current_limit)
 }
 
 /// The whole servo actuator: motor, transmission, controller and power limits.
@@ -421,10 +434,7 @@ impl ActuatorParameters {
         self.motor.validate()?;
         self.transmission.validate()?;
         self.controller.validate()?;
-        // The limits as the model file names them (asefin-sim checks them again, under its
-        // own names, when it builds a power-limited loop).
-        positive("actuator.voltage_limit [V]", self.limits.voltage_limit)?;
-        positive("actuator.current_limit [A]", self.limits.current_limit)
+        check_limits(&self.limits)
     }
 
     /// Motor-shaft inertia of the coupled topologies, J_rotor + J_gear@motor [kg·m²] (the fin

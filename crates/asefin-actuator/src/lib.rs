@@ -63,7 +63,9 @@ mod error;
 pub(crate) mod lti;
 pub mod report;
 pub mod requirements;
+pub mod section;
 pub mod topology;
 
 pub use components::{ActuatorParameters, DcMotor, PdController, PowerLimits, Transmission};
 pub use error::{ActuatorError, Result};
+pub use section::{ActuatorSection, file_key};

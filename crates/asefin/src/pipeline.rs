@@ -14,7 +14,7 @@
 
 use crate::model::{ModelError, ModelFile, RfaMethod, Source};
 use asefin_actuator::{
-    ActuatorParameters, DcMotor, PdController, PowerLimits, Transmission,
+    ActuatorParameters,
     topology::{ActuatorLoop, FinModel, RigidFin, Topology, build_topology},
 };
 use asefin_aero::dlm::RigidCoefficientTable;
@@ -536,32 +536,7 @@ impl Pipeline {
             .controller
             .as_ref()
             .ok_or_else(|| self.model.missing("controller", "for the servo actuator"))?;
-        let params = ActuatorParameters {
-            motor: DcMotor {
-                resistance: a.resistance,
-                inductance: a.inductance,
-                torque_constant: a.torque_constant,
-                back_emf_constant: a.back_emf_constant,
-                rotor_inertia: a.rotor_inertia,
-                viscous_damping: a.viscous_damping,
-            },
-            transmission: Transmission {
-                gear_ratio: a.gear_ratio,
-                efficiency: a.efficiency,
-                gear_inertia: a.gear_inertia,
-            },
-            controller: PdController {
-                kp: c.kp,
-                kd: c.kd,
-                derivative_filter_time_constant: c.derivative_time_constant,
-            },
-            limits: PowerLimits {
-                voltage_limit: a.voltage_limit,
-                current_limit: a.current_limit,
-            },
-        };
-        params.validate()?;
-        Ok(params)
+        Ok(a.parameters(*c)?)
     }
 
     /// The rigid fin with steady aerodynamics at `flight`: J_fin = M_cc and the hinge

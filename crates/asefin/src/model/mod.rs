@@ -303,53 +303,14 @@ impl Default for RfaSection {
     }
 }
 
-/// `[actuator]`: DC motor, transmission and power limits (eqs 19–22).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct ActuatorSection {
-    /// Armature resistance R \[Ω\].
-    pub resistance: f64,
-    /// Armature inductance L \[H\].
-    pub inductance: f64,
-    /// Torque constant K_t [N·m/A].
-    pub torque_constant: f64,
-    /// Back-EMF constant K_b [V·s/rad].
-    pub back_emf_constant: f64,
-    /// Rotor inertia J_rotor [kg·m²].
-    pub rotor_inertia: f64,
-    /// Gear inertia reflected to the motor J_gear@motor [kg·m²].
-    #[serde(default)]
-    pub gear_inertia: f64,
-    /// Viscous damping at the motor c [N·m·s/rad].
-    #[serde(default)]
-    pub viscous_damping: f64,
-    /// Combined speed-reduction ratio N [-] (θ_m = N θ_fin, eq 19).
-    pub gear_ratio: f64,
-    /// Combined transmission efficiency η [-], 0 < η ≤ 1.
-    #[serde(default = "default_efficiency")]
-    pub efficiency: f64,
-    /// Drive voltage limit \[V\].
-    pub voltage_limit: f64,
-    /// Motor current limit \[A\].
-    pub current_limit: f64,
-}
+/// `[actuator]`: DC motor, transmission and power limits (eqs 19–22): asefin-actuator's
+/// [`asefin_actuator::ActuatorSection`], which also checks it.
+pub use asefin_actuator::ActuatorSection;
 
-fn default_efficiency() -> f64 {
-    1.0
-}
-
-/// `[controller]`: the PD position controller G = K_P + K_D s (eq 23).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct ControllerSection {
-    /// Proportional gain K_P [V/rad].
-    pub kp: f64,
-    /// Derivative gain K_D [V·s/rad].
-    pub kd: f64,
-    /// Time constant τ of the derivative filter K_D s/(τ s + 1) \[s\]; absent = ideal PD.
-    #[serde(default)]
-    pub derivative_time_constant: Option<f64>,
-}
+/// `[controller]`: the PD position controller G = K_P + K_D s (eq 23), with an optional
+/// derivative filter (`derivative_time_constant`): asefin-actuator's
+/// [`asefin_actuator::PdController`] itself.
+pub use asefin_actuator::PdController as ControllerSection;
 
 /// `[flight]`: the flight condition of the state-space model (altitude and exactly one of
 /// mach, velocity, dynamic_pressure): asefin-core's [`asefin_core::flight::FlightSpec`], which
@@ -594,5 +555,31 @@ mod tests {
         let act = "[actuator]\nresistance = 1.0\ninductance = 1e-3\ntorque_constant = 0.05\nback_emf_constant = 0.05\nrotor_inertia = 1e-5\ngear_ratio = 100.0\nefficiency = 1.2\nvoltage_limit = 24.0\ncurrent_limit = 10.0\n";
         let err = parse(&format!("{BASE}{act}")).unwrap_err();
         assert!(err.to_string().contains("efficiency = 1.2"), "{err}");
+    }
+
+    /// The actuator crate's own checks reach the file's key and line: a negative filter time
+    /// constant on line 3 of `[controller]`, an unknown controller key.
+    #[test]
+    fn controller_errors_name_the_key_and_line() {
+        let text = format!(
+            "{BASE}[controller]\nkp = 100.0\nkd = 1.0\nderivative_time_constant = -0.001\n"
+        );
+        let err = parse(&text).unwrap_err().to_string();
+        let line = text
+            .lines()
+            .position(|l| l.starts_with("derivative_time_constant"))
+            .unwrap()
+            + 1;
+        assert!(
+            err.contains(&format!(
+                ":{line}: [controller] derivative_time_constant = -0.001"
+            )),
+            "{err}"
+        );
+        let err = parse(&format!(
+            "{BASE}[controller]\nkp = 1.0\nkd = 1.0\nki = 2.0\n"
+        ))
+        .unwrap_err();
+        assert!(err.to_string().contains("ki"), "{err}");
     }
 }

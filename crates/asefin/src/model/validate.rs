@@ -222,36 +222,23 @@ impl ModelFile {
                 ));
             }
         }
+        // The actuator crate checks its own sections (once); the error names the key.
+        let actuator_error = |section: &str, e: asefin_actuator::ActuatorError| match &e {
+            asefin_actuator::ActuatorError::InvalidParameter {
+                value, expected, ..
+            } => self.invalid(
+                section,
+                asefin_actuator::file_key(&e).unwrap_or("?"),
+                value,
+                &format!("expected {expected}"),
+            ),
+            _ => self.invalid(section, "?", "?", &e.to_string()),
+        };
         if let Some(a) = &self.actuator {
-            positive("actuator", "resistance", a.resistance)?;
-            positive("actuator", "inductance", a.inductance)?;
-            positive("actuator", "torque_constant", a.torque_constant)?;
-            positive("actuator", "back_emf_constant", a.back_emf_constant)?;
-            positive("actuator", "rotor_inertia", a.rotor_inertia)?;
-            non_negative("actuator", "gear_inertia", a.gear_inertia)?;
-            non_negative("actuator", "viscous_damping", a.viscous_damping)?;
-            positive("actuator", "gear_ratio", a.gear_ratio)?;
-            if !(a.efficiency.is_finite() && a.efficiency > 0.0 && a.efficiency <= 1.0) {
-                return Err(self.invalid(
-                    "actuator",
-                    "efficiency",
-                    a.efficiency,
-                    "expected 0 < efficiency <= 1",
-                ));
-            }
-            positive("actuator", "voltage_limit", a.voltage_limit)?;
-            positive("actuator", "current_limit", a.current_limit)?;
+            a.validate().map_err(|e| actuator_error("actuator", e))?;
         }
         if let Some(c) = &self.controller {
-            if !(c.kp.is_finite()) {
-                return Err(self.invalid("controller", "kp", c.kp, "expected a finite gain"));
-            }
-            if !(c.kd.is_finite()) {
-                return Err(self.invalid("controller", "kd", c.kd, "expected a finite gain"));
-            }
-            if let Some(t) = c.derivative_time_constant {
-                positive("controller", "derivative_time_constant", t)?;
-            }
+            c.validate().map_err(|e| actuator_error("controller", e))?;
         }
         if let Some(fl) = &self.flight {
             if !(fl.altitude.is_finite() && (-5000.0..=86_000.0).contains(&fl.altitude)) {
