@@ -115,63 +115,71 @@ pub struct StepResponse {
 /// Name of the steady-aerodynamics hinge-moment estimate added to the step histories [N·m].
 pub const HINGE_MOMENT_STEADY: &str = "hinge_moment_steady";
 
-/// Step response of `topology` to a command of `amplitude` \[rad\] over `duration` \[s\], linear
-/// or with the `[actuator]` voltage and current limits (asefin-sim), sampled every `step` \[s\].
-pub fn step_response(
-    pipeline: &Pipeline,
-    topology: Topology,
-    amplitude: f64,
-    limited: bool,
-    duration: f64,
-    step: f64,
-) -> Result<StepResponse> {
-    step_response_at(
-        pipeline,
-        &pipeline.flight()?,
+/// One step-response run of [`step_response`]: what to simulate, and where the flight
+/// condition and the actuator come from.
+#[derive(Debug, Clone, Copy)]
+pub struct StepRequest<'a> {
+    /// The loop simulated.
+    pub topology: Topology,
+    /// Command amplitude \[rad\].
+    pub amplitude: f64,
+    /// With the `[actuator]` voltage and current limits (asefin-sim's power-limited loop);
+    /// `false` = the linear loop.
+    pub limited: bool,
+    /// Simulated time \[s\].
+    pub duration: f64,
+    /// Output sample interval \[s\].
+    pub sample: f64,
+    /// The flight condition; `None` = the model file's `[flight]`.
+    pub flight: Option<FlightCondition>,
+    /// The actuator; `None` = the model file's `[actuator]` and `[controller]` (e.g. designed PD
+    /// gains otherwise).
+    pub actuator: Option<&'a ActuatorParameters>,
+}
+
+impl StepRequest<'_> {
+    /// A power-limited step of `amplitude` \[rad\] on `topology`, 0.3 s sampled every 0.1 ms,
+    /// at the model file's flight condition with its actuator.
+    pub fn new(topology: Topology, amplitude: f64) -> Self {
+        Self {
+            topology,
+            amplitude,
+            limited: true,
+            duration: 0.3,
+            sample: 1.0e-4,
+            flight: None,
+            actuator: None,
+        }
+    }
+}
+
+/// The step response that `request` describes: the closed loop at its flight condition, linear
+/// or with the power limits (asefin-sim), the steady-aerodynamics hinge moment
+/// ([`HINGE_MOMENT_STEADY`]) added, and the metrics of the fed-back angle.
+///
+/// # Errors
+/// A missing section, an invalid loop, or the simulation's errors.
+pub fn step_response(pipeline: &Pipeline, request: &StepRequest<'_>) -> Result<StepResponse> {
+    let flight = match request.flight {
+        Some(f) => f,
+        None => pipeline.flight()?,
+    };
+    let own;
+    let params = match request.actuator {
+        Some(p) => p,
+        None => {
+            own = pipeline.actuator_parameters()?;
+            &own
+        }
+    };
+    let StepRequest {
         topology,
         amplitude,
         limited,
         duration,
-        step,
-    )
-}
-
-/// [`step_response`] at any flight condition (GAF and RFA reused).
-pub fn step_response_at(
-    pipeline: &Pipeline,
-    flight: &FlightCondition,
-    topology: Topology,
-    amplitude: f64,
-    limited: bool,
-    duration: f64,
-    step: f64,
-) -> Result<StepResponse> {
-    step_response_with(
-        pipeline,
-        &pipeline.actuator_parameters()?,
-        flight,
-        topology,
-        amplitude,
-        limited,
-        duration,
-        step,
-    )
-}
-
-/// [`step_response_at`] with other actuator parameters than the model file's (e.g. designed
-/// PD gains).
-#[allow(clippy::too_many_arguments)]
-fn step_response_with(
-    pipeline: &Pipeline,
-    params: &ActuatorParameters,
-    flight: &FlightCondition,
-    topology: Topology,
-    amplitude: f64,
-    limited: bool,
-    duration: f64,
-    step: f64,
-) -> Result<StepResponse> {
-    let flight = *flight;
+        sample: step,
+        ..
+    } = *request;
     let command = Command::Step {
         amplitude,
         start_time: 0.0,
@@ -246,15 +254,15 @@ fn power_limited_settling_checks(
         .step_amplitudes
         .iter()
         .map(|&amplitude| {
-            let step = step_response_with(
+            let step = step_response(
                 pipeline,
-                params,
-                &flight,
-                Topology::Rigid,
-                amplitude,
-                true,
-                LIMITED_CHECK_DURATION,
-                LIMITED_CHECK_SAMPLE,
+                &StepRequest {
+                    duration: LIMITED_CHECK_DURATION,
+                    sample: LIMITED_CHECK_SAMPLE,
+                    flight: Some(flight),
+                    actuator: Some(params),
+                    ..StepRequest::new(Topology::Rigid, amplitude)
+                },
             )?;
             let settling = step.summary.metrics.settling_time.unwrap_or(f64::INFINITY);
             let deg = (amplitude.to_degrees() * 1e6).round() / 1e6;

@@ -326,14 +326,12 @@ impl Study {
             p.phase_margin_deg = Some(pm);
         }
         if self.wants("step") {
-            let r = analyses::step_response_at(
+            let r = analyses::step_response(
                 pipeline,
-                flight,
-                Topology::Aem1,
-                1f64.to_radians(),
-                true,
-                0.3,
-                1e-4,
+                &analyses::StepRequest {
+                    flight: Some(*flight),
+                    ..analyses::StepRequest::new(Topology::Aem1, 1f64.to_radians())
+                },
             )?;
             let m = r.summary.metrics;
             p.aem1_step = Some((

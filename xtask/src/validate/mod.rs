@@ -59,8 +59,16 @@ impl Steps {
                        limited: bool,
                        duration: f64|
          -> Result<StepResponse, String> {
-            analyses::step_response(pipeline, t, amp_deg.to_radians(), limited, duration, SAMPLE)
-                .map_err(err)
+            analyses::step_response(
+                pipeline,
+                &analyses::StepRequest {
+                    limited,
+                    duration,
+                    sample: SAMPLE,
+                    ..analyses::StepRequest::new(t, amp_deg.to_radians())
+                },
+            )
+            .map_err(err)
         };
         let sim = |t: Topology, amp_deg: f64, limited: bool| sim_for(t, amp_deg, limited, DURATION);
         Ok(Self {

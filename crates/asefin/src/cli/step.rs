@@ -19,15 +19,13 @@ pub fn run(
     output: &Output,
 ) -> CliResult {
     let pipeline = Pipeline::from_path(model).map_err(err)?;
-    let response = analyses::step_response(
-        &pipeline,
-        topology,
-        amplitude_deg.to_radians(),
+    let request = analyses::StepRequest {
         limited,
-        grid.0,
-        grid.1,
-    )
-    .map_err(err)?;
+        duration: grid.0,
+        sample: grid.1,
+        ..analyses::StepRequest::new(topology, amplitude_deg.to_radians())
+    };
+    let response = analyses::step_response(&pipeline, &request).map_err(err)?;
     if let Some(dir) = out_dir(output)? {
         response
             .history
