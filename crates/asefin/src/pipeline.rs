@@ -565,14 +565,33 @@ impl Pipeline {
         topology: Topology,
         flight: &FlightCondition,
     ) -> Result<ActuatorLoop> {
+        let aero = match topology {
+            Topology::Rigid => None,
+            Topology::Aem1 | Topology::Aem2 => Some(self.aeroelastic_at(flight)?),
+        };
+        self.topology_with(topology, flight, aero.as_ref())
+    }
+
+    /// The closed loop of `topology` at `flight` on an aeroelastic state space already
+    /// assembled there (`aero`, needed by AEM1 and AEM2; assembled when `None`): a study point
+    /// assembles it once for all its loops.
+    pub fn topology_with(
+        &self,
+        topology: Topology,
+        flight: &FlightCondition,
+        aero: Option<&StateSpace>,
+    ) -> Result<ActuatorLoop> {
         let params = self.actuator_parameters()?;
-        Ok(match topology {
-            Topology::Rigid => build_topology(
+        Ok(match (topology, aero) {
+            (Topology::Rigid, _) => build_topology(
                 &params,
                 topology,
                 FinModel::Rigid(self.rigid_fin_at(flight)?),
             )?,
-            Topology::Aem1 | Topology::Aem2 => {
+            (Topology::Aem1 | Topology::Aem2, Some(aero)) => {
+                build_topology(&params, topology, FinModel::Aeroelastic(aero))?
+            }
+            (Topology::Aem1 | Topology::Aem2, None) => {
                 let aero = self.aeroelastic_at(flight)?;
                 build_topology(&params, topology, FinModel::Aeroelastic(&aero))?
             }

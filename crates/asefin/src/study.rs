@@ -291,18 +291,23 @@ impl Study {
         let mut p = empty(value);
         let max_real =
             |v: &[asefin_core::c64]| v.iter().map(|z| z.re).fold(f64::NEG_INFINITY, f64::max);
-        if self.wants("stability") {
-            let aero = pipeline.aeroelastic_at(flight)?;
-            p.aeroelastic_max_real = Some(max_real(&asefin_statespace::poles(&aero)?));
+        // The aeroelastic state space of the point, assembled once for all its loops.
+        let aero = if self.wants("stability") || self.wants("margins") {
+            Some(pipeline.aeroelastic_at(flight)?)
+        } else {
+            None
+        };
+        if let (true, Some(aero)) = (self.wants("stability"), &aero) {
+            p.aeroelastic_max_real = Some(max_real(&asefin_statespace::poles(aero)?));
             if pipeline.model().actuator.is_some() {
                 p.aem1_max_real = Some(
                     pipeline
-                        .topology_at(Topology::Aem1, flight)?
+                        .topology_with(Topology::Aem1, flight, Some(aero))?
                         .max_pole_real_part()?,
                 );
                 p.aem2_max_real = Some(
                     pipeline
-                        .topology_at(Topology::Aem2, flight)?
+                        .topology_with(Topology::Aem2, flight, Some(aero))?
                         .max_pole_real_part()?,
                 );
             }
@@ -314,7 +319,7 @@ impl Study {
                 .into_iter()
                 .enumerate()
             {
-                let lp = pipeline.topology_at(t, flight)?;
+                let lp = pipeline.topology_with(t, flight, aero.as_ref())?;
                 let s = asefin_analysis::loop_stability(
                     &lp.forward_path,
                     &asefin_analysis::MarginOptions::default(),
