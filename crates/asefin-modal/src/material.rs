@@ -9,8 +9,10 @@ use crate::error::{ModalError, Result, positive};
 use asefin_core::geometry::Matrix3;
 use serde::{Deserialize, Serialize};
 
-/// Isotropic linear-elastic material.
+/// Isotropic linear-elastic material (the model file's `[material]` section deserializes into
+/// it; [`Material::validate`] is its one check).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Material {
     /// Young's modulus E \[Pa\].
     pub youngs_modulus: f64,

@@ -71,8 +71,10 @@ impl Planform {
     }
 }
 
-/// Number of quadrilateral elements chordwise × spanwise.
+/// Number of quadrilateral elements chordwise × spanwise (the model file's `[mesh]` section;
+/// an absent key takes the paper's value of [`MeshSpec::default`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
 pub struct MeshSpec {
     /// Elements along the chord (leading → trailing edge).
     pub chordwise: usize,

@@ -21,8 +21,7 @@ use asefin_aero::dlm::RigidCoefficientTable;
 use asefin_aero::{AeroModel, GafTable, LiftingSurface};
 use asefin_core::{Mat, StateSpace};
 use asefin_modal::{
-    FinStructure, Material, MeshSpec, ModalModel, Planform, PointMass, RootAttachment, Shaft,
-    Thickness,
+    FinStructure, ModalModel, Planform, PointMass, RootAttachment, Shaft, Thickness,
 };
 use asefin_rfa::{MinimumStateOptions, RfaModel, RogerOptions};
 use asefin_statespace::{AeroelasticModel, FlightCondition, OutputShapes, StructuralPartition};
@@ -189,16 +188,9 @@ impl Pipeline {
         let point_masses: &[PointMass] = &m.point_masses;
         Ok(FinStructure::new(
             self.planform(),
-            Material {
-                youngs_modulus: material.youngs_modulus,
-                poisson: material.poisson,
-                density: material.density,
-            },
+            *material,
             thickness,
-            MeshSpec {
-                chordwise: m.mesh.chordwise,
-                spanwise: m.mesh.spanwise,
-            },
+            m.mesh,
             shaft,
             point_masses,
             m.fin.hinge_x,
@@ -431,13 +423,7 @@ impl Pipeline {
         if self.model.modes.source == Source::File {
             return Ok(Vec::new());
         }
-        let mesh = asefin_modal::Mesh::trapezoid(
-            &self.planform(),
-            MeshSpec {
-                chordwise: self.model.mesh.chordwise,
-                spanwise: self.model.mesh.spanwise,
-            },
-        )?;
+        let mesh = asefin_modal::Mesh::trapezoid(&self.planform(), self.model.mesh)?;
         let last = mesh.element_count();
         Ok(vec![
             (1, mesh.element_outer_corner(1)?),

@@ -107,17 +107,9 @@ pub struct FinSection {
     pub hinge_x: f64,
 }
 
-/// `[material]`: isotropic linear-elastic plate material.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct MaterialSection {
-    /// Young's modulus E \[Pa\].
-    pub youngs_modulus: f64,
-    /// Poisson ratio ν [-], −1 < ν < 0.5.
-    pub poisson: f64,
-    /// Density ρ_s [kg/m³].
-    pub density: f64,
-}
+/// `[material]`: isotropic linear-elastic plate material: asefin-modal's
+/// [`asefin_modal::Material`], which also checks it.
+pub use asefin_modal::Material as MaterialSection;
 
 /// `[shaft]`: the hinge shaft between the transmission output (clamped for the elastic modes)
 /// and the fin root. Absent: the root edge is clamped.
@@ -141,33 +133,9 @@ pub struct ShaftSection {
     pub attachment_length: Option<f64>,
 }
 
-/// `[mesh]`: chordwise × spanwise plate elements.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct MeshSection {
-    /// Elements along the chord.
-    #[serde(default = "default_chordwise")]
-    pub chordwise: usize,
-    /// Elements along the span.
-    #[serde(default = "default_spanwise")]
-    pub spanwise: usize,
-}
-
-fn default_chordwise() -> usize {
-    6
-}
-fn default_spanwise() -> usize {
-    7
-}
-
-impl Default for MeshSection {
-    fn default() -> Self {
-        Self {
-            chordwise: default_chordwise(),
-            spanwise: default_spanwise(),
-        }
-    }
-}
+/// `[mesh]`: chordwise × spanwise plate elements (default 6 × 7 = 42, the paper's):
+/// asefin-modal's [`asefin_modal::MeshSpec`].
+pub use asefin_modal::MeshSpec as MeshSection;
 
 /// Where a model ingredient comes from.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]

@@ -54,17 +54,21 @@ impl ModelFile {
                 ));
             }
         }
+        // asefin-modal checks its own section (once); the error names the key.
         if let Some(m) = &self.material {
-            positive("material", "youngs_modulus", m.youngs_modulus)?;
-            positive("material", "density", m.density)?;
-            if !(m.poisson.is_finite() && m.poisson > -1.0 && m.poisson < 0.5) {
-                return Err(self.invalid(
+            m.validate().map_err(|e| match e {
+                asefin_modal::ModalError::InvalidParameter {
+                    field,
+                    value,
+                    expected,
+                } => self.invalid(
                     "material",
-                    "poisson",
-                    m.poisson,
-                    "expected -1 < poisson < 0.5",
-                ));
-            }
+                    field.rsplit('.').next().unwrap_or(&field),
+                    value,
+                    &format!("expected {expected}"),
+                ),
+                other => self.invalid("material", "?", "?", &other.to_string()),
+            })?;
         }
         if let Some(s) = &self.shaft {
             positive("shaft", "torsional_stiffness", s.torsional_stiffness)?;
