@@ -178,7 +178,8 @@ pub fn check_layers(root: &Path) -> Vec<Finding> {
     findings
 }
 
-/// Whether `line` declares a public item (not `pub(crate)`, not a re-export).
+/// Whether `line` declares a public item or a public named field (not `pub(crate)`, not a
+/// re-export).
 fn declares_public_item(line: &str) -> bool {
     let t = line.trim_start();
     let Some(rest) = t.strip_prefix("pub ") else {
@@ -187,11 +188,16 @@ fn declares_public_item(line: &str) -> bool {
     let rest = rest
         .trim_start_matches("unsafe ")
         .trim_start_matches("async ");
-    [
+    let item = [
         "fn ", "struct ", "enum ", "trait ", "type ", "const ", "static ", "mod ",
     ]
     .iter()
-    .any(|k| rest.starts_with(k))
+    .any(|k| rest.starts_with(k));
+    // A named field: `pub name: Type,`.
+    let field = rest.split_once(':').is_some_and(|(name, _)| {
+        !name.is_empty() && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
+    });
+    item || field
 }
 
 /// Public items without a doc comment in the library sources `root/crates/*/src`.
@@ -360,18 +366,19 @@ mod tests {
         assert_eq!(findings[0].line, 4);
     }
 
-    /// A planted undocumented public function is found; a documented one and a `pub(crate)`
-    /// one are not.
+    /// A planted undocumented public function and an undocumented public field are found; a
+    /// documented function, a documented field and a `pub(crate)` function are not.
     #[test]
     fn planted_undocumented_item_is_found() {
         let d = scratch("docs");
         std::fs::write(
             d.join("crates/asefin-core/src/lib.rs"),
-            "/// Documented.\n#[inline]\npub fn a() {}\npub(crate) fn b() {}\npub fn c() {}\n",
+            "/// Documented.\n#[inline]\npub fn a() {}\npub(crate) fn b() {}\npub fn c() {}\n/// S.\npub struct S {\n    /// Documented [m].\n    pub x: f64,\n    pub y: f64,\n}\n",
         )
         .unwrap();
         let findings = check_docs(&d);
-        assert_eq!(findings.len(), 1, "{findings:?}");
+        assert_eq!(findings.len(), 2, "{findings:?}");
         assert_eq!(findings[0].line, 5);
+        assert_eq!(findings[1].line, 10);
     }
 }

@@ -318,13 +318,8 @@ pub struct PdController {
     /// Derivative gain K_D [V·s/rad].
     pub kd: f64,
     /// Derivative filter time constant τ \[s\]; `None` = ideal PD (the paper's eq 23).
-    /// Serialized under the model file's key `derivative_time_constant` (the field's own name
-    /// is also read).
-    #[serde(
-        default,
-        rename = "derivative_time_constant",
-        alias = "derivative_filter_time_constant"
-    )]
+    /// Serialized under the model file's key `derivative_time_constant`.
+    #[serde(default, rename = "derivative_time_constant")]
     pub derivative_filter_time_constant: Option<f64>,
 }
 

@@ -121,7 +121,9 @@ pub fn file_key(error: &ActuatorError) -> Option<&str> {
     let ActuatorError::InvalidParameter { name, .. } = error else {
         return None;
     };
-    let key = name.split(['.', ' ']).nth(1)?;
+    // "motor.resistance [ohm]" → "resistance"; a name without a "section." prefix is no key.
+    let (path, _) = name.split_once(' ').unwrap_or((name, ""));
+    let (_, key) = path.split_once('.')?;
     Some(match key {
         "derivative_filter_time_constant" => "derivative_time_constant",
         other => other,

@@ -201,9 +201,13 @@ pub(crate) fn candidates(
 /// State of one tracked branch between points.
 #[derive(Debug, Clone)]
 pub(crate) struct BranchState {
+    /// Eigenvalue λ of the branch at `velocity` [1/s].
     pub lambda: c64,
+    /// (velocity [m/s], λ [1/s]) at the previous point, for the extrapolated prediction.
     pub previous_lambda: Option<(f64, c64)>,
+    /// Velocity of this point [m/s].
     pub velocity: f64,
+    /// Eigenvector (mode shape) of λ, displacement states, normalized.
     pub shape: Vec<c64>,
 }
 

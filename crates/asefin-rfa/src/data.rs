@@ -13,9 +13,13 @@ pub const LAG_SEPARATION: f64 = 1e-6;
 /// A checked view of a GAF table.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Table<'a> {
+    /// Reduced frequencies k_l [-].
     pub k: &'a [f64],
+    /// Q(k_l), one matrix per frequency [GAF units].
     pub q: &'a [Mat<c64>],
+    /// Rows of every Q (n_out).
     pub rows: usize,
+    /// Columns of every Q (n_in).
     pub cols: usize,
 }
 

@@ -21,6 +21,7 @@ use asefin_core::{Mat, MatRef, linalg};
 /// (the matrices are small, ≤ ~100, and fit in cache; a plain column AXPY loop vectorizes).
 #[derive(Debug, Clone)]
 pub(crate) struct Dense {
+    /// Number of rows.
     pub rows: usize,
     data: Vec<f64>,
 }

@@ -19,7 +19,7 @@ use asefin_analysis::{
     FlightCondition, FlightSchedule, FlutterAnalysis, FlutterMethod, PkOptions, PkProblem,
     StateSpaceFlutterOptions, fin::elastic_mode_labels, pk_flutter, state_space_flutter,
 };
-use asefin_core::Mat;
+use asefin_core::{Mat, StateSpace};
 use asefin_sim::{
     Command, LimitCycleOptions, LoopSignals, PowerLimitedLoop, SimOptions, StepSummary,
     TimeHistory, simulate_linear, simulate_power_limited,
@@ -135,6 +135,9 @@ pub struct StepRequest<'a> {
     /// The actuator; `None` = the model file's `[actuator]` and `[controller]` (e.g. designed PD
     /// gains otherwise).
     pub actuator: Option<&'a ActuatorParameters>,
+    /// The aeroelastic state space at the request's flight condition, when the caller has it
+    /// already (AEM1, AEM2); `None` = assembled here.
+    pub aero: Option<&'a StateSpace>,
 }
 
 impl StepRequest<'_> {
@@ -149,6 +152,7 @@ impl StepRequest<'_> {
             sample: 1.0e-4,
             flight: None,
             actuator: None,
+            aero: None,
         }
     }
 }
@@ -190,10 +194,13 @@ pub fn step_response(pipeline: &Pipeline, request: &StepRequest<'_>) -> Result<S
     let aero;
     let fin = match topology {
         Topology::Rigid => FinModel::Rigid(rigid),
-        Topology::Aem1 | Topology::Aem2 => {
-            aero = pipeline.aeroelastic_at(&flight)?;
-            FinModel::Aeroelastic(&aero)
-        }
+        Topology::Aem1 | Topology::Aem2 => match request.aero {
+            Some(given) => FinModel::Aeroelastic(given),
+            None => {
+                aero = pipeline.aeroelastic_at(&flight)?;
+                FinModel::Aeroelastic(&aero)
+            }
+        },
     };
     let (mut history, sim) = if limited {
         let plant = power_limited_plant(params, topology, fin)?;
@@ -428,6 +435,23 @@ pub fn matched_point_flutter(
     mach_tolerance: f64,
 ) -> Result<Option<MatchedPoint>> {
     let altitude = pipeline.model().flight.as_ref().map_or(0.0, |f| f.altitude);
+    // Each iteration recomputes the GAF at its Mach number: an imported table cannot follow.
+    if pipeline
+        .model()
+        .aero
+        .as_ref()
+        .is_some_and(|a| a.source == crate::model::Source::File)
+    {
+        return Err(pipeline
+            .model()
+            .invalid(
+                "aero",
+                "source",
+                "file",
+                "matched-point flutter recomputes the GAF at each Mach number: it needs source = \"compute\"",
+            )
+            .into());
+    }
     // The modes do not depend on the Mach number: built once, shared by every iteration.
     pipeline.modal()?;
     let point = iterate_matched_point(

@@ -94,6 +94,7 @@ pub struct Pipeline {
     gaf: OnceLock<GafTable>,
     rfa: OnceLock<Rfa>,
     aeroelastic_model: OnceLock<AeroelasticModel>,
+    actuator: OnceLock<ActuatorParameters>,
 }
 
 /// Names of the physical outputs added to the aeroelastic model: the z-displacement of the
@@ -119,6 +120,7 @@ impl Pipeline {
             gaf: OnceLock::new(),
             rfa: OnceLock::new(),
             aeroelastic_model: OnceLock::new(),
+            actuator: OnceLock::new(),
         }
     }
 
@@ -510,8 +512,12 @@ impl Pipeline {
         Ok(self.gaf()?.reference_semichord)
     }
 
-    /// Actuator, transmission, controller and power limits of `[actuator]` + `[controller]`.
+    /// Actuator, transmission, controller and power limits of `[actuator]` + `[controller]`
+    /// (built and checked once per pipeline).
     pub fn actuator_parameters(&self) -> Result<ActuatorParameters> {
+        if let Some(p) = self.actuator.get() {
+            return Ok(*p);
+        }
         let a = self
             .model
             .actuator
@@ -522,7 +528,8 @@ impl Pipeline {
             .controller
             .as_ref()
             .ok_or_else(|| self.model.missing("controller", "for the servo actuator"))?;
-        Ok(a.parameters(*c)?)
+        let params = a.parameters(*c)?;
+        Ok(*self.actuator.get_or_init(|| params))
     }
 
     /// The rigid fin with steady aerodynamics at `flight`: J_fin = M_cc and the hinge
@@ -560,7 +567,8 @@ impl Pipeline {
 
     /// The closed loop of `topology` at `flight` on an aeroelastic state space already
     /// assembled there (`aero`, needed by AEM1 and AEM2; assembled when `None`): a study point
-    /// assembles it once for all its loops.
+    /// assembles it once for all its loops. `aero` must be [`Pipeline::aeroelastic_at`] of the
+    /// same `flight` (the rigid loop takes its steady aerodynamics from `flight`).
     pub fn topology_with(
         &self,
         topology: Topology,

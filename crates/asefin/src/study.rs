@@ -292,7 +292,7 @@ impl Study {
         let max_real =
             |v: &[asefin_core::c64]| v.iter().map(|z| z.re).fold(f64::NEG_INFINITY, f64::max);
         // The aeroelastic state space of the point, assembled once for all its loops.
-        let aero = if self.wants("stability") || self.wants("margins") {
+        let aero = if self.wants("stability") || self.wants("margins") || self.wants("step") {
             Some(pipeline.aeroelastic_at(flight)?)
         } else {
             None
@@ -335,6 +335,7 @@ impl Study {
                 pipeline,
                 &analyses::StepRequest {
                     flight: Some(*flight),
+                    aero: aero.as_ref(),
                     ..analyses::StepRequest::new(Topology::Aem1, 1f64.to_radians())
                 },
             )?;
