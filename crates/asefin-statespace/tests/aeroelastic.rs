@@ -454,6 +454,23 @@ fn invalid_inputs_are_reported() {
     let mut bad_st = st.clone();
     bad_st.m_cc = -1.0;
     assert!(roger_ss(&bad_st, &roger(&mut rng, 2), SEMICHORD, &flight).is_err());
+    // The semichord and the minimum-state roots are checked once, by AeroelasticModel::new.
+    let e = roger_ss(&st, &roger(&mut rng, 2), 0.0, &flight).unwrap_err();
+    assert!(e.to_string().contains("semichord"), "{e}");
+    let n = 3;
+    let mut ms = MinimumStateFit::from_coefficients(
+        vec![0.2],
+        rng.mat(n, n, 1.0),
+        rng.mat(n, n, 1.0),
+        rng.mat(n, n, 0.5),
+        rng.mat(n, 1, 1.0),
+        rng.mat(1, n, 1.0),
+    )
+    .unwrap();
+    assert!(minimum_state_ss(&st, &ms, &flight).is_ok());
+    ms.roots[0] = -0.2;
+    let e = minimum_state_ss(&st, &ms, &flight).unwrap_err();
+    assert!(e.to_string().contains("minimum-state root"), "{e}");
 }
 
 /// The assembled model plugs into the LTI algebra: closing a stiff spring on ζ_c through

@@ -50,3 +50,20 @@ fn imported_table_at_the_model_mach_is_the_computed_one() {
         .fold(0.0_f64, f64::max);
     assert!(worst < 1e-12, "{worst}");
 }
+
+/// The matched-point iteration recomputes the GAF at each Mach number, which an imported table
+/// cannot do: refused before the first iteration, naming `[aero] source`.
+#[test]
+fn matched_point_refuses_an_imported_table() {
+    let pipeline = imported(0.75);
+    let grid = asefin::analyses::VelocityGrid::default_for(&pipeline).unwrap();
+    let e = asefin::analyses::matched_point_flutter(
+        &pipeline,
+        asefin_analysis::FlutterMethod::StateSpace,
+        &grid,
+        1e-3,
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("[aero] source = file"), "{e}");
+}
