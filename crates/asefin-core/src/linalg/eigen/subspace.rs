@@ -17,7 +17,6 @@
 
 use super::symmetric::{SymmetricEigen, symmetric_generalized_eigen};
 use crate::linalg::Cholesky;
-use crate::linalg::checks::{ensure_finite, ensure_square};
 use crate::{CoreError, Result, check};
 use faer::{Mat, MatRef};
 
@@ -93,17 +92,7 @@ pub fn subspace_iteration(
     m: MatRef<'_, f64>,
     options: &SubspaceOptions,
 ) -> Result<SymmetricEigen> {
-    ensure_square(k, "stiffness matrix")?;
-    ensure_square(m, "mass matrix")?;
-    if k.nrows() != m.nrows() {
-        return Err(CoreError::DimensionMismatch {
-            what: "stiffness vs mass matrix".into(),
-            expected: format!("{0}x{0}", m.nrows()),
-            found: format!("{0}x{0}", k.nrows()),
-        });
-    }
-    ensure_finite(k, "stiffness matrix")?;
-    ensure_finite(m, "mass matrix")?;
+    super::symmetric::check_pencil(k, m)?;
     let n = k.nrows();
     let (count, p) = (options.count, options.subspace_size);
     if p < count || p > n {

@@ -43,17 +43,7 @@ pub fn symmetric_generalized_eigen(
     k: MatRef<'_, f64>,
     m: MatRef<'_, f64>,
 ) -> Result<SymmetricEigen> {
-    ensure_square(k, "stiffness matrix")?;
-    ensure_square(m, "mass matrix")?;
-    if k.nrows() != m.nrows() {
-        return Err(CoreError::DimensionMismatch {
-            what: "stiffness vs mass matrix".into(),
-            expected: format!("{0}x{0}", m.nrows()),
-            found: format!("{0}x{0}", k.nrows()),
-        });
-    }
-    ensure_finite(k, "stiffness matrix")?;
-    ensure_finite(m, "mass matrix")?;
+    check_pencil(k, m)?;
     let chol = Cholesky::factor(m, "mass matrix")?;
     // C = L⁻¹ K L⁻ᵀ, built as L⁻¹ (L⁻¹ K)ᵀ using the symmetry of K.
     let mut c = k.to_owned();
@@ -77,6 +67,23 @@ pub fn symmetric_generalized_eigen(
         eigenvalues,
         eigenvectors,
     })
+}
+
+/// Checks the pencil (K, M) of a generalized symmetric eigenproblem: both square, of one order,
+/// finite (shared by the dense solver and the subspace iteration).
+pub(crate) fn check_pencil(k: MatRef<'_, f64>, m: MatRef<'_, f64>) -> Result<()> {
+    ensure_square(k, "stiffness matrix")?;
+    ensure_square(m, "mass matrix")?;
+    if k.nrows() != m.nrows() {
+        return Err(CoreError::DimensionMismatch {
+            what: "stiffness vs mass matrix".into(),
+            expected: format!("{0}x{0}", m.nrows()),
+            found: format!("{0}x{0}", k.nrows()),
+        });
+    }
+    ensure_finite(k, "stiffness matrix")?;
+    ensure_finite(m, "mass matrix")?;
+    Ok(())
 }
 
 #[cfg(test)]
