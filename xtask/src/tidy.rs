@@ -13,7 +13,7 @@
 
 use std::path::{Path, PathBuf};
 
-/// The longest a Rust source file may be [lines].
+/// The longest a Rust source file may be \[lines\].
 pub const MAX_LINES: usize = 800;
 
 /// Known violations still to be mended (a ratchet: each entry must still be a violation, so

@@ -103,7 +103,7 @@ pub fn corner_output_name(element: usize) -> String {
     format!("w_corner_element_{element}")
 }
 
-/// Name of the state-space output "local pitch rotation θy = −∂w/∂x [rad] at the outer corner
+/// Name of the state-space output "local pitch rotation θy = −∂w/∂x \[rad\] at the outer corner
 /// grid of `element`" (nose-up positive, equal to ζ_c for the rigid fin): the rotational
 /// degree of freedom of that grid, the "angular position of an elastic DOF" of the paper's
 /// Figure 8.

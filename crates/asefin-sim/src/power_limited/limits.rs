@@ -11,7 +11,7 @@ use serde::{Deserialize, Serialize};
 /// Semantics (module docs, "Limiter semantics"): the applied voltage never exceeds
 /// |V| ≤ V_lim; the current is held at |i| = I_lim whenever holding it needs at most V_lim,
 /// otherwise it exceeds I_lim and the run reports the over-current time. Used by
-/// [`PowerLimitedLoop`]; asefin-actuator's `ActuatorParameters` carries one (re-exported
+/// [`super::PowerLimitedLoop`]; asefin-actuator's `ActuatorParameters` carries one (re-exported
 /// as `asefin_actuator::PowerLimits`) for the torque–speed checks of Table 1.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct PowerLimits {
@@ -31,7 +31,7 @@ impl PowerLimits {
     /// Checks both limits are finite and > 0.
     ///
     /// # Errors
-    /// [`SimError::InvalidParameter`] naming `voltage_limit [V]` or `current_limit [A]`.
+    /// [`crate::SimError::InvalidParameter`] naming `voltage_limit [V]` or `current_limit [A]`.
     pub fn validate(&self) -> Result<()> {
         positive("voltage_limit [V]", self.voltage_limit)?;
         positive("current_limit [A]", self.current_limit)
