@@ -1,7 +1,7 @@
 //! `cargo xtask tidy` and the `tidy` tests: checks of the workspace's shape that no compiler
 //! makes (after rust-analyzer's tidy test). Each check reads the sources as text:
 //!
-//! - no ignored test: no `#[ignore` attribute in any Rust file;
+//! - no ignored test: no `ignore` test attribute in any Rust file;
 //! - no file past [`MAX_LINES`] lines (split a file by concept before it gets there);
 //! - dependencies point one way: every `asefin-*` crate depends (under `[dependencies]`) only
 //!   on crates of a strictly lower layer of [`LAYERS`] (DESIGN.md, "Dependencies point one way");
@@ -73,7 +73,7 @@ fn rust_files(dir: &Path) -> Vec<PathBuf> {
     out
 }
 
-/// `#[ignore` anywhere, and files longer than [`MAX_LINES`], below `root`.
+/// Lines that open with the `ignore` test attribute, and files longer than [`MAX_LINES`], below `root`.
 pub fn check_sources(root: &Path) -> Vec<Finding> {
     let ignore = ["#[", "ignore"].concat();
     let mut findings = Vec::new();

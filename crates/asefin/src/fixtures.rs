@@ -8,8 +8,9 @@
 //! | `reference-fin.rfa.json` | RFA coefficients (asefin-rfa JSON) |
 //! | `reference-fin.statespace.json` | aeroelastic state space at the nominal flight condition |
 
-use crate::pipeline::{Pipeline, PipelineError, Result, Rfa};
+use crate::pipeline::{Pipeline, PipelineError, Result};
 use asefin_core::geometry::to_rows;
+use asefin_rfa::RfaModel;
 use serde_json::json;
 
 /// Generates the fixture files of a pipeline: (file name, JSON text), deterministic.
@@ -18,8 +19,8 @@ pub fn generate(pipeline: &Pipeline) -> Result<Vec<(String, String)>> {
     let modal = pipeline.modal()?.to_json_string()?;
     let gaf = pipeline.gaf()?.to_json_string();
     let rfa = match pipeline.rfa()? {
-        Rfa::Roger(f) => serde_json::to_string_pretty(f.as_ref()),
-        Rfa::MinimumState(f) => serde_json::to_string_pretty(f.as_ref()),
+        RfaModel::Roger(f) => serde_json::to_string_pretty(f.as_ref()),
+        RfaModel::MinimumState(f) => serde_json::to_string_pretty(f.as_ref()),
     }
     .map_err(json_err)?;
     let flight = pipeline.flight()?;

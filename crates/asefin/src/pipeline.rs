@@ -82,17 +82,13 @@ pub const MACH_TOLERANCE: f64 = 1e-9;
 /// Result of the pipeline.
 pub type Result<T, E = PipelineError> = std::result::Result<T, E>;
 
-/// The rational function approximation of the GAF, by either method: asefin-rfa's
-/// [`RfaModel`] (named here for the pipeline's callers; one type).
-pub use asefin_rfa::RfaModel as Rfa;
-
 /// A model file with its lazily computed stages.
 #[derive(Debug)]
 pub struct Pipeline {
     model: ModelFile,
     modal: OnceLock<Arc<ModalModel>>,
     gaf: OnceLock<GafTable>,
-    rfa: OnceLock<Rfa>,
+    rfa: OnceLock<RfaModel>,
     aeroelastic_model: OnceLock<AeroelasticModel>,
     actuator: OnceLock<ActuatorParameters>,
 }
@@ -378,7 +374,7 @@ impl Pipeline {
     }
 
     /// The rational function approximation of the GAF table (`[rfa]`).
-    pub fn rfa(&self) -> Result<&Rfa> {
+    pub fn rfa(&self) -> Result<&RfaModel> {
         if let Some(r) = self.rfa.get() {
             return Ok(r);
         }

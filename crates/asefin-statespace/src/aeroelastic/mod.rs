@@ -54,7 +54,7 @@ pub use assembly::AeroelasticMatrices;
 pub use partition::{OutputShapes, StructuralPartition};
 
 use crate::{FlightCondition, Result, StateSpaceError};
-use asefin_core::{MatRef, StateSpace};
+use asefin_core::StateSpace;
 use asefin_rfa::{MinimumStateFit, RfaModel, RogerFit};
 use partition::{check_semichord, check_shape, mismatch};
 
@@ -174,10 +174,6 @@ pub fn aeroelastic_state_space(
     AeroelasticModel::new(structure.clone(), rfa.clone(), reference_semichord)?.state_space(flight)
 }
 
-fn check_coefficient(a: MatRef<'_, f64>, what: &str, rows: usize, cols: usize) -> Result<()> {
-    check_shape(a, what, rows, cols)
-}
-
 /// Roger fit of the fin: β_n > 0, N + 3 matrices each `n_modes` square and finite.
 fn check_roger(fit: &RogerFit, n_modes: usize) -> Result<()> {
     for &beta in &fit.lags {
@@ -197,7 +193,7 @@ fn check_roger(fit: &RogerFit, n_modes: usize) -> Result<()> {
         ));
     }
     for (i, a) in fit.coefficients.iter().enumerate() {
-        check_coefficient(
+        check_shape(
             a.as_ref(),
             &format!("Roger coefficient A{i}"),
             n_modes,
@@ -219,10 +215,10 @@ fn check_minimum_state(fit: &MinimumStateFit, n_modes: usize) -> Result<()> {
             });
         }
     }
-    check_coefficient(fit.a0.as_ref(), "minimum-state A0", n_modes, n_modes)?;
-    check_coefficient(fit.a1.as_ref(), "minimum-state A1", n_modes, n_modes)?;
-    check_coefficient(fit.a2.as_ref(), "minimum-state A2", n_modes, n_modes)?;
-    check_coefficient(fit.d.as_ref(), "minimum-state D", n_modes, nl)?;
-    check_coefficient(fit.e.as_ref(), "minimum-state E", nl, n_modes)?;
+    check_shape(fit.a0.as_ref(), "minimum-state A0", n_modes, n_modes)?;
+    check_shape(fit.a1.as_ref(), "minimum-state A1", n_modes, n_modes)?;
+    check_shape(fit.a2.as_ref(), "minimum-state A2", n_modes, n_modes)?;
+    check_shape(fit.d.as_ref(), "minimum-state D", n_modes, nl)?;
+    check_shape(fit.e.as_ref(), "minimum-state E", nl, n_modes)?;
     Ok(())
 }

@@ -14,10 +14,10 @@ pub fn run(model: &Path, output: &Output) -> CliResult {
     if let Some(dir) = out_dir(output)? {
         let path = dir.join("rfa.json");
         match fit {
-            asefin::pipeline::Rfa::Roger(f) => {
+            asefin_rfa::RfaModel::Roger(f) => {
                 asefin_rfa::output::write_coefficients(&path, f.as_ref())
             }
-            asefin::pipeline::Rfa::MinimumState(f) => {
+            asefin_rfa::RfaModel::MinimumState(f) => {
                 asefin_rfa::output::write_coefficients(&path, f)
             }
         }
