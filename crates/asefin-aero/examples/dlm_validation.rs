@@ -3,7 +3,7 @@
 //! `cargo run --release -p asefin-aero --example dlm_validation`
 #![allow(clippy::unwrap_used, missing_docs)]
 
-#[path = "../tests/support/mod.rs"]
+#[path = "../tests/it/support/mod.rs"]
 mod support;
 
 use asefin_aero::dlm::{pressure_coefficients, rigid_coefficients};

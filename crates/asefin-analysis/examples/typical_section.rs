@@ -4,7 +4,7 @@
 //! Run: `cargo run -p asefin-analysis --example typical_section`.
 #![allow(clippy::unwrap_used, missing_docs)]
 
-#[path = "../tests/support/mod.rs"]
+#[path = "../tests/it/support/mod.rs"]
 mod support;
 
 use asefin_analysis::{

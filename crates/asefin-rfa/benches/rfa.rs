@@ -2,7 +2,7 @@
 //! `cargo bench -p asefin-rfa`.
 #![allow(clippy::unwrap_used, missing_docs)]
 
-#[path = "../tests/support/mod.rs"]
+#[path = "../tests/it/support/mod.rs"]
 mod support;
 
 use asefin_rfa::{

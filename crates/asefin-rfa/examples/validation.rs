@@ -3,7 +3,7 @@
 //! --out DIR` draws the data-vs-fit plots).
 #![allow(clippy::unwrap_used)]
 
-#[path = "../tests/support/mod.rs"]
+#[path = "../tests/it/support/mod.rs"]
 mod support;
 
 use asefin_core::{Mat, c64};

@@ -8,7 +8,7 @@
 
 #[path = "../benches/support/aem_like.rs"]
 mod aem_like;
-#[path = "../tests/support/mod.rs"]
+#[path = "../tests/it/support/mod.rs"]
 mod support;
 
 use asefin_sim::*;

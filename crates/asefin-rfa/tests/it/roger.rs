@@ -1,7 +1,7 @@
 //! Roger fit: exact recovery, constraints, nesting, weights and bad input.
 #![allow(clippy::unwrap_used)]
 
-mod support;
+use crate::support;
 
 use asefin_core::{Mat, c64};
 use asefin_rfa::{ElementWeighting, RfaError, RogerFit, RogerOptions, Weighting, fit_roger};

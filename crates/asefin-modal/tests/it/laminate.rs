@@ -12,7 +12,7 @@
 
 #![allow(clippy::unwrap_used)]
 
-mod common;
+use crate::common;
 
 use asefin_core::linalg::{SubspaceOptions, subspace_iteration};
 use asefin_modal::laminate::{Lamina, Laminate, Ply};

@@ -2,7 +2,7 @@
 //! (lifting-surface theory, Theodorsen, exact identities) and the bad-input errors.
 #![allow(clippy::unwrap_used, missing_docs)]
 
-mod support;
+use crate::support;
 
 use asefin_aero::dlm::*;
 use asefin_aero::series::{chordwise_pressure, gaf_element};

@@ -6,7 +6,7 @@
 
 #![allow(clippy::unwrap_used)]
 
-mod common;
+use crate::common;
 
 use asefin_modal::{EigenSolver, FinStructure, MassMatrix, ModalError};
 use common::{LEISSA_CANTILEVER as REFERENCE, cantilever, square_lambdas, square_mesh};

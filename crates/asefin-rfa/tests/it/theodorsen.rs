@@ -2,7 +2,7 @@
 //! R. T. Jones' two-lag approximation (NACA Report 681, 1940).
 #![allow(clippy::unwrap_used)]
 
-mod support;
+use crate::support;
 
 use asefin_core::{Mat, c64};
 use asefin_rfa::{ElementWeighting, RogerFit, RogerOptions, Weighting, fit_roger, optimize_lags};

@@ -4,7 +4,7 @@
 
 #![allow(clippy::unwrap_used)]
 
-mod common;
+use crate::common;
 
 use asefin_core::Mat;
 use asefin_core::linalg::symmetric_generalized_eigen;

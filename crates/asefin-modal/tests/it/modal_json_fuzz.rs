@@ -6,7 +6,7 @@
 
 #![allow(clippy::unwrap_used)]
 
-mod common;
+use crate::common;
 
 use asefin_modal::{
     FinStructure, MeshSpec, ModalError, ModalModel, RootAttachment, Shaft, Thickness,

@@ -2,7 +2,7 @@
 
 #![allow(clippy::unwrap_used)]
 
-mod common;
+use crate::common;
 
 use asefin_modal::{
     FinStructure, Material, MeshSpec, ModalError, PointMass, RootAttachment, Shaft, Thickness,

@@ -2,7 +2,7 @@
 //! determinism across thread counts, bad-input errors, JSON fields and CSV/SVG outputs.
 #![allow(clippy::unwrap_used)]
 
-mod support;
+use crate::support;
 
 use asefin_analysis::output::{write_branches_csv, write_crossings_csv, write_margins_csv};
 use asefin_analysis::{

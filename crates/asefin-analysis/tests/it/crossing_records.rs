@@ -3,7 +3,7 @@
 //! damping but never the crossings.
 #![allow(clippy::unwrap_used)]
 
-mod support;
+use crate::support;
 
 use asefin_analysis::{
     DampingConvention, FlightCondition, FlightSchedule, FlutterAnalysis, ModeLabels, PkOptions,

@@ -7,7 +7,7 @@
 //! speed is the exact flutter determinant (k-method at g = 0 with exact Theodorsen C(k)).
 #![allow(clippy::unwrap_used)]
 
-mod support;
+use crate::support;
 
 use asefin_analysis::{
     FlightCondition, FlightSchedule, GafInterpolant, ModeLabels, PkOptions, PkProblem,

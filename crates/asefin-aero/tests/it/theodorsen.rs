@@ -1,6 +1,6 @@
 #![allow(clippy::unwrap_used, missing_docs)]
 //! High-aspect-ratio wing vs Theodorsen's strip theory.
-mod support;
+use crate::support;
 use support::*;
 
 /// Bessel functions and C(k) against tabulated values (Abramowitz & Stegun table 9.1;

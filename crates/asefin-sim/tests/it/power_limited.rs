@@ -2,7 +2,7 @@
 //! brute-force integrator, and convergence of the switch location.
 #![allow(clippy::unwrap_used)]
 
-mod support;
+use crate::support;
 
 use asefin_core::Mat;
 use asefin_sim::{

@@ -4,7 +4,7 @@
 //! Pierce typical section (exact flutter determinant, published U/(bω_θ) ≈ 2.18).
 #![allow(clippy::unwrap_used)]
 
-mod support;
+use crate::support;
 
 use asefin_analysis::{
     FirstCrossingOptions, FlightCondition, FlightSchedule, ModeLabels, StateSpaceFlutterOptions,

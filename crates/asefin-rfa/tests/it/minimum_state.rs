@@ -2,7 +2,7 @@
 //! economy against Roger on a multi-mode table, bad input.
 #![allow(clippy::unwrap_used)]
 
-mod support;
+use crate::support;
 
 use asefin_core::{Mat, c64};
 use asefin_rfa::{MinimumStateOptions, RfaError, RogerOptions, fit_minimum_state, fit_roger};

@@ -8,7 +8,7 @@
 
 #![allow(clippy::unwrap_used)]
 
-mod common;
+use crate::common;
 
 use asefin_modal::plate::{PlateSection, mitc4_stiffness};
 use asefin_modal::{EigenSolver, MassMatrix, Mesh};

@@ -1,7 +1,7 @@
 //! Linear simulation against closed-form responses.
 #![allow(clippy::unwrap_used)]
 
-mod support;
+use crate::support;
 
 use asefin_core::{Mat, StateSpace, c64};
 use asefin_sim::{Command, Hold, SimOptions, simulate_linear};

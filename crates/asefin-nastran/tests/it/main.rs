@@ -1,0 +1,11 @@
+//! The integration tests of `asefin-nastran`, linked as one test binary: one module per subject.
+
+mod bah_inputs;
+mod bah_wing;
+mod field_formats;
+mod fin_deck;
+mod fin_properties;
+mod fin_spindle;
+mod op4_binary;
+mod op4_pynastran;
+mod op4_roundtrip;
