@@ -4,7 +4,7 @@
 //! - no ignored test: no `ignore` test attribute in any Rust file;
 //! - no file past [`MAX_LINES`] lines (split a file by concept before it gets there);
 //! - dependencies point one way: every `asefin-*` crate depends (under `[dependencies]`) only
-//!   on crates of a strictly lower layer of [`LAYERS`] (DESIGN.md, "Dependencies point one way");
+//!   on crates of a strictly lower layer of [`LAYERS`] (docs/architecture.md, "Crate map and data flow");
 //! - every public item of a library crate's `src/` has a doc comment (`///` above it, or `//!`
 //!   at the top of the module file a `pub mod` declares);
 //! - result files are written atomically: no file is created or written in place outside

@@ -2,7 +2,7 @@
 //! Karpel state space of asefin-statespace (paper eq 11, A matrix only) for the root locus,
 //! and the elastic block (ss) of a GAF table of asefin-aero for the p-k method.
 //!
-//! Index convention of the partitioned model (DESIGN.md): mode 0 of the GAF table and of the
+//! Index convention of the partitioned model (docs/theory.md §1): mode 0 of the GAF table and of the
 //! Roger coefficients is the rigid hinge mode ζ_c; modes 1… are the elastic modes ζ_s computed
 //! with the transmission output clamped. With the hinge held, the flutter problem is the ss
 //! block: M_ss, C_ss, K_ss and Q_ss(k).

@@ -216,7 +216,7 @@ impl FlightSpec {
 mod tests {
     use super::*;
 
-    /// ISA-1976 sea level ρ = 1.2250 kg/m³, a = 340.29 m/s (DESIGN.md reference values); the
+    /// ISA-1976 sea level ρ = 1.2250 kg/m³, a = 340.29 m/s (the ISA-1976 table values); the
     /// constructors agree with each other and q round-trips.
     #[test]
     fn constructors_agree() {

@@ -1,6 +1,6 @@
 //! Trapezoidal fin planform and its structured quadrilateral mesh.
 //!
-//! Axes (DESIGN.md): x aft, y spanwise root → tip, z up; the root leading edge is the origin
+//! Axes (docs/theory.md §1): x aft, y spanwise root → tip, z up; the root leading edge is the origin
 //! and the leading edge runs along x = y·tan Λ (Λ = `le_sweep`).
 //!
 //! # Numbering (1-based, as users name grids and elements)

@@ -6,7 +6,7 @@
 //! ([`plot`]), and the `asefin` command line. Users start here; the physics lives in the crates re-exported below.
 //!
 //! Method: Nalcı & Kayran, "Development of an aeroservoelastic mathematical model of a missile
-//! control fin" (the paper in `shared/paper`), eqs (1)–(24).
+//! control fin" eqs (1)–(24); docs/theory.md maps each equation to its code.
 
 #![cfg_attr(test, allow(clippy::unwrap_used))]
 

@@ -137,7 +137,7 @@ fn asefin_actuator_motor_response(motor: &StateSpace, w: f64) -> c64 {
     (0..n).map(|j| x[(j, 0)] * motor.c[(row, j)]).sum()
 }
 
-/// DESIGN.md: AEM1 (and AEM2) with no elastic modes and q = 0 — the fin inertia arriving
+/// AEM1 (and AEM2) with no elastic modes and q = 0 — the fin inertia arriving
 /// through the hinge moment's −M_cc ζ̈_c term, the motor carrying J_rotor + J_gear only —
 /// equals eq (24) with J_total@motor of eq (20), to 1e-10 relative.
 #[test]

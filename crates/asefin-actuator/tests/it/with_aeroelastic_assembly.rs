@@ -1,5 +1,5 @@
 //! The topologies around the aeroelastic state space of asefin-statespace
-//! (`aeroelastic_state_space`, eqs 8–18): the DESIGN.md reduction to eq (24) and the
+//! (`aeroelastic_state_space`, eqs 8–18): the reduction to eq (24) (docs/theory.md §6) and the
 //! consistency of the rigid steady-aerodynamics model with AEM1 at n_s = 0.
 
 #![allow(clippy::unwrap_used)]
@@ -70,7 +70,7 @@ fn eq24(p: &ActuatorParameters, s: c64) -> c64 {
             + kp * kt)
 }
 
-/// DESIGN.md: AEM1 on the assembled aeroelastic model with no elastic modes, in vacuo
+/// AEM1 on the assembled aeroelastic model with no elastic modes, in vacuo
 /// (q = 0), has the eq-(24) closed loop: coefficients to 1e-10 relative.
 #[test]
 fn assembled_aem1_without_elastic_modes_in_vacuo_is_eq_24() {

@@ -295,7 +295,7 @@ fn rotated_planar_wing_is_invariant_and_reflected_v_equals_explicit_v() {
 
 /// Restoring hinge moment: a rigid pitch mode about a hinge ahead of the centre of pressure
 /// has Re Q_cc(k = 0) < 0, and the lift of nose-up pitch is positive (sign conventions of
-/// DESIGN.md).
+/// docs/theory.md §1).
 #[test]
 fn pitch_about_forward_hinge_is_restoring() {
     let fin = LiftingSurface::trapezoid(0.2, 0.1, 0.15, 30f64.to_radians(), 0.0, 4, 4);

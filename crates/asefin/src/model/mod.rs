@@ -1,4 +1,4 @@
-//! The TOML model file: the public interface of asefin (DESIGN.md, "Model file").
+//! The TOML model file: the public interface of asefin (docs/theory.md §1 for its conventions).
 //!
 //! This module owns the serde types of every section, their defaults, and the checks that
 //! make a bad file a clear error naming the key and its line: unknown keys, missing required

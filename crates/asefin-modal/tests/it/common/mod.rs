@@ -5,7 +5,7 @@ use asefin_modal::{
     EigenSolver, FinStructure, MassMatrix, Material, Mesh, MeshSpec, Planform, Thickness,
 };
 
-/// The reference trapezoid of DESIGN.md: c_r = 0.20 m, c_t = 0.10 m, b = 0.15 m, Λ = 30°.
+/// The reference fin's trapezoid (fixtures/reference-fin.toml): c_r = 0.20 m, c_t = 0.10 m, b = 0.15 m, Λ = 30°.
 pub fn reference_planform() -> Planform {
     Planform {
         root_chord: 0.20,
