@@ -68,7 +68,10 @@ pub mod step;
 pub use command::{Command, PiecewiseLinear};
 pub use error::{Result, SimError};
 pub use history::{Signal, TimeHistory, write_json_path};
-pub use limit_cycle::{LimitCycle, LimitCycleOptions, Trend, detect_limit_cycle};
+pub use limit_cycle::{
+    LimitCycle, LimitCycleOptions, MarchDecision, MarchOutcome, MarchVerdict, Trend,
+    detect_limit_cycle, march_until_decided,
+};
 pub use linear::{simulate_linear, simulate_linear_piecewise};
 pub use nonlinear::{
     DriveSignals, Freeplay, MotorFriction, MotorRegime, NonlinearLoop, NonlinearRegime,

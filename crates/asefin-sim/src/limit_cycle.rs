@@ -7,6 +7,13 @@
 //! growth rate σ \[1/s\] is the least-squares slope of ln(amplitude) against cycle mid-time.
 //! The trend is Growing/Decaying when the amplitude changes by more than `trend_tolerance`
 //! (relative) over the tail, Sustained otherwise.
+//!
+//! [`march_until_decided`] turns that reading into an outcome of a time march
+//! ([`MarchOutcome`]): it lengthens the march (doubling, each from the start) until the tail
+//! shows a cycle whose amplitude holds over enough of its own periods (`sustained`), motion
+//! below the decay floor (`decayed`) or an amplitude past the divergence bound or not finite
+//! (`diverged`); at the cap it says `undetermined` and why. A record too short for the
+//! cycles it needs is never read as "no oscillation".
 
 use crate::history::crossing;
 use serde::{Deserialize, Serialize};
@@ -139,6 +146,194 @@ pub fn detect_limit_cycle(
     })
 }
 
+/// What a time march shows once it is long enough to tell ([`march_until_decided`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum MarchOutcome {
+    /// A cycle whose amplitude holds within the tolerance over the settling cycles.
+    Sustained,
+    /// The motion died out below the decay floor.
+    Decayed,
+    /// The amplitude passed the divergence bound (or the march left the finite numbers).
+    Diverged,
+    /// Still growing, decaying or too slow to count at the longest march allowed.
+    Undetermined,
+}
+
+impl MarchOutcome {
+    /// `sustained`, `decayed`, `diverged` or `undetermined` (the JSON and table word).
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Sustained => "sustained",
+            Self::Decayed => "decayed",
+            Self::Diverged => "diverged",
+            Self::Undetermined => "undetermined",
+        }
+    }
+}
+
+/// Settings of [`march_until_decided`]. Angles in radians, times in seconds.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MarchDecision {
+    /// Length of the first march \[s\].
+    pub initial_duration: f64,
+    /// The longest march \[s\] (≥ `initial_duration`); reaching it undecided is `undetermined`.
+    pub max_duration: f64,
+    /// Full cycles the last half of the record must hold for a `sustained` verdict. Default 8.
+    pub settling_cycles: usize,
+    /// Relative amplitude change over the analysed cycles still counted as settled.
+    /// Default 0.02.
+    pub amplitude_tolerance: f64,
+    /// Motion (half peak-to-peak about the tail mean) below this is `decayed` \[rad\].
+    pub decay_floor: f64,
+    /// An amplitude (or |signal|) beyond this is `diverged` \[rad\]. Default π/2: past 90° of
+    /// rotation a linear structural model has no meaning.
+    pub divergence_bound: f64,
+}
+
+impl MarchDecision {
+    /// The defaults above for a march of at least `initial_duration` and at most
+    /// `max_duration` seconds, with the decay floor `decay_floor` \[rad\].
+    pub fn new(initial_duration: f64, max_duration: f64, decay_floor: f64) -> Self {
+        Self {
+            initial_duration,
+            max_duration: max_duration.max(initial_duration),
+            settling_cycles: 8,
+            amplitude_tolerance: 0.02,
+            decay_floor,
+            divergence_bound: std::f64::consts::FRAC_PI_2,
+        }
+    }
+}
+
+/// The outcome of [`march_until_decided`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct MarchVerdict {
+    /// What the march shows.
+    pub outcome: MarchOutcome,
+    /// The oscillation on the tail of the last march (amplitude, frequency, growth rate);
+    /// `None` when there was none to read (decayed, or diverged past the finite numbers).
+    pub cycle: Option<LimitCycle>,
+    /// Length of the last march \[s\].
+    pub duration: f64,
+    /// Why the outcome is `undetermined` (or how a divergence showed); `None` otherwise.
+    pub reason: Option<String>,
+}
+
+/// Reads one record of a march (module docs): `Some(verdict)` when it decides, `None` when a
+/// longer march is needed.
+fn decide(
+    time: &[f64],
+    y: &[f64],
+    decision: &MarchDecision,
+    duration: f64,
+) -> Option<MarchVerdict> {
+    let verdict = |outcome, cycle, reason| {
+        Some(MarchVerdict {
+            outcome,
+            cycle,
+            duration,
+            reason,
+        })
+    };
+    if let Some(k) = y
+        .iter()
+        .position(|v| !v.is_finite() || v.abs() > decision.divergence_bound)
+    {
+        let at = time.get(k).copied().unwrap_or(duration);
+        let reason = format!(
+            "|signal| passed {:.1} deg at t = {at:.4} s",
+            decision.divergence_bound.to_degrees()
+        );
+        return verdict(MarchOutcome::Diverged, None, Some(reason));
+    }
+    let options = LimitCycleOptions {
+        tail_fraction: 0.5,
+        min_amplitude: decision.decay_floor,
+        min_cycles: decision.settling_cycles,
+        trend_tolerance: decision.amplitude_tolerance,
+    };
+    match detect_limit_cycle(time, y, &options) {
+        Some(lc) if lc.trend == Trend::Sustained => {
+            verdict(MarchOutcome::Sustained, Some(lc), None)
+        }
+        Some(lc)
+            if lc.trend == Trend::Growing
+                && lc.amplitude_deg.to_radians() > decision.divergence_bound =>
+        {
+            verdict(MarchOutcome::Diverged, Some(lc), None)
+        }
+        Some(_) => None,
+        None => {
+            let n = time.len().min(y.len());
+            let t_end = time.get(n.wrapping_sub(1)).copied().unwrap_or(0.0);
+            let t0 = time.first().copied().unwrap_or(0.0);
+            let k0 = time[..n].partition_point(|&t| t < 0.5 * (t0 + t_end));
+            let tail = &y[k0..n];
+            let (lo, hi) = tail
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+                    (a.min(v), b.max(v))
+                });
+            if tail.is_empty() || 0.5 * (hi - lo) < decision.decay_floor {
+                verdict(MarchOutcome::Decayed, None, None)
+            } else {
+                None
+            }
+        }
+    }
+}
+
+/// Marches with `run(duration)` → (time, signal \[rad\]) until the record decides its
+/// [`MarchOutcome`] (module docs), doubling the duration from `initial_duration` up to
+/// `max_duration`.
+///
+/// # Errors
+/// The first error of `run`.
+pub fn march_until_decided<E>(
+    decision: &MarchDecision,
+    mut run: impl FnMut(f64) -> std::result::Result<(Vec<f64>, Vec<f64>), E>,
+) -> std::result::Result<MarchVerdict, E> {
+    let max = decision.max_duration.max(decision.initial_duration);
+    let mut duration = decision.initial_duration.min(max);
+    loop {
+        let (time, y) = run(duration)?;
+        if let Some(v) = decide(&time, &y, decision, duration) {
+            return Ok(v);
+        }
+        if duration >= max {
+            let options = LimitCycleOptions {
+                tail_fraction: 0.5,
+                min_amplitude: decision.decay_floor,
+                min_cycles: 1,
+                trend_tolerance: decision.amplitude_tolerance,
+            };
+            let cycle = detect_limit_cycle(&time, &y, &options);
+            let reason = match cycle {
+                Some(lc) if lc.cycles >= decision.settling_cycles => format!(
+                    "after {duration:.3} s the amplitude still changes at {:+.3} 1/s ({} cycles in the last half)",
+                    lc.growth_rate, lc.cycles
+                ),
+                Some(lc) => format!(
+                    "only {} cycles in the last half of {duration:.3} s (at least {} needed)",
+                    lc.cycles, decision.settling_cycles
+                ),
+                None => format!(
+                    "fewer than 2 cycles in the last half of {duration:.3} s (at least {} needed)",
+                    decision.settling_cycles
+                ),
+            };
+            return Ok(MarchVerdict {
+                outcome: MarchOutcome::Undetermined,
+                cycle,
+                duration,
+                reason: Some(reason),
+            });
+        }
+        duration = (2.0 * duration).min(max);
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -169,5 +364,63 @@ mod tests {
         );
         let flat = vec![1.0; time.len()];
         assert!(detect_limit_cycle(&time, &flat, &opts).is_none());
+    }
+
+    /// A signal of known shape per duration: `amplitude(t)` × sin(2π·5 t) sampled at 1 kHz.
+    fn record(duration: f64, amplitude: impl Fn(f64) -> f64) -> (Vec<f64>, Vec<f64>) {
+        let n = (duration * 1000.0).round() as usize;
+        let time: Vec<f64> = (0..=n).map(|k| k as f64 * 1e-3).collect();
+        let y = time
+            .iter()
+            .map(|&t| amplitude(t) * (std::f64::consts::TAU * 5.0 * t).sin())
+            .collect();
+        (time, y)
+    }
+
+    /// Source: constructed signals. A 5 Hz cycle marched for 1 s has 2.5 cycles in its last
+    /// half: too few to tell, so the march is lengthened (to 4 s) and reads `sustained` with the
+    /// cycle's amplitude; the old reading of such a record was "amplitude 0".
+    #[test]
+    fn a_short_march_is_lengthened_until_the_cycle_is_counted() {
+        let decision = MarchDecision::new(1.0, 40.0, 1e-6);
+        let mut durations = Vec::new();
+        let v = march_until_decided(&decision, |d| {
+            durations.push(d);
+            Ok::<_, ()>(record(d, |_| 0.01))
+        })
+        .unwrap();
+        assert_eq!(v.outcome, MarchOutcome::Sustained);
+        assert_eq!(durations, [1.0, 2.0, 4.0]);
+        let lc = v.cycle.unwrap();
+        assert!(
+            (lc.amplitude_deg - 0.01f64.to_degrees()).abs() < 1e-3,
+            "{lc:?}"
+        );
+        assert!((lc.frequency_hz - 5.0).abs() < 0.01, "{lc:?}");
+    }
+
+    /// Source: constructed signals: e^{−t}·0.01 decays below a 1e-6 floor by t ≈ 9.2 s, so
+    /// the 32 s march (its last half from 16 s) says `decayed`; e^{+t}·0.01 passes π/2 at t ≈ 5.1 s: `diverged`, with no
+    /// amplitude; a slow decay at the cap is `undetermined`, and the reason says at what rate.
+    #[test]
+    fn decay_divergence_and_an_undecided_cap_are_told_apart() {
+        let decision = MarchDecision::new(1.0, 40.0, 1e-6);
+        let decayed =
+            march_until_decided(&decision, |d| Ok::<_, ()>(record(d, |t| 0.01 * (-t).exp())))
+                .unwrap();
+        assert_eq!(decayed.outcome, MarchOutcome::Decayed);
+        assert_eq!(decayed.duration, 32.0);
+        let diverged =
+            march_until_decided(&decision, |d| Ok::<_, ()>(record(d, |t| 0.01 * t.exp()))).unwrap();
+        assert_eq!(diverged.outcome, MarchOutcome::Diverged);
+        assert!(diverged.reason.unwrap().contains("90.0 deg"));
+        let capped = MarchDecision::new(1.0, 4.0, 1e-6);
+        let slow = march_until_decided(&capped, |d| {
+            Ok::<_, ()>(record(d, |t| 0.01 * (-0.1 * t).exp()))
+        })
+        .unwrap();
+        assert_eq!(slow.outcome, MarchOutcome::Undetermined);
+        let reason = slow.reason.unwrap();
+        assert!(reason.contains("-0.100 1/s"), "{reason}");
     }
 }

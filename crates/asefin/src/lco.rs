@@ -33,8 +33,8 @@ use asefin_analysis::describing::{
 use asefin_core::flight::FlightCondition;
 use asefin_core::{StateSpace, c64, linalg};
 use asefin_sim::{
-    Command, DriveSignals, Freeplay, LimitCycleOptions, MotorFriction, NonlinearLoop,
-    NonlinearSignals, SimOptions, Trend, detect_limit_cycle, simulate_nonlinear,
+    Command, DriveSignals, Freeplay, MarchDecision, MarchOutcome, MotorFriction, NonlinearLoop,
+    NonlinearSignals, SimOptions, march_until_decided, simulate_nonlinear,
 };
 use asefin_statespace::{Connection, FIN_ROOT_ANGLE, FrequencyResponse, SHAFT_TORQUE, SHAFT_TWIST};
 use serde::{Deserialize, Serialize};
@@ -86,16 +86,28 @@ pub struct LcoBranchPoint {
 }
 
 /// A time-march result at one velocity and initial condition.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct LcoMarchPoint {
     /// Velocity U \[m/s\].
     pub velocity: f64,
-    /// Fin-root rotation, half peak-to-peak of the last cycle \[deg\] (0 without oscillation).
-    pub amplitude_deg: f64,
+    /// Initial wind-up of the shaft \[deg\] (1.5 and 10 × (δ + |preload|)).
+    pub initial_twist_deg: f64,
+    /// What the march shows: `sustained`, `decayed`, `diverged` or `undetermined`
+    /// (asefin-sim's [`MarchOutcome`]).
+    pub outcome: MarchOutcome,
+    /// Fin-root rotation, half peak-to-peak of the last cycle \[deg\]: 0 when decayed, `null`
+    /// when diverged (a number past the divergence bound means nothing).
+    pub amplitude_deg: Option<f64>,
     /// Frequency \[Hz\] (0 without oscillation).
     pub frequency_hz: f64,
-    /// The oscillation holds its amplitude over the analysed tail.
+    /// The oscillation holds its amplitude over the analysed tail (`outcome` = `sustained`).
     pub sustained: bool,
+    /// Length of the march that decided \[s\] (lengthened from `march_duration` until the
+    /// outcome was decided, or to the cap).
+    pub duration: f64,
+    /// Why the outcome is `undetermined`, or where a divergence showed.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub reason: Option<String>,
 }
 
 /// The result of [`lco`] (the JSON of `asefin lco`).
@@ -125,6 +137,71 @@ pub struct LcoReport {
     /// where its stable and unstable cycles meet) \[m/s\] (not in the JSON).
     #[serde(skip)]
     pub fold_velocity: Option<f64>,
+    /// The run in one sentence ([`LcoReport::verdict`]).
+    #[serde(default)]
+    pub verdict: String,
+}
+
+impl LcoReport {
+    /// The run in one sentence: the linear loop unstable at the lowest velocity, or the stable
+    /// cycles of the balance (velocity range and amplitudes), or none below linear flutter;
+    /// then what the time marches showed.
+    pub fn verdict(&self, v_min: f64, v_max: f64) -> String {
+        let balance = if self.harmonics > 1 {
+            "harmonic balance"
+        } else {
+            "describing function"
+        };
+        let first = if self.unstable_at_v_min {
+            format!(
+                "the linear loop is unstable already at --v-min = {v_min:.2} m/s: no freeplay \
+                 cycle there is bounded by the freeplay alone"
+            )
+        } else {
+            let stable: Vec<&LcoBranchPoint> = self.branches.iter().filter(|b| b.stable).collect();
+            let range = |f: fn(&LcoBranchPoint) -> f64| {
+                stable
+                    .iter()
+                    .map(|b| f(b))
+                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, c), v| {
+                        (a.min(v), c.max(v))
+                    })
+            };
+            let below = match self.flutter_velocity {
+                Some(u) => format!("below linear flutter ({u:.2} m/s)"),
+                None => format!(
+                    "from {v_min:.2} to {v_max:.2} m/s (no linear flutter below {:.2} m/s)",
+                    2.0 * v_max
+                ),
+            };
+            if stable.is_empty() {
+                format!("{balance}: no stable limit cycle {below}")
+            } else {
+                let (u0, u1) = range(|b| b.velocity);
+                let (a0, a1) = range(|b| b.amplitude_deg);
+                format!(
+                    "{balance}: stable limit cycles from {u0:.2} to {u1:.2} m/s with amplitudes \
+                     {a0:.4}-{a1:.4} deg"
+                )
+            }
+        };
+        let count = |o: MarchOutcome| self.time_march.iter().filter(|m| m.outcome == o).count();
+        let marches = [
+            MarchOutcome::Sustained,
+            MarchOutcome::Decayed,
+            MarchOutcome::Diverged,
+            MarchOutcome::Undetermined,
+        ]
+        .into_iter()
+        .filter(|&o| count(o) > 0)
+        .map(|o| format!("{} {}", count(o), o.name()))
+        .collect::<Vec<_>>();
+        if marches.is_empty() {
+            first
+        } else {
+            format!("{first}; time marches: {}", marches.join(", "))
+        }
+    }
 }
 
 /// What [`lco`] computes.
@@ -316,7 +393,7 @@ pub fn lco(pipeline: &Pipeline, request: &LcoRequest) -> Result<LcoReport> {
             )?);
         }
     }
-    Ok(LcoReport {
+    let mut report = LcoReport {
         topology: request.topology.name().into(),
         freeplay_deg: fp.half_gap.to_degrees(),
         harmonics: request.harmonics.max(1),
@@ -325,7 +402,10 @@ pub fn lco(pipeline: &Pipeline, request: &LcoRequest) -> Result<LcoReport> {
         unstable_at_v_min: flutter_velocity == Some(request.v_min),
         fold_velocity,
         flutter_velocity,
-    })
+        verdict: String::new(),
+    };
+    report.verdict = report.verdict(request.v_min, request.v_max);
+    Ok(report)
 }
 
 /// The signal indices of the LCO loop: (shaft torque input, shaft twist, fin-root angle).
@@ -516,8 +596,11 @@ fn linear_flutter(
 }
 
 /// One time march from a static wind-up of `start`·(δ + |p|) (δ when there is no gap: 0.1°)
-/// in the shaft, the fin-root angle's limit cycle on the last half. With a drive (`elements`
-/// = (freeplay, friction, power limits)), `sys` is the loop opened at the drive voltage.
+/// in the shaft, marched until its outcome is decided (asefin-sim's `march_until_decided`:
+/// from `march_duration`, or 20 periods of the loop's slowest lightly damped mode when that is
+/// longer, doubled up to 400 such periods, at most 120 s unless `march_duration` is longer),
+/// the fin-root angle's cycle read on the last half. With a drive (`elements` = (freeplay,
+/// friction, power limits)), `sys` is the loop opened at the drive voltage.
 fn march(
     sys: &StateSpace,
     topology: LcoTopology,
@@ -577,28 +660,69 @@ fn march(
         amplitude: 0.0,
         start_time: 0.0,
     };
-    let sim = simulate_nonlinear(&lp, &cmd, Some(&x0), options)?;
-    let root = sim.history.signal(&sys.output_names[fo])?;
-    let lc = detect_limit_cycle(
-        &sim.history.time,
-        root,
-        &LimitCycleOptions {
-            min_amplitude: 1e-3 * target,
-            ..Default::default()
-        },
+    let slowest = slowest_lightly_damped_period(&a)?;
+    // Whole steps (the march's own rule); doubling keeps them whole.
+    let whole_steps = |t: f64| (t / options.step).ceil() * options.step;
+    let decision = MarchDecision::new(
+        whole_steps(options.duration.max(MARCH_FIRST_CYCLES * slowest)),
+        whole_steps(
+            options
+                .duration
+                .max((MARCH_CAP_CYCLES * slowest).min(MARCH_CAP_DURATION)),
+        ),
+        1e-3 * target,
     );
-    Ok(match lc {
-        Some(lc) => LcoMarchPoint {
-            velocity,
-            amplitude_deg: lc.amplitude_deg,
-            frequency_hz: lc.frequency_hz,
-            sustained: lc.trend == Trend::Sustained,
+    let verdict = march_until_decided(&decision, |duration| -> Result<(Vec<f64>, Vec<f64>)> {
+        let opts = SimOptions {
+            duration,
+            ..*options
+        };
+        let sim = simulate_nonlinear(&lp, &cmd, Some(&x0), &opts)?;
+        let root = sim.history.signal(&sys.output_names[fo])?.to_vec();
+        Ok((sim.history.time, root))
+    })?;
+    let cycle = verdict
+        .cycle
+        .filter(|_| verdict.outcome != MarchOutcome::Decayed);
+    Ok(LcoMarchPoint {
+        velocity,
+        initial_twist_deg: target.to_degrees(),
+        outcome: verdict.outcome,
+        amplitude_deg: match verdict.outcome {
+            MarchOutcome::Diverged => None,
+            MarchOutcome::Decayed => Some(0.0),
+            _ => Some(cycle.map_or(0.0, |c| c.amplitude_deg)),
         },
-        None => LcoMarchPoint {
-            velocity,
-            amplitude_deg: 0.0,
-            frequency_hz: 0.0,
-            sustained: false,
-        },
+        frequency_hz: cycle.map_or(0.0, |c| c.frequency_hz),
+        sustained: verdict.outcome == MarchOutcome::Sustained,
+        duration: verdict.duration,
+        reason: verdict.reason,
     })
+}
+
+/// The first march covers at least this many periods of the slowest lightly damped mode.
+const MARCH_FIRST_CYCLES: f64 = 20.0;
+/// The longest march: this many periods of the slowest lightly damped mode ...
+const MARCH_CAP_CYCLES: f64 = 400.0;
+/// ... but no more than this \[s\] (unless `march_duration` asks for more).
+const MARCH_CAP_DURATION: f64 = 120.0;
+
+/// The period \[s\] of the slowest oscillatory eigenvalue of `a` with damping ratio below 0.3
+/// (the modes a limit cycle can live on), or of the slowest oscillatory one when none is that
+/// lightly damped; 0 when `a` has no complex eigenvalue.
+fn slowest_lightly_damped_period(a: &asefin_core::Mat<f64>) -> Result<f64> {
+    let eigenvalues = linalg::eigenvalues(a.as_ref(), "LCO loop state matrix")?;
+    let oscillatory: Vec<(f64, f64)> = eigenvalues
+        .iter()
+        .filter(|l| l.im > 1e-9 * l.norm())
+        .map(|l| (std::f64::consts::TAU / l.im, -l.re / l.norm()))
+        .collect();
+    let slowest = |light: bool| {
+        oscillatory
+            .iter()
+            .filter(|(_, zeta)| !light || *zeta < 0.3)
+            .map(|(period, _)| *period)
+            .fold(None, |m: Option<f64>, p| Some(m.map_or(p, |m| m.max(p))))
+    };
+    Ok(slowest(true).or_else(|| slowest(false)).unwrap_or(0.0))
 }

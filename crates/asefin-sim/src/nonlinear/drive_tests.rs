@@ -206,3 +206,42 @@ fn freeplay_and_power_limits_together() {
         );
     assert!(bad.is_err());
 }
+
+/// The drive needs V_d independent of the freeplay torque. An interconnection leaves that
+/// feedthrough at rounding level (1.5e-13 V/(N·m) against K_P = 20 V/rad was seen on a user's
+/// fin): accepted, zeroed, and the march is the exact plant's to 1e-12; a feedthrough a model
+/// really has (1e-3 of K_P) is refused, naming both signals.
+#[test]
+fn rounding_level_feedthrough_is_accepted_and_a_real_one_refused() {
+    let cmd = Command::Step {
+        amplitude: 1.0,
+        start_time: 0.01,
+    };
+    let opts = SimOptions::new(0.2, 1e-3);
+    let fp = Freeplay {
+        half_gap: 0.02,
+        preload: 0.0,
+        contact_stiffness: 10.0,
+        nominal_stiffness: 10.0,
+    };
+    let with_feedthrough = |value: f64| {
+        let mut p = servo();
+        p.d[(0, 2)] = value;
+        NonlinearLoop::new(p, &NonlinearSignals::default(), Some(fp), None)
+            .unwrap()
+            .with_power_limits(LIMITS, &DriveSignals::default())
+    };
+    let exact = simulate_nonlinear(&with_feedthrough(0.0).unwrap(), &cmd, None, &opts).unwrap();
+    let rounded =
+        simulate_nonlinear(&with_feedthrough(1.5e-13).unwrap(), &cmd, None, &opts).unwrap();
+    let (a, b) = (
+        exact.history.signal("theta_load").unwrap(),
+        rounded.history.signal("theta_load").unwrap(),
+    );
+    assert!(max_diff(a, b) < 1e-12, "{}", max_diff(a, b));
+    let refused = with_feedthrough(1e-3 * KP).err().unwrap().to_string();
+    assert!(
+        refused.contains("feedthrough of `voltage_demand` from `freeplay_torque`"),
+        "{refused}"
+    );
+}

@@ -234,8 +234,19 @@ impl NonlinearLoop {
             .chain(self.friction.iter().map(|f| f.1))
             .collect();
         let refuse = |what: String, value: f64| invalid(format!("{what} is {value}, expected 0"));
+        // Feedthroughs the drive needs to be zero: zero up to the interconnection's rounding
+        // (relative to the output row's largest feedthrough, or its largest state gain), then
+        // set to exactly zero, as the rates below.
+        let negligible_feedthrough = |row: usize, j: usize| {
+            let scale = (0..p.ninputs())
+                .map(|k| p.d[(row, k)].abs())
+                .chain((0..n).map(|k| p.c[(row, k)].abs()))
+                .fold(0.0, f64::max);
+            p.d[(row, j)].abs() <= 1e-12 * scale
+        };
+        let mut d = p.d.clone();
         for &j in torques.iter().chain([&v]) {
-            if p.d[(o, j)] != 0.0 {
+            if !negligible_feedthrough(o, j) {
                 return Err(refuse(
                     format!(
                         "feedthrough of `{}` from `{}`",
@@ -244,14 +255,16 @@ impl NonlinearLoop {
                     p.d[(o, j)],
                 ));
             }
+            d[(o, j)] = 0.0;
         }
-        if let Some((_, _, r)) = self.freeplay
-            && p.d[(r, v)] != 0.0
-        {
-            return Err(refuse(
-                format!("feedthrough of the twist from `{}`", p.input_names[v]),
-                p.d[(r, v)],
-            ));
+        if let Some((_, _, r)) = self.freeplay {
+            if !negligible_feedthrough(r, v) {
+                return Err(refuse(
+                    format!("feedthrough of the twist from `{}`", p.input_names[v]),
+                    p.d[(r, v)],
+                ));
+            }
+            d[(r, v)] = 0.0;
         }
         // Rates coupling the drive's hold voltage and the friction's hold torque: zero up to
         // the interconnection's rounding (relative to the row's largest input gain).
@@ -304,6 +317,7 @@ impl NonlinearLoop {
             limits.current_limit,
         );
         self.plant.b = b;
+        self.plant.d = d;
         self.drive = Some(Drive {
             limits,
             voltage: v,

@@ -71,24 +71,36 @@ pub fn run(args: &LcoArgs) -> CliResult {
     if let Some(mut dir) = OutputDir::open(&args.output, "lco")? {
         let json = serde_json::to_string_pretty(&report).map_err(super::err)?;
         dir.write("lco.json", &json)?;
-        let mut csv =
-            String::from("kind,velocity,amplitude_deg,frequency_hz,stable_or_sustained\n");
+        let mut csv = String::from(
+            "kind,velocity,amplitude_deg,frequency_hz,stable_or_sustained,outcome,march_duration\n",
+        );
+        let kind = if report.harmonics > 1 {
+            "harmonic_balance"
+        } else {
+            "describing_function"
+        };
         for b in &report.branches {
             csv += &format!(
-                "describing_function,{},{},{},{}\n",
+                "{kind},{},{},{},{},,\n",
                 b.velocity, b.amplitude_deg, b.frequency_hz, b.stable
             );
         }
         for m in &report.time_march {
+            let amplitude = m.amplitude_deg.map_or(String::new(), |a| a.to_string());
             csv += &format!(
-                "time_march,{},{},{},{}\n",
-                m.velocity, m.amplitude_deg, m.frequency_hz, m.sustained
+                "time_march,{},{amplitude},{},{},{},{}\n",
+                m.velocity,
+                m.frequency_hz,
+                m.sustained,
+                m.outcome.name(),
+                m.duration
             );
         }
         dir.write("lco.csv", &csv)?;
         let title = format!(
-            "LCO, {}, freeplay {:.3} deg",
-            report.topology, report.freeplay_deg
+            "Limit cycles, {}, freeplay {:.3} deg",
+            loop_name(topology, args.power_limited),
+            report.freeplay_deg
         );
         asefin::plot::plot_lco_svg(&dir.path("lco.svg"), &title, &report)?;
         dir.finish()?;
@@ -97,15 +109,20 @@ pub fn run(args: &LcoArgs) -> CliResult {
         return print_json(&report);
     }
     let linear = if report.unstable_at_v_min {
-        "linear loop unstable already at --v-min (no freeplay limit cycle can be stable)".into()
+        format!(
+            "the linear loop is already unstable at --v-min = {:.2} m/s",
+            args.v_min
+        )
     } else {
         report
             .flutter_velocity
-            .map_or("not found".to_string(), |u| format!("{u:.2} m/s"))
+            .map_or(format!("none below {:.2} m/s", 2.0 * args.v_max), |u| {
+                format!("{u:.2} m/s")
+            })
     };
     say!(
-        "topology {}; freeplay {} deg; linear flutter {linear}",
-        report.topology,
+        "limit cycles, {}; freeplay {} deg; linear flutter: {linear}",
+        loop_name(topology, args.power_limited),
         report.freeplay_deg,
     );
     if report.harmonics > 1 {
@@ -131,16 +148,39 @@ pub fn run(args: &LcoArgs) -> CliResult {
             b.stable
         );
     }
-    say!("time march:");
-    say!("  U [m/s]   amplitude [deg]   f [Hz]   sustained");
+    say!("time march (from an initial shaft wind-up, marched until the outcome is decided):");
+    say!("  U [m/s]   start [deg]   outcome        amplitude [deg]   f [Hz]   march [s]");
     for m in &report.time_march {
+        let amplitude = m
+            .amplitude_deg
+            .map_or("-".to_string(), |a| format!("{a:.5}"));
+        let frequency = if m.frequency_hz > 0.0 {
+            format!("{:.2}", m.frequency_hz)
+        } else {
+            "-".to_string()
+        };
         say!(
-            "  {:8.2}   {:15.5}   {:6.2}   {}",
+            "  {:8.2}   {:11.4}   {:<12}   {amplitude:>15}   {frequency:>6}   {:9.3}{}",
             m.velocity,
-            m.amplitude_deg,
-            m.frequency_hz,
-            m.sustained
+            m.initial_twist_deg,
+            m.outcome.name(),
+            m.duration,
+            m.reason
+                .as_ref()
+                .map_or(String::new(), |r| format!("   ({r})"))
         );
     }
+    say!("verdict: {}", report.verdict);
     Ok(())
+}
+
+/// The loop in the field's words: `actuator locked`, `AEM1`, `AEM2, power-limited`, ...
+fn loop_name(topology: LcoTopology, power_limited: bool) -> &'static str {
+    match (topology, power_limited) {
+        (LcoTopology::Locked, _) => "actuator locked",
+        (LcoTopology::Aem1, true) => "AEM1, power-limited",
+        (LcoTopology::Aem1, false) => "AEM1",
+        (LcoTopology::Aem2, true) => "AEM2, power-limited",
+        (LcoTopology::Aem2, false) => "AEM2",
+    }
 }

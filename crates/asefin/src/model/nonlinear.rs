@@ -33,7 +33,9 @@ pub struct NonlinearitiesSection {
     /// Time step of the limit-cycle time march \[s\]. Default 1e-4.
     #[serde(default = "default_step")]
     pub time_step: f64,
-    /// Duration of each limit-cycle time march \[s\]. Default 1.
+    /// Length of the first limit-cycle time march \[s\]; each march is lengthened until its
+    /// outcome is decided (sustained, decayed, diverged) or its cap (docs/theory.md §7,
+    /// "March outcome"). Default 1.
     #[serde(default = "one")]
     pub march_duration: f64,
 }

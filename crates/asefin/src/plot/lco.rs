@@ -1,9 +1,13 @@
-//! The limit-cycle figure engineers draw: amplitude/δ against U/U_flutter, stable
-//! describing-function branches solid, unstable dashed, time-march points as markers (filled:
-//! sustained, open: not).
+//! The limit-cycle figure engineers draw: amplitude/δ against U/U_flutter (against U in m/s
+//! when the linear loop has no flutter speed in the range, or is unstable at its lowest
+//! velocity), stable describing-function branches solid, unstable dashed, and each time
+//! march as a marker of its outcome: sustained filled circle, undetermined open square at
+//! its last amplitude, decayed open triangle at 0, diverged red cross on the top edge (its
+//! amplitude is not a number to draw).
 
 use super::{Result, draw_error, padded_range};
 use crate::lco::LcoReport;
+use asefin_sim::MarchOutcome;
 use plotters::prelude::*;
 
 /// Segments joining each branch point to the nearest-amplitude point of the same stability
@@ -36,21 +40,16 @@ fn segments(report: &LcoReport, stable: bool, ux: f64, ay: f64) -> Vec<[(f64, f6
 }
 
 /// Draws `report` into the SVG file `path`; velocities are divided by the linear flutter
-/// speed when known (else by the highest velocity, and the axis says so), amplitudes by δ
-/// (by 1° without freeplay).
+/// speed when it lies in the range (else drawn in m/s, and the axis says so), amplitudes by δ
+/// (by 1° without freeplay); the amplitude axis spans the branches and the marches that have
+/// an amplitude, so one diverged march cannot flatten the curve.
 ///
 /// # Errors
 /// [`super::PlotError::Draw`] when there is nothing to draw or the file cannot be written.
 pub fn plot_lco_svg(path: &std::path::Path, title: &str, report: &LcoReport) -> Result<()> {
-    let v_max = report
-        .branches
-        .iter()
-        .map(|b| b.velocity)
-        .chain(report.time_march.iter().map(|m| m.velocity))
-        .fold(0.0, f64::max);
     let (ux, x_label) = match report.flutter_velocity {
-        Some(u) => (u, "U / U_flutter"),
-        None => (v_max.max(f64::MIN_POSITIVE), "U / U_max"),
+        Some(u) if !report.unstable_at_v_min => (u, "U / U_flutter (linear loop)"),
+        _ => (1.0, "U [m/s]"),
     };
     let ay = if report.freeplay_deg > 0.0 {
         report.freeplay_deg
@@ -66,8 +65,13 @@ pub fn plot_lco_svg(path: &std::path::Path, title: &str, report: &LcoReport) -> 
         .branches
         .iter()
         .map(|b| b.amplitude_deg / ay)
-        .chain(report.time_march.iter().map(|m| m.amplitude_deg / ay))
-        .chain([0.0]);
+        .chain(
+            report
+                .time_march
+                .iter()
+                .filter_map(|m| m.amplitude_deg.map(|a| a / ay)),
+        )
+        .chain([0.0, 1.0]);
     let (Some((x0, x1)), Some((_, y1))) = (padded_range(xs, 0.05), padded_range(ys, 0.05)) else {
         return Err(draw_error(path, "no limit cycle or march point to draw"));
     };
@@ -122,18 +126,54 @@ pub fn plot_lco_svg(path: &std::path::Path, title: &str, report: &LcoReport) -> 
                 Circle::new((b.velocity / ux, b.amplitude_deg / ay), 2, c.filled())
             }))
             .map_err(|e| err(e.to_string()))?;
-        chart
-            .draw_series(report.time_march.iter().map(|m| {
-                let style = if m.sustained {
-                    BLACK.filled()
-                } else {
-                    BLACK.stroke_width(1)
-                };
-                Circle::new((m.velocity / ux, m.amplitude_deg / ay), 5, style)
-            }))
-            .map_err(|e| err(e.to_string()))?
-            .label("time march (filled: sustained)")
-            .legend(|(x, y)| Circle::new((x + 10, y), 5, BLACK.filled()));
+        let at = |o: MarchOutcome| {
+            report
+                .time_march
+                .iter()
+                .filter(move |m| m.outcome == o)
+                .map(move |m| {
+                    let a = m.amplitude_deg.map_or(y1, |a| (a / ay).min(y1));
+                    (m.velocity / ux, a)
+                })
+        };
+        let count = |o: MarchOutcome| at(o).count();
+        let label = |what: &str, o: MarchOutcome| format!("time march, {what} ({})", count(o));
+        if count(MarchOutcome::Sustained) > 0 {
+            chart
+                .draw_series(at(MarchOutcome::Sustained).map(|p| Circle::new(p, 5, BLACK.filled())))
+                .map_err(|e| err(e.to_string()))?
+                .label(label("sustained", MarchOutcome::Sustained))
+                .legend(|(x, y)| Circle::new((x + 10, y), 5, BLACK.filled()));
+        }
+        if count(MarchOutcome::Undetermined) > 0 {
+            let open = BLACK.stroke_width(1);
+            chart
+                .draw_series(at(MarchOutcome::Undetermined).map(|(x, y)| {
+                    EmptyElement::at((x, y)) + Rectangle::new([(-5, -5), (5, 5)], open)
+                }))
+                .map_err(|e| err(e.to_string()))?
+                .label(label("undetermined", MarchOutcome::Undetermined))
+                .legend(move |(x, y)| Rectangle::new([(x + 5, y - 5), (x + 15, y + 5)], open));
+        }
+        if count(MarchOutcome::Decayed) > 0 {
+            let green = GREEN.mix(0.9).stroke_width(2);
+            chart
+                .draw_series(at(MarchOutcome::Decayed).map(|p| TriangleMarker::new(p, 7, green)))
+                .map_err(|e| err(e.to_string()))?
+                .label(label("decayed", MarchOutcome::Decayed))
+                .legend(move |(x, y)| TriangleMarker::new((x + 10, y), 7, green));
+        }
+        if count(MarchOutcome::Diverged) > 0 {
+            let red = RED.stroke_width(2);
+            chart
+                .draw_series(at(MarchOutcome::Diverged).map(|p| Cross::new(p, 6, red)))
+                .map_err(|e| err(e.to_string()))?
+                .label(label(
+                    "diverged, drawn at the top edge",
+                    MarchOutcome::Diverged,
+                ))
+                .legend(move |(x, y)| Cross::new((x + 10, y), 6, red));
+        }
         chart
             .configure_series_labels()
             .background_style(WHITE.mix(0.8))

@@ -6,6 +6,7 @@
 #![allow(clippy::unwrap_used)]
 
 use asefin::lco::{LcoRequest, LcoTopology, lco, lco_loop};
+use asefin_sim::MarchOutcome;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
@@ -71,7 +72,8 @@ fn locked_fin_json_and_time_march() {
             "freeplay_deg",
             "harmonics",
             "time_march",
-            "topology"
+            "topology",
+            "verdict"
         ]
     );
     assert_eq!(v["topology"], "locked");
@@ -97,7 +99,15 @@ fn locked_fin_json_and_time_march() {
         .collect();
     assert_eq!(
         mkeys,
-        ["amplitude_deg", "frequency_hz", "sustained", "velocity"]
+        [
+            "amplitude_deg",
+            "duration",
+            "frequency_hz",
+            "initial_twist_deg",
+            "outcome",
+            "sustained",
+            "velocity"
+        ]
     );
     for u in [244.0, 248.0] {
         let df = b
@@ -111,6 +121,7 @@ fn locked_fin_json_and_time_march() {
             .nth(1)
             .unwrap();
         assert_eq!(tm["sustained"], true);
+        assert_eq!(tm["outcome"], "sustained");
         let (a, t) = (
             df["amplitude_deg"].as_f64().unwrap(),
             tm["amplitude_deg"].as_f64().unwrap(),
@@ -259,9 +270,9 @@ fn stuck_motor_gives_the_locked_limit_cycle() {
             harmonics: 1,
         };
         let r = lco(&pipeline, &req).unwrap();
-        let m = r.time_march[1];
+        let m = &r.time_march[1];
         assert!(m.sustained, "{m:?}");
-        m.amplitude_deg
+        m.amplitude_deg.unwrap()
     };
     let base = "freeplay_deg = 0.1\ntime_step = 1e-4\nmarch_duration = 1.0";
     let locked = amplitude(LcoTopology::Locked, base);
@@ -568,20 +579,177 @@ fn power_limits_bound_the_aem2_freeplay_march() {
         },
     )
     .unwrap();
-    let [small, large] = [limited.time_march[0], limited.time_march[1]];
+    let [small, large] = [&limited.time_march[0], &limited.time_march[1]];
     assert!(small.sustained && large.sustained, "{small:?} {large:?}");
-    assert!((small.amplitude_deg / large.amplitude_deg - 1.0).abs() < 0.01);
-    assert!(
-        (0.25..0.4).contains(&small.amplitude_deg),
-        "{}",
-        small.amplitude_deg
-    );
+    let (a_small, a_large) = (small.amplitude_deg.unwrap(), large.amplitude_deg.unwrap());
+    assert!((a_small / a_large - 1.0).abs() < 0.01);
+    assert!((0.25..0.4).contains(&a_small), "{a_small}");
     assert!((small.frequency_hz / large.frequency_hz - 1.0).abs() < 0.01);
     let linear = lco(&pipeline, &short).unwrap();
     assert!(
         linear
             .time_march
             .iter()
-            .all(|m| m.amplitude_deg > 100.0 && !m.sustained)
+            .all(|m| m.outcome == MarchOutcome::Diverged && m.amplitude_deg.is_none()),
+        "{:?}",
+        linear.time_march
+    );
+}
+
+/// A user's rigid canard on spindle springs (tests/data/journeys/rigid-canard.toml: modes 3.1
+/// and 7.6 Hz, 0.1° freeplay in the pitch spring, Mach 2 piston theory, linear flutter at
+/// 90.0 m/s), marched with the default settings (`march_duration = 1` s).
+fn rigid_canard() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data/journeys/rigid-canard.toml")
+}
+
+/// Source: a second method, the describing function (asefin-analysis' harmonic balance on the
+/// linear loop; the march is asefin-sim's event-located integration: they share only the
+/// linear state space). Its cycles are at 4.9–5.5 Hz, so a 1 s march holds 2.5 of them in the
+/// half it reads: the old reading of that record was "amplitude 0, not sustained". Each march
+/// is now lengthened until it decides: sustained, on the describing function's amplitude
+/// within 5 % (the first-harmonic model-form error; measured 2.3 % at 60 m/s, 0.3 % at
+/// 85 m/s) and its frequency within 1 %, from both wind-ups.
+#[test]
+fn a_slow_freeplay_cycle_is_marched_until_it_is_counted() {
+    let pipeline = asefin::Pipeline::from_path(&rigid_canard()).unwrap();
+    let r = lco(
+        &pipeline,
+        &LcoRequest {
+            topology: LcoTopology::Locked,
+            v_min: 60.0,
+            v_max: 80.0,
+            points: 5,
+            march_points: 3,
+            power_limited: false,
+            harmonics: 1,
+        },
+    )
+    .unwrap();
+    assert_eq!(r.time_march.len(), 6);
+    for m in &r.time_march {
+        let df = r
+            .branches
+            .iter()
+            .find(|b| b.stable && (b.velocity - m.velocity).abs() < 1e-9)
+            .unwrap();
+        assert_eq!(m.outcome, MarchOutcome::Sustained, "{m:?}");
+        assert!(m.sustained);
+        assert!(m.duration > 2.0, "{m:?}");
+        let a = m.amplitude_deg.unwrap();
+        assert!(
+            (a / df.amplitude_deg - 1.0).abs() < 0.05,
+            "U {}: march {a} vs describing function {}",
+            m.velocity,
+            df.amplitude_deg
+        );
+        assert!(
+            (m.frequency_hz / df.frequency_hz - 1.0).abs() < 0.01,
+            "{m:?} {df:?}"
+        );
+    }
+    assert!(
+        r.verdict
+            .starts_with("describing function: stable limit cycles from 60.00 to 80.00 m/s")
+    );
+    assert!(
+        r.verdict.ends_with("time marches: 6 sustained"),
+        "{}",
+        r.verdict
+    );
+}
+
+/// Source: the linear loop's own stability (the describing function has no cycle at 10 m/s,
+/// and 120 m/s is past linear flutter at 90.0 m/s, where a gap cannot bound the motion): a
+/// march that decays and one that diverges say so in the JSON (`outcome`, amplitude 0 and
+/// `null`), in the table (the words, no number for the divergence, a verdict line), in the
+/// CSV and in the plot (their own legend entries; the amplitude axis not stretched by the
+/// divergence).
+#[test]
+fn decayed_and_diverged_marches_are_labelled_in_json_table_csv_and_plot() {
+    let path = rigid_canard();
+    let dir = std::env::temp_dir().join(format!("asefin-lco-outcomes-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let range = [
+        "--v-min",
+        "10",
+        "--v-max",
+        "120",
+        "--points",
+        "2",
+        "--march-points",
+        "2",
+    ];
+    let json = run(&path, &[&range[..], &["--json"]].concat());
+    assert!(
+        json.status.success(),
+        "{}",
+        String::from_utf8_lossy(&json.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&json.stdout).unwrap();
+    let marches = v["time_march"].as_array().unwrap();
+    let outcomes: Vec<&str> = marches
+        .iter()
+        .map(|m| m["outcome"].as_str().unwrap())
+        .collect();
+    assert_eq!(outcomes, ["decayed", "decayed", "diverged", "diverged"]);
+    assert_eq!(marches[0]["amplitude_deg"], 0.0);
+    assert!(marches[2]["amplitude_deg"].is_null());
+    assert!(
+        marches[2]["reason"]
+            .as_str()
+            .unwrap()
+            .contains("passed 90.0 deg")
+    );
+    assert_eq!(marches[0]["sustained"], false);
+    assert!(
+        v["verdict"]
+            .as_str()
+            .unwrap()
+            .contains("2 decayed, 2 diverged")
+    );
+    let table = run(
+        &path,
+        &[&range[..], &["--out", dir.to_str().unwrap()]].concat(),
+    );
+    assert!(
+        table.status.success(),
+        "{}",
+        String::from_utf8_lossy(&table.stderr)
+    );
+    let text = String::from_utf8(table.stdout).unwrap();
+    let rows: Vec<&str> = text
+        .lines()
+        .filter(|l| l.contains("decayed") || l.contains("diverged"))
+        .collect();
+    assert!(
+        rows.iter()
+            .filter(|l| l.contains(" diverged "))
+            .all(|l| !l.contains("e3") && l.contains(" - ")),
+        "{text}"
+    );
+    assert!(
+        text.lines().last().unwrap().starts_with(
+            "verdict: describing function: no stable limit cycle below linear flutter (90.02 m/s)"
+        ),
+        "{text}"
+    );
+    let csv = std::fs::read_to_string(dir.join("lco.csv")).unwrap();
+    assert!(
+        csv.lines()
+            .next()
+            .unwrap()
+            .ends_with(",outcome,march_duration")
+    );
+    assert!(csv.contains(",false,diverged,"), "{csv}");
+    let svg = std::fs::read_to_string(dir.join("lco.svg")).unwrap();
+    assert!(svg.contains("time march, decayed (2)"), "{svg}");
+    assert!(svg.contains("time march, diverged, drawn at the top edge (2)"));
+    assert!(svg.contains("U / U_flutter (linear loop)"));
+    // The amplitude axis spans 0 to about one gap (the decayed marches at 0, the axis floor
+    // at 1 δ), not the diverged march's 1e30.
+    assert!(
+        !svg.contains("e30") && !svg.contains("e+"),
+        "an absurd tick"
     );
 }
