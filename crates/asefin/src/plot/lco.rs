@@ -39,10 +39,63 @@ fn segments(report: &LcoReport, stable: bool, ux: f64, ay: f64) -> Vec<[(f64, f6
     out
 }
 
+/// The parts of `segments` below the amplitude `top`: a segment that crosses it ends where it
+/// does, one wholly above it is left out.
+fn clipped(segments: Vec<[(f64, f64); 2]>, top: f64) -> Vec<[(f64, f64); 2]> {
+    segments
+        .into_iter()
+        .filter_map(|[p, q]| {
+            let (lo, hi) = if p.1 <= q.1 { (p, q) } else { (q, p) };
+            if lo.1 > top {
+                return None;
+            }
+            if hi.1 <= top {
+                return Some([p, q]);
+            }
+            let t = (top - lo.1) / (hi.1 - lo.1);
+            Some([lo, (lo.0 + t * (hi.0 - lo.0), top)])
+        })
+        .collect()
+}
+
+/// The top of the amplitude axis \[deg\]: 3 × the largest cycle a time march settled on (or
+/// is still on), else 3 × the median stable describing-function amplitude, at least one gap
+/// and at most 90° (past which a linear structure means nothing). The describing function's
+/// rise towards linear flutter, where its amplitude grows without bound, leaves through the
+/// top edge instead of flattening every cycle below it.
+fn amplitude_axis_top(report: &LcoReport) -> f64 {
+    let marched = report
+        .time_march
+        .iter()
+        .filter(|m| {
+            matches!(
+                m.outcome,
+                MarchOutcome::Sustained | MarchOutcome::Undetermined
+            )
+        })
+        .filter_map(|m| m.amplitude_deg)
+        .fold(0.0, f64::max);
+    let mut stable: Vec<f64> = report
+        .branches
+        .iter()
+        .filter(|b| b.stable)
+        .map(|b| b.amplitude_deg)
+        .collect();
+    stable.sort_by(f64::total_cmp);
+    let typical = if marched > 0.0 {
+        marched
+    } else {
+        stable.get(stable.len() / 2).copied().unwrap_or(0.0)
+    };
+    (3.0 * typical)
+        .max(report.freeplay_deg)
+        .clamp(f64::MIN_POSITIVE, 90.0)
+}
+
 /// Draws `report` into the SVG file `path`; velocities are divided by the linear flutter
 /// speed when it lies in the range (else drawn in m/s, and the axis says so), amplitudes by δ
-/// (by 1° without freeplay); the amplitude axis spans the branches and the marches that have
-/// an amplitude, so one diverged march cannot flatten the curve.
+/// (by 1° without freeplay); the amplitude axis stops at [`amplitude_axis_top`], so neither a
+/// diverged march nor the describing function's rise at flutter flattens the cycles.
 ///
 /// # Errors
 /// [`super::PlotError::Draw`] when there is nothing to draw or the file cannot be written.
@@ -71,7 +124,8 @@ pub fn plot_lco_svg(path: &std::path::Path, title: &str, report: &LcoReport) -> 
                 .iter()
                 .filter_map(|m| m.amplitude_deg.map(|a| a / ay)),
         )
-        .chain([0.0, 1.0]);
+        .chain([0.0, 1.0])
+        .map(|y| y.min(amplitude_axis_top(report) / ay));
     let (Some((x0, x1)), Some((_, y1))) = (padded_range(xs, 0.05), padded_range(ys, 0.05)) else {
         return Err(draw_error(path, "no limit cycle or march point to draw"));
     };
@@ -98,7 +152,11 @@ pub fn plot_lco_svg(path: &std::path::Path, title: &str, report: &LcoReport) -> 
             .draw()
             .map_err(|e| err(e.to_string()))?;
         let blue = BLUE.stroke_width(2);
-        for (k, s) in segments(report, true, ux, ay).into_iter().enumerate() {
+        let top = y1;
+        for (k, s) in clipped(segments(report, true, ux, ay), top)
+            .into_iter()
+            .enumerate()
+        {
             let series = chart
                 .draw_series(LineSeries::new(s, blue))
                 .map_err(|e| err(e.to_string()))?;
@@ -109,7 +167,10 @@ pub fn plot_lco_svg(path: &std::path::Path, title: &str, report: &LcoReport) -> 
             }
         }
         let red = RED.stroke_width(2);
-        for (k, s) in segments(report, false, ux, ay).into_iter().enumerate() {
+        for (k, s) in clipped(segments(report, false, ux, ay), top)
+            .into_iter()
+            .enumerate()
+        {
             let series = chart
                 .draw_series(DashedLineSeries::new(s, 6, 4, red))
                 .map_err(|e| err(e.to_string()))?;
@@ -121,10 +182,16 @@ pub fn plot_lco_svg(path: &std::path::Path, title: &str, report: &LcoReport) -> 
         }
         // Isolated branch points (no neighbour) still show.
         chart
-            .draw_series(report.branches.iter().map(|b| {
-                let c = if b.stable { BLUE } else { RED };
-                Circle::new((b.velocity / ux, b.amplitude_deg / ay), 2, c.filled())
-            }))
+            .draw_series(
+                report
+                    .branches
+                    .iter()
+                    .filter(|b| b.amplitude_deg / ay <= top)
+                    .map(|b| {
+                        let c = if b.stable { BLUE } else { RED };
+                        Circle::new((b.velocity / ux, b.amplitude_deg / ay), 2, c.filled())
+                    }),
+            )
             .map_err(|e| err(e.to_string()))?;
         let at = |o: MarchOutcome| {
             report
@@ -176,6 +243,7 @@ pub fn plot_lco_svg(path: &std::path::Path, title: &str, report: &LcoReport) -> 
         }
         chart
             .configure_series_labels()
+            .position(SeriesLabelPosition::UpperLeft)
             .background_style(WHITE.mix(0.8))
             .border_style(BLACK)
             .draw()
