@@ -8,7 +8,10 @@
 //! - every public item of a library crate's `src/` has a doc comment (`///` above it, or `//!`
 //!   at the top of the module file a `pub mod` declares);
 //! - result files are written atomically: no file is created or written in place outside
-//!   `asefin_core::io` (in the non-test code of `crates/*/src` and `xtask/src`).
+//!   `asefin_core::io` (in the non-test code of `crates/*/src` and `xtask/src`);
+//! - one integration-test binary per crate: no `.rs` file directly in `crates/*/tests/`
+//!   (each test file is a module of `tests/it/main.rs`, so `cargo test` links one binary per
+//!   crate, not one per file).
 //!
 //! `cargo test -p xtask` runs them on the tree, and on planted violations to show that each
 //! can fail.
@@ -296,10 +299,38 @@ pub fn check_outputs(root: &Path) -> Vec<Finding> {
     findings
 }
 
+/// `.rs` files directly in a crate's `tests/` folder: each is a test binary of its own.
+pub fn check_test_binaries(root: &Path) -> Vec<Finding> {
+    let mut findings = Vec::new();
+    let Ok(crates) = std::fs::read_dir(root.join("crates")) else {
+        return findings;
+    };
+    let mut dirs: Vec<PathBuf> = crates.flatten().map(|e| e.path().join("tests")).collect();
+    dirs.sort();
+    for dir in dirs {
+        let Ok(entries) = std::fs::read_dir(&dir) else {
+            continue;
+        };
+        let mut files: Vec<PathBuf> = entries
+            .flatten()
+            .map(|e| e.path())
+            .filter(|p| p.is_file() && p.extension().is_some_and(|x| x == "rs"))
+            .collect();
+        files.sort();
+        findings.extend(files.into_iter().map(|path| Finding {
+            path,
+            line: 0,
+            message: "a test binary of its own: make it a module of tests/it/main.rs".into(),
+        }));
+    }
+    findings
+}
+
 /// Every check on the workspace at `root`, with the [`KNOWN_VIOLATIONS`] left out, and a
 /// finding for every known violation that is mended but still listed.
 pub fn check(root: &Path) -> Vec<Finding> {
     let mut findings = check_sources(&root.join("crates"));
+    findings.extend(check_test_binaries(root));
     findings.extend(check_sources(&root.join("xtask")));
     findings.extend(check_layers(root));
     findings.extend(check_docs(root));
@@ -383,6 +414,27 @@ mod tests {
         assert_eq!(findings.len(), 2, "{findings:?}");
         assert!(findings[0].message.contains("ignored"));
         assert!(findings[1].message.contains("801 lines"));
+    }
+
+    /// A planted test file beside `tests/it/` is found; the modules inside `tests/it/` are not.
+    #[test]
+    fn planted_second_test_binary_is_found() {
+        let d = scratch("binaries");
+        std::fs::create_dir_all(d.join("crates/asefin-core/tests/it")).unwrap();
+        std::fs::write(d.join("crates/asefin-core/tests/it/main.rs"), "mod a;\n").unwrap();
+        std::fs::write(
+            d.join("crates/asefin-core/tests/it/a.rs"),
+            "#[test]\nfn t() {}\n",
+        )
+        .unwrap();
+        std::fs::write(
+            d.join("crates/asefin-core/tests/extra.rs"),
+            "#[test]\nfn t() {}\n",
+        )
+        .unwrap();
+        let findings = check_test_binaries(&d);
+        assert_eq!(findings.len(), 1, "{findings:?}");
+        assert!(findings[0].path.ends_with("tests/extra.rs"));
     }
 
     /// A planted upward dependency (core on the facade) is found.

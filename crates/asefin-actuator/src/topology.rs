@@ -121,6 +121,16 @@ pub enum Topology {
 }
 
 impl Topology {
+    /// The paper's name of the loop: `rigid fin`, `AEM1`, `AEM2` (for outputs; the model file
+    /// and JSON spell it `rigid`, `aem1`, `aem2`).
+    pub fn label(self) -> &'static str {
+        match self {
+            Self::Rigid => "rigid fin",
+            Self::Aem1 => "AEM1",
+            Self::Aem2 => "AEM2",
+        }
+    }
+
     /// The paper's name of the forward-path transfer function (`"FWTF1"`…).
     pub fn forward_path_name(self) -> &'static str {
         match self {

@@ -45,6 +45,16 @@ pub enum FlutterMethod {
     Pk,
 }
 
+impl FlutterMethod {
+    /// The method in the field's words: `root locus` (state space) or `p-k`.
+    pub fn label(self) -> &'static str {
+        match self {
+            Self::StateSpace => "root locus",
+            Self::Pk => "p-k",
+        }
+    }
+}
+
 /// Sea-level density ρ₀ = p₀/(R T₀) = 1.2250 kg/m³ of ISA-1976 (asefin-core's atmosphere
 /// constants), the reference of the equivalent airspeed [kg/m³].
 pub const SEA_LEVEL_DENSITY: f64 = asefin_core::atmosphere::SEA_LEVEL_PRESSURE

@@ -29,7 +29,7 @@
 //! A malformed file is an error, never a panic: a JSON error (bad token, truncated text,
 //! missing, unknown or duplicate key, wrong type) carries its line, column and the field path
 //! (`shapes[2].w[1]`), an inconsistency (length, shape, symmetry, definiteness, a
-//! non-finite or negative value) names the field (`tests/modal_json_fuzz.rs` mutates a valid
+//! non-finite or negative value) names the field (`tests/it/modal_json_fuzz.rs` mutates a valid
 //! file at random to check it).
 
 use crate::error::{ModalError, Result};

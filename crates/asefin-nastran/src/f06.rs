@@ -80,6 +80,10 @@ pub struct FlutterSummary {
     pub density_ratio: f64,
     /// METHOD of the point header (`PK`, `PKNL`, ...).
     pub method: String,
+    /// `XZ-SYMMETRY = SYMMETRIC` of the configuration line: the aerodynamic model mirrors
+    /// itself in the root (y = 0) plane (AERO/AEROS SYMXZ = 1; asefin's `root_reflection`).
+    /// `false` for `ASYMMETRIC` or when the line does not say.
+    pub xz_symmetric: bool,
     /// 1-based line of the FLUTTER SUMMARY title.
     pub line: usize,
     /// The rows, in printed order (Nastran repeats the last velocity when it prints vectors).
@@ -268,6 +272,10 @@ fn flutter_summary(
     let Some(&head) = lines.get(i) else {
         return Err(err(title + 1, "no POINT = line under the title".into()));
     };
+    let xz_symmetric = lines[title + 1..i]
+        .iter()
+        .find_map(|l| after(l, "XZ-SYMMETRY ="))
+        .is_some_and(|v| v == "SYMMETRIC");
     let num = |key: &str| -> Result<f64> {
         after(head, key)
             .and_then(|t| t.parse().ok())
@@ -322,6 +330,7 @@ fn flutter_summary(
             mach,
             density_ratio,
             method,
+            xz_symmetric,
             line: title + 1,
             rows,
         },

@@ -103,12 +103,13 @@ fn write_row(out: &mut String, row: &FlutterRow, wide: bool) {
 /// };
 /// let summary = FlutterSummary {
 ///     subcase: Some(1), point: 1, mach: 0.5, density_ratio: 1.0, method: "PK".into(),
-///     line: 0, rows: vec![row],
+///     xz_symmetric: true, line: 0, rows: vec![row],
 /// };
 /// let text = write_flutter_summaries(&[summary], "FIN", "PK METHOD");
 /// let back = F06::parse(&text, "fin.f06").unwrap();
 /// assert_eq!(back.flutter_summaries[0].rows[0].velocity, 50.0);
 /// assert_eq!(back.flutter_summaries[0].rows[0].damping, -0.01);
+/// assert!(text.contains("XZ-SYMMETRY = SYMMETRIC") && back.flutter_summaries[0].xz_symmetric);
 /// ```
 pub fn write_flutter_summaries(summaries: &[FlutterSummary], title: &str, label: &str) -> String {
     let mut out = String::new();
@@ -126,8 +127,13 @@ pub fn write_flutter_summaries(summaries: &[FlutterSummary], title: &str, label:
         let _ = writeln!(out, "0{:55}FLUTTER  SUMMARY", "");
         let _ = writeln!(
             out,
-            "{:25}CONFIGURATION = AEROSG2D     XY-SYMMETRY = ASYMMETRIC     XZ-SYMMETRY = ASYMMETRIC",
-            ""
+            "{:25}CONFIGURATION = AEROSG2D     XY-SYMMETRY = ASYMMETRIC     XZ-SYMMETRY = {}",
+            "",
+            if s.xz_symmetric {
+                "SYMMETRIC"
+            } else {
+                "ASYMMETRIC"
+            }
         );
         let _ = writeln!(
             out,
@@ -218,6 +224,7 @@ mod tests {
                 mach: 0.2,
                 density_ratio: 1.0,
                 method: "PKNL".into(),
+                xz_symmetric: false,
                 line: 0,
                 rows: vec![row(d, m), row(d, m)],
             };

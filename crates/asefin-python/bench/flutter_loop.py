@@ -1,5 +1,5 @@
 """The Python side of the overhead measurement: the 100 flutter analyses of
-examples/flutter_loop.rs (reference fin, shaft.torsional_stiffness = 150 + 2 i N·m/rad, default
+crates/asefin/examples/flutter_loop.rs (reference fin, shaft.torsional_stiffness = 150 + 2 i N·m/rad, default
 velocity grid) through the package. Prints the median and total wall time of one call, the
 last line as `python median_ms=… total_s=…`.
 

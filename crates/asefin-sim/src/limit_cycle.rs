@@ -30,6 +30,17 @@ pub enum Trend {
     Sustained,
 }
 
+impl Trend {
+    /// `growing`, `decaying` or `sustained` (the JSON and table word).
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Growing => "growing",
+            Self::Decaying => "decaying",
+            Self::Sustained => "sustained",
+        }
+    }
+}
+
 /// A detected oscillation on the tail of a signal.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct LimitCycle {

@@ -174,11 +174,11 @@ enum Command {
         #[arg(long, value_enum)]
         method: Option<Method>,
         /// Lowest velocity \[m/s\] (> 0; default 10).
-        #[arg(long)]
+        #[arg(long, allow_negative_numbers = true)]
         v_min: Option<f64>,
         /// Highest velocity \[m/s\] (> --v-min; default 1.3 × the speed of the GAF Mach number at
         /// the [flight] altitude).
-        #[arg(long)]
+        #[arg(long, allow_negative_numbers = true)]
         v_max: Option<f64>,
         /// Number of velocities of the grid (≥ 2, default 120; crossings are refined to
         /// 0.001 m/s).
@@ -234,16 +234,16 @@ enum Command {
         #[arg(long, value_enum, default_value = "aem1")]
         topology: TopologyArg,
         /// Command amplitude \[deg\].
-        #[arg(long, default_value_t = 1.0)]
+        #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
         amplitude_deg: f64,
         /// Linear simulation (no power limits).
         #[arg(long)]
         linear: bool,
         /// Duration \[s\].
-        #[arg(long, default_value_t = 0.3)]
+        #[arg(long, default_value_t = 0.3, allow_negative_numbers = true)]
         duration: f64,
         /// Output sample interval \[s\].
-        #[arg(long, default_value_t = 1.0e-4)]
+        #[arg(long, default_value_t = 1.0e-4, allow_negative_numbers = true)]
         sample: f64,
         #[command(flatten)]
         output: Output,

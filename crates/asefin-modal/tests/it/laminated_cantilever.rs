@@ -8,7 +8,7 @@
 //! with the admissible functions w = Σ c_ij P_i(2x/a − 1) · η² P_j(2η − 1), η = y/b
 //! (Legendre polynomials; η² clamps the root y = 0), integrated by Gauss–Legendre, so it shares
 //! nothing with the MITC4 element, the mesh or the assembly but the laminate's D (itself
-//! checked by the proptests of `tests/laminate.rs`). The Ritz code is checked on the isotropic
+//! checked by the proptests of `tests/it/laminate.rs`). The Ritz code is checked on the isotropic
 //! square cantilever against Leissa's values (NASA SP-160, Table 4.50 and later converged Ritz
 //! solutions: 3.471, 8.506, 21.28, 27.20, 30.96).
 //!

@@ -35,6 +35,16 @@ pub fn run(model: &Path, design: bool, output: &Output) -> CliResult {
     );
     print_requirement_checks(&report.checks.checks)?;
     if let Some(d) = &report.design {
+        let same = d.design.controller.kp == pd.kp
+            && d.design.controller.kd == pd.kd
+            && d.design.controller.derivative_filter_time_constant
+                == pd.derivative_filter_time_constant;
+        if same {
+            say!(
+                "\n--design: the designed gains are the ones above (the model's gains are designed)"
+            );
+            return Ok(());
+        }
         say!(
             "\ndesigned gains: kp = {:.5} V/rad, kd = {:.6} V·s/rad",
             d.design.controller.kp,

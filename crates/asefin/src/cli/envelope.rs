@@ -83,10 +83,10 @@ pub fn run(model: &Path, output: &Output) -> CliResult {
         return print_json(r);
     }
     say!(
-        "{} Mach x {} altitudes, flutter by {:?}; GAF {:.2} s, RFA {:.2} s, flutter {:.2} s, loop margins {:.2} s (task time); wall {:.2} s + {:.2} s",
+        "{} Mach x {} altitudes, flutter by {}; GAF {:.2} s, RFA {:.2} s, flutter {:.2} s, loop margins {:.2} s (task time); wall {:.2} s + {:.2} s",
         r.machs.len(),
         r.altitudes.len(),
-        r.flutter_method,
+        r.flutter_method.label(),
         r.times.gaf_seconds,
         r.times.rfa_seconds,
         r.times.flutter_seconds,

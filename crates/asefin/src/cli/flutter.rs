@@ -75,12 +75,13 @@ pub fn run(
             subcase: 1,
             method: "PK".into(),
             density_and_mach_columns: columns,
+            xz_symmetric: pipeline.root_reflection(),
         };
         let summaries = flutter_summaries(&result, &options, 1);
         let title = format!(
-            "{} ({:?})",
+            "{} ({})",
             pipeline.model().file_name,
-            result.report.method
+            result.report.method.label()
         );
         return super::print_text(&write_flutter_summaries(&summaries, &title, "PK METHOD"));
     }
@@ -97,8 +98,8 @@ pub fn run(
         return print_json(&result.report);
     }
     say!(
-        "method: {:?}; damping convention: {}",
-        result.report.method,
+        "method: {}; damping convention: {}",
+        result.report.method.label(),
         damping.formula()
     );
     if matched {
@@ -200,6 +201,7 @@ fn run_schedule(
         subcase: 1,
         method: schedule.method.nastran_name().into(),
         density_and_mach_columns: nastran.unwrap_or(true),
+        xz_symmetric: pipeline.root_reflection(),
     };
     let summaries = scheduled_summaries(&results, schedule.method, &options);
     let label = format!("{} METHOD", schedule.method.nastran_name());
@@ -313,8 +315,8 @@ fn run_deck(
         }));
     }
     say!(
-        "method: {:?}; damping convention: {}; {} FLUTTER condition(s) of the deck",
-        method,
+        "method: {}; damping convention: {}; {} FLUTTER condition(s) of the deck",
+        method.label(),
         damping.formula(),
         points.len()
     );

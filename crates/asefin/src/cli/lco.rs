@@ -13,10 +13,10 @@ pub struct LcoArgs {
     /// The model file (TOML), with a `[nonlinearities]` section.
     pub model: PathBuf,
     /// Lowest velocity \[m/s\].
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub v_min: f64,
     /// Highest velocity \[m/s\].
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub v_max: f64,
     /// The loop: `locked` (actuator held), `aem1` or `aem2`.
     #[arg(long, default_value = "locked")]

@@ -42,8 +42,8 @@ pub fn run(
     let m = &response.summary.metrics;
     let opt = |v: Option<f64>| v.map_or("-".to_string(), |v| format!("{:.2} ms", 1e3 * v));
     say!(
-        "{:?} {} step of {amplitude_deg}°, fed-back angle {}",
-        topology,
+        "{}, {} step of {amplitude_deg}°, fed-back angle {}",
+        topology.label(),
         if limited { "power-limited" } else { "linear" },
         topology.fed_back_signal()
     );
@@ -64,10 +64,10 @@ pub fn run(
     );
     match &response.summary.lco {
         Some(l) => say!(
-            "oscillation          {:.4}° at {:.2} Hz, {:?}",
+            "oscillation          {:.4}° at {:.2} Hz, {}",
             l.amplitude_deg,
             l.frequency_hz,
-            l.trend
+            l.trend.name()
         ),
         None => say!("oscillation          none"),
     }

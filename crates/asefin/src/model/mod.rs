@@ -563,18 +563,6 @@ impl ModelFile {
             || self.is_laminate()
             || self.fin.profile.is_some_and(|p| p.gives_thickness())
     }
-
-    /// The profile's largest thickness max(c_r·τ_r, c_t·τ_t) \[m\] (0 without one).
-    fn profile_max_thickness(&self) -> f64 {
-        let f = &self.fin;
-        f.profile.map_or(0.0, |p| {
-            let (r, t) = (
-                p.thickness_ratio_root.unwrap_or(0.0),
-                p.thickness_ratio_tip.unwrap_or(0.0),
-            );
-            (f.root_chord * r).max(f.tip_chord * t)
-        })
-    }
 }
 
 #[cfg(test)]

@@ -645,25 +645,54 @@ impl ModelFile {
                 ),
             );
         }
-        let thickest = self
-            .fin
-            .thickness
+        // Thin-plate check, station by station: a thickness against the chord where it sits
+        // (and the span), under the key the user wrote.
+        let f = &self.fin;
+        let (root, tip) = (f.root_chord.min(f.span), f.tip_chord.min(f.span));
+        let mut stations: Vec<(&str, &str, f64, f64)> = Vec::new();
+        if let Some(p) = &f.profile
+            && (p.thickness_ratio_root.is_some() || p.thickness_ratio_tip.is_some())
+        {
+            let (r, t) = (
+                p.thickness_ratio_root.unwrap_or(0.0),
+                p.thickness_ratio_tip.unwrap_or(0.0),
+            );
+            stations.push(("profile", "at the root", f.root_chord * r, root));
+            stations.push(("profile", "at the tip", f.tip_chord * t, tip));
+        }
+        if let Some(t) = f.thickness {
+            stations.push(("thickness", "at the tip", t, tip));
+        }
+        if let Some(t) = self.laminate_thickness() {
+            stations.push(("plies", "at the tip", t, tip));
+        }
+        if let Some(ts) = &f.thickness_per_element {
+            // Elements run root to tip in spanwise strips of `chordwise` elements.
+            let per_strip = self.mesh.chordwise.max(1);
+            let strips = self.mesh.spanwise.max(1);
+            for (strip, row) in ts.chunks(per_strip).enumerate() {
+                let eta = (strip as f64 + 0.5) / strips as f64;
+                let chord = f.root_chord + eta * (f.tip_chord - f.root_chord);
+                let thickest = row.iter().copied().fold(0.0, f64::max);
+                stations.push((
+                    "thickness_per_element",
+                    "in its thickest strip",
+                    thickest,
+                    chord.min(f.span),
+                ));
+            }
+        }
+        if let Some((key, where_, t, dimension)) = stations
             .into_iter()
-            .chain(self.fin.thickness_per_element.iter().flatten().copied())
-            .chain(self.laminate_thickness())
-            .fold(self.profile_max_thickness(), f64::max);
-        let shortest = self
-            .fin
-            .root_chord
-            .min(self.fin.tip_chord)
-            .min(self.fin.span);
-        if thickest > 0.1 * shortest {
+            .filter(|(_, _, t, d)| *t > 0.1 * d)
+            .max_by(|a, b| (a.2 / a.3).total_cmp(&(b.2 / b.3)))
+        {
             warn(
                 "fin",
-                "thickness",
-                thickest.to_string(),
+                key,
+                t.to_string(),
                 format!(
-                    "more than a tenth of the fin's smallest dimension ({shortest} m): plate theory assumes a thin fin"
+                    "{t} m thick {where_}, more than a tenth of the local chord or the span there ({dimension} m): plate theory assumes a thin fin"
                 ),
             );
         }

@@ -28,6 +28,9 @@ pub struct SummaryOptions {
     pub method: String,
     /// Print the DENSITY and MACH NO. columns (current MSC Nastran) or not (older releases).
     pub density_and_mach_columns: bool,
+    /// `XZ-SYMMETRY = SYMMETRIC`: the aerodynamics mirror the fin in its root plane
+    /// (`[aero] root_reflection`).
+    pub xz_symmetric: bool,
 }
 
 /// One summary per branch of `analysis` (POINT = `first_point`, `first_point + 1`, …).
@@ -78,6 +81,7 @@ pub fn flutter_summaries(
                 mach: first.map_or(f64::NAN, |p| p.mach),
                 density_ratio: density / options.reference_density,
                 method: options.method.clone(),
+                xz_symmetric: options.xz_symmetric,
                 line: 0,
                 rows,
             }

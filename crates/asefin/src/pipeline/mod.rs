@@ -326,6 +326,12 @@ impl Pipeline {
         }
     }
 
+    /// The aerodynamic model mirrors the fin in its root plane (`[aero] root_reflection`);
+    /// `false` for a model without an `[aero]` section of its own (imported matrices).
+    pub fn root_reflection(&self) -> bool {
+        self.model.aero.as_ref().is_some_and(|a| a.root_reflection)
+    }
+
     fn aero_section(&self) -> Result<&crate::model::AeroSection> {
         self.model
             .aero

@@ -1,5 +1,5 @@
 # pyNastran's reading of `asefin export nastran fixtures/reference-fin.toml` (sol145.bdf,
-# large field): one line per number, card,id,field,value, for tests/nastran_export_pynastran.rs.
+# large field): one line per number, card,id,field,value, for tests/it/nastran_export.rs.
 # Run: python3 read_export_pynastran.py DIR/sol145.bdf > pynastran_export.csv
 import sys
 from pyNastran.bdf.bdf import BDF

@@ -262,3 +262,49 @@ fn modes_of_a_laminate_draw_the_layup() {
     let manifest = std::fs::read_to_string(dir.join("manifest.json")).unwrap();
     assert!(manifest.contains("\"layup.svg\""), "{manifest}");
 }
+
+/// What a user reads is in the field's words: the flutter table names its method `root
+/// locus` or `p-k` (it printed `StateSpace`, `Pk`), the step table its loop `AEM1` (it printed
+/// `Aem1`), and `actuator --design` on a fin whose gains are designed prints the Table 1
+/// checks once (it printed the same table twice).
+#[test]
+fn outputs_use_the_fields_words_and_print_each_table_once() {
+    let text = |args: &[&str]| {
+        let out = asefin().args(args).arg(reference_fin()).output().unwrap();
+        assert_eq!(
+            out.status.code(),
+            Some(0),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        String::from_utf8(out.stdout).unwrap()
+    };
+    let flutter = text(&["flutter", "--points", "24"]);
+    assert!(flutter.starts_with("method: root locus;"), "{flutter}");
+    let pk = text(&["flutter", "--method", "pk", "--points", "24"]);
+    assert!(pk.starts_with("method: p-k;"), "{pk}");
+    let step = text(&["step", "--duration", "0.05"]);
+    assert!(step.starts_with("AEM1, power-limited step of 1°"), "{step}");
+    let actuator = text(&["actuator", "--design"]);
+    assert_eq!(actuator.matches("requirement ").count(), 1, "{actuator}");
+    assert!(actuator.contains("--design: the designed gains are the ones above"));
+}
+
+/// A negative number given to a numeric option reaches that option's own check (clap read
+/// `-50` as an unknown option `-5` before).
+#[test]
+fn a_negative_velocity_gets_the_options_own_error() {
+    let out = asefin()
+        .arg("lco")
+        .arg(reference_fin())
+        .args(["--v-min", "-50", "--v-max", "100"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let stderr = String::from_utf8(out.stderr).unwrap();
+    assert!(
+        stderr.contains("--v-min") && stderr.contains("-50"),
+        "{stderr}"
+    );
+    assert!(!stderr.contains("unexpected argument"), "{stderr}");
+}

@@ -19,5 +19,6 @@ mod nastran_lumped;
 mod panel_flutter;
 mod piston_theory;
 mod piston_typical_section;
+mod plausibility;
 mod power_limited_requirements;
 mod rigid_fin_flutter;

@@ -440,6 +440,9 @@ fn command_line_export_and_nastran_format() {
         let v: Vec<f64> = s.rows.iter().map(|r| r.velocity).collect();
         assert_eq!(v, vec![150.0, 250.0, 300.0]);
         assert_eq!(s.rows[0].mach, Some(0.75));
+        // The reference fin's doublet lattice mirrors it in the root plane (the default
+        // `root_reflection = true`): the configuration line says so (it said ASYMMETRIC).
+        assert!(s.xz_symmetric, "XZ-SYMMETRY of point {}", s.point);
     }
     let refused = std::process::Command::new(env!("CARGO_BIN_EXE_asefin"))
         .arg("flutter")

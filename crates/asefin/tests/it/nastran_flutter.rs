@@ -64,6 +64,7 @@ fn summary_round_trip_and_nastran_damping() {
         subcase: 4,
         method: "PK".into(),
         density_and_mach_columns: true,
+        xz_symmetric: false,
     };
     let summaries = flutter_summaries(&analysis, &options, 1);
     let text = write_flutter_summaries(&summaries, "TYPICAL SECTION", "PK METHOD");
@@ -192,6 +193,8 @@ fn bah_schedule_pk_against_the_f06() {
         subcase: 2,
         method: "PK".into(),
         density_and_mach_columns: false,
+        // The deck's `AERO,2,1.,4.,1.225, 1`: SYMXZ = 1, a half model mirrored in y = 0.
+        xz_symmetric: true,
     };
     let text = write_flutter_summaries(
         &scheduled_summaries(&results, schedule.method, &options),
@@ -200,6 +203,9 @@ fn bah_schedule_pk_against_the_f06() {
     );
     let ours = F06::parse(&text, "asefin.f06").unwrap();
     assert_eq!(ours.flutter_summaries.len(), n);
+    // The configuration line as the f06 prints it: the BAH wing's AERO has SYMXZ = 1.
+    assert!(f06.flutter_summaries.iter().all(|s| s.xz_symmetric));
+    assert!(ours.flutter_summaries.iter().all(|s| s.xz_symmetric));
     // Every oscillatory f06 root against the nearest printed asefin root at its velocity.
     let (mut compared, mut close) = (0usize, 0usize);
     let mut worst: f64 = 0.0;

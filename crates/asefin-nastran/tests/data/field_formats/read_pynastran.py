@@ -1,5 +1,5 @@
 # pyNastran's reading of the three field-format decks (small.bdf, large.bdf, free.bdf), one
-# number a line: file,card,id,field,value, for tests/field_formats.rs.
+# number a line: file,card,id,field,value, for tests/it/field_formats.rs.
 # Run in this directory: python3 read_pynastran.py > pynastran_field_formats.csv
 from pyNastran.bdf.bdf import BDF
 for name in ["small", "large", "free"]:

@@ -2,10 +2,10 @@
 //! each on the model with `shaft.torsional_stiffness` changed (150 + 2 i N·m/rad), done through
 //! the facade exactly as the Python package does them (`ModelFile::with_value`, a pipeline
 //! sharing the first model's doublet-lattice factors, `analyses::flutter` on the default
-//! velocity grid). `bench/flutter_loop.py` times the same 100 from Python.
+//! velocity grid). `crates/asefin-python/bench/flutter_loop.py` times the same 100 from Python.
 //!
 //! ```text
-//! cargo run -p asefin-python --example flutter_loop [REPEATS]
+//! cargo run -p asefin --example flutter_loop [REPEATS]
 //! ```
 //! prints the median and total wall time of one call per repeat, the last line as
 //! `rust median_ms=… total_s=…`.
