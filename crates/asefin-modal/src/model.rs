@@ -418,6 +418,26 @@ impl ModalModel {
         &self.damping
     }
 
+    /// The damping ratio ζ_i = C_ii / (2 √(K_ii M_ii)) [-] of each elastic mode, from the
+    /// diagonal of the modal matrices (canonical order, mode 1 first); NaN for a mode without
+    /// stiffness. For computed modes it is `[modes] damping_ratio` in every mode.
+    pub fn elastic_damping_ratios(&self) -> Vec<f64> {
+        (1..self.mass.nrows())
+            .map(|i| {
+                let (m, k, c) = (
+                    self.mass[(i, i)],
+                    self.stiffness[(i, i)],
+                    self.damping[(i, i)],
+                );
+                if k > 0.0 && m > 0.0 {
+                    c / (2.0 * (k * m).sqrt())
+                } else {
+                    f64::NAN
+                }
+            })
+            .collect()
+    }
+
     fn block(a: &Mat<f64>, r: std::ops::Range<usize>, c: std::ops::Range<usize>) -> Mat<f64> {
         Mat::from_fn(r.len(), c.len(), |i, j| a[(r.start + i, c.start + j)])
     }

@@ -28,6 +28,22 @@ pub struct ModesReport {
     pub root_rotation: Vec<f64>,
     /// Inertial coupling M_cs between the hinge mode and each elastic mode [kg·m per modal unit].
     pub hinge_coupling: Vec<f64>,
+    /// The structural grid points: id and position (x aft of the root leading edge, y
+    /// spanwise, z up) \[m\].
+    pub grids: Vec<ReportGrid>,
+    /// The elastic mode shapes, one list per mode in the order of `elastic_frequencies_hz`:
+    /// the out-of-plane displacement w at each of `grids`, scaled to a unit peak |w| \[-\]
+    /// (times √(1 / `modal_masses_unit_peak`) it is the mass-normalized shape in m).
+    pub mode_shapes_w_unit_peak: Vec<Vec<f64>>,
+}
+
+/// A structural grid point of [`ModesReport::grids`].
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ReportGrid {
+    /// Grid id.
+    pub id: usize,
+    /// Position [x, y, z] \[m\].
+    pub position: [f64; 3],
 }
 
 impl ModesReport {
@@ -49,6 +65,20 @@ impl ModesReport {
             })
             .collect();
         let m_cs = modal.m_cs();
+        let mode_shapes_w_unit_peak = elastic
+            .iter()
+            .map(|&j| {
+                let peak = (0..w.nrows()).map(|i| w[(i, j)].abs()).fold(0.0, f64::max);
+                let scale = if peak > 0.0 { 1.0 / peak } else { 0.0 };
+                (0..w.nrows()).map(|i| w[(i, j)] * scale).collect()
+            })
+            .collect();
+        let grids = modal
+            .grid_ids()
+            .into_iter()
+            .zip(modal.grid_positions())
+            .map(|(id, position)| ReportGrid { id, position })
+            .collect();
         Self {
             elastic_frequencies_hz: modal.elastic_frequencies_hz().to_vec(),
             hinge_inertia: modal.hinge_inertia(),
@@ -58,6 +88,8 @@ impl ModesReport {
             modal_masses_unit_peak,
             root_rotation: modal.root_rotation().to_vec(),
             hinge_coupling: (0..m_cs.ncols()).map(|j| m_cs[(0, j)]).collect(),
+            grids,
+            mode_shapes_w_unit_peak,
         }
     }
 

@@ -95,13 +95,17 @@ pub fn run(
                 "matched_point": matched_point,
             }));
         }
-        return print_json(&result.report);
+        let mut report = serde_json::to_value(&result.report).map_err(super::err)?;
+        report["structural_damping_ratios"] =
+            serde_json::json!(pipeline.modal()?.elastic_damping_ratios());
+        return print_json(&report);
     }
     say!(
         "method: {}; damping convention: {}",
         result.report.method.label(),
         damping.formula()
     );
+    say!("{}", structural_damping(&pipeline)?);
     if matched {
         match matched_point {
             Some(p) => say!(
@@ -239,6 +243,7 @@ fn run_schedule(
         schedule.method.nastran_name(),
         results.len()
     );
+    say!("{}", structural_damping(pipeline)?);
     for r in &results {
         let g = &r.group;
         let crossings = &r.analysis.report;
@@ -320,6 +325,7 @@ fn run_deck(
         damping.formula(),
         points.len()
     );
+    say!("{}", structural_damping(pipeline)?);
     for p in &points {
         let c = &p.condition;
         let lo = c.velocities.first().copied().unwrap_or(0.0);
@@ -344,4 +350,36 @@ fn run_deck(
         }
     }
     Ok(())
+}
+
+/// The structural damping the analysis flies, in one line: the elastic modes' damping ratios
+/// from the modal model and where they come from (the 2 % default is otherwise invisible).
+fn structural_damping(pipeline: &asefin::Pipeline) -> Result<String, super::CliError> {
+    let ratios = pipeline.modal()?.elastic_damping_ratios();
+    let (lo, hi) = ratios
+        .iter()
+        .filter(|z| z.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &z| {
+            (a.min(z), b.max(z))
+        });
+    let modes = &pipeline.model().modes;
+    let source = match modes.source {
+        asefin::model::Source::Compute => format!(
+            "[modes] damping_ratio = {}{}",
+            modes.damping_ratio,
+            if modes.damping_ratio == 0.02 {
+                ", the default"
+            } else {
+                ""
+            }
+        ),
+        _ => "the imported modal data".to_string(),
+    };
+    Ok(if !lo.is_finite() {
+        format!("structural damping: none that can be read as a ratio ({source})")
+    } else if hi - lo <= 1e-9 * hi.abs().max(1e-12) {
+        format!("structural damping: zeta = {lo:.4} in every elastic mode ({source})")
+    } else {
+        format!("structural damping: zeta = {lo:.4} to {hi:.4} over the elastic modes ({source})")
+    })
 }

@@ -608,8 +608,8 @@ fn rigid_canard() -> PathBuf {
 /// linear state space). Its cycles are at 4.9–5.5 Hz, so a 1 s march holds 2.5 of them in the
 /// half it reads: the old reading of that record was "amplitude 0, not sustained". Each march
 /// is now lengthened until it decides: sustained, on the describing function's amplitude
-/// within 5 % (the first-harmonic model-form error; measured 2.3 % at 60 m/s, 0.3 % at
-/// 85 m/s) and its frequency within 1 %, from both wind-ups.
+/// within 5 % (the first-harmonic model-form error; measured +2.3 %, +1.5 %, +0.7 % at 60, 70
+/// and 80 m/s) and its frequency within 0.3 %, from both wind-ups.
 #[test]
 fn a_slow_freeplay_cycle_is_marched_until_it_is_counted() {
     let pipeline = asefin::Pipeline::from_path(&rigid_canard()).unwrap();
@@ -643,8 +643,9 @@ fn a_slow_freeplay_cycle_is_marched_until_it_is_counted() {
             m.velocity,
             df.amplitude_deg
         );
+        // Frequency: measured within 0.15 % (4.940 against 4.947 Hz at 60 m/s).
         assert!(
-            (m.frequency_hz / df.frequency_hz - 1.0).abs() < 0.01,
+            (m.frequency_hz / df.frequency_hz - 1.0).abs() < 3e-3,
             "{m:?} {df:?}"
         );
     }
