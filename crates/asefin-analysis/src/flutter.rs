@@ -116,6 +116,10 @@ pub struct FlutterReport {
     /// every convention).
     #[serde(default)]
     pub damping_convention: DampingConvention,
+    /// The structural damping ratio ζ of each elastic mode the analysis flew [-] (set by the
+    /// caller that knows the modal model; empty when not given).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub structural_damping_ratios: Vec<f64>,
 }
 
 impl FlutterReport {
@@ -475,6 +479,7 @@ where
             divergence,
             method: FlutterMethod::StateSpace,
             damping_convention: DampingConvention::Asefin,
+            structural_damping_ratios: Vec::new(),
         },
         branches,
     })

@@ -398,6 +398,7 @@ pub fn pk_flutter(
             divergence,
             method: FlutterMethod::Pk,
             damping_convention: DampingConvention::Asefin,
+            structural_damping_ratios: Vec::new(),
         },
         branches,
     })

@@ -259,7 +259,7 @@ pub fn flutter_on_schedule(
     let schedule = *schedule;
     let structure = pipeline.structural_partition()?;
     let labels = elastic_mode_labels(&structure, &[])?;
-    Ok(match method {
+    let mut result = match method {
         FlutterMethod::StateSpace => {
             let ns = structure.n_elastic();
             // Build the aeroelastic model once, before the (possibly parallel) sweep.
@@ -273,7 +273,10 @@ pub fn flutter_on_schedule(
             let problem = PkProblem::hinge_held(&structure, pipeline.gaf()?)?;
             pk_flutter(&problem, &schedule, velocities, &PkOptions::default())?
         }
-    })
+    };
+    // The damping flown, stated with the result (the 2 % default is otherwise invisible).
+    result.report.structural_damping_ratios = pipeline.modal()?.elastic_damping_ratios();
+    Ok(result)
 }
 
 /// The lowest flutter point of the hinge-held fin on `grid` (ISA density of the `[flight]`

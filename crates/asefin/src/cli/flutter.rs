@@ -95,10 +95,7 @@ pub fn run(
                 "matched_point": matched_point,
             }));
         }
-        let mut report = serde_json::to_value(&result.report).map_err(super::err)?;
-        report["structural_damping_ratios"] =
-            serde_json::json!(pipeline.modal()?.elastic_damping_ratios());
-        return print_json(&report);
+        return print_json(&result.report);
     }
     say!(
         "method: {}; damping convention: {}",

@@ -9,6 +9,7 @@ mod fixtures_fresh;
 mod fuzz_inputs;
 mod generalized_model;
 mod imported_tables;
+mod journeys;
 mod lco;
 mod matched_point;
 mod monte_carlo;
