@@ -94,8 +94,9 @@ fn amplitude_axis_top(report: &LcoReport) -> f64 {
 
 /// Draws `report` into the SVG file `path`; velocities are divided by the linear flutter
 /// speed when it lies in the range (else drawn in m/s, and the axis says so), amplitudes by δ
-/// (by 1° without freeplay); the amplitude axis stops at [`amplitude_axis_top`], so neither a
-/// diverged march nor the describing function's rise at flutter flattens the cycles.
+/// (by 1° without freeplay); the amplitude axis stops at 3 × the largest marched cycle (at
+/// most 90°), so neither a diverged march nor the describing function's rise at flutter
+/// flattens the cycles.
 ///
 /// # Errors
 /// [`super::PlotError::Draw`] when there is nothing to draw or the file cannot be written.
