@@ -174,7 +174,10 @@ pub struct FinSection {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub profile: Option<asefin_modal::SectionProfile>,
     /// Hinge-axis position x_h measured aft from the root leading edge \[m\]; within the root
-    /// chord (0 ≤ x_h ≤ c_r) unless `allow_hinge_outside_root_chord` is set.
+    /// chord (0 ≤ x_h ≤ c_r) unless `allow_hinge_outside_root_chord` is set. Required with a
+    /// `[shaft]` (the spindle axis); absent without one (a clamped root) it is the root's
+    /// quarter chord, the reference point of the hinge moment and the CG lever.
+    #[serde(default = "unset_hinge_x")]
     pub hinge_x: f64,
     /// Accept a hinge axis ahead of the root leading edge or behind the root trailing edge (a
     /// fin on an outrigger spindle); absent = false, such a hinge is refused as a likely typo.
@@ -276,6 +279,11 @@ impl ModesSection {
         self.count.unwrap_or(Self::DEFAULT_COUNT)
     }
 }
+/// The absent `hinge_x` (NaN, replaced when the file is read).
+fn unset_hinge_x() -> f64 {
+    f64::NAN
+}
+
 fn default_damping_ratio() -> f64 {
     0.02
 }

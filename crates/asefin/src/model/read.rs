@@ -58,6 +58,17 @@ impl ModelFile {
         model.base_dir = base_dir.to_path_buf();
         model.file_name = file_name.into();
         model.source = source;
+        if model.fin.hinge_x.is_nan() {
+            if model.shaft.is_some() {
+                return Err(model.invalid(
+                    "fin",
+                    "hinge_x",
+                    "(absent)",
+                    "expected the spindle axis x aft of the root leading edge [m]: a [shaft] turns about it",
+                ));
+            }
+            model.fin.hinge_x = 0.25 * model.fin.root_chord;
+        }
         model.validate()?;
         model.warnings = model.plausibility_warnings();
         if let Some(deck) = &model.deck {

@@ -165,6 +165,53 @@ impl TomlSource {
         }
     }
 
+    /// The name at the duplicate's span `start..end` \[bytes\] and a message naming both of its
+    /// lines: a `[table]` header written twice, or a key given twice in one table.
+    fn duplicate(&self, start: usize, end: usize) -> Option<(String, String)> {
+        let name = self
+            .text
+            .get(start..end)?
+            .trim()
+            .trim_matches(['[', ']', '"', '\'']);
+        let (line, _) = self.position(start);
+        let lines: Vec<&str> = self.text.lines().collect();
+        let here = lines.get(line.checked_sub(1)?)?.trim_start();
+        let content = |l: &str| l.split('#').next().unwrap_or("").trim().to_string();
+        if here.starts_with('[') {
+            let header = content(here);
+            let first = lines[..line - 1]
+                .iter()
+                .position(|l| content(l) == header)?
+                + 1;
+            return Some((
+                name.to_string(),
+                format!(
+                    "the table {header} is written twice, at lines {first} and {line}: give its keys under one {header}"
+                ),
+            ));
+        }
+        // A key given twice: its first line in the same table (after the table's header).
+        let top = lines[..line - 1]
+            .iter()
+            .rposition(|l| l.trim_start().starts_with('['))
+            .map_or(0, |i| i + 1);
+        let is_key = |l: &str| {
+            l.trim_start()
+                .strip_prefix(name)
+                .is_some_and(|rest| rest.trim_start().starts_with('='))
+        };
+        let first = (top..line - 1).find(|&i| is_key(lines[i]))? + 1;
+        let table = self.header_before(start);
+        let key = match &table {
+            Some(t) => format!("{t}.{name}"),
+            None => name.to_string(),
+        };
+        Some((
+            key,
+            format!("given twice, at lines {first} and {line}: keep one"),
+        ))
+    }
+
     /// The one-line error of a TOML parser or schema error (unknown, missing or mistyped
     /// key), located and named.
     pub fn syntax(&self, error: &toml::de::Error) -> ModelError {
@@ -176,7 +223,7 @@ impl TomlSource {
             }
             None => (None, None),
         };
-        let mut key = span.and_then(|s| self.key_path_at(s.start));
+        let mut key = span.as_ref().and_then(|s| self.key_path_at(s.start));
         let raw = compact_quoted_numbers(&error.message().trim().replace('\n', "; "));
         let message = if let Some(missing) = between(&raw, "missing field `", "`") {
             key = Some(match key {
@@ -195,6 +242,12 @@ impl TomlSource {
                 key = Some(unknown.to_string());
             }
             format!("unknown key{expected}")
+        } else if raw.starts_with("duplicate key")
+            && let Some(s) = &span
+            && let Some((name, message)) = self.duplicate(s.start, s.end)
+        {
+            key = Some(name);
+            message
         } else if let Some((problem, expected)) = raw.split_once(", expected ") {
             format!("{problem} (expected {})", plain_type(expected))
         } else {

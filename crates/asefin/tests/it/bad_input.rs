@@ -378,6 +378,44 @@ fn toml_errors_are_one_located_line() {
 
     let e = one_line_error(&run(&["flutter", "--v-min", "fast"]), 2);
     assert!(e.contains("invalid value 'fast' for '--v-min"), "{e}");
+
+    // A table written twice, and a key given twice, name themselves and both lines (the
+    // first said `…:3:2: : duplicate key`, naming no key).
+    let fin = dir.join("twice.toml");
+    std::fs::write(&fin, reference_text() + "\n[flight]\naltitude = 1000.0\n").unwrap();
+    let text = std::fs::read_to_string(&fin).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    let second = lines
+        .iter()
+        .rposition(|l| l.starts_with("[flight]"))
+        .unwrap()
+        + 1;
+    let first = line_of(&fin, "[flight]");
+    let e = one_line_error(&run(&["check", path_str(&fin)]), 2);
+    assert!(
+        e.ends_with(&format!(
+            ":{second}:2: flight: the table [flight] is written twice, at lines {first} and {second}: give its keys under one [flight]"
+        )),
+        "{e}"
+    );
+    // `hinge_x` may be left out of a clamped fin, not of one on a spindle.
+    let fin = edited(&dir, "hinge_x", "");
+    let e = one_line_error(&run(&["check", path_str(&fin)]), 2);
+    assert!(
+        e.contains("fin.hinge_x: missing (expected the spindle axis x aft of the root leading edge [m]: a [shaft] turns about it)"),
+        "{e}"
+    );
+    let fin = edited(&dir, "span", "span = 0.14\nspan = 0.15");
+    let line = line_of(&fin, "span = ");
+    let e = one_line_error(&run(&["check", path_str(&fin)]), 2);
+    assert!(
+        e.ends_with(&format!(
+            ":{}:1: fin.span: given twice, at lines {line} and {}: keep one",
+            line + 1,
+            line + 1
+        )),
+        "{e}"
+    );
 }
 
 /// Category "a valid study fails": a one-point study and a zero-width range run with `--out`,

@@ -272,7 +272,10 @@ fn composite_tail_fin() {
 #[test]
 fn thin_clamped_wing_flutters_subsonically() {
     let wing = journey("thin-wing-clamped.toml");
-    run("check", &wing, &[]);
+    // No `[shaft]` and no `hinge_x` (it was required): the moment reference is the root's
+    // quarter chord.
+    let model: serde_json::Value = serde_json::from_str(&run("check", &wing, &[])).unwrap();
+    assert_eq!(model["fin"]["hinge_x"], 0.25 * 0.120);
     let area = 0.5 * (0.120 + 0.080) * 0.400;
     check_modes(&wing, 2780.0 * 0.002 * area, 1e-9);
     let ss = flutter_speeds(&wing, "state-space", &[]);
