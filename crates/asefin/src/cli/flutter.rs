@@ -58,12 +58,24 @@ pub fn run(
         dir.write_with("flutter_crossings.csv", |w| {
             asefin_analysis::output::write_crossings_csv(w, &result.report).map_err(io)
         })?;
-        let title = format!("V-g, {}", damping.formula());
+        // Every figure names its method and flight condition (the aerodynamics' Mach number
+        // and the altitude whose density the velocities fly at).
+        let altitude = pipeline.model().flight.as_ref().map_or(0.0, |f| f.altitude);
+        let condition = format!(
+            "{}, Mach {:.2}, altitude {altitude:.0} m",
+            result.report.method.label(),
+            pipeline.mach()?
+        );
+        let title = format!("V-g, {condition}; {}", damping.formula());
         asefin::plot::plot_vg_svg(&dir.path("vg.svg"), &title, &result.branches)?;
-        asefin::plot::plot_vf_svg(&dir.path("vf.svg"), "V-f", &result.branches)?;
+        asefin::plot::plot_vf_svg(
+            &dir.path("vf.svg"),
+            &format!("V-f, {condition}"),
+            &result.branches,
+        )?;
         asefin::plot::plot_root_locus_svg(
             &dir.path("root_locus.svg"),
-            "Root locus",
+            &format!("Root locus ({condition})"),
             &result.branches,
         )?;
         dir.finish()?;

@@ -286,6 +286,25 @@ fn thin_clamped_wing_flutters_subsonically() {
         (ss[0] / pk[0] - 1.0).abs() < 3e-3,
         "root locus {ss:?}, p-k {pk:?}"
     );
+    // The figures name their method and flight condition.
+    let dir = scratch("wing");
+    run(
+        "flutter",
+        &wing,
+        &["--method", "pk", "--out", dir.to_str().unwrap()],
+    );
+    for (file, title) in [
+        ("vg.svg", "V-g, p-k, Mach 0.50, altitude 0 m"),
+        ("vf.svg", "V-f, p-k, Mach 0.50, altitude 0 m"),
+        (
+            "root_locus.svg",
+            "Root locus (p-k, Mach 0.50, altitude 0 m)",
+        ),
+    ] {
+        check_svg(&dir.join(file));
+        let svg = std::fs::read_to_string(dir.join(file)).unwrap();
+        assert!(svg.contains(title), "{file}: no `{title}`");
+    }
     let table = run("flutter", &wing, &["--method", "pk"]);
     assert!(
         table.contains(
