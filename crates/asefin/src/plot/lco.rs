@@ -115,6 +115,7 @@ pub fn plot_lco_svg(path: &std::path::Path, title: &str, report: &LcoReport) -> 
         .iter()
         .map(|b| b.velocity / ux)
         .chain(report.time_march.iter().map(|m| m.velocity / ux));
+    let axis_top = amplitude_axis_top(report) / ay;
     let ys = report
         .branches
         .iter()
@@ -126,7 +127,7 @@ pub fn plot_lco_svg(path: &std::path::Path, title: &str, report: &LcoReport) -> 
                 .filter_map(|m| m.amplitude_deg.map(|a| a / ay)),
         )
         .chain([0.0, 1.0])
-        .map(|y| y.min(amplitude_axis_top(report) / ay));
+        .map(|y| y.min(axis_top));
     let (Some((x0, x1)), Some((_, y1))) = (padded_range(xs, 0.05), padded_range(ys, 0.05)) else {
         return Err(draw_error(path, "no limit cycle or march point to draw"));
     };
