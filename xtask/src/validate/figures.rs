@@ -230,12 +230,14 @@ pub(super) fn write_figures(
         &dir.join("table2_vg.svg"),
         "V-g, sea level, Mach 0.75",
         &flutter.branches,
+        &flutter.report.flutter,
     )
     .map_err(err)?;
     asefin::plot::plot_vf_svg(
         &dir.join("table2_vf.svg"),
         "V-f, sea level, Mach 0.75",
         &flutter.branches,
+        &flutter.report.flutter,
     )
     .map_err(err)?;
     asefin::plot::plot_root_locus_svg(

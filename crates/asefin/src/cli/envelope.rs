@@ -70,11 +70,13 @@ pub fn run(model: &Path, output: &Output) -> CliResult {
                 &dir.path("worst_vg.svg"),
                 &format!("V-g at {at}"),
                 &analysis.branches,
+                &analysis.report.flutter,
             )?;
             asefin::plot::plot_vf_svg(
                 &dir.path("worst_vf.svg"),
                 &format!("V-f at {at}"),
                 &analysis.branches,
+                &analysis.report.flutter,
             )?;
         }
         dir.finish()?;

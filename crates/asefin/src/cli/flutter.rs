@@ -67,11 +67,13 @@ pub fn run(
             pipeline.mach()?
         );
         let title = format!("V-g, {condition}; {}", damping.formula());
-        asefin::plot::plot_vg_svg(&dir.path("vg.svg"), &title, &result.branches)?;
+        let crossings = &result.report.flutter;
+        asefin::plot::plot_vg_svg(&dir.path("vg.svg"), &title, &result.branches, crossings)?;
         asefin::plot::plot_vf_svg(
             &dir.path("vf.svg"),
             &format!("V-f, {condition}"),
             &result.branches,
+            crossings,
         )?;
         asefin::plot::plot_root_locus_svg(
             &dir.path("root_locus.svg"),

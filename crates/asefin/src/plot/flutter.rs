@@ -3,7 +3,7 @@
 //! margins against a swept parameter.
 
 use super::{Curve, PALETTE, Result, draw_error, padded_range};
-use asefin_analysis::{AnalysisError, BranchPoint, Margins, ModeBranch};
+use asefin_analysis::{AnalysisError, BranchPoint, FlutterCrossing, Margins, ModeBranch};
 use plotters::prelude::*;
 use std::path::Path;
 
@@ -17,6 +17,7 @@ fn xy_plot(
     curves: &[Curve<'_>],
     markers: bool,
     zero_line: bool,
+    marks: &[(f64, f64, String)],
 ) -> Result<()> {
     let err = |e: &dyn std::fmt::Display| draw_error(path, e);
     let (x0, x1) = padded_range(curves.iter().flat_map(|c| c.x.iter().copied()), 0.05)
@@ -66,6 +67,17 @@ fn xy_plot(
                 .label(c.label)
                 .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
         }
+        // Flutter crossings: a cross at each, labelled with its speed and frequency.
+        for (x, y, label) in marks {
+            let red = RED.stroke_width(2);
+            chart
+                .draw_series(std::iter::once(
+                    EmptyElement::at((*x, *y))
+                        + Cross::new((0, 0), 7, red)
+                        + Text::new(label.clone(), (8, -18), ("sans-serif", 14).into_font()),
+                ))
+                .map_err(|e| err(&e))?;
+        }
         chart
             .configure_series_labels()
             .position(SeriesLabelPosition::UpperLeft)
@@ -106,11 +118,17 @@ fn curves(series: &[Series]) -> Vec<Curve<'_>> {
         .collect()
 }
 
-/// V-g plot: damping g \[-\] against velocity \[m/s\], one curve per branch, zero line marked.
+/// V-g plot: damping g \[-\] against velocity \[m/s\], one curve per branch, zero line marked,
+/// a labelled cross at each flutter crossing of `flutter`.
 ///
 /// # Errors
 /// [`super::PlotError::Draw`] if the file cannot be written or there is no data.
-pub fn plot_vg_svg(path: &Path, title: &str, branches: &[ModeBranch]) -> Result<()> {
+pub fn plot_vg_svg(
+    path: &Path,
+    title: &str,
+    branches: &[ModeBranch],
+    flutter: &[FlutterCrossing],
+) -> Result<()> {
     let s = branch_series(branches, |p| p.velocity, |p| p.damping);
     xy_plot(
         path,
@@ -120,14 +138,41 @@ pub fn plot_vg_svg(path: &Path, title: &str, branches: &[ModeBranch]) -> Result<
         &curves(&s),
         false,
         true,
+        &crossing_marks(flutter, |_| 0.0),
     )
 }
 
-/// V-f plot: frequency \[Hz\] against velocity \[m/s\], one curve per branch.
+/// A mark per flutter crossing at (U_f, `y`): "flutter MODE, U m/s, f Hz".
+fn crossing_marks(
+    flutter: &[FlutterCrossing],
+    y: impl Fn(&FlutterCrossing) -> f64,
+) -> Vec<(f64, f64, String)> {
+    flutter
+        .iter()
+        .map(|c| {
+            (
+                c.velocity,
+                y(c),
+                format!(
+                    "flutter, {}: {:.1} m/s, {:.1} Hz",
+                    c.mode, c.velocity, c.frequency_hz
+                ),
+            )
+        })
+        .collect()
+}
+
+/// V-f plot: frequency \[Hz\] against velocity \[m/s\], one curve per branch, a labelled
+/// cross at each flutter crossing of `flutter`.
 ///
 /// # Errors
 /// [`super::PlotError::Draw`] if the file cannot be written or there is no data.
-pub fn plot_vf_svg(path: &Path, title: &str, branches: &[ModeBranch]) -> Result<()> {
+pub fn plot_vf_svg(
+    path: &Path,
+    title: &str,
+    branches: &[ModeBranch],
+    flutter: &[FlutterCrossing],
+) -> Result<()> {
     let s = branch_series(branches, |p| p.velocity, |p| p.frequency_hz);
     xy_plot(
         path,
@@ -137,6 +182,7 @@ pub fn plot_vf_svg(path: &Path, title: &str, branches: &[ModeBranch]) -> Result<
         &curves(&s),
         false,
         false,
+        &crossing_marks(flutter, |c| c.frequency_hz),
     )
 }
 
@@ -154,6 +200,7 @@ pub fn plot_root_locus_svg(path: &Path, title: &str, branches: &[ModeBranch]) ->
         &curves(&s),
         true,
         false,
+        &[],
     )
 }
 
@@ -200,6 +247,7 @@ pub fn plot_margins_svg(
         &curves,
         values.len() <= 40,
         true,
+        &[],
     )
 }
 
@@ -236,8 +284,8 @@ mod tests {
         let branches = vec![branch("bending", 1.0), branch("torsion", -1.0)];
         let dir = std::env::temp_dir().join(format!("asefin-plot-flutter-{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();
-        plot_vg_svg(&dir.join("vg.svg"), "V-g", &branches).unwrap();
-        plot_vf_svg(&dir.join("vf.svg"), "V-f", &branches).unwrap();
+        plot_vg_svg(&dir.join("vg.svg"), "V-g", &branches, &[]).unwrap();
+        plot_vf_svg(&dir.join("vf.svg"), "V-f", &branches, &[]).unwrap();
         plot_root_locus_svg(&dir.join("rl.svg"), "root locus", &branches).unwrap();
         for f in ["vg.svg", "vf.svg"] {
             let svg = std::fs::read_to_string(dir.join(f)).unwrap();
@@ -256,7 +304,7 @@ mod tests {
         let ms = vec![m.clone(), m];
         plot_margins_svg(&dir.join("m.svg"), "margins", "gain", &[1.0, 2.0], &ms).unwrap();
         assert!(plot_margins_svg(&dir.join("m.svg"), "margins", "gain", &[1.0], &ms).is_err());
-        assert!(plot_vg_svg(&dir.join("none.svg"), "V-g", &[]).is_err());
+        assert!(plot_vg_svg(&dir.join("none.svg"), "V-g", &[], &[]).is_err());
         std::fs::remove_dir_all(&dir).unwrap();
     }
 }

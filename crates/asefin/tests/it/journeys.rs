@@ -304,6 +304,11 @@ fn thin_clamped_wing_flutters_subsonically() {
         check_svg(&dir.join(file));
         let svg = std::fs::read_to_string(dir.join(file)).unwrap();
         assert!(svg.contains(title), "{file}: no `{title}`");
+        if file != "root_locus.svg" {
+            // The crossing is marked and labelled (it was not).
+            let label = format!("flutter, elastic 2: {:.1} m/s", pk[0]);
+            assert!(svg.contains(&label), "{file}: no `{label}`");
+        }
     }
     let table = run("flutter", &wing, &["--method", "pk"]);
     assert!(
