@@ -216,24 +216,8 @@ fn composite_tail_fin() {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    let mut kept = String::from(
-        "[structure]\nsource = \"nastran\"\nbdf = \"sol145.bdf\"\nhinge_spring = 800001\n",
-    );
-    let mut skip = false;
-    for line in std::fs::read_to_string(&fin).unwrap().lines() {
-        if let Some(name) = line.strip_prefix('[') {
-            let name = name
-                .trim_start_matches('[')
-                .split([']', ' ', '.'])
-                .next()
-                .unwrap();
-            skip = ["fin", "material", "shaft", "mesh", "laminae", "plies"].contains(&name);
-        }
-        if !skip {
-            kept += line;
-            kept.push('\n');
-        }
-    }
+    let kept =
+        crate::nastran_export::model_on_deck(&std::fs::read_to_string(&fin).unwrap(), "sol145.bdf");
     let deck_fin = dir.join("deck-fin.toml");
     std::fs::write(&deck_fin, kept).unwrap();
     let modes = |model: &Path, notes: &[&str]| -> Vec<f64> {

@@ -28,6 +28,27 @@ fn pipeline(text: &str) -> Pipeline {
     Pipeline::new(ModelFile::from_toml_str(text, "fin.toml").unwrap())
 }
 
+/// The model file `text` with its structure taken from the exported deck `bdf` (a sibling
+/// file): the sections the deck gives (`[fin]`, `[material]`, `[laminae.*]`, `[shaft]`,
+/// `[mesh]` and every `[[array]]`, plies and point masses) left out, the rest kept.
+pub fn model_on_deck(text: &str, bdf: &str) -> String {
+    let mut kept =
+        format!("[structure]\nsource = \"nastran\"\nbdf = \"{bdf}\"\nhinge_spring = 800001\n\n");
+    let mut skip = false;
+    for line in text.lines() {
+        if let Some(header) = line.strip_prefix('[') {
+            let name = header.split([']', ' ', '.']).next().unwrap();
+            skip = header.starts_with('[')
+                || ["fin", "material", "laminae", "shaft", "mesh"].contains(&name);
+        }
+        if !skip {
+            kept.push_str(line);
+            kept.push('\n');
+        }
+    }
+    kept
+}
+
 fn close(a: f64, b: f64, tol: f64) -> bool {
     (a - b).abs() <= tol * b.abs().max(1e-300) || a == b
 }
@@ -466,26 +487,7 @@ fn reference_fin_exported_and_read_back_is_the_same_model() {
     let dir = std::env::temp_dir().join(format!("asefin-roundtrip-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     std::fs::write(dir.join("sol145.bdf"), &decks.sol145).unwrap();
-    // The model file without the sections the deck now gives.
-    let mut kept = String::new();
-    let mut skip = false;
-    for line in text.lines() {
-        if line.starts_with('[') {
-            let name = line
-                .trim_start_matches('[')
-                .split([']', ' '])
-                .next()
-                .unwrap();
-            skip = ["fin", "material", "shaft", "mesh"].contains(&name) || name.starts_with('[');
-        }
-        if !skip {
-            kept.push_str(line);
-            kept.push('\n');
-        }
-    }
-    let model = format!(
-        "[structure]\nsource = \"nastran\"\nbdf = \"sol145.bdf\"\nhinge_spring = 800001\n\n{kept}"
-    );
+    let model = model_on_deck(&text, "sol145.bdf");
     std::fs::write(dir.join("fin.toml"), &model).unwrap();
     let back = Pipeline::from_path(&dir.join("fin.toml")).unwrap();
     let (a, b) = (original.modal().unwrap(), back.modal().unwrap());
