@@ -241,20 +241,23 @@ fn require_signals(aero: &StateSpace) -> Result<()> {
     Ok(())
 }
 
-fn fin_and_inertia(
+/// The fin's state space (the aeroelastic one borrowed, not copied) and the inertia at the
+/// motor the drive carries.
+fn fin_and_inertia<'a>(
     params: &ActuatorParameters,
     topology: Topology,
-    fin: FinModel<'_>,
-) -> Result<(StateSpace, f64)> {
+    fin: FinModel<'a>,
+) -> Result<(std::borrow::Cow<'a, StateSpace>, f64)> {
+    use std::borrow::Cow;
     params.validate()?;
     match (topology, fin) {
         (Topology::Rigid, FinModel::Rigid(rigid)) => Ok((
-            rigid.state_space()?,
+            Cow::Owned(rigid.state_space()?),
             params.total_inertia_at_motor(rigid.hinge_inertia),
         )),
         (Topology::Aem1 | Topology::Aem2, FinModel::Aeroelastic(aero)) => {
             require_signals(aero)?;
-            Ok((aero.clone(), params.coupled_motor_inertia()))
+            Ok((Cow::Borrowed(aero), params.coupled_motor_inertia()))
         }
         _ => Err(ActuatorError::Unsupported {
             what: format!("this fin model for topology {topology:?}"),
@@ -362,10 +365,16 @@ pub fn build_topology_with(
     let (fin_ss, inertia) = fin_and_inertia(params, topology, fin)?;
     let drive = params.drive_state_space(inertia)?;
     let fed_back = topology.fed_back_signal();
-    let what = format!("{topology:?} topology");
     let outputs = standard_outputs(&drive, &fin_ss);
     // Stage 1 (the paper's Figure 3 with the PD in front): the position error is the input.
-    let open_loop = hinge_moment_loop(&drive, &fin_ss, POSITION_ERROR, extra, &outputs, &what)?;
+    let open_loop = hinge_moment_loop(
+        &drive,
+        &fin_ss,
+        POSITION_ERROR,
+        extra,
+        &outputs,
+        &topology_what(topology),
+    )?;
     let mut fp_inputs = vec![POSITION_ERROR];
     fp_inputs.extend(extra.inputs.iter().copied());
     let fp = connect(&[&open_loop], &[], &fp_inputs, &[fed_back])?;
@@ -380,20 +389,63 @@ pub fn build_topology_with(
         vec![POSITION_ERROR.to_string()],
         fp.output_names.clone(),
     )?;
-    // Stage 2 (Figures 4, 5): e = θ_com − θ_fb.
-    let wires = [
-        Connection::new(THETA_COM, POSITION_ERROR),
-        Connection::with_gain(fed_back, POSITION_ERROR, -1.0),
-    ];
-    let mut cl_inputs = vec![THETA_COM];
-    cl_inputs.extend(extra.inputs.iter().copied());
-    let closed_loop = connect(&[&open_loop], &wires, &cl_inputs, &outputs)
-        .map_err(ill_posed(format!("{what} position loop")))?;
+    let closed_loop = position_loop(&open_loop, topology, extra.inputs, &outputs)?;
     Ok(ActuatorLoop {
         topology,
         closed_loop,
         forward_path,
     })
+}
+
+/// The closed-loop poles of `topology` [1/s] (those of [`build_topology`]'s closed loop, sorted
+/// as [`asefin_statespace::poles`]), without the forward path and with the fed-back angle as
+/// the only output: the stability of a flight point in a sweep, at a fraction of the cost of
+/// building the whole loop.
+///
+/// # Errors
+/// As [`build_topology`]; an eigenvalue iteration that does not converge.
+pub fn closed_loop_poles(
+    params: &ActuatorParameters,
+    topology: Topology,
+    fin: FinModel<'_>,
+) -> Result<Vec<c64>> {
+    let (fin_ss, inertia) = fin_and_inertia(params, topology, fin)?;
+    let drive = params.drive_state_space(inertia)?;
+    let fed_back = [topology.fed_back_signal()];
+    let open_loop = hinge_moment_loop(
+        &drive,
+        &fin_ss,
+        POSITION_ERROR,
+        &ExtraInputs::default(),
+        &fed_back,
+        &topology_what(topology),
+    )?;
+    let closed = position_loop(&open_loop, topology, &[], &fed_back)?;
+    Ok(asefin_statespace::poles(&closed)?)
+}
+
+fn topology_what(topology: Topology) -> String {
+    format!("{topology:?} topology")
+}
+
+/// Stage 2 (the paper's Figures 4, 5): the position loop e = θ_com − θ_fb closed around
+/// `open_loop`; inputs `theta_com` then `extra_inputs`, outputs `outputs`.
+fn position_loop(
+    open_loop: &StateSpace,
+    topology: Topology,
+    extra_inputs: &[&str],
+    outputs: &[&str],
+) -> Result<StateSpace> {
+    let wires = [
+        Connection::new(THETA_COM, POSITION_ERROR),
+        Connection::with_gain(topology.fed_back_signal(), POSITION_ERROR, -1.0),
+    ];
+    let mut cl_inputs = vec![THETA_COM];
+    cl_inputs.extend(extra_inputs.iter().copied());
+    connect(&[open_loop], &wires, &cl_inputs, outputs).map_err(ill_posed(format!(
+        "{} position loop",
+        topology_what(topology)
+    )))
 }
 
 /// Name of the command-rate input θ̇_com \[rad/s\] of [`power_limited_plant`] (ideal PD only).

@@ -22,14 +22,14 @@
 use crate::damping::DampingConvention;
 use crate::error::{AnalysisError, Result, check_increasing, check_positive};
 use crate::flight::FlightSchedule;
-use crate::roots::{bisect_switch, brent};
+use crate::roots::{bisect_switch, brent, brent_from};
 use crate::tracking::{
     BranchState, Candidate, ModeLabels, assign, candidates, cost, damping_g, initial_assignment,
     modal_assurance, onset_brackets, reference_scale,
 };
 use asefin_core::flight::FlightCondition;
 use asefin_core::linalg;
-use asefin_core::{Mat, MatRef, c64};
+use asefin_core::{Mat, c64};
 use serde::{Deserialize, Serialize};
 use std::fmt::Display;
 use std::ops::Range;
@@ -535,8 +535,9 @@ struct Spectrum {
     least_stable: Option<c64>,
 }
 
-fn oscillatory_spectrum(a: MatRef<'_, f64>, osc_tol: f64, what: &str) -> Result<Spectrum> {
-    let eigenvalues = linalg::eigenvalues(a, what)?;
+/// The oscillatory roots (Im λ > `osc_tol`) of `eigenvalues`: their largest damping and least
+/// stable root.
+fn classify_spectrum(eigenvalues: &[c64], osc_tol: f64) -> Spectrum {
     let mut max_damping: Option<f64> = None;
     let mut least_stable: Option<c64> = None;
     for &l in eigenvalues.iter().filter(|l| l.im > osc_tol) {
@@ -546,10 +547,10 @@ fn oscillatory_spectrum(a: MatRef<'_, f64>, osc_tol: f64, what: &str) -> Result<
             least_stable = Some(l);
         }
     }
-    Ok(Spectrum {
+    Spectrum {
         max_damping,
         least_stable,
-    })
+    }
 }
 
 /// The lowest flutter speed of ż = A(U) z on `velocities` \[m/s\] (strictly increasing) by
@@ -641,22 +642,36 @@ where
     check_positive(options.velocity_tolerance, "velocity tolerance [m/s]")?;
     schedule.validate()?;
     let what = "aeroelastic system matrix";
-    let spectrum_at = |u: f64, osc_tol: f64| -> Result<Spectrum> {
+    let eigenvalues_at = |u: f64| -> Result<Vec<c64>> {
         let (_, a) = system_at(&system, schedule, u, 1)?;
-        oscillatory_spectrum(a.as_ref(), osc_tol, what)
+        Ok(linalg::eigenvalues(a.as_ref(), what)?)
     };
-    let (_, a0) = system_at(&system, schedule, velocities[0], 1)?;
-    let scale = linalg::eigenvalues(a0.as_ref(), what)?
-        .iter()
-        .map(|l| l.norm())
-        .fold(0.0, f64::max);
+    // The first point's eigenvalues set the oscillation threshold and are its spectrum.
+    let first = eigenvalues_at(velocities[0])?;
+    let scale = first.iter().map(|l| l.norm()).fold(0.0, f64::max);
     let osc_tol = 1e-9 * if scale > 0.0 { scale } else { 1.0 };
+    let mut first = Some(first);
+    let spectrum_at =
+        |u: f64| -> Result<Spectrum> { Ok(classify_spectrum(&eigenvalues_at(u)?, osc_tol)) };
+    let least_stable_re = |s: &Spectrum, u: f64| -> Result<f64> {
+        s.least_stable
+            .map(|l| l.re)
+            .ok_or_else(|| AnalysisError::Empty {
+                what: format!("oscillatory eigenvalues at U = {u} m/s"),
+                minimum: 1,
+            })
+    };
     let tol = options.damping_tolerance;
-    let mut last_stable: Option<f64> = None;
+    // The last stable grid point and its spectrum (the bracket's lower end).
+    let mut last_stable: Option<(f64, Spectrum)> = None;
     let mut least_damping: Option<f64> = None;
     let mut unstable_from_start = false;
     for (k, &u) in velocities.iter().enumerate() {
-        let g = spectrum_at(u, osc_tol)?.max_damping;
+        let spectrum = match first.take() {
+            Some(l) if k == 0 => classify_spectrum(&l, osc_tol),
+            _ => spectrum_at(u)?,
+        };
+        let g = spectrum.max_damping;
         if k == 0 {
             unstable_from_start = g.is_some_and(|g| g > tol);
         }
@@ -667,22 +682,31 @@ where
         }
         match g {
             None => last_stable = None,
-            Some(g) if g < -tol => last_stable = Some(u),
+            Some(g) if g < -tol => last_stable = Some((u, spectrum)),
             Some(g) if g > tol => {
-                if let Some(ua) = last_stable {
+                if let Some((ua, stable)) = last_stable.take() {
+                    // Brent from the grid's own end values; its last iterate is kept, since
+                    // the crossing it returns is usually the point it evaluated last.
+                    let mut last: Option<(f64, Spectrum)> = None;
                     let re = |v: f64| -> Result<f64> {
-                        spectrum_at(v, osc_tol)?
-                            .least_stable
-                            .map(|l| l.re)
-                            .ok_or_else(|| AnalysisError::Empty {
-                                what: format!("oscillatory eigenvalues at U = {v} m/s"),
-                                minimum: 1,
-                            })
+                        let s = spectrum_at(v)?;
+                        let r = least_stable_re(&s, v)?;
+                        last = Some((v, s));
+                        Ok(r)
                     };
-                    let crossing = brent(re, ua, u, options.velocity_tolerance)?;
-                    let lambda = spectrum_at(crossing, osc_tol)?
-                        .least_stable
-                        .unwrap_or_default();
+                    let crossing = brent_from(
+                        re,
+                        (ua, least_stable_re(&stable, ua)?),
+                        (u, least_stable_re(&spectrum, u)?),
+                        options.velocity_tolerance,
+                    )?;
+                    let at_crossing = match last {
+                        Some((v, s)) if v == crossing => s,
+                        _ if crossing == ua => stable,
+                        _ if crossing == u => spectrum,
+                        _ => spectrum_at(crossing)?,
+                    };
+                    let lambda = at_crossing.least_stable.unwrap_or_default();
                     let point = schedule.at_velocity(crossing)?;
                     return Ok(FirstCrossingScan {
                         crossing: Some(FlutterCrossing::at(
@@ -694,7 +718,6 @@ where
                         unstable_from_start,
                     });
                 }
-                last_stable = None;
             }
             Some(_) => {}
         }

@@ -18,9 +18,26 @@ pub fn brent<F>(mut f: F, a: f64, b: f64, x_tolerance: f64) -> Result<f64>
 where
     F: FnMut(f64) -> Result<f64>,
 {
-    let (mut a, mut b) = (a, b);
-    let mut fa = f(a)?;
-    let mut fb = f(b)?;
+    let fa = f(a)?;
+    let fb = f(b)?;
+    brent_from(f, (a, fa), (b, fb), x_tolerance)
+}
+
+/// [`brent`] from a bracket whose end values are known already, f(a) = `fa`, f(b) = `fb` (a
+/// scan that found the sign change): the same iterates, without evaluating the ends again.
+///
+/// # Errors
+/// As [`brent`].
+pub fn brent_from<F>(
+    mut f: F,
+    (a, fa): (f64, f64),
+    (b, fb): (f64, f64),
+    x_tolerance: f64,
+) -> Result<f64>
+where
+    F: FnMut(f64) -> Result<f64>,
+{
+    let (mut a, mut b, mut fa, mut fb) = (a, b, fa, fb);
     if fa == 0.0 {
         return Ok(a);
     }

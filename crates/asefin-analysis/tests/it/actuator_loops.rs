@@ -5,7 +5,7 @@
 #![allow(clippy::unwrap_used)]
 
 use asefin_actuator::ActuatorParameters;
-use asefin_actuator::topology::{RigidFin, aem1, aem2, rigid};
+use asefin_actuator::topology::{FinModel, RigidFin, aem1, aem2, closed_loop_poles, rigid};
 use asefin_analysis::{MarginOptions, loop_stability};
 use asefin_core::{Mat, c64};
 use asefin_rfa::RfaModel;
@@ -30,6 +30,13 @@ fn rigid_fin_fwtf1_matches_actuator_closed_loop() {
     same_spectrum(&s.closed_loop_poles, &lp.closed_loop_poles().unwrap());
     assert!(s.consistent, "{:?}", s.notes);
     assert_eq!(s.stable, lp.max_pole_real_part().unwrap() < 0.0);
+    // The sweeps' poles-only loop (no forward path, one output) has the same poles.
+    let fast = closed_loop_poles(
+        &params,
+        lp.topology,
+        FinModel::Rigid(RigidFin::in_vacuum(2.0e-4)),
+    );
+    same_spectrum(&fast.unwrap(), &s.closed_loop_poles);
     eprintln!("FWTF1: {:?}", s.margins);
 }
 
@@ -74,6 +81,9 @@ fn aeroelastic_fwtf2_fwtf3_match_actuator_closed_loops() {
         let s = loop_stability(&lp.forward_path, &MarginOptions::default()).unwrap();
         same_spectrum(&s.closed_loop_poles, &lp.closed_loop_poles().unwrap());
         assert!(s.consistent, "{:?}: {:?}", lp.topology, s.notes);
+        // The sweeps' poles-only loop (no forward path, one output) has the same poles.
+        let fast = closed_loop_poles(&params, lp.topology, FinModel::Aeroelastic(&fin)).unwrap();
+        same_spectrum(&fast, &s.closed_loop_poles);
         eprintln!("{:?}: {:?}", lp.topology, s.margins);
     }
 }

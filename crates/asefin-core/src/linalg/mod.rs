@@ -13,6 +13,7 @@
 //! | LU solve A x = b | [`Lu`], [`ComplexLu`], [`solve`], [`solve_complex`] | `lu` |
 //! | Cholesky A = L Lᵀ | [`Cholesky`] | `cholesky` |
 //! | K φ = ω² M φ (symmetric, M > 0) | [`symmetric_generalized_eigen`] | [`eigen`](mod@eigen) |
+//! | largest q pairs of A φ = μ B φ (Lanczos, inertia-checked) | [`symmetric_generalized_largest`] | [`eigen`](mod@eigen) |
 //! | lowest modes of K φ = ω² M φ (subspace iteration) | [`subspace_iteration`] | [`eigen`](mod@eigen) |
 //! | symmetric A = V Λ Vᵀ | [`symmetric_eigen`] | [`eigen`](mod@eigen) |
 //! | general real A v = λ v | [`eigen()`], [`eigenvalues`] (own QR up to [`SMALL_EIGENVALUE_LIMIT`]) | [`eigen`](mod@eigen) |
@@ -42,7 +43,7 @@ pub use cholesky::Cholesky;
 pub use eigen::{
     Eigen, SMALL_EIGENVALUE_LIMIT, SquareEntries, SubspaceOptions, SymmetricEigen, balance,
     balance_in_place, eigen, eigenvalues, subspace_iteration, symmetric_eigen,
-    symmetric_generalized_eigen,
+    symmetric_generalized_eigen, symmetric_generalized_largest,
 };
 pub use expm::{expm, hold_exponential};
 pub use hessenberg::Hessenberg;

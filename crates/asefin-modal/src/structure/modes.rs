@@ -14,10 +14,12 @@ use asefin_core::{CoreError, Mat, MatRef};
 /// Eigen-solver for the elastic modes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum EigenSolver {
-    /// Dense for small problems, subspace iteration above ~1000 DOFs.
+    /// The full dense decomposition below 60 DOFs, Lanczos with an inertia check (falling
+    /// back to the full decomposition when it cannot certify the modes) up to ~1000, subspace
+    /// iteration above.
     #[default]
     Auto,
-    /// Full dense generalized eigen-decomposition (all modes).
+    /// Full dense generalized eigen-decomposition (all modes), whatever the size.
     Dense,
     /// Subspace iteration with Rayleigh–Ritz (Bathe): only the lowest modes. A plate so stiff
     /// that it is solved in the rigid-body coordinates (`structure` module docs) is solved
@@ -44,22 +46,29 @@ fn mechanism_or_core(e: CoreError) -> ModalError {
     }
 }
 
-/// Lowest `count` eigenpairs of K φ = λ M φ by the full dense decomposition of the inverse
-/// form M φ = μ K φ, μ = 1/λ: the wanted lowest λ are the largest μ, computed to full
-/// relative accuracy even though the rotary inertia ρt³/12 makes M (and the spectrum of
-/// M⁻¹K) very ill-conditioned for thin plates. Vectors mass-normalized.
+/// Lowest `count` eigenpairs of K φ = λ M φ from the inverse form M φ = μ K φ, μ = 1/λ: the
+/// wanted lowest λ are the largest μ, computed to full relative accuracy even though the
+/// rotary inertia ρt³/12 makes M (and the spectrum of M⁻¹K) very ill-conditioned for thin
+/// plates. By Lanczos where [`inverse_form_largest`] takes it (`full = false`), else by the
+/// full dense decomposition. Vectors mass-normalized.
 fn lowest_modes_dense(
     k: MatRef<'_, f64>,
     m: MatRef<'_, f64>,
     count: usize,
+    full: bool,
 ) -> Result<(Vec<f64>, Mat<f64>)> {
     let n = k.nrows();
-    let eig = linalg::symmetric_generalized_eigen(m, k).map_err(mechanism_or_core)?;
+    let eig = if full {
+        linalg::symmetric_generalized_eigen(m, k).map_err(mechanism_or_core)?
+    } else {
+        inverse_form_largest(k, m, count)?
+    };
+    let found = eig.eigenvalues.len();
     let mu_max = eig.eigenvalues.last().copied().unwrap_or(0.0);
     let mut vectors = Mat::<f64>::zeros(n, count);
     let mut lambdas = Vec::with_capacity(count);
     for c in 0..count {
-        let col = n - 1 - c;
+        let col = found - 1 - c;
         let mu = eig.eigenvalues[col];
         if mu_max > 0.0 && (mu.is_nan() || mu <= CONDITION_LIMIT.recip() * mu_max) {
             // K is positive definite (its Cholesky factor exists), so this is a stiff
@@ -84,6 +93,29 @@ fn lowest_modes_dense(
         lambdas.push(1.0 / mu);
     }
     Ok((lambdas, vectors))
+}
+
+/// Below this order the inverse form is always decomposed in full.
+const LANCZOS_MIN_ORDER: usize = 60;
+
+/// The largest `count` (or more) eigenpairs μ of the inverse form M φ = μ K φ, ascending, with
+/// φᵀKφ = 1: by core's inertia-checked Lanczos ([`linalg::symmetric_generalized_largest`],
+/// 4 n² flop per step instead of the ≈ 9 n³ of the full decomposition) when the problem is
+/// large against `count`, else (or when Lanczos cannot certify them) the full decomposition.
+fn inverse_form_largest(
+    k: MatRef<'_, f64>,
+    m: MatRef<'_, f64>,
+    count: usize,
+) -> Result<linalg::SymmetricEigen> {
+    let n = k.nrows();
+    if n >= LANCZOS_MIN_ORDER
+        && 4 * (count + 1) <= n
+        && let Some(e) =
+            linalg::symmetric_generalized_largest(m, k, count).map_err(mechanism_or_core)?
+    {
+        return Ok(e);
+    }
+    linalg::symmetric_generalized_eigen(m, k).map_err(mechanism_or_core)
 }
 
 /// Lowest `count` eigenpairs of K φ = λ M φ for a spectrum in two widely separated groups
@@ -191,7 +223,7 @@ pub(crate) fn lowest_modes(
     if use_subspace {
         lowest_modes_subspace(k, m, &options)
     } else {
-        lowest_modes_dense(k, m, count)
+        lowest_modes_dense(k, m, count, solver == EigenSolver::Dense)
     }
 }
 
@@ -312,11 +344,15 @@ impl FinStructure {
             // The plate block alone (shaft top held): its lowest eigenvalue is the scale of
             // the plate-dominated modes (interlacing: between ω_1² and ω_{1+ns}² of the whole).
             let nf = self.free_dof_count();
-            let (plate, _) =
-                lowest_modes_dense(k.submatrix(0, 0, nf, nf), m.submatrix(0, 0, nf, nf), 1)?;
+            let (plate, _) = lowest_modes_dense(
+                k.submatrix(0, 0, nf, nf),
+                m.submatrix(0, 0, nf, nf),
+                1,
+                false,
+            )?;
             lowest_modes_shifted(k, m, count, plate.first().copied().unwrap_or(0.0))?
         } else {
-            lowest_modes_dense(k, m, count)?
+            lowest_modes_dense(k, m, count, solver == EigenSolver::Dense)?
         };
         let mut phi = Mat::<f64>::zeros(ne + 1, count);
         let mut q = vec![0.0; ne + 1];
@@ -468,5 +504,44 @@ impl FinStructure {
             total_mass: self.total_mass,
         };
         ModalModel::try_from(file)
+    }
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+    use crate::structure::rigid::tests::reference_fin;
+
+    /// The reference fin's elastic pencil (6 × 7 plate, 5 modes) is large enough for Lanczos,
+    /// and Lanczos certifies its modes (it returns the asked count, the full decomposition all
+    /// of them); its frequencies equal the full decomposition's to 1e-12, its mass-normalized
+    /// shapes to 1e-9 of their peak (up to sign).
+    #[test]
+    fn lanczos_certifies_the_reference_fin_modes_and_matches_the_full_decomposition() {
+        let fin = reference_fin(55.0e9, false);
+        let pencil = fin.pencil();
+        assert!(matches!(pencil, Pencil::Nodal));
+        let (k_full, m_full) = fin.pencil_matrices(&pencil);
+        let ne = k_full.nrows() - 1;
+        let (k, m) = (
+            k_full.submatrix(0, 0, ne, ne),
+            m_full.submatrix(0, 0, ne, ne),
+        );
+        assert!(ne >= LANCZOS_MIN_ORDER);
+        assert_eq!(inverse_form_largest(k, m, 5).unwrap().eigenvalues.len(), 5);
+        let (l_lanczos, phi_lanczos) = lowest_modes_dense(k, m, 5, false).unwrap();
+        let (l_full, phi_full) = lowest_modes_dense(k, m, 5, true).unwrap();
+        for c in 0..5 {
+            assert!((l_lanczos[c] / l_full[c] - 1.0).abs() < 1e-12, "mode {c}");
+            let peak = (0..ne).map(|i| phi_full[(i, c)].abs()).fold(0.0, f64::max);
+            let sign = (0..ne)
+                .map(|i| phi_full[(i, c)] * phi_lanczos[(i, c)])
+                .sum::<f64>()
+                .signum();
+            for i in 0..ne {
+                assert!((sign * phi_lanczos[(i, c)] - phi_full[(i, c)]).abs() < 1e-9 * peak);
+            }
+        }
     }
 }

@@ -250,12 +250,12 @@ impl FinStructure {
 }
 
 #[cfg(test)]
-mod tests {
+pub(super) mod tests {
     use super::*;
     use crate::{Material, MeshSpec, Planform, RootAttachment, Shaft, Thickness};
 
     /// The reference fin of fixtures/reference-fin.toml with Young's modulus `e` [Pa].
-    fn reference_fin(e: f64, rigid: bool) -> FinStructure {
+    pub(in crate::structure) fn reference_fin(e: f64, rigid: bool) -> FinStructure {
         let planform = Planform {
             root_chord: 0.20,
             tip_chord: 0.10,

@@ -197,5 +197,10 @@ fn threads() -> usize {
         .ok()
         .and_then(|v| v.parse().ok())
         .filter(|n: &usize| *n > 0)
-        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, usize::from))
+        .unwrap_or_else(|| {
+            // The machine's parallelism is read from the cgroup files: once per process, not
+            // once per Monte Carlo sample.
+            static AVAILABLE: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
+            *AVAILABLE.get_or_init(|| std::thread::available_parallelism().map_or(1, usize::from))
+        })
 }

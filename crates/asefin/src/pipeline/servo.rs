@@ -7,7 +7,7 @@
 use super::{Pipeline, Result};
 use asefin_actuator::{
     ActuatorParameters,
-    topology::{ActuatorLoop, FinModel, RigidFin, Topology, build_topology},
+    topology::{ActuatorLoop, FinModel, RigidFin, Topology, build_topology, closed_loop_poles},
 };
 use asefin_core::StateSpace;
 use asefin_statespace::FlightCondition;
@@ -158,20 +158,42 @@ impl Pipeline {
         flight: &FlightCondition,
         aero: Option<&StateSpace>,
     ) -> Result<ActuatorLoop> {
-        let params = *params;
-        Ok(match (topology, aero) {
-            (Topology::Rigid, _) => build_topology(
-                &params,
-                topology,
-                FinModel::Rigid(self.rigid_fin_at(flight)?),
-            )?,
-            (Topology::Aem1 | Topology::Aem2, Some(aero)) => {
-                build_topology(&params, topology, FinModel::Aeroelastic(aero))?
-            }
+        self.with_fin_model(topology, flight, aero, |fin| {
+            Ok(build_topology(params, topology, fin)?)
+        })
+    }
+
+    /// The closed-loop poles of `topology` at `flight` \[1/s\] (`aero` as for
+    /// [`Pipeline::topology_with`]), by asefin-actuator's `closed_loop_poles`: the loop without
+    /// its forward path and extra outputs, what a stability point of a sweep needs.
+    pub fn closed_loop_poles_with(
+        &self,
+        topology: Topology,
+        flight: &FlightCondition,
+        aero: Option<&StateSpace>,
+    ) -> Result<Vec<asefin_core::c64>> {
+        let params = self.actuator_parameters()?;
+        self.with_fin_model(topology, flight, aero, |fin| {
+            Ok(closed_loop_poles(&params, topology, fin)?)
+        })
+    }
+
+    /// Calls `f` with the fin model `topology` closes around at `flight`: the rigid fin with
+    /// its steady aerodynamics, or the aeroelastic state space (`aero`, assembled when `None`).
+    fn with_fin_model<R>(
+        &self,
+        topology: Topology,
+        flight: &FlightCondition,
+        aero: Option<&StateSpace>,
+        f: impl FnOnce(FinModel<'_>) -> Result<R>,
+    ) -> Result<R> {
+        match (topology, aero) {
+            (Topology::Rigid, _) => f(FinModel::Rigid(self.rigid_fin_at(flight)?)),
+            (Topology::Aem1 | Topology::Aem2, Some(aero)) => f(FinModel::Aeroelastic(aero)),
             (Topology::Aem1 | Topology::Aem2, None) => {
                 let aero = self.aeroelastic_at(flight)?;
-                build_topology(&params, topology, FinModel::Aeroelastic(&aero))?
+                f(FinModel::Aeroelastic(&aero))
             }
-        })
+        }
     }
 }

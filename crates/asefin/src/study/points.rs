@@ -194,16 +194,16 @@ impl Study {
         if let (true, Some(aero)) = (self.wants("stability"), &aero) {
             p.aeroelastic_max_real = Some(max_real(&asefin_statespace::poles(aero)?));
             if pipeline.model().actuator.is_some() {
-                p.aem1_max_real = Some(
-                    pipeline
-                        .topology_with(Topology::Aem1, flight, Some(aero))?
-                        .max_pole_real_part()?,
-                );
-                p.aem2_max_real = Some(
-                    pipeline
-                        .topology_with(Topology::Aem2, flight, Some(aero))?
-                        .max_pole_real_part()?,
-                );
+                p.aem1_max_real = Some(max_real(&pipeline.closed_loop_poles_with(
+                    Topology::Aem1,
+                    flight,
+                    Some(aero),
+                )?));
+                p.aem2_max_real = Some(max_real(&pipeline.closed_loop_poles_with(
+                    Topology::Aem2,
+                    flight,
+                    Some(aero),
+                )?));
             }
         }
         if self.wants("margins") {

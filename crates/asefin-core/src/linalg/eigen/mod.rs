@@ -5,6 +5,9 @@
 //!   (F = 0), all of them ([`symmetric_generalized_eigen`]);
 //! - `subspace`: the lowest q of them by subspace iteration with Rayleigh–Ritz (Bathe)
 //!   ([`subspace_iteration`]), for structural models too large for the dense decomposition;
+//! - `lanczos`: the largest q pairs of A φ = μ B φ by Lanczos with an inertia check
+//!   ([`symmetric_generalized_largest`]): the lowest modes in the inverse form, for meshes of a
+//!   few hundred degrees of freedom solved once per Monte Carlo sample;
 //! - `general`: eigenvalues of general real matrices ([`eigenvalues`], [`eigen()`]) — the
 //!   stability roots of the aeroservoelastic state matrix (eq 24) at every flight point;
 //! - `small`: asefin's own balanced Hessenberg–Francis QR for matrices up to
@@ -13,12 +16,14 @@
 
 mod balance;
 mod general;
+mod lanczos;
 mod small;
 mod subspace;
 mod symmetric;
 
 pub use balance::{SquareEntries, balance, balance_in_place};
 pub use general::{Eigen, eigen, eigenvalues};
+pub use lanczos::symmetric_generalized_largest;
 pub use small::SMALL_EIGENVALUE_LIMIT;
 pub use subspace::{SubspaceOptions, subspace_iteration};
 pub use symmetric::{SymmetricEigen, symmetric_eigen, symmetric_generalized_eigen};

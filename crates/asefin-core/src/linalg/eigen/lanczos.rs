@@ -1,0 +1,340 @@
+//! The largest eigenpairs of the symmetric-definite generalized problem A φ = μ B φ (B positive
+//! definite, A positive semi-definite) by the Lanczos method, checked by an inertia count: the
+//! lowest elastic modes of paper eq 2 in the inverse form M φ = μ K φ, μ = 1/ω² (A = M, B = K),
+//! at a fraction of the cost of the full decomposition of [`super::symmetric_generalized_eigen`].
+//!
+//! Algorithm (Golub & Van Loan, *Matrix Computations*, 4th ed., §10.1–10.3; Parlett, *The
+//! Symmetric Eigenvalue Problem*, 1998, ch. 13):
+//! 1. B = L Lᵀ (Cholesky); the operator C = L⁻¹ A L⁻ᵀ is symmetric with the eigenvalues μ, and
+//!    C y = μ y gives φ = L⁻ᵀ y with φᵀ B φ = yᵀ y = 1. C is applied, never formed (two
+//!    triangular solves and one product with A per step, 4 n² flop).
+//! 2. Lanczos with full reorthogonalization (classical Gram–Schmidt, twice): C Q_j = Q_j T_j +
+//!    β_j q_{j+1} e_jᵀ, T_j tridiagonal; a breakdown β_j ≈ 0 (an invariant subspace) continues
+//!    with a fresh vector orthogonal to Q_j. The start vector is a deterministic pseudo-random
+//!    one (xorshift), so results are reproducible bit for bit.
+//! 3. Every few steps the eigenpairs (θ_i, s_i) of T_j give Ritz pairs; pair i has the
+//!    residual ‖C Q_j s_i − θ_i Q_j s_i‖ = β_j |s_{j,i}|. The iteration stops when the q + 1
+//!    largest Ritz values have residuals at most `RESIDUAL_TOLERANCE · θ_1`.
+//! 4. Lanczos finds one vector per eigenspace, so an eigenvalue of multiplicity two, or one
+//!    missed by rounding, would go unnoticed: Sylvester's law of inertia checks the count.
+//!    With σ midway between θ_q and θ_{q+1}, A − σ B = L (C − σ I) Lᵀ has exactly as many
+//!    positive eigenvalues as there are μ > σ; faer's pivoted LBLᵀ gives them (each 1 × 1 block
+//!    of B by its sign, each 2 × 2 block by its determinant). A count other than q returns
+//!    `None`, and the caller takes the full decomposition.
+
+use super::symmetric::{SymmetricEigen, check_pencil, symmetric_eigen};
+use crate::Result;
+use crate::linalg::Cholesky;
+use faer::{Mat, MatRef, Side};
+
+/// Residual of a converged Ritz pair relative to the largest Ritz value \[-\] (the eigenvalues
+/// then carry about its square, the vectors about it divided by the relative gap).
+const RESIDUAL_TOLERANCE: f64 = 1e-13;
+
+/// Steps between two eigen-decompositions of T_j.
+const CHECK_EVERY: usize = 4;
+
+/// The `count` largest eigenpairs of A φ = μ B φ (B positive definite, A symmetric positive
+/// semi-definite), by the Lanczos method of the module docs: eigenvalues ascending (the largest
+/// last, as [`super::symmetric_generalized_eigen`] orders them), vectors B-orthonormal. `None`
+/// when the Lanczos iteration cannot certify them (the inertia count disagrees, or the iteration
+/// reaches the order of the problem without converging): the caller then takes the full
+/// decomposition.
+///
+/// # Errors
+/// [`crate::CoreError::NotPositiveDefinite`] when B is not positive definite; dimension and
+/// finiteness errors of the pencil.
+///
+/// # Example
+/// ```
+/// use asefin_core::{Mat, linalg};
+/// // A = diag(1..=60), B = I: the three largest eigenvalues are 58, 59, 60.
+/// let n = 60;
+/// let a = Mat::from_fn(n, n, |i, j| if i == j { (i + 1) as f64 } else { 0.0 });
+/// let b = Mat::from_fn(n, n, |i, j| if i == j { 1.0 } else { 0.0 });
+/// let e = linalg::symmetric_generalized_largest(a.as_ref(), b.as_ref(), 3).unwrap().unwrap();
+/// for (mu, want) in e.eigenvalues.iter().zip([58.0, 59.0, 60.0]) {
+///     assert!((mu - want).abs() < 1e-10 * want);
+/// }
+/// ```
+pub fn symmetric_generalized_largest(
+    a: MatRef<'_, f64>,
+    b: MatRef<'_, f64>,
+    count: usize,
+) -> Result<Option<SymmetricEigen>> {
+    check_pencil(a, b)?;
+    let n = a.nrows();
+    // q + 1 Ritz pairs are converged (the inertia check needs a gap below the q-th).
+    if count == 0 || count + 1 > n {
+        return Ok(None);
+    }
+    let chol = Cholesky::factor(b, "stiffness matrix")?;
+    let Some((theta, y)) = lanczos(&chol, a, count + 1) else {
+        return Ok(None);
+    };
+    // Ritz values descending: θ_1 ≥ … ≥ θ_{q+1}; the inertia count below the q-th.
+    let sigma = 0.5 * (theta[count - 1] + theta[count]);
+    // No gap (or a NaN) between the q-th and the (q + 1)-th: nothing to certify.
+    let gap = theta[count - 1].partial_cmp(&theta[count]) == Some(std::cmp::Ordering::Greater);
+    if !gap || positive_count(a, b, sigma) != count {
+        return Ok(None);
+    }
+    let mut vectors = Mat::<f64>::zeros(n, count);
+    let mut eigenvalues = Vec::with_capacity(count);
+    for c in 0..count {
+        // Ascending: column c holds the (count − c)-th largest.
+        let src = count - 1 - c;
+        eigenvalues.push(theta[src]);
+        for i in 0..n {
+            vectors[(i, c)] = y[(i, src)];
+        }
+    }
+    chol.solve_lt_in_place(vectors.as_mut());
+    Ok(Some(SymmetricEigen {
+        eigenvalues,
+        eigenvectors: vectors,
+    }))
+}
+
+/// The `wanted` largest Ritz pairs of C = L⁻¹ A L⁻ᵀ (values descending, unit vectors as the
+/// columns of the returned matrix), converged to [`RESIDUAL_TOLERANCE`]; `None` if the
+/// iteration reaches the order of C first.
+fn lanczos(chol: &Cholesky, a: MatRef<'_, f64>, wanted: usize) -> Option<(Vec<f64>, Mat<f64>)> {
+    let n = a.nrows();
+    let mut q = Mat::<f64>::zeros(n, n);
+    let mut alpha: Vec<f64> = Vec::with_capacity(n);
+    let mut beta: Vec<f64> = Vec::with_capacity(n);
+    let mut rng = Xorshift(0x9E37_79B9_7F4A_7C15);
+    let mut w = Mat::<f64>::zeros(n, 1);
+    let mut x = Mat::<f64>::zeros(n, 1);
+    start_vector(&mut q, 0, &mut rng)?;
+    for j in 0..n {
+        // w = C q_j = L⁻¹ A L⁻ᵀ q_j.
+        for i in 0..n {
+            x[(i, 0)] = q[(i, j)];
+        }
+        chol.solve_lt_in_place(x.as_mut());
+        faer::linalg::matmul::matmul(
+            w.as_mut(),
+            faer::Accum::Replace,
+            a,
+            x.as_ref(),
+            1.0,
+            faer::Par::Seq,
+        );
+        chol.solve_l_in_place(w.as_mut());
+        let aj: f64 = (0..n).map(|i| q[(i, j)] * w[(i, 0)]).sum();
+        alpha.push(aj);
+        // Full reorthogonalization against q_0 … q_j, twice (it also removes α_j q_j and
+        // β_{j−1} q_{j−1}, the three-term recurrence's own terms).
+        for _ in 0..2 {
+            for k in 0..=j {
+                let h: f64 = (0..n).map(|i| q[(i, k)] * w[(i, 0)]).sum();
+                for i in 0..n {
+                    w[(i, 0)] -= h * q[(i, k)];
+                }
+            }
+        }
+        let bj = (0..n).map(|i| w[(i, 0)] * w[(i, 0)]).sum::<f64>().sqrt();
+        let steps = j + 1;
+        let scale = alpha
+            .iter()
+            .chain(&beta)
+            .fold(0.0f64, |m, v| m.max(v.abs()));
+        let breakdown = bj <= f64::EPSILON * scale;
+        let check = steps >= wanted && (steps % CHECK_EVERY == 0 || breakdown || steps == n);
+        if check && let Some(found) = converged(&alpha, &beta, bj, &q, wanted) {
+            return Some(found);
+        }
+        if steps == n {
+            return None;
+        }
+        if breakdown {
+            // An invariant subspace: go on from a fresh direction (β_j = 0 splits T).
+            beta.push(0.0);
+            start_vector(&mut q, j + 1, &mut rng)?;
+        } else {
+            beta.push(bj);
+            for i in 0..n {
+                q[(i, j + 1)] = w[(i, 0)] / bj;
+            }
+        }
+    }
+    None
+}
+
+/// The `wanted` largest Ritz pairs of the tridiagonal T (diagonal `alpha`, subdiagonal `beta`)
+/// and the Lanczos vectors `q`, if each has a residual β_j |s_{j,i}| ≤ [`RESIDUAL_TOLERANCE`]
+/// · θ_1.
+fn converged(
+    alpha: &[f64],
+    beta: &[f64],
+    residual_beta: f64,
+    q: &Mat<f64>,
+    wanted: usize,
+) -> Option<(Vec<f64>, Mat<f64>)> {
+    let m = alpha.len();
+    let t = Mat::from_fn(m, m, |i, j| match i.abs_diff(j) {
+        0 => alpha[i],
+        1 => beta[i.min(j)],
+        _ => 0.0,
+    });
+    let e = symmetric_eigen(t.as_ref(), "Lanczos tridiagonal T").ok()?;
+    let largest = e.eigenvalues.last().copied()?.abs();
+    let mut values = Vec::with_capacity(wanted);
+    for r in 0..wanted {
+        let col = m - 1 - r;
+        if residual_beta * e.eigenvectors[(m - 1, col)].abs() > RESIDUAL_TOLERANCE * largest {
+            return None;
+        }
+        values.push(e.eigenvalues[col]);
+    }
+    let n = q.nrows();
+    let vectors = Mat::from_fn(n, wanted, |i, r| {
+        let col = m - 1 - r;
+        (0..m).map(|k| q[(i, k)] * e.eigenvectors[(k, col)]).sum()
+    });
+    Some((values, vectors))
+}
+
+/// Writes into column `j` of `q` a unit pseudo-random vector orthogonal to its columns
+/// 0 … j − 1; `None` if none is found (the columns already span the space).
+fn start_vector(q: &mut Mat<f64>, j: usize, rng: &mut Xorshift) -> Option<()> {
+    let n = q.nrows();
+    for _attempt in 0..3 {
+        let mut v: Vec<f64> = (0..n).map(|_| rng.uniform() - 0.5).collect();
+        for _ in 0..2 {
+            for k in 0..j {
+                let h: f64 = (0..n).map(|i| q[(i, k)] * v[i]).sum();
+                for (i, vi) in v.iter_mut().enumerate() {
+                    *vi -= h * q[(i, k)];
+                }
+            }
+        }
+        let norm = v.iter().map(|x| x * x).sum::<f64>().sqrt();
+        if norm > 1e-8 {
+            for (i, vi) in v.iter().enumerate() {
+                q[(i, j)] = vi / norm;
+            }
+            return Some(());
+        }
+    }
+    None
+}
+
+/// Number of positive eigenvalues of A − σ B (Sylvester's inertia from faer's pivoted LBLᵀ).
+fn positive_count(a: MatRef<'_, f64>, b: MatRef<'_, f64>, sigma: f64) -> usize {
+    let n = a.nrows();
+    let shifted = Mat::from_fn(n, n, |i, j| a[(i, j)] - sigma * b[(i, j)]);
+    let f = faer::linalg::solvers::Lblt::new(shifted.as_ref(), Side::Lower);
+    let (d, s) = (f.B_diag(), f.B_subdiag());
+    let mut positive = 0;
+    let mut i = 0;
+    while i < n {
+        if i + 1 < n && s[i] != 0.0 {
+            // A 2 × 2 block [[d_i, s_i], [s_i, d_{i+1}]]: a negative determinant means one
+            // eigenvalue of each sign, a positive one two of the sign of its trace.
+            let det = d[i] * d[i + 1] - s[i] * s[i];
+            positive += if det < 0.0 {
+                1
+            } else if d[i] + d[i + 1] > 0.0 {
+                2
+            } else {
+                0
+            };
+            i += 2;
+        } else {
+            positive += usize::from(d[i] > 0.0);
+            i += 1;
+        }
+    }
+    positive
+}
+
+/// A deterministic xorshift64 generator (the start vectors).
+struct Xorshift(u64);
+
+impl Xorshift {
+    /// Uniform on [0, 1).
+    fn uniform(&mut self) -> f64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        (self.0 >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+    use crate::linalg::symmetric_generalized_eigen;
+
+    /// A dense SPD pencil with a known, well-spread spectrum against the full decomposition.
+    fn pencil(n: usize) -> (Mat<f64>, Mat<f64>) {
+        let r = Mat::from_fn(n, n, |i, j| {
+            let x = ((i * 7 + j * 13) as f64 * 0.618).sin();
+            if i == j { 2.0 + x } else { 0.1 * x }
+        });
+        let b = &r * r.transpose();
+        let a = Mat::from_fn(n, n, |i, j| {
+            let x = ((i + 3 * j) as f64 * 0.37).cos() / (1.0 + (i + j) as f64);
+            (if i == j { 1.0 + i as f64 } else { 0.0 }) + 0.05 * x
+        });
+        let a = Mat::from_fn(n, n, |i, j| 0.5 * (a[(i, j)] + a[(j, i)]));
+        (a, b)
+    }
+
+    #[test]
+    fn largest_pairs_agree_with_the_full_decomposition() {
+        let (a, b) = pencil(80);
+        let full = symmetric_generalized_eigen(a.as_ref(), b.as_ref()).unwrap();
+        let part = symmetric_generalized_largest(a.as_ref(), b.as_ref(), 6)
+            .unwrap()
+            .unwrap();
+        for c in 0..6 {
+            let want = full.eigenvalues[80 - 6 + c];
+            assert!((part.eigenvalues[c] - want).abs() <= 1e-12 * want);
+            // Same vector up to sign (B-normalized both): |φ_partᵀ B φ_full| = 1.
+            let bv = &b * full.eigenvectors.as_ref().subcols(80 - 6 + c, 1);
+            let dot: f64 = (0..80)
+                .map(|i| part.eigenvectors[(i, c)] * bv[(i, 0)])
+                .sum();
+            assert!((dot.abs() - 1.0).abs() < 1e-9, "mode {c}: {dot}");
+        }
+    }
+
+    /// A double eigenvalue among the wanted ones: the Krylov space holds one vector of its
+    /// eigenspace, so Lanczos converges to one copy; the inertia count then refuses the result
+    /// (the caller takes the full decomposition) instead of skipping the second copy.
+    #[test]
+    fn a_double_eigenvalue_is_refused_not_skipped() {
+        let n = 40;
+        let mut d: Vec<f64> = (1..=n).map(|i| i as f64).collect();
+        d[n - 2] = d[n - 1]; // the two largest equal: …, 37, 38, 40, 40
+        let a = Mat::from_fn(n, n, |i, j| if i == j { d[i] } else { 0.0 });
+        let b = Mat::from_fn(n, n, |i, j| if i == j { 1.0 } else { 0.0 });
+        match symmetric_generalized_largest(a.as_ref(), b.as_ref(), 3).unwrap() {
+            None => {}
+            Some(e) => {
+                // Only acceptable with both copies found.
+                for (mu, want) in e.eigenvalues.iter().zip([38.0, 40.0, 40.0]) {
+                    assert!((mu - want).abs() < 1e-10, "{:?}", e.eigenvalues);
+                }
+            }
+        }
+        // Without the check the Ritz values would be 36, 37, 38, 40: the certified count of
+        // eigenvalues above 36.5 is 4.
+        assert_eq!(positive_count(a.as_ref(), b.as_ref(), 36.5), 4);
+    }
+
+    #[test]
+    fn the_inertia_count_matches_the_spectrum() {
+        let (a, b) = pencil(30);
+        let full = symmetric_generalized_eigen(a.as_ref(), b.as_ref()).unwrap();
+        for k in [1, 5, 17, 29] {
+            let sigma = 0.5 * (full.eigenvalues[30 - k] + full.eigenvalues[30 - k - 1]);
+            assert_eq!(positive_count(a.as_ref(), b.as_ref(), sigma), k);
+        }
+    }
+}
