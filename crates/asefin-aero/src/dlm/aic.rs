@@ -71,8 +71,9 @@ impl Frame {
 }
 
 /// Oscillatory increments ΔD of one receiving point (`r`, normal `nr`) and one sending
-/// element at every ω/U of `omega_over_u`, added to `out[l]`. The geometry (samples, spanwise
-/// weights) is computed once for all frequencies.
+/// element at every ω/U of `omega_over_u`, added to row `receiving` of `columns[l]` (the
+/// sending box's column of frequency l). The geometry (samples, spanwise weights) is computed
+/// once for all frequencies.
 #[inline]
 fn add_oscillatory_elements(
     r: [f64; 3],
@@ -82,8 +83,8 @@ fn add_oscillatory_elements(
     beta2: f64,
     omega_over_u: &[f64],
     phase_steps: &[c64],
-    out: &mut [c64],
-    stride: usize,
+    columns: &mut [&mut [c64]],
+    receiving: usize,
 ) {
     let rel = [r[0] - f.mid[0], r[1] - f.mid[1], r[2] - f.mid[2]];
     let yb = rel[1] * f.d[0] + rel[2] * f.d[1];
@@ -131,7 +132,7 @@ fn add_oscillatory_elements(
                 acc += p2 * w2[m];
             }
         }
-        out[l * stride] += acc;
+        columns[l][receiving] += acc;
     }
 }
 
@@ -235,17 +236,29 @@ pub fn oscillatory_aic_increments(
     let nk = omega_over_u.len();
     let beta2 = 1.0 - mach * mach;
     let recv = receivers(model);
-    // Layout [j][l][i]: one contiguous chunk per sending box j (one rayon task each).
-    let mut buf = vec![c64::new(0.0, 0.0); n * n * nk];
+    // The increments are written in place: sending box j (one rayon task) owns column j of
+    // every frequency's matrix, so no n² × nk staging buffer is filled and copied out.
+    let mut out: Vec<Mat<c64>> = (0..nk).map(|_| Mat::<c64>::zeros(n, n)).collect();
     if nk > 0 && n > 0 && omega_over_u.iter().any(|&w| w != 0.0) {
-        buf.par_chunks_mut(n * nk)
+        let mut columns: Vec<Vec<&mut [c64]>> = (0..n).map(|_| Vec::with_capacity(nk)).collect();
+        for m in &mut out {
+            for (j, col) in m.as_mut().col_iter_mut().enumerate() {
+                columns[j].push(
+                    col.try_as_col_major_mut()
+                        .expect("faer stores the columns of an owned matrix contiguously")
+                        .as_slice_mut(),
+                );
+            }
+        }
+        columns
+            .into_par_iter()
             .enumerate()
-            .for_each(|(j, chunk)| {
+            .for_each(|(j, mut cols)| {
                 let (senders, count) = model.senders(j);
                 for s in &senders[..count] {
                     let frame = Frame::new(s);
-                    // e^{iω e tanΛ/(2U)}: phase step between neighbouring samples, per
-                    // frequency (allocated once per sending element, outside the kernel loop).
+                    // e^{iω e tanΛ/(2U)}: phase step between neighbouring samples, per frequency
+                    // (allocated once per sending element, outside the kernel loop).
                     let steps: Vec<c64> = omega_over_u
                         .iter()
                         .map(|&ou| {
@@ -262,20 +275,20 @@ pub fn oscillatory_aic_increments(
                             beta2,
                             &omega_over_u,
                             &steps,
-                            &mut chunk[i..],
-                            n,
+                            &mut cols,
+                            i,
                         );
                     }
                 }
             });
     }
-    let mut out = Vec::with_capacity(nk);
-    for (l, &ou) in omega_over_u.iter().enumerate() {
-        if ou == 0.0 {
-            out.push(Mat::<c64>::zeros(n, n));
+    for (l, d) in out.iter_mut().enumerate() {
+        if omega_over_u[l] == 0.0 {
+            // k = 0: the increment is zero by definition (the kernel's value there is
+            // round-off).
+            d.fill(c64::new(0.0, 0.0));
             continue;
         }
-        let d = Mat::from_fn(n, n, |i, j| buf[j * n * nk + l * n + i]);
         for j in 0..n {
             for i in 0..n {
                 let z = d[(i, j)];
@@ -287,7 +300,6 @@ pub fn oscillatory_aic_increments(
                 }
             }
         }
-        out.push(d);
     }
     Ok(out)
 }

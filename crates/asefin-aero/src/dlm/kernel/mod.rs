@@ -192,7 +192,10 @@ pub(crate) fn fast_sin_cos(x: f64) -> (f64, f64) {
     if x.is_nan() || x.abs() >= 1e6 {
         return x.sin_cos();
     }
-    let j = (x * TWO_OVER_PI).round();
+    // Nearest integer to x·2/π by the 1.5·2⁵² shift (exact for |x·2/π| < 2⁵¹, ties to even):
+    // `f64::round` is a libm call on the baseline x86-64 target, and it showed in the profile.
+    const SHIFT: f64 = 6_755_399_441_055_744.0;
+    let j = (x * TWO_OVER_PI + SHIFT) - SHIFT;
     let r = (x - j * PIO2_HI) - j * PIO2_LO;
     let r2 = r * r;
     // sin r = r Σ (−1)ⁿ r²ⁿ/(2n+1)!, cos r = Σ (−1)ⁿ r²ⁿ/(2n)!
