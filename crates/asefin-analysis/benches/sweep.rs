@@ -6,10 +6,9 @@
 //!   assembled per point by asefin-statespace's `AeroelasticModel::state_space` exactly as a study
 //!   point would, then [`spectral_abscissa`] (the 4 hinge-moment lag states are isolated, 30
 //!   go to the dense solver).
-//! - `reference_fin_10000_dynamic_pressures_with_loops`: the same points as a study with
-//!   `analyses = ["stability"]` computes them (`asefin sweep`): the aeroelastic poles, and the
-//!   AEM1 and AEM2 closed loops (actuator and PD of `fixtures/reference-fin.toml`) with their
-//!   largest pole real part; the library-side reference for the command line's sweep time.
+//! - the study's own work per point (the aeroelastic poles and the AEM1 and AEM2 closed loops
+//!   with the PD the pipeline designs) is the facade's `benches/stability_point.rs`, and the
+//!   whole `asefin sweep` against numpy is `crates/asefin/benches/sweep_compare.py`.
 //! - `dense_35_states`: 5 modes, 5 lags, 35 fully coupled states, A(U) = A₀ + U A₁ + U² A₂ and
 //!   all eigenvalues by the dense solver (no isolation possible), for comparison.
 //! - `reference_fin_coupled_eigenvalues_*`: the eigenvalue solve alone on 100 of the reference
@@ -34,38 +33,6 @@ fn reference_fin() -> AeroelasticModel {
     let gaf = asefin_aero::GafTable::from_json_str(&read("reference-fin.gaf.json")).unwrap();
     let st = StructuralPartition::from_modal(&modal, None);
     AeroelasticModel::new(st, RfaModel::Roger(Box::new(fit)), gaf.reference_semichord).unwrap()
-}
-
-/// The actuator of the reference fin's model file (`[actuator]`, `[controller]`).
-fn reference_actuator() -> asefin_actuator::ActuatorParameters {
-    let path =
-        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/reference-fin.toml");
-    let file: toml::Table = toml::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
-    let section: asefin_actuator::ActuatorSection = file["actuator"].clone().try_into().unwrap();
-    let controller: asefin_actuator::PdController = file["controller"].clone().try_into().unwrap();
-    section.parameters(controller).unwrap()
-}
-
-#[divan::bench(args = [2], sample_count = 3, sample_size = 1)]
-fn reference_fin_10000_dynamic_pressures_with_loops(bencher: divan::Bencher, threads: usize) {
-    use asefin_actuator::topology::{FinModel, Topology, build_topology};
-    let fin = reference_fin();
-    let params = reference_actuator();
-    let qs = dynamic_pressures();
-    let point = |&q: &f64| {
-        let flight = FlightCondition::new(DENSITY, (2.0 * q / DENSITY).sqrt()).unwrap();
-        let aero = fin.state_space(&flight).unwrap();
-        let poles = asefin_statespace::poles(&aero).unwrap();
-        let aero_max = poles.iter().map(|z| z.re).fold(f64::NEG_INFINITY, f64::max);
-        let loop_max = |t: Topology| {
-            build_topology(&params, t, FinModel::Aeroelastic(&aero))
-                .unwrap()
-                .max_pole_real_part()
-                .unwrap()
-        };
-        (aero_max, loop_max(Topology::Aem1), loop_max(Topology::Aem2))
-    };
-    bencher.bench_local(|| run_sweep_with_threads(threads, &qs, point, None).unwrap());
 }
 
 #[divan::bench(args = [1, 2], sample_count = 3, sample_size = 1)]
