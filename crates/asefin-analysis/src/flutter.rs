@@ -685,13 +685,13 @@ where
             Some(g) if g < -tol => last_stable = Some((u, spectrum)),
             Some(g) if g > tol => {
                 if let Some((ua, stable)) = last_stable.take() {
-                    // Brent from the grid's own end values; its last iterate is kept, since
-                    // the crossing it returns is usually the point it evaluated last.
-                    let mut last: Option<(f64, Spectrum)> = None;
+                    // Brent from the grid's own end values; its iterates are kept, since the
+                    // crossing it returns is one of them (or a bracket end).
+                    let mut iterates: Vec<(f64, Spectrum)> = Vec::new();
                     let re = |v: f64| -> Result<f64> {
                         let s = spectrum_at(v)?;
                         let r = least_stable_re(&s, v)?;
-                        last = Some((v, s));
+                        iterates.push((v, s));
                         Ok(r)
                     };
                     let crossing = brent_from(
@@ -700,11 +700,11 @@ where
                         (u, least_stable_re(&spectrum, u)?),
                         options.velocity_tolerance,
                     )?;
-                    let at_crossing = match last {
-                        Some((v, s)) if v == crossing => s,
-                        _ if crossing == ua => stable,
-                        _ if crossing == u => spectrum,
-                        _ => spectrum_at(crossing)?,
+                    let at_crossing = match iterates.into_iter().find(|(v, _)| *v == crossing) {
+                        Some((_, s)) => s,
+                        None if crossing == ua => stable,
+                        None if crossing == u => spectrum,
+                        None => spectrum_at(crossing)?,
                     };
                     let lambda = at_crossing.least_stable.unwrap_or_default();
                     let point = schedule.at_velocity(crossing)?;

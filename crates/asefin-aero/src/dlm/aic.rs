@@ -243,6 +243,8 @@ pub fn oscillatory_aic_increments(
         let mut columns: Vec<Vec<&mut [c64]>> = (0..n).map(|_| Vec::with_capacity(nk)).collect();
         for m in &mut out {
             for (j, col) in m.as_mut().col_iter_mut().enumerate() {
+                // Unreachable `expect`: an owned faer matrix is column-major with unit row
+                // stride, so every column is one contiguous slice (no input changes that).
                 columns[j].push(
                     col.try_as_col_major_mut()
                         .expect("faer stores the columns of an owned matrix contiguously")

@@ -327,6 +327,8 @@ impl FinStructure {
         let m = m_full.submatrix(0, 0, ne, ne);
         let options = SubspaceOptions::new(count, ne);
         let subspace = options.subspace_size;
+        // `EigenSolver::Dense`: the full decomposition everywhere, never Lanczos.
+        let full = solver == EigenSolver::Dense;
         // A very stiff plate is solved densely (`lowest_modes_shifted`): subspace iteration on
         // K⁻¹M would collapse every vector onto the spring modes.
         let decoupled = matches!(pencil, Pencil::Decoupled { .. });
@@ -348,11 +350,11 @@ impl FinStructure {
                 k.submatrix(0, 0, nf, nf),
                 m.submatrix(0, 0, nf, nf),
                 1,
-                false,
+                full,
             )?;
             lowest_modes_shifted(k, m, count, plate.first().copied().unwrap_or(0.0))?
         } else {
-            lowest_modes_dense(k, m, count, solver == EigenSolver::Dense)?
+            lowest_modes_dense(k, m, count, full)?
         };
         let mut phi = Mat::<f64>::zeros(ne + 1, count);
         let mut q = vec![0.0; ne + 1];

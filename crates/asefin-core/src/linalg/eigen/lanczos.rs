@@ -8,19 +8,22 @@
 //! 1. B = L Lᵀ (Cholesky); the operator C = L⁻¹ A L⁻ᵀ is symmetric with the eigenvalues μ, and
 //!    C y = μ y gives φ = L⁻ᵀ y with φᵀ B φ = yᵀ y = 1. C is applied, never formed (two
 //!    triangular solves and one product with A per step, 4 n² flop).
-//! 2. Lanczos with full reorthogonalization (classical Gram–Schmidt, twice): C Q_j = Q_j T_j +
+//! 2. Lanczos with full reorthogonalization (modified Gram–Schmidt, twice): C Q_j = Q_j T_j +
 //!    β_j q_{j+1} e_jᵀ, T_j tridiagonal; a breakdown β_j ≈ 0 (an invariant subspace) continues
 //!    with a fresh vector orthogonal to Q_j. The start vector is a deterministic pseudo-random
 //!    one (xorshift), so results are reproducible bit for bit.
 //! 3. Every few steps the eigenpairs (θ_i, s_i) of T_j give Ritz pairs; pair i has the
 //!    residual ‖C Q_j s_i − θ_i Q_j s_i‖ = β_j |s_{j,i}|. The iteration stops when the q + 1
-//!    largest Ritz values have residuals at most `RESIDUAL_TOLERANCE · θ_1`.
+//!    largest Ritz values have residuals at most `RESIDUAL_TOLERANCE · θ_1`, or gives up after
+//!    3 (q + 1) + 40 steps (the few lowest modes of a fin converge in far fewer; past that the
+//!    full decomposition is cheaper than decomposing ever larger T_j).
 //! 4. Lanczos finds one vector per eigenspace, so an eigenvalue of multiplicity two, or one
 //!    missed by rounding, would go unnoticed: Sylvester's law of inertia checks the count.
 //!    With σ midway between θ_q and θ_{q+1}, A − σ B = L (C − σ I) Lᵀ has exactly as many
 //!    positive eigenvalues as there are μ > σ; faer's pivoted LBLᵀ gives them (each 1 × 1 block
-//!    of B by its sign, each 2 × 2 block by its determinant). A count other than q returns
-//!    `None`, and the caller takes the full decomposition.
+//!    of B by its sign, each 2 × 2 block by its determinant). A count other than q, or a gap
+//!    θ_q − θ_{q+1} or a θ_q below `GAP_TOLERANCE · θ_1` (where rounding would decide the
+//!    count), returns `None`, and the caller takes the full decomposition.
 
 use super::symmetric::{SymmetricEigen, check_pencil, symmetric_eigen};
 use crate::Result;
@@ -33,6 +36,10 @@ const RESIDUAL_TOLERANCE: f64 = 1e-13;
 
 /// Steps between two eigen-decompositions of T_j.
 const CHECK_EVERY: usize = 4;
+
+/// Smallest θ_q and gap θ_q − θ_{q+1} relative to θ_1 for which the inertia count is trusted
+/// \[-\] (far above the n ε rounding of the shifted factorization).
+const GAP_TOLERANCE: f64 = 1e-10;
 
 /// The `count` largest eigenpairs of A φ = μ B φ (B positive definite, A symmetric positive
 /// semi-definite), by the Lanczos method of the module docs: eigenvalues ascending (the largest
@@ -48,21 +55,28 @@ const CHECK_EVERY: usize = 4;
 /// # Example
 /// ```
 /// use asefin_core::{Mat, linalg};
-/// // A = diag(1..=60), B = I: the three largest eigenvalues are 58, 59, 60.
+/// // A = diag(1, 1/2, …, 1/60), B = I (a spectrum that thins out upward, as the inverse form's
+/// // μ = 1/ω² of a structure): the three largest eigenvalues are 1/3, 1/2, 1.
 /// let n = 60;
-/// let a = Mat::from_fn(n, n, |i, j| if i == j { (i + 1) as f64 } else { 0.0 });
+/// let a = Mat::from_fn(n, n, |i, j| if i == j { 1.0 / (i + 1) as f64 } else { 0.0 });
 /// let b = Mat::from_fn(n, n, |i, j| if i == j { 1.0 } else { 0.0 });
 /// let e = linalg::symmetric_generalized_largest(a.as_ref(), b.as_ref(), 3).unwrap().unwrap();
-/// for (mu, want) in e.eigenvalues.iter().zip([58.0, 59.0, 60.0]) {
-///     assert!((mu - want).abs() < 1e-10 * want);
+/// for (mu, want) in e.eigenvalues.iter().zip([1.0 / 3.0, 0.5, 1.0]) {
+///     assert!((mu - want).abs() < 1e-12 * want);
 /// }
+/// // Evenly spaced eigenvalues converge slowly: beyond the step limit the answer is `None`,
+/// // and the caller takes the full decomposition.
+/// let even = Mat::from_fn(n, n, |i, j| if i == j { (i + 1) as f64 } else { 0.0 });
+/// let r = linalg::symmetric_generalized_largest(even.as_ref(), b.as_ref(), 3).unwrap();
+/// assert!(r.is_none_or(|e| (e.eigenvalues[2] - 60.0).abs() < 1e-9));
 /// ```
 pub fn symmetric_generalized_largest(
     a: MatRef<'_, f64>,
     b: MatRef<'_, f64>,
     count: usize,
 ) -> Result<Option<SymmetricEigen>> {
-    check_pencil(a, b)?;
+    // The inverse form's names: B is the stiffness, A the mass.
+    check_pencil(b, a)?;
     let n = a.nrows();
     // q + 1 Ritz pairs are converged (the inertia check needs a gap below the q-th).
     if count == 0 || count + 1 > n {
@@ -72,11 +86,7 @@ pub fn symmetric_generalized_largest(
     let Some((theta, y)) = lanczos(&chol, a, count + 1) else {
         return Ok(None);
     };
-    // Ritz values descending: θ_1 ≥ … ≥ θ_{q+1}; the inertia count below the q-th.
-    let sigma = 0.5 * (theta[count - 1] + theta[count]);
-    // No gap (or a NaN) between the q-th and the (q + 1)-th: nothing to certify.
-    let gap = theta[count - 1].partial_cmp(&theta[count]) == Some(std::cmp::Ordering::Greater);
-    if !gap || positive_count(a, b, sigma) != count {
+    if !certified(a, b, &theta, count) {
         return Ok(None);
     }
     let mut vectors = Mat::<f64>::zeros(n, count);
@@ -96,19 +106,32 @@ pub fn symmetric_generalized_largest(
     }))
 }
 
+/// Whether the Ritz values `theta` (descending, at least `count` + 1) hold the `count` largest
+/// eigenvalues of A φ = μ B φ: exactly `count` eigenvalues above σ = (θ_q + θ_{q+1})/2 by
+/// Sylvester's inertia, with a gap and a θ_q above `GAP_TOLERANCE · θ_1` (else rounding would
+/// decide the count, and nothing is certified).
+fn certified(a: MatRef<'_, f64>, b: MatRef<'_, f64>, theta: &[f64], count: usize) -> bool {
+    let floor = GAP_TOLERANCE * theta[0].abs();
+    let (q, next) = (theta[count - 1], theta[count]);
+    // Written so that a NaN fails.
+    let gap = q - next > floor && q > floor;
+    gap && positive_count(a, b, 0.5 * (q + next)) == count
+}
+
 /// The `wanted` largest Ritz pairs of C = L⁻¹ A L⁻ᵀ (values descending, unit vectors as the
 /// columns of the returned matrix), converged to [`RESIDUAL_TOLERANCE`]; `None` if the
-/// iteration reaches the order of C first.
+/// iteration reaches its step limit (3 · `wanted` + 40, at most the order of C) first.
 fn lanczos(chol: &Cholesky, a: MatRef<'_, f64>, wanted: usize) -> Option<(Vec<f64>, Mat<f64>)> {
     let n = a.nrows();
-    let mut q = Mat::<f64>::zeros(n, n);
+    let max_steps = n.min(3 * wanted + 40);
+    let mut q = Mat::<f64>::zeros(n, max_steps);
     let mut alpha: Vec<f64> = Vec::with_capacity(n);
     let mut beta: Vec<f64> = Vec::with_capacity(n);
     let mut rng = Xorshift(0x9E37_79B9_7F4A_7C15);
     let mut w = Mat::<f64>::zeros(n, 1);
     let mut x = Mat::<f64>::zeros(n, 1);
     start_vector(&mut q, 0, &mut rng)?;
-    for j in 0..n {
+    for j in 0..max_steps {
         // w = C q_j = L⁻¹ A L⁻ᵀ q_j.
         for i in 0..n {
             x[(i, 0)] = q[(i, j)];
@@ -142,11 +165,12 @@ fn lanczos(chol: &Cholesky, a: MatRef<'_, f64>, wanted: usize) -> Option<(Vec<f6
             .chain(&beta)
             .fold(0.0f64, |m, v| m.max(v.abs()));
         let breakdown = bj <= f64::EPSILON * scale;
-        let check = steps >= wanted && (steps % CHECK_EVERY == 0 || breakdown || steps == n);
+        let last = steps == max_steps;
+        let check = steps >= wanted && (steps % CHECK_EVERY == 0 || breakdown || last);
         if check && let Some(found) = converged(&alpha, &beta, bj, &q, wanted) {
             return Some(found);
         }
-        if steps == n {
+        if last {
             return None;
         }
         if breakdown {
@@ -235,9 +259,13 @@ fn positive_count(a: MatRef<'_, f64>, b: MatRef<'_, f64>, sigma: f64) -> usize {
             // A 2 × 2 block [[d_i, s_i], [s_i, d_{i+1}]]: a negative determinant means one
             // eigenvalue of each sign, a positive one two of the sign of its trace.
             let det = d[i] * d[i + 1] - s[i] * s[i];
+            let trace_positive = d[i] + d[i + 1] > 0.0;
             positive += if det < 0.0 {
                 1
-            } else if d[i] + d[i + 1] > 0.0 {
+            } else if det == 0.0 {
+                // One zero eigenvalue, the other of the trace's sign.
+                usize::from(trace_positive)
+            } else if trace_positive {
                 2
             } else {
                 0
@@ -326,6 +354,89 @@ mod tests {
         // Without the check the Ritz values would be 36, 37, 38, 40: the certified count of
         // eigenvalues above 36.5 is 4.
         assert_eq!(positive_count(a.as_ref(), b.as_ref(), 36.5), 4);
+    }
+
+    /// A double largest eigenvalue (μ = 1, 1, 1/2, 1/3, …): Ritz values holding one copy are
+    /// not certified, the full set is; the whole solver returns both copies or nothing.
+    #[test]
+    fn ritz_values_missing_a_copy_of_a_double_eigenvalue_are_not_certified() {
+        let n = 200;
+        let d: Vec<f64> = (0..n).map(|i| 1.0 / (i.max(1)) as f64).collect();
+        let a = Mat::from_fn(n, n, |i, j| if i == j { d[i] } else { 0.0 });
+        let b = Mat::from_fn(n, n, |i, j| if i == j { 1.0 } else { 0.0 });
+        let missing = [1.0, 0.5, 1.0 / 3.0, 0.25];
+        let complete = [1.0, 1.0, 0.5, 1.0 / 3.0];
+        assert!(!certified(a.as_ref(), b.as_ref(), &missing, 3));
+        assert!(certified(a.as_ref(), b.as_ref(), &complete, 3));
+        if let Some(e) = symmetric_generalized_largest(a.as_ref(), b.as_ref(), 3).unwrap() {
+            for (mu, want) in e.eigenvalues.iter().zip([0.5, 1.0, 1.0]) {
+                assert!((mu - want).abs() < 1e-12, "{:?}", e.eigenvalues);
+            }
+        }
+        // Distinct: certified, and equal to the known values.
+        let d: Vec<f64> = (0..n).map(|i| 1.0 / (i + 1) as f64).collect();
+        let a = Mat::from_fn(n, n, |i, j| if i == j { d[i] } else { 0.0 });
+        let e = symmetric_generalized_largest(a.as_ref(), b.as_ref(), 3)
+            .unwrap()
+            .unwrap();
+        for (mu, want) in e.eigenvalues.iter().zip([1.0 / 3.0, 0.5, 1.0]) {
+            assert!((mu - want).abs() < 1e-12, "{:?}", e.eigenvalues);
+        }
+    }
+
+    /// A only positive semi-definite (a lumped mass: a quarter of the states massless, μ = 0):
+    /// the largest pairs still equal the full decomposition's.
+    #[test]
+    fn a_singular_mass_matrix_gives_the_full_decompositions_pairs() {
+        let n = 80;
+        let (a, b) = pencil(n);
+        let a = Mat::from_fn(n, n, |i, j| {
+            if i % 4 == 3 || j % 4 == 3 {
+                0.0
+            } else {
+                a[(i, j)]
+            }
+        });
+        let part = symmetric_generalized_largest(a.as_ref(), b.as_ref(), 4)
+            .unwrap()
+            .unwrap();
+        // Reference: the eigenvalues of L⁻¹ A L⁻ᵀ (B = L Lᵀ) by the dense symmetric solver.
+        let l = crate::linalg::Cholesky::factor(b.as_ref(), "B").unwrap();
+        let mut c = a.clone();
+        l.solve_l_in_place(c.as_mut());
+        let mut c = c.transpose().to_owned();
+        l.solve_l_in_place(c.as_mut());
+        let c = Mat::from_fn(n, n, |i, j| 0.5 * (c[(i, j)] + c[(j, i)]));
+        let reference = symmetric_eigen(c.as_ref(), "C").unwrap().eigenvalues;
+        assert!(reference[..n / 4].iter().all(|m| m.abs() < 1e-12));
+        for k in 0..4 {
+            let want = reference[n - 4 + k];
+            assert!((part.eigenvalues[k] - want).abs() <= 1e-12 * want, "{k}");
+        }
+    }
+
+    /// 2 × 2 pivots of the LBLᵀ factorization: with a zero diagonal the pivoting must take
+    /// them, and the count reads each block by its determinant.
+    #[test]
+    fn the_inertia_count_reads_two_by_two_blocks() {
+        let n = 6;
+        // Three blocks [[0, v], [v, 0]], v = 1, 2, 3: eigenvalues ±1, ±2, ±3.
+        let a = Mat::from_fn(n, n, |i, j| {
+            if i / 2 == j / 2 && i != j {
+                (i / 2 + 1) as f64
+            } else {
+                0.0
+            }
+        });
+        let b = Mat::from_fn(n, n, |i, j| if i == j { 1.0 } else { 0.0 });
+        let f = faer::linalg::solvers::Lblt::new(a.as_ref(), Side::Lower);
+        assert!(
+            (0..n).any(|i| f.B_subdiag()[i] != 0.0),
+            "no 2 × 2 pivot taken"
+        );
+        assert_eq!(positive_count(a.as_ref(), b.as_ref(), 0.0), 3);
+        assert_eq!(positive_count(a.as_ref(), b.as_ref(), 1.5), 2);
+        assert_eq!(positive_count(a.as_ref(), b.as_ref(), -2.5), 5);
     }
 
     #[test]
