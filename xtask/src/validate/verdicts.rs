@@ -133,10 +133,18 @@ pub(super) fn sustained_after_settling(
     )
 }
 
+/// Fraction of the run a supply limit must be saturated for to count as holding the cycle
+/// \[-\]: a few isolated saturated samples (the 0.2 ms of voltage saturation in a 600 ms run of
+/// the reference fin, 0.03 %) do not.
+const HOLDING_FRACTION: f64 = 0.01;
+
 /// Claim 10: which supply limit holds the run, from the fractions of the whole run during which
-/// the voltage and the current are saturated.
+/// the voltage and the current are saturated (each counts from [`HOLDING_FRACTION`] of the run).
 pub(super) fn sustaining_limit(voltage_fraction: f64, current_fraction: f64) -> &'static str {
-    match (voltage_fraction > 0.0, current_fraction > 0.0) {
+    match (
+        voltage_fraction >= HOLDING_FRACTION,
+        current_fraction >= HOLDING_FRACTION,
+    ) {
         (false, false) => "neither limit",
         (true, false) => "the voltage limit",
         (false, true) => "the current limit",
@@ -266,11 +274,22 @@ mod tests {
         assert!(!sustained_after_settling(&t, &sustained, Some(0.29), 0.07).1);
     }
 
+    /// Every branch of claim 10's limit reading, and the holding threshold: a limit saturated
+    /// for less than 1 % of the run does not hold it.
     #[test]
     fn claim_10_names_the_limit() {
         assert_eq!(sustaining_limit(0.0, 0.0), "neither limit");
-        assert_eq!(sustaining_limit(0.001, 0.9), "mostly the current limit");
         assert_eq!(sustaining_limit(0.4, 0.0), "the voltage limit");
+        assert_eq!(sustaining_limit(0.0, 0.7), "the current limit");
+        assert_eq!(sustaining_limit(0.6, 0.2), "mostly the voltage limit");
+        assert_eq!(sustaining_limit(0.2, 0.6), "mostly the current limit");
+        // The reference fin's run: 0.2 ms of voltage saturation in 600 ms is not "held by".
+        assert_eq!(
+            sustaining_limit(0.2 / 600.0, 424.1 / 600.0),
+            "the current limit"
+        );
+        assert_eq!(sustaining_limit(0.009, 0.0), "neither limit");
+        assert_eq!(sustaining_limit(0.01, 0.0), "the voltage limit");
     }
 
     /// Claim 11: identical rigid and elastic responses fail; a corner 15 % off passes.
