@@ -650,7 +650,6 @@ where
     let first = eigenvalues_at(velocities[0])?;
     let scale = first.iter().map(|l| l.norm()).fold(0.0, f64::max);
     let osc_tol = 1e-9 * if scale > 0.0 { scale } else { 1.0 };
-    let mut first = Some(first);
     let spectrum_at =
         |u: f64| -> Result<Spectrum> { Ok(classify_spectrum(&eigenvalues_at(u)?, osc_tol)) };
     let least_stable_re = |s: &Spectrum, u: f64| -> Result<f64> {
@@ -667,9 +666,10 @@ where
     let mut least_damping: Option<f64> = None;
     let mut unstable_from_start = false;
     for (k, &u) in velocities.iter().enumerate() {
-        let spectrum = match first.take() {
-            Some(l) if k == 0 => classify_spectrum(&l, osc_tol),
-            _ => spectrum_at(u)?,
+        let spectrum = if k == 0 {
+            classify_spectrum(&first, osc_tol)
+        } else {
+            spectrum_at(u)?
         };
         let g = spectrum.max_damping;
         if k == 0 {

@@ -51,7 +51,7 @@ fn mechanism_or_core(e: CoreError) -> ModalError {
 /// rotary inertia ρt³/12 makes M (and the spectrum of M⁻¹K) very ill-conditioned for thin
 /// plates. By Lanczos where [`inverse_form_largest`] takes it (`full = false`), else by the
 /// full dense decomposition. Vectors mass-normalized.
-fn lowest_modes_dense(
+fn lowest_modes_inverse_form(
     k: MatRef<'_, f64>,
     m: MatRef<'_, f64>,
     count: usize,
@@ -120,7 +120,7 @@ fn inverse_form_largest(
 
 /// Lowest `count` eigenpairs of K φ = λ M φ for a spectrum in two widely separated groups
 /// (the shaft-spring modes of a very stiff plate and its plate modes): the unshifted inverse
-/// form M φ = μ K φ (as [`lowest_modes_dense`]) for the modes it resolves to ~1e-10, and the
+/// form M φ = μ K φ (as [`lowest_modes_inverse_form`]) for the modes it resolves to ~1e-10, and the
 /// shifted inverse form M φ = ν (K + σ M) φ, λ = 1/ν − σ, with σ of the order of the plate
 /// modes, for the rest: there the spring modes sit at ν ≈ 1/σ and no longer swamp the plate
 /// modes' ν. Both orderings are monotone in λ, so mode i is column n − 1 − i of either.
@@ -223,7 +223,7 @@ pub(crate) fn lowest_modes(
     if use_subspace {
         lowest_modes_subspace(k, m, &options)
     } else {
-        lowest_modes_dense(k, m, count, solver == EigenSolver::Dense)
+        lowest_modes_inverse_form(k, m, count, solver == EigenSolver::Dense)
     }
 }
 
@@ -346,7 +346,7 @@ impl FinStructure {
             // The plate block alone (shaft top held): its lowest eigenvalue is the scale of
             // the plate-dominated modes (interlacing: between ω_1² and ω_{1+ns}² of the whole).
             let nf = self.free_dof_count();
-            let (plate, _) = lowest_modes_dense(
+            let (plate, _) = lowest_modes_inverse_form(
                 k.submatrix(0, 0, nf, nf),
                 m.submatrix(0, 0, nf, nf),
                 1,
@@ -354,7 +354,7 @@ impl FinStructure {
             )?;
             lowest_modes_shifted(k, m, count, plate.first().copied().unwrap_or(0.0))?
         } else {
-            lowest_modes_dense(k, m, count, full)?
+            lowest_modes_inverse_form(k, m, count, full)?
         };
         let mut phi = Mat::<f64>::zeros(ne + 1, count);
         let mut q = vec![0.0; ne + 1];
@@ -532,8 +532,8 @@ mod tests {
         );
         assert!(ne >= LANCZOS_MIN_ORDER);
         assert_eq!(inverse_form_largest(k, m, 5).unwrap().eigenvalues.len(), 5);
-        let (l_lanczos, phi_lanczos) = lowest_modes_dense(k, m, 5, false).unwrap();
-        let (l_full, phi_full) = lowest_modes_dense(k, m, 5, true).unwrap();
+        let (l_lanczos, phi_lanczos) = lowest_modes_inverse_form(k, m, 5, false).unwrap();
+        let (l_full, phi_full) = lowest_modes_inverse_form(k, m, 5, true).unwrap();
         for c in 0..5 {
             assert!((l_lanczos[c] / l_full[c] - 1.0).abs() < 1e-12, "mode {c}");
             let peak = (0..ne).map(|i| phi_full[(i, c)].abs()).fold(0.0, f64::max);

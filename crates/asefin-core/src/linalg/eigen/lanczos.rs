@@ -8,7 +8,7 @@
 //! 1. B = L Lᵀ (Cholesky); the operator C = L⁻¹ A L⁻ᵀ is symmetric with the eigenvalues μ, and
 //!    C y = μ y gives φ = L⁻ᵀ y with φᵀ B φ = yᵀ y = 1. C is applied, never formed (two
 //!    triangular solves and one product with A per step, 4 n² flop).
-//! 2. Lanczos with full reorthogonalization (modified Gram–Schmidt, twice): C Q_j = Q_j T_j +
+//! 2. Lanczos with full reorthogonalization (classical Gram–Schmidt, twice): C Q_j = Q_j T_j +
 //!    β_j q_{j+1} e_jᵀ, T_j tridiagonal; a breakdown β_j ≈ 0 (an invariant subspace) continues
 //!    with a fresh vector orthogonal to Q_j. The start vector is a deterministic pseudo-random
 //!    one (xorshift), so results are reproducible bit for bit.
@@ -148,17 +148,10 @@ fn lanczos(chol: &Cholesky, a: MatRef<'_, f64>, wanted: usize) -> Option<(Vec<f6
         chol.solve_l_in_place(w.as_mut());
         let aj: f64 = (0..n).map(|i| q[(i, j)] * w[(i, 0)]).sum();
         alpha.push(aj);
-        // Full reorthogonalization against q_0 … q_j, twice (it also removes α_j q_j and
-        // β_{j−1} q_{j−1}, the three-term recurrence's own terms).
-        for _ in 0..2 {
-            for k in 0..=j {
-                let h: f64 = (0..n).map(|i| q[(i, k)] * w[(i, 0)]).sum();
-                for i in 0..n {
-                    w[(i, 0)] -= h * q[(i, k)];
-                }
-            }
-        }
-        let bj = (0..n).map(|i| w[(i, 0)] * w[(i, 0)]).sum::<f64>().sqrt();
+        // Full reorthogonalization against q_0 … q_j (it also removes α_j q_j and β_{j−1}
+        // q_{j−1}, the three-term recurrence's own terms).
+        orthogonalize(q.as_ref().subcols(0, j + 1), w.as_mut());
+        let bj = w.norm_l2();
         let steps = j + 1;
         let scale = alpha
             .iter()
@@ -213,12 +206,19 @@ fn converged(
         }
         values.push(e.eigenvalues[col]);
     }
-    let n = q.nrows();
-    let vectors = Mat::from_fn(n, wanted, |i, r| {
-        let col = m - 1 - r;
-        (0..m).map(|k| q[(i, k)] * e.eigenvectors[(k, col)]).sum()
-    });
-    Some((values, vectors))
+    // Ritz vectors Q_m s_i, the largest first.
+    let s = Mat::from_fn(m, wanted, |k, r| e.eigenvectors[(k, m - 1 - r)]);
+    Some((values, q.as_ref().subcols(0, m) * s))
+}
+
+/// Removes from `w` its components along the orthonormal columns of `q`: classical
+/// Gram–Schmidt applied twice (w ← w − Q (Qᵀ w), two matrix–vector products per pass; the
+/// second pass restores orthogonality to working precision, Giraud et al. 2005).
+fn orthogonalize(q: MatRef<'_, f64>, mut w: faer::MatMut<'_, f64>) {
+    for _ in 0..2 {
+        let h = q.transpose() * w.as_ref();
+        w -= q * h;
+    }
 }
 
 /// Writes into column `j` of `q` a unit pseudo-random vector orthogonal to its columns
@@ -226,19 +226,12 @@ fn converged(
 fn start_vector(q: &mut Mat<f64>, j: usize, rng: &mut Xorshift) -> Option<()> {
     let n = q.nrows();
     for _attempt in 0..3 {
-        let mut v: Vec<f64> = (0..n).map(|_| rng.uniform() - 0.5).collect();
-        for _ in 0..2 {
-            for k in 0..j {
-                let h: f64 = (0..n).map(|i| q[(i, k)] * v[i]).sum();
-                for (i, vi) in v.iter_mut().enumerate() {
-                    *vi -= h * q[(i, k)];
-                }
-            }
-        }
-        let norm = v.iter().map(|x| x * x).sum::<f64>().sqrt();
+        let mut v = Mat::from_fn(n, 1, |_, _| rng.uniform() - 0.5);
+        orthogonalize(q.as_ref().subcols(0, j), v.as_mut());
+        let norm = v.norm_l2();
         if norm > 1e-8 {
-            for (i, vi) in v.iter().enumerate() {
-                q[(i, j)] = vi / norm;
+            for i in 0..n {
+                q[(i, j)] = v[(i, 0)] / norm;
             }
             return Some(());
         }
