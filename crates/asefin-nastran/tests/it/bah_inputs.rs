@@ -121,25 +121,41 @@ fn qhh_order_is_per_mach_then_k() {
         q.iter()
             .all(|m| m.storage == Storage::Dense && m.nrows() == 10 && m.ncols() == 10)
     );
-    let at = |mach: f64, k: f64| {
-        let j = pairs
+    let at_in = |order: &[(f64, f64)], mach: f64, k: f64| {
+        let j = order
             .iter()
             .position(|&(m, kk)| m == mach && kk == k)
             .unwrap();
         q[j].to_complex()
     };
-    for mach in [0.0, 0.2] {
-        // Im Q / k of the first elastic mode is nearly constant over the small k.
+    let at = |mach: f64, k: f64| at_in(&pairs, mach, k);
+    // Im Q / k of the first elastic mode tends to a constant as k → 0 (the quasi-steady
+    // aerodynamic damping); over the table's k = 0.001–0.2 it varies by 0.57 % (Mach 0) and
+    // 0.56 % (Mach 0.2) in Nastran's order. The spread allowed is twice that.
+    let spread = |order: &[(f64, f64)], mach: f64| {
         let ratios: Vec<f64> = [0.001, 0.05, 0.1, 0.2]
             .iter()
-            .map(|&k| at(mach, k)[(2, 2)].im / k)
+            .map(|&k| at_in(order, mach, k)[(2, 2)].im / k)
             .collect();
-        for r in &ratios {
-            assert!(
-                r / ratios[1] > 0.5 && r / ratios[1] < 2.0,
-                "Mach {mach}: {ratios:?}"
-            );
-        }
+        let (lo, hi) = ratios
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &r| {
+                (lo.min(r), hi.max(r))
+            });
+        (hi - lo) / hi.abs().max(lo.abs())
+    };
+    for mach in [0.0, 0.2] {
+        let s = spread(&pairs, mach);
+        assert!(s < 1.2e-2, "Mach {mach}: Im Q/k spread {s}");
+    }
+    // Negative control: the same matrices read in the other order (each k, then each Mach)
+    // put matrices of other reduced frequencies at these k, and the spread is far larger.
+    let mut transposed = pairs.clone();
+    transposed.sort_by(|a, b| a.1.total_cmp(&b.1).then(a.0.total_cmp(&b.0)));
+    assert_ne!(transposed, pairs);
+    for mach in [0.0, 0.2] {
+        let s = spread(&transposed, mach);
+        assert!(s > 0.5, "Mach {mach}: the transposed order gave a spread of only {s}");
     }
     // Compressibility at Mach 0.2 changes Q by a few per cent.
     let (a, b) = (at(0.0, 0.5), at(0.2, 0.5));

@@ -36,11 +36,16 @@ struct Row {
     frequency: (f64, f64),
     /// Nastran's damping 2 Re λ / Im λ: (f06, asefin).
     damping: (f64, f64),
+    /// Eigenvalue λ \[rad/s\] (deck units of time): (f06, asefin).
+    eigenvalue: (c64, c64),
 }
 
 /// The per-point comparison of one subcase.
 struct Comparison {
+    /// Every oscillatory root of the f06 (KFREQ > 0), on its one asefin branch.
     rows: Vec<Row>,
+    /// The f06's real roots (KFREQ = 0), counted and not compared (see `real_roots_are_counted`).
+    real_roots: usize,
 }
 
 /// GAF table of Mach `mach` from the QHH matrices in MKAERO1 order.
@@ -100,12 +105,26 @@ fn densify_linear(t: &GafTable, per: usize, im_over_k: bool) -> (Vec<f64>, Vec<M
 }
 
 fn compare(subcase: u32, flutter_id: i64, interp: Interp) -> Comparison {
+    compare_with(subcase, flutter_id, interp, 1.0)
+}
+
+/// `compare` with Im Q scaled by `im_scale` (1 for Nastran's table; otherwise an injected
+/// error in the aerodynamic damping, for the negative control).
+fn compare_with(subcase: u32, flutter_id: i64, interp: Interp, im_scale: f64) -> Comparison {
     let deck = Deck::read(data("bah_plane_qhh.bdf")).unwrap();
     let aero = aero(&deck).unwrap();
     let b = aero.refc / 2.0;
     let pairs = mkaero_pairs(&deck).unwrap();
     let op4 = Op4File::read(data("bah_plane_qhh.op4")).unwrap();
-    let qhh: Vec<Mat<c64>> = op4.all("QHH").map(|m| m.to_complex()).collect();
+    let qhh: Vec<Mat<c64>> = op4
+        .all("QHH")
+        .map(|m| {
+            let q = m.to_complex();
+            Mat::from_fn(q.nrows(), q.ncols(), |i, j| {
+                c64::new(q[(i, j)].re, im_scale * q[(i, j)].im)
+            })
+        })
+        .collect();
     assert_eq!(qhh.len(), pairs.len(), "one QHH per MKAERO1 (Mach, k) pair");
 
     let f06 = F06::read(data("bah_plane_qhh.f06")).unwrap();
@@ -165,29 +184,47 @@ fn compare(subcase: u32, flutter_id: i64, interp: Interp) -> Comparison {
 
     let summaries: Vec<&FlutterSummary> = f06.summaries_of(subcase);
     assert_eq!(summaries.len(), n, "one FLUTTER SUMMARY point per mode");
+    let at = |branch: usize, velocity: f64| {
+        analysis.branches[branch]
+            .points
+            .iter()
+            .find(|p| (p.velocity - velocity).abs() < 1e-6 * velocity)
+            .unwrap_or_else(|| panic!("velocity {velocity} in asefin's list"))
+    };
+    let distance = |branch: usize, r: &asefin_nastran::FlutterRow| {
+        let p = at(branch, r.velocity);
+        (c64::new(p.eigenvalue_real, p.eigenvalue_imag) - r.eigenvalue).norm()
+    };
+    // One asefin branch per Nastran POINT, fixed for the whole sweep: the pairs of least
+    // eigenvalue distance at each point's first oscillatory velocity, taken one to one
+    // (greedy on the sorted distances). The labels may differ (asefin follows each branch
+    // from V₀/20 by continuation, Nastran restarts every velocity from the in-vacuo mode);
+    // every later root of a POINT is compared on its one branch, never re-matched.
+    let mut candidates: Vec<(f64, usize, usize)> = Vec::new();
+    for (s_index, s) in summaries.iter().enumerate() {
+        if let Some(first) = s.rows.iter().find(|r| r.kfreq > 0.0) {
+            for b in 0..analysis.branches.len() {
+                candidates.push((distance(b, first), s_index, b));
+            }
+        }
+    }
+    candidates.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mut branch_of: Vec<Option<usize>> = vec![None; summaries.len()];
+    let mut taken = vec![false; analysis.branches.len()];
+    for (_, s_index, b) in candidates {
+        if branch_of[s_index].is_none() && !taken[b] {
+            branch_of[s_index] = Some(b);
+            taken[b] = true;
+        }
+    }
     let mut rows = Vec::new();
-    for s in summaries {
+    let mut real_roots = 0;
+    for (s, branch) in summaries.iter().zip(&branch_of) {
         assert!((s.mach - mach).abs() < 1e-4);
+        real_roots += s.rows.iter().filter(|r| r.kfreq == 0.0).count();
+        let Some(branch) = *branch else { continue };
         for r in s.rows.iter().filter(|r| r.kfreq > 0.0) {
-            // The asefin root nearest to Nastran's at this velocity, over all branches (the
-            // branch labels of the two trackers may differ where roots come close).
-            let (branch, p) = analysis
-                .branches
-                .iter()
-                .enumerate()
-                .filter_map(|(i, b)| {
-                    b.points
-                        .iter()
-                        .find(|p| (p.velocity - r.velocity).abs() < 1e-6 * r.velocity)
-                        .map(|p| (i, p))
-                })
-                .min_by(|a, b| {
-                    let d = |p: &asefin_analysis::BranchPoint| {
-                        (c64::new(p.eigenvalue_real, p.eigenvalue_imag) - r.eigenvalue).norm()
-                    };
-                    d(a.1).total_cmp(&d(b.1))
-                })
-                .unwrap_or_else(|| panic!("velocity {} in asefin's list", r.velocity));
+            let p = at(branch, r.velocity);
             let lambda = c64::new(p.eigenvalue_real, p.eigenvalue_imag);
             let g = DampingConvention::Nastran.damping(lambda);
             rows.push(Row {
@@ -197,10 +234,13 @@ fn compare(subcase: u32, flutter_id: i64, interp: Interp) -> Comparison {
                 kfreq: r.kfreq,
                 frequency: (r.frequency, p.frequency_hz),
                 damping: (r.damping, g),
+                eigenvalue: (r.eigenvalue, lambda),
             });
         }
     }
-    Comparison { rows }
+    let total: usize = summaries.iter().map(|s| s.rows.len()).sum();
+    assert_eq!(rows.len() + real_roots, total, "every f06 row compared or counted as real");
+    Comparison { rows, real_roots }
 }
 
 /// Largest relative frequency and absolute damping differences per mode, printed.
@@ -231,36 +271,77 @@ fn report(name: &str, c: &Comparison) -> Vec<(usize, f64, f64, usize)> {
     out
 }
 
-/// Tolerances of one mode: (max |Δf|/f, max |Δg|). Most roots agree to a few 1e-4; the
-/// exceptions are the roots whose reduced frequency lies in the table's widest interval,
-/// k ∈ (0.001, 0.05), where Q(k) between the two tabulated matrices is a matter of the
-/// interpolation (and Nastran's k convergence tolerance, 0.001 absolute, is a large fraction of k).
-fn tolerance(subcase: u32, mode: usize) -> (f64, f64) {
-    match (subcase, mode) {
-        (1, 4) => (5e-2, 6e-3),
-        (2, 2) => (0.3, 2.0),
-        _ => (5e-3, 2e-3),
+/// The upper end of the MKAERO1 table's widest interval, (0.001, 0.05): a root whose reduced
+/// frequency lies below it sits where Q(k) is interpolated across a factor of 50 in k, so Q there
+/// is a property of the interpolant, not of the data.
+const WIDE_INTERVAL_END: f64 = 0.05;
+
+/// Relative eigenvalue tolerance |Δλ|/|λ| of a root inside the tabulated k: twice the largest
+/// measured, 5.4e-4 (subcase 2 mode 7 at k ≈ 0.33).
+const TABULATED: f64 = 1e-3;
+
+/// Checks every oscillatory root of the f06 against asefin's root on the same branch at the same
+/// velocity, with asefin's spline (`cubic`). Inside the tabulated k: |Δλ|/|λ| < `TABULATED`.
+/// Below `WIDE_INTERVAL_END` the bound adds twice the distance between asefin's roots with two
+/// interpolants of the same table (`linear`: linear in k), the model-form uncertainty of Q there;
+/// Nastran's own interpolant measured within 1.3 times that distance (subcase 1 mode 4, k ≈ 0.005).
+fn check(subcase: u32, cubic: &Comparison, linear: &Comparison) {
+    assert_eq!(cubic.rows.len(), linear.rows.len());
+    let mut worst = (0.0_f64, 0.0_f64);
+    for (c, l) in cubic.rows.iter().zip(&linear.rows) {
+        assert_eq!((c.mode, c.asefin_branch), (l.mode, l.asefin_branch));
+        let (nastran, asefin) = c.eigenvalue;
+        let scale = nastran.norm();
+        let error = (asefin - nastran).norm() / scale;
+        let bound = if c.kfreq < WIDE_INTERVAL_END {
+            TABULATED + 2.0 * (asefin - l.eigenvalue.1).norm() / scale
+        } else {
+            TABULATED
+        };
+        assert!(
+            error < bound,
+            "subcase {subcase} point {} V {} k {}: |dλ|/|λ| {error:.3e} against {bound:.3e} \
+             (f {:?}, g {:?})",
+            c.mode,
+            c.velocity,
+            c.kfreq,
+            c.frequency,
+            c.damping
+        );
+        let slot = if c.kfreq < WIDE_INTERVAL_END { &mut worst.1 } else { &mut worst.0 };
+        *slot = slot.max(error);
     }
+    eprintln!(
+        "subcase {subcase}: {} roots, worst |dλ|/|λ| {:.2e} tabulated k, {:.2e} below k = 0.05",
+        cubic.rows.len(),
+        worst.0,
+        worst.1
+    );
 }
 
-fn check(subcase: u32, per_mode: &[(usize, f64, f64, usize)]) {
-    assert!(per_mode.len() >= 7, "{} modes compared", per_mode.len());
-    for &(mode, df, dg, _) in per_mode {
-        let (tf, tg) = tolerance(subcase, mode);
-        assert!(
-            df < tf && dg < tg,
-            "subcase {subcase} mode {mode}: df {df}, dg {dg}"
-        );
-    }
+/// Each Nastran POINT on one asefin branch: (POINT, asefin branch), both 1-based.
+fn branch_map(c: &Comparison) -> Vec<(usize, usize)> {
+    let mut map: Vec<(usize, usize)> = c.rows.iter().map(|r| (r.mode, r.asefin_branch)).collect();
+    map.dedup();
+    map
 }
 
 #[test]
 fn subcase_1_mach_0() {
     let c = compare(1, 501, Interp::Cubic);
-    check(1, &report("subcase 1", &c));
+    let linear = compare(1, 501, Interp::Linear);
+    report("subcase 1", &c);
+    check(1, &c, &linear);
+    // Every oscillatory POINT compared at every velocity; asefin's continuation labels
+    // Nastran's points 6 and 7 the other way round (its branch 7 starts from in-vacuo mode 7
+    // at V₀/20 and arrives below branch 6), so they are paired across.
+    assert_eq!(
+        branch_map(&c),
+        [(4, 4), (5, 5), (6, 7), (7, 6), (8, 8), (9, 9), (10, 10)]
+    );
     // The sensitivity to the interpolation in k (for docs/validation.md): linear in k, and
     // linear in Re Q and Im Q / k, move the k ≈ 0.006 root by 3 % (away from Nastran's).
-    let linear = report("subcase 1 linear", &compare(1, 501, Interp::Linear));
+    let linear = report("subcase 1 linear", &linear);
     let mode_4 = |v: &[(usize, f64, f64, usize)]| v.iter().find(|m| m.0 == 4).map(|m| m.1);
     let cubic_4 = mode_4(&report("subcase 1", &c)).unwrap();
     assert!(
@@ -276,5 +357,35 @@ fn subcase_1_mach_0() {
 #[test]
 fn subcase_2_mach_0_2() {
     let c = compare(2, 502, Interp::Cubic);
-    check(2, &report("subcase 2", &c));
+    report("subcase 2", &c);
+    check(2, &c, &compare(2, 502, Interp::Linear));
+    // Nastran's POINT 2 (the heavily damped short-period-like root, g ≈ −2.3) is asefin's
+    // branch 1; asefin's branch 2 holds Nastran's real POINT 1.
+    assert_eq!(
+        branch_map(&c),
+        [(2, 1), (3, 3), (4, 4), (5, 5), (6, 6), (7, 7), (8, 8), (9, 9), (10, 10)]
+    );
+}
+
+/// The f06's real roots (KFREQ = 0) are not compared, and the test says how many there are:
+/// Nastran evaluates them with its own k → 0 limit of Q_I/k, asefin at the table's smallest
+/// k = 0.001 (`PkOptions`' floor), and the two disagree (subcase 1 at V = 4774: Nastran
+/// 0.260, 80.4, 492.1 1/s; asefin +0.339 (twice), −137.3 1/s). Counted so that a change in the
+/// f06 reading or in the oscillatory filter shows here: subcase 1 POINTs 1–3 at its 22
+/// velocities; subcase 2 POINT 1 at its 30 velocities and POINT 2 at the 8 past 334 m/s, where
+/// its k has reached 0 (its oscillatory rows up to there are compared).
+#[test]
+fn real_roots_are_counted() {
+    assert_eq!(compare(1, 501, Interp::Cubic).real_roots, 3 * 22);
+    assert_eq!(compare(2, 502, Interp::Cubic).real_roots, 30 + 8);
+}
+
+/// Negative control: Nastran's table with its imaginary part (the aerodynamic damping) 3 % too
+/// small, a factor error in one term of the p-k equation, fails the check of subcase 2.
+#[test]
+fn a_damping_term_three_percent_low_fails_the_check() {
+    let wrong = compare_with(2, 502, Interp::Cubic, 0.97);
+    let linear = compare_with(2, 502, Interp::Linear, 0.97);
+    let outcome = std::panic::catch_unwind(|| check(2, &wrong, &linear));
+    assert!(outcome.is_err(), "a 3 % error in Im Q passed the BAH comparison");
 }

@@ -188,7 +188,7 @@ fn asefin(args: &[&str]) -> String {
 
 /// Source: MSC Nastran's f06 of the BAH wing, subcase 2 (PK, Mach 0.2, 30 velocities):
 /// `asefin flutter --method pk --format nastran` on the model file, read back, against every
-/// oscillatory f06 root (frequency and damping g = 2 Re λ / Im λ), within §14's tolerances.
+/// oscillatory f06 root, POINT by POINT (`nastran_flutter::against_bah_subcase_2`).
 #[test]
 fn bah_cli_summary_against_the_f06() {
     let model = data("bah-f06.toml");
@@ -203,36 +203,11 @@ fn bah_cli_summary_against_the_f06() {
     let ours = F06::parse(&text, "asefin.f06").unwrap();
     assert_eq!(ours.flutter_summaries.len(), 10);
     let f06 = F06::read(bah("bah_plane_qhh.f06")).unwrap();
-    let (mut compared, mut close) = (0usize, 0usize);
-    for s in f06.summaries_of(2) {
-        for r in s.rows.iter().filter(|r| r.kfreq > 0.0) {
-            let nearest = ours
-                .flutter_summaries
-                .iter()
-                .flat_map(|o| o.rows.iter())
-                .filter(|o| (o.velocity - r.velocity).abs() < 1e-4 * r.velocity && o.kfreq > 0.0)
-                .min_by(|a, b| {
-                    (a.eigenvalue - r.eigenvalue)
-                        .norm()
-                        .total_cmp(&(b.eigenvalue - r.eigenvalue).norm())
-                })
-                .unwrap();
-            let df = (nearest.frequency - r.frequency).abs() / r.frequency;
-            let dg = (nearest.damping - r.damping).abs();
-            compared += 1;
-            if s.point != 2 {
-                assert!(
-                    df < 5e-3 && dg < 2e-3,
-                    "point {} V {}: df {df} dg {dg}",
-                    s.point,
-                    r.velocity
-                );
-            }
-            close += usize::from(df < 1e-3);
-        }
-    }
-    eprintln!("BAH model file, CLI: {compared} f06 roots, {close} within 0.1 % in frequency");
-    assert!(compared > 200 && close * 10 > compared * 8);
+    let (compared, worst) = crate::nastran_flutter::against_bah_subcase_2(&ours, &f06);
+    eprintln!(
+        "BAH model file, CLI: {compared} f06 roots, worst |dλ|/|λ| {:.2e} (k ≥ 0.05), {:.2e} (k < 0.05)",
+        worst.0, worst.1
+    );
     let json: serde_json::Value = serde_json::from_str(&asefin(&[
         "flutter",
         model.to_str().unwrap(),

@@ -206,39 +206,78 @@ fn bah_schedule_pk_against_the_f06() {
     // The configuration line as the f06 prints it: the BAH wing's AERO has SYMXZ = 1.
     assert!(f06.flutter_summaries.iter().all(|s| s.xz_symmetric));
     assert!(ours.flutter_summaries.iter().all(|s| s.xz_symmetric));
-    // Every oscillatory f06 root against the nearest printed asefin root at its velocity.
-    let (mut compared, mut close) = (0usize, 0usize);
-    let mut worst: f64 = 0.0;
-    for s in f06.summaries_of(2) {
-        for r in s.rows.iter().filter(|r| r.kfreq > 0.0) {
-            let nearest = ours
-                .flutter_summaries
-                .iter()
-                .flat_map(|o| o.rows.iter())
-                .filter(|o| (o.velocity - r.velocity).abs() < 1e-4 * r.velocity && o.kfreq > 0.0)
-                .min_by(|a, b| {
-                    (a.eigenvalue - r.eigenvalue)
-                        .norm()
-                        .total_cmp(&(b.eigenvalue - r.eigenvalue).norm())
-                })
-                .unwrap();
-            let df = (nearest.frequency - r.frequency).abs() / r.frequency;
-            let dg = (nearest.damping - r.damping).abs();
-            compared += 1;
-            if s.point != 2 {
-                worst = worst.max(df);
-                assert!(
-                    df < 5e-3 && dg < 2e-3,
-                    "point {} V {}: df {df} dg {dg}",
-                    s.point,
-                    r.velocity
-                );
+    let (compared, worst) = against_bah_subcase_2(&ours, &f06);
+    eprintln!(
+        "BAH subcase 2 by schedule: {compared} roots, worst |dλ|/|λ| {:.2e} (k ≥ 0.05), {:.2e} (k < 0.05)",
+        worst.0, worst.1
+    );
+}
+
+/// Every oscillatory root of the BAH f06's subcase 2 against asefin's printed summary `ours`,
+/// POINT by POINT: each f06 POINT is paired, one to one, with the asefin POINT whose root is
+/// nearest at the f06 POINT's first oscillatory velocity, and every later root of the POINT is
+/// compared on that pairing (never re-matched per velocity). Tolerances on |Δλ|/|λ|: 1e-3 at
+/// k ≥ 0.05, twice the 5.4e-4 measured on these roots in `asefin-nastran`'s `bah_wing`; below
+/// k = 0.05, inside the MKAERO1 table's widest interval (0.001, 0.05) where Q(k) is the
+/// interpolant's, 0.1, twice the 4.9e-2 measured there (POINT 2 at 334 m/s, k = 0.008), the
+/// model-form bound that `bah_wing` derives from two interpolants of the same table. Returns
+/// the number of roots compared and the worst error (k ≥ 0.05, k < 0.05).
+pub(crate) fn against_bah_subcase_2(ours: &F06, f06: &F06) -> (usize, (f64, f64)) {
+    let nastran = f06.summaries_of(2);
+    let points = &ours.flutter_summaries;
+    let root_at = |point: usize, velocity: f64| {
+        points[point]
+            .rows
+            .iter()
+            .find(|o| (o.velocity - velocity).abs() < 1e-4 * velocity)
+            .unwrap_or_else(|| panic!("velocity {velocity} in asefin's POINT {}", point + 1))
+    };
+    let mut candidates: Vec<(f64, usize, usize)> = Vec::new();
+    for (i, s) in nastran.iter().enumerate() {
+        if let Some(first) = s.rows.iter().find(|r| r.kfreq > 0.0) {
+            for j in 0..points.len() {
+                let d = (root_at(j, first.velocity).eigenvalue - first.eigenvalue).norm();
+                candidates.push((d, i, j));
             }
-            close += usize::from(df < 1e-3);
         }
     }
-    eprintln!(
-        "BAH subcase 2 by schedule: {compared} roots, {close} within 0.1 % in frequency, worst (modes other than 2) {worst:.2e}"
-    );
-    assert!(compared > 200 && close * 10 > compared * 8);
+    candidates.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mut pair: Vec<Option<usize>> = vec![None; nastran.len()];
+    let mut taken = vec![false; points.len()];
+    for (_, i, j) in candidates {
+        if pair[i].is_none() && !taken[j] {
+            pair[i] = Some(j);
+            taken[j] = true;
+        }
+    }
+    let (mut compared, mut worst) = (0usize, (0.0_f64, 0.0_f64));
+    for (s, j) in nastran.iter().zip(&pair) {
+        let Some(j) = *j else { continue };
+        for r in s.rows.iter().filter(|r| r.kfreq > 0.0) {
+            let o = root_at(j, r.velocity);
+            let error = (o.eigenvalue - r.eigenvalue).norm() / r.eigenvalue.norm();
+            let (bound, slot) = if r.kfreq >= 0.05 {
+                (1e-3, &mut worst.0)
+            } else {
+                (0.1, &mut worst.1)
+            };
+            assert!(
+                error < bound,
+                "f06 POINT {} (asefin POINT {}) V {} k {}: |dλ|/|λ| {error:.3e} (f {} / {}, g {} / {})",
+                s.point,
+                j + 1,
+                r.velocity,
+                r.kfreq,
+                r.frequency,
+                o.frequency,
+                r.damping,
+                o.damping
+            );
+            *slot = slot.max(error);
+            compared += 1;
+        }
+    }
+    // Every oscillatory row of the subcase (the real roots are counted in `bah_wing`).
+    assert_eq!(compared, 262);
+    (compared, worst)
 }
