@@ -1,5 +1,6 @@
 //! Mesh convergence of the cantilever square plate (root edge clamped, no shaft):
-//! λ = ω a² √(ρ t / D) of modes 1–5 against the converged Rayleigh–Ritz values for ν = 0.3.
+//! λ = ω a² √(ρ t / D) of modes 1–5 against the converged Rayleigh–Ritz values for ν = 0.3
+//! (the polynomial Ritz solution of the integration tests, `ritz_cantilever_square`).
 //!
 //! Run: `cargo run --release -p asefin-modal --example cantilever_convergence`
 

@@ -71,7 +71,8 @@
 //! - O. Nalcı, A. Kayran, *Development of an aeroservoelastic mathematical model of a missile
 //!   control fin* (the paper, eqs 1–7 and 12).
 //! - K.-J. Bathe, E. N. Dvorkin, IJNME 21 (1985) 367–383 (MITC4).
-//! - A. W. Leissa, *Vibration of Plates*, NASA SP-160 (1969) (cantilever plate check).
+//! - A. W. Leissa, *Vibration of Plates*, NASA SP-160 (1969): the plate problems; the cantilever
+//!   check's reference is a converged Rayleigh–Ritz solution computed in the tests.
 
 #![cfg_attr(test, allow(clippy::unwrap_used))]
 

@@ -1,13 +1,14 @@
 //! Cantilever square plate (root edge clamped, no shaft): λ = ω a² √(ρ t / D) of modes 1–5
 //! against the converged Rayleigh–Ritz values for ν = 0.3 (3.471, 8.506, 21.28, 27.20, 30.96;
-//! Leissa, *Vibration of Plates*, NASA SP-160, Table 4.50 and later converged Ritz
-//! solutions). The mesh-convergence table is produced by `examples/cantilever_convergence.rs`.
+//! reproduced by the Legendre-polynomial Ritz solution of `laminated_cantilever.rs`; Leissa's NASA SP-160
+//! (1969) quotes Barton's 0.2–0.7 % higher few-term values; see `common::CANTILEVER_SQUARE_LAMBDA`).
+//! The mesh-convergence table is produced by `examples/cantilever_convergence.rs`.
 
 #![allow(clippy::unwrap_used)]
 
 use asefin_modal::{FinStructure, Material, MeshSpec, Planform, Thickness};
 
-const REFERENCE: [f64; 5] = [3.471, 8.506, 21.28, 27.20, 30.96];
+use crate::common::CANTILEVER_SQUARE_LAMBDA as REFERENCE;
 
 fn lambdas(t_over_a: f64, n: usize) -> Vec<f64> {
     let a = 0.5;

@@ -9,8 +9,8 @@
 //! (Legendre polynomials; η² clamps the root y = 0), integrated by Gauss–Legendre, so it shares
 //! nothing with the MITC4 element, the mesh or the assembly but the laminate's D (itself
 //! checked by the proptests of `tests/it/laminate.rs`). The Ritz code is checked on the isotropic
-//! square cantilever against Leissa's values (NASA SP-160, Table 4.50 and later converged Ritz
-//! solutions: 3.471, 8.506, 21.28, 27.20, 30.96).
+//! square cantilever against the converged Rayleigh–Ritz values (3.471, 8.506, 21.28, 27.20,
+//! 30.96; `common::CANTILEVER_SQUARE_LAMBDA`).
 //!
 //! Published: J. B. Kosmatka's cantilevered graphite/epoxy plate (his Fig. 12 geometry,
 //! Table III lamina, Table V frequencies measured at NASA Lewis by laser holography, and his
@@ -180,10 +180,12 @@ fn max_error(x: &[f64], reference: &[f64]) -> f64 {
         .fold(0.0, f64::max)
 }
 
-/// The Ritz solution is converged (10 × 10 and 12 × 12 terms agree within 0.1 %) and gives
-/// Leissa's isotropic square cantilever λ = ω a² √(ρt/D) within 0.5 %.
+/// The Ritz solution is converged (12 × 12 and 16 × 16 terms agree within 2e-4; Ritz values are
+/// upper bounds, converging from above) and gives the isotropic square cantilever's reference
+/// λ = ω a² √(ρt/D) (`common::CANTILEVER_SQUARE_LAMBDA`) within 3e-4 (measured 2.1e-4, mode 3);
+/// it tells those from Barton's few-term values as Leissa's SP-160 quotes them (0.2–0.7 % higher).
 #[test]
-fn ritz_reproduces_leissa_isotropic_cantilever() {
+fn ritz_reproduces_the_converged_isotropic_cantilever() {
     let (e, nu, t): (f64, f64, f64) = (70e9, 0.3, 1e-3);
     let dd = e * t.powi(3) / (12.0 * (1.0 - nu * nu));
     let d = Matrix3::new(
@@ -198,12 +200,26 @@ fn ritz_reproduces_leissa_isotropic_cantilever() {
         0.5 * (1.0 - nu) * dd,
     );
     let m = 2700.0 * t;
-    let w10 = ritz(1.0, 1.0, &d, m, 10);
-    let w12 = ritz(1.0, 1.0, &d, m, 12);
-    assert!(max_error(&w10, &w12) < 1e-3, "{w10:?} {w12:?}");
-    let lambda: Vec<f64> = w12.iter().map(|w| w * (m / dd).sqrt()).collect();
-    let leissa = [3.471, 8.506, 21.28, 27.20, 30.96];
-    assert!(max_error(&lambda, &leissa) < 0.005, "{lambda:?}");
+    let lambda = |terms| -> Vec<f64> {
+        ritz(1.0, 1.0, &d, m, terms)
+            .iter()
+            .map(|w| w * (m / dd).sqrt())
+            .collect()
+    };
+    let (coarse, fine) = (lambda(12), lambda(16));
+    let barton = [3.492, 8.525, 21.43, 27.33, 31.11];
+    for (i, reference) in crate::common::CANTILEVER_SQUARE_LAMBDA.iter().enumerate() {
+        eprintln!(
+            "mode {}: Ritz 12 {:.5}, 16 {:.5}, reference {reference}",
+            i + 1,
+            coarse[i],
+            fine[i]
+        );
+        assert!(fine[i] <= coarse[i] * (1.0 + 1e-10), "mode {}", i + 1);
+        assert!((coarse[i] - fine[i]) / fine[i] < 2e-4, "mode {}", i + 1);
+        assert!((reference / fine[i] - 1.0).abs() < 3e-4, "mode {}", i + 1);
+        assert!(barton[i] / fine[i] - 1.0 > 1.5e-3, "mode {}", i + 1);
+    }
 }
 
 /// Cantilever T300/epoxy plates with bend–twist coupling (|D16| > 5 % of D11, checked), a = b =

@@ -1,7 +1,6 @@
 //! The lumped (translational-only) plate mass against the consistent MITC4 mass and against
-//! Leissa's cantilever square plate: λ = ω a² √(ρ t / D) of modes 1–5 (ν = 0.3: 3.471, 8.506,
-//! 21.28, 27.20, 30.96; Leissa, *Vibration of Plates*, NASA SP-160, Table 4.50 and later
-//! converged Ritz solutions). The massless rotations leave M positive semi-definite; the
+//! The cantilever square plate: λ = ω a² √(ρ t / D) of modes 1–5 (ν = 0.3: 3.471, 8.506,
+//! 21.28, 27.20, 30.96: the converged Rayleigh–Ritz solution, `common::CANTILEVER_SQUARE_LAMBDA`). The massless rotations leave M positive semi-definite; the
 //! dense inverse-form solve and subspace iteration both take it.
 
 #![allow(clippy::unwrap_used)]
@@ -9,7 +8,7 @@
 use crate::common;
 
 use asefin_modal::{EigenSolver, FinStructure, MassMatrix, ModalError};
-use common::{LEISSA_CANTILEVER as REFERENCE, cantilever, square_lambdas, square_mesh};
+use common::{CANTILEVER_SQUARE_LAMBDA as REFERENCE, cantilever, square_lambdas, square_mesh};
 
 /// The clamped square plate on an n × n mesh with the given mass.
 fn plate(n: usize, mass: MassMatrix) -> FinStructure {
@@ -50,18 +49,18 @@ fn lumped_converges_to_consistent_at_second_order() {
     }
 }
 
-/// Independent truth: the lumped mass on a 16 × 16 mesh is within 1.5 % of Leissa's modes 1–5
+/// Independent truth: the lumped mass on a 16 × 16 mesh is within 1.5 % of the converged Ritz modes 1–5
 /// (measured −0.1 %, −0.4 %, −0.3 %, −1.0 %, −0.7 %) and below them, where the consistent mass
 /// is above (modes 1–5 bracketed).
 #[test]
-fn lumped_cantilever_plate_against_leissa() {
+fn lumped_cantilever_plate_against_the_converged_ritz() {
     let l = lambdas(16, MassMatrix::Lumped, EigenSolver::Dense);
     let c = lambdas(16, MassMatrix::Consistent, EigenSolver::Dense);
     for (i, r) in REFERENCE.iter().enumerate() {
         let err = l[i] / r - 1.0;
         assert!(
             err.abs() < 0.015,
-            "mode {}: λ = {:.4}, Leissa {r}, error {:.2} %",
+            "mode {}: λ = {:.4}, reference {r}, error {:.2} %",
             i + 1,
             l[i],
             100.0 * err

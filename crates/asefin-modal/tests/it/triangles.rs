@@ -1,7 +1,7 @@
 //! Triangles (Nastran's CTRIA3) as MITC4 elements with the last edge collapsed, `[a, b, c, c]`
-//! in [`Mesh::general`]. Independent truth: Leissa's cantilever square plate,
-//! λ = ω a² √(ρ t / D) of modes 1–3 (ν = 0.3: 3.471, 8.506, 21.28; NASA SP-160, Table 4.50 and
-//! later converged Ritz solutions), on meshes of quadrilaterals each cut into two triangles;
+//! in [`Mesh::general`]. Independent truth: the cantilever square plate's converged Ritz values,
+//! λ = ω a² √(ρ t / D) of modes 1–3 (ν = 0.3: 3.471, 8.506, 21.28; the converged Rayleigh–Ritz
+//! solution, `common::CANTILEVER_SQUARE_LAMBDA`), on meshes of quadrilaterals each cut into two triangles;
 //! rigid motions of a single triangle, which must strain nothing; and the triangle's
 //! condensed 9 × 9 stiffness, which must have exactly the three rigid motions as zero-energy
 //! modes (no spurious mechanism from the collapsed edge).
@@ -12,7 +12,7 @@ use crate::common;
 
 use asefin_modal::plate::{PlateSection, mitc4_stiffness};
 use asefin_modal::{EigenSolver, MassMatrix, Mesh};
-use common::{LEISSA_CANTILEVER, cantilever, square_lambdas, square_material, square_mesh};
+use common::{CANTILEVER_SQUARE_LAMBDA, cantilever, square_lambdas, square_material, square_mesh};
 
 /// λ of modes 1–3 of the clamped square plate on n × n quadrilaterals, or each of them cut
 /// along its diagonal into two triangles.
@@ -40,13 +40,13 @@ fn lambdas(n: usize, triangles: bool) -> Vec<f64> {
     )
 }
 
-/// The triangulated plates converge to Leissa's frequencies as the quadrilateral meshes do.
+/// The triangulated plates converge to the converged Ritz frequencies as the quadrilateral meshes do.
 #[test]
-fn triangulated_cantilever_plate_converges_to_leissa() {
+fn triangulated_cantilever_plate_converges_to_the_ritz_values() {
     let err = |n, tri| {
         lambdas(n, tri)
             .iter()
-            .zip(LEISSA_CANTILEVER)
+            .zip(CANTILEVER_SQUARE_LAMBDA)
             .map(|(l, r)| l / r - 1.0)
             .collect::<Vec<_>>()
     };

@@ -155,7 +155,10 @@ fn qhh_order_is_per_mach_then_k() {
     assert_ne!(transposed, pairs);
     for mach in [0.0, 0.2] {
         let s = spread(&transposed, mach);
-        assert!(s > 0.5, "Mach {mach}: the transposed order gave a spread of only {s}");
+        assert!(
+            s > 0.5,
+            "Mach {mach}: the transposed order gave a spread of only {s}"
+        );
     }
     // Compressibility at Mach 0.2 changes Q by a few per cent.
     let (a, b) = (at(0.0, 0.5), at(0.2, 0.5));

@@ -239,7 +239,11 @@ fn compare_with(subcase: u32, flutter_id: i64, interp: Interp, im_scale: f64) ->
         }
     }
     let total: usize = summaries.iter().map(|s| s.rows.len()).sum();
-    assert_eq!(rows.len() + real_roots, total, "every f06 row compared or counted as real");
+    assert_eq!(
+        rows.len() + real_roots,
+        total,
+        "every f06 row compared or counted as real"
+    );
     Comparison { rows, real_roots }
 }
 
@@ -308,7 +312,11 @@ fn check(subcase: u32, cubic: &Comparison, linear: &Comparison) {
             c.frequency,
             c.damping
         );
-        let slot = if c.kfreq < WIDE_INTERVAL_END { &mut worst.1 } else { &mut worst.0 };
+        let slot = if c.kfreq < WIDE_INTERVAL_END {
+            &mut worst.1
+        } else {
+            &mut worst.0
+        };
         *slot = slot.max(error);
     }
     eprintln!(
@@ -363,7 +371,17 @@ fn subcase_2_mach_0_2() {
     // branch 1; asefin's branch 2 holds Nastran's real POINT 1.
     assert_eq!(
         branch_map(&c),
-        [(2, 1), (3, 3), (4, 4), (5, 5), (6, 6), (7, 7), (8, 8), (9, 9), (10, 10)]
+        [
+            (2, 1),
+            (3, 3),
+            (4, 4),
+            (5, 5),
+            (6, 6),
+            (7, 7),
+            (8, 8),
+            (9, 9),
+            (10, 10)
+        ]
     );
 }
 
@@ -387,5 +405,8 @@ fn a_damping_term_three_percent_low_fails_the_check() {
     let wrong = compare_with(2, 502, Interp::Cubic, 0.97);
     let linear = compare_with(2, 502, Interp::Linear, 0.97);
     let outcome = std::panic::catch_unwind(|| check(2, &wrong, &linear));
-    assert!(outcome.is_err(), "a 3 % error in Im Q passed the BAH comparison");
+    assert!(
+        outcome.is_err(),
+        "a 3 % error in Im Q passed the BAH comparison"
+    );
 }

@@ -125,9 +125,15 @@ pub fn rectangle_plate(
 
 // The clamped square plate of the plate tests (lumped mass, triangles): side 0.5 m, t/a = 0.01.
 
-/// Leissa's λ = ω a² √(ρ t / D) of the cantilever square plate, modes 1–5 (ν = 0.3; NASA
-/// SP-160, Table 4.50 and later converged Ritz solutions).
-pub const LEISSA_CANTILEVER: [f64; 5] = [3.471, 8.506, 21.28, 27.20, 30.96];
+/// λ = ω a² √(ρ t / D) of the cantilever square plate (one edge clamped, three free), modes
+/// 1–5, ν = 0.3: the converged Rayleigh–Ritz values, which the Legendre-polynomial Ritz solution
+/// of `laminated_cantilever.rs` reproduces (16 × 16 terms, within 3e-4;
+/// `ritz_reproduces_the_converged_isotropic_cantilever`).
+/// Leissa's *Vibration of Plates* (NASA SP-160, 1969) quotes 3.492, 8.525, 21.43, 27.33, 31.11
+/// for this plate, from Barton's (1951) few-term beam-function Ritz solution: upper bounds
+/// 0.2–0.7 % above the converged values.
+pub const CANTILEVER_SQUARE_LAMBDA: [f64; 5] = [3.471, 8.506, 21.28, 27.20, 30.96];
+
 /// Side of the square \[m\].
 pub const SQUARE_SIDE: f64 = 0.5;
 /// Plate thickness \[m\] (t/a = 0.01).
