@@ -584,7 +584,11 @@ fn power_limits_bound_the_aem2_freeplay_march() {
     assert!(small.sustained && large.sustained, "{small:?} {large:?}");
     let (a_small, a_large) = (small.amplitude_deg.unwrap(), large.amplitude_deg.unwrap());
     assert!((a_small / a_large - 1.0).abs() < 0.01);
-    assert!((0.25..0.4).contains(&a_small), "{a_small}");
+    // Regression lock: the measured 0.312° within 3 %. Backed by the honest checks of the same
+    // march: its power-limited drive is the power-limited simulation to 1e-9 (asefin-sim's
+    // `drive_alone_is_the_power_limited_simulation`), and the two wind-ups above reach the
+    // same cycle within 1 %.
+    assert!((a_small / 0.312 - 1.0).abs() < 0.03, "{a_small}");
     assert!((small.frequency_hz / large.frequency_hz - 1.0).abs() < 0.01);
     let linear = lco(&pipeline, &short).unwrap();
     assert!(
