@@ -55,10 +55,7 @@ impl FlutterMethod {
     }
 }
 
-/// Sea-level density ρ₀ = p₀/(R T₀) = 1.2250 kg/m³ of ISA-1976 (asefin-core's atmosphere
-/// constants), the reference of the equivalent airspeed [kg/m³].
-pub const SEA_LEVEL_DENSITY: f64 = asefin_core::atmosphere::SEA_LEVEL_PRESSURE
-    / (asefin_core::atmosphere::GAS_CONSTANT_AIR * asefin_core::atmosphere::SEA_LEVEL_TEMPERATURE);
+pub use asefin_core::atmosphere::SEA_LEVEL_DENSITY;
 
 /// A flutter or divergence point (the CLI's JSON record) with the whole flight condition at
 /// the crossing.
@@ -98,7 +95,7 @@ impl FlutterCrossing {
             density: point.density,
             flight_mach: point.flight_mach(),
             aero_mach: point.mach,
-            equivalent_airspeed: point.velocity * (point.density / SEA_LEVEL_DENSITY).sqrt(),
+            equivalent_airspeed: point.equivalent_airspeed(),
         }
     }
 }

@@ -38,6 +38,22 @@ pub const SEA_LEVEL_PRESSURE: f64 = 101_325.0;
 pub const MAX_ALTITUDE: f64 = 86_000.0;
 /// Lowest geometric altitude accepted \[m\] (the standard's tables start at −5 km).
 pub const MIN_ALTITUDE: f64 = -5_000.0;
+/// Sea-level density ρ₀ = p₀/(R T₀) = 1.2250 kg/m³, the reference of the equivalent airspeed
+/// [kg/m³].
+pub const SEA_LEVEL_DENSITY: f64 = SEA_LEVEL_PRESSURE / (GAS_CONSTANT_AIR * SEA_LEVEL_TEMPERATURE);
+
+/// Equivalent airspeed EAS = U √(ρ/ρ₀) \[m/s\] of the true airspeed `velocity` \[m/s\] in air of
+/// density `density` [kg/m³] (ρ₀ = [`SEA_LEVEL_DENSITY`]).
+///
+/// ```
+/// use asefin_core::atmosphere::{Atmosphere, equivalent_airspeed};
+/// let air = Atmosphere::at_altitude(10_000.0).unwrap();
+/// // 300 m/s at 10 km: σ = 0.41351/1.2250, EAS = 300 √σ ≈ 174.3 m/s.
+/// assert!((equivalent_airspeed(300.0, air.density) - 174.30).abs() < 0.01);
+/// ```
+pub fn equivalent_airspeed(velocity: f64, density: f64) -> f64 {
+    velocity * (density / SEA_LEVEL_DENSITY).sqrt()
+}
 
 /// Layer base geopotential altitudes \[m\] and lapse rates [K/m].
 const LAYERS: [(f64, f64); 7] = [
@@ -117,6 +133,29 @@ impl Atmosphere {
             density,
             speed_of_sound,
         })
+    }
+
+    /// The ISA-1976 state at `altitude` \[m\] clamped into the model's range
+    /// [`MIN_ALTITUDE`] ..= [`MAX_ALTITUDE`] (NaN reads as sea level): for callers whose
+    /// altitudes were checked where they were read.
+    pub fn at_clamped_altitude(altitude: f64) -> Self {
+        let h = if altitude.is_nan() {
+            0.0
+        } else {
+            altitude.clamp(MIN_ALTITUDE, MAX_ALTITUDE)
+        };
+        match Self::at_altitude(h) {
+            Ok(air) => air,
+            // Unreachable: h is finite and inside the range.
+            Err(_) => Self {
+                altitude: Some(0.0),
+                temperature: SEA_LEVEL_TEMPERATURE,
+                pressure: SEA_LEVEL_PRESSURE,
+                density: SEA_LEVEL_DENSITY,
+                speed_of_sound: (HEAT_CAPACITY_RATIO * GAS_CONSTANT_AIR * SEA_LEVEL_TEMPERATURE)
+                    .sqrt(),
+            },
+        }
     }
 
     /// The air of density `density` [kg/m³] at static temperature `temperature` \[K\] (both

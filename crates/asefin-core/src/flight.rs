@@ -153,6 +153,11 @@ impl FlightCondition {
         0.5 * self.density * self.velocity * self.velocity
     }
 
+    /// Equivalent airspeed EAS = U √(ρ/ρ₀) \[m/s\] ([`crate::atmosphere::equivalent_airspeed`]).
+    pub fn equivalent_airspeed(&self) -> f64 {
+        crate::atmosphere::equivalent_airspeed(self.velocity, self.density)
+    }
+
     /// Flight Mach number U/a [-], when the speed of sound is known.
     pub fn flight_mach(&self) -> Option<f64> {
         self.speed_of_sound.map(|a| self.velocity / a)

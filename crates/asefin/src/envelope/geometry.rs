@@ -3,30 +3,22 @@
 //! speeds the clearance margins compare against: the largest Mach at an altitude and the lowest
 //! altitude (largest equivalent airspeed) at a Mach number.
 
-use asefin_analysis::SEA_LEVEL_DENSITY;
-use asefin_core::atmosphere::Atmosphere;
+use asefin_core::atmosphere::{Atmosphere, MAX_ALTITUDE, MIN_ALTITUDE};
 use serde::Serialize;
 
 /// Lowest and highest altitudes of the atmosphere model used here \[m\].
-const ALTITUDE_LIMITS: (f64, f64) = (-5000.0, 86_000.0);
+const ALTITUDE_LIMITS: (f64, f64) = (MIN_ALTITUDE, MAX_ALTITUDE);
 
 /// The ISA state at `altitude` \[m\] (clamped into the model's range, which the model file's
 /// checks already enforce).
 pub fn atmosphere(altitude: f64) -> Atmosphere {
-    let h = altitude.clamp(ALTITUDE_LIMITS.0, ALTITUDE_LIMITS.1);
-    Atmosphere::at_altitude(h).unwrap_or(Atmosphere {
-        altitude: Some(h),
-        temperature: 288.15,
-        pressure: 101_325.0,
-        density: SEA_LEVEL_DENSITY,
-        speed_of_sound: 340.294,
-    })
+    Atmosphere::at_clamped_altitude(altitude)
 }
 
 /// Equivalent airspeed EAS = M·a(h)·√(ρ(h)/ρ₀) \[m/s\] of Mach `mach` at `altitude` \[m\].
 pub fn equivalent_airspeed(mach: f64, altitude: f64) -> f64 {
     let atm = atmosphere(altitude);
-    mach * atm.speed_of_sound * (atm.density / SEA_LEVEL_DENSITY).sqrt()
+    asefin_core::atmosphere::equivalent_airspeed(mach * atm.speed_of_sound, atm.density)
 }
 
 /// Dynamic pressure q = ½ρ(h)(M·a(h))² \[Pa\] of Mach `mach` at `altitude` \[m\].

@@ -105,9 +105,10 @@ impl GridFlutter {
 
     /// Flutter EAS at fixed aerodynamic Mach \[m/s\] (the sweep's end without flutter).
     pub fn flutter_eas(&self) -> f64 {
-        let atm = atmosphere(self.altitude);
-        self.flutter_velocity.unwrap_or(self.sweep_end)
-            * (atm.density / asefin_analysis::SEA_LEVEL_DENSITY).sqrt()
+        asefin_core::atmosphere::equivalent_airspeed(
+            self.flutter_velocity.unwrap_or(self.sweep_end),
+            atmosphere(self.altitude).density,
+        )
     }
 }
 

@@ -14,8 +14,8 @@ use asefin_actuator::ActuatorParameters;
 use asefin_actuator::requirements::{ActuatorDemand, Requirements, actuator_demand};
 use asefin_actuator::topology::Topology;
 use asefin_analysis::{
-    FirstCrossingOptions, FlightSchedule, FlutterMethod, MarginOptions, SEA_LEVEL_DENSITY,
-    first_crossing_scan, loop_stability,
+    FirstCrossingOptions, FlightSchedule, FlutterMethod, MarginOptions, first_crossing_scan,
+    loop_stability,
 };
 use asefin_core::flight::FlightCondition;
 use serde::Serialize;
@@ -635,7 +635,6 @@ pub(super) fn analyse_point(
         .min_by(|a, b| a.1.margin.total_cmp(&b.1.margin))
         .map(|(k, _)| k);
     let loops_s = t1.elapsed().as_secs_f64();
-    let sigma = atm.density / SEA_LEVEL_DENSITY;
     let flutter_velocity = first.map(|c| c.velocity);
     let point = EnvelopePoint {
         mach,
@@ -647,7 +646,8 @@ pub(super) fn analyse_point(
         inside_envelope: request.inside,
         flutter_velocity,
         flutter_dynamic_pressure: flutter_velocity.map(|u| 0.5 * atm.density * u * u),
-        flutter_equivalent_airspeed: flutter_velocity.map(|u| u * sigma.sqrt()),
+        flutter_equivalent_airspeed: flutter_velocity
+            .map(|u| asefin_core::atmosphere::equivalent_airspeed(u, atm.density)),
         flutter_frequency_hz: first.map(|c| c.frequency_hz),
         flutter_mode: first.map(|c| c.mode.clone()),
         sweep_end,
