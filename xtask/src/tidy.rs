@@ -299,6 +299,68 @@ pub fn check_outputs(root: &Path) -> Vec<Finding> {
     findings
 }
 
+/// Longest README, in lines.
+pub const README_MAX_LINES: usize = 150;
+/// Longest line of docs/validation.md outside code blocks, in characters.
+pub const VALIDATION_MAX_LINE: usize = 200;
+
+/// The documents a newcomer reads: README.md at most [`README_MAX_LINES`] lines,
+/// docs/validation.md without a line over [`VALIDATION_MAX_LINE`] characters outside code
+/// blocks, and no document citing files outside the repository (`../shared`, `DESIGN.md`).
+pub fn check_documents(root: &Path) -> Vec<Finding> {
+    let mut findings = Vec::new();
+    let read = |path: &Path| std::fs::read_to_string(path).unwrap_or_default();
+    let readme = root.join("README.md");
+    let lines = read(&readme).lines().count();
+    if lines > README_MAX_LINES {
+        findings.push(Finding {
+            path: readme.clone(),
+            line: 0,
+            message: format!(
+                "{lines} lines (at most {README_MAX_LINES}: the reference lives in docs/)"
+            ),
+        });
+    }
+    let validation = root.join("docs/validation.md");
+    let mut in_code = false;
+    for (i, line) in read(&validation).lines().enumerate() {
+        if line.starts_with("```") {
+            in_code = !in_code;
+        } else if !in_code && line.chars().count() > VALIDATION_MAX_LINE {
+            findings.push(Finding {
+                path: validation.clone(),
+                line: i + 1,
+                message: format!(
+                    "{} characters (at most {VALIDATION_MAX_LINE} outside code blocks)",
+                    line.chars().count()
+                ),
+            });
+        }
+    }
+    let mut documents = vec![readme];
+    if let Ok(entries) = std::fs::read_dir(root.join("docs")) {
+        let mut docs: Vec<PathBuf> = entries
+            .flatten()
+            .map(|e| e.path())
+            .filter(|p| p.extension().is_some_and(|x| x == "md"))
+            .collect();
+        docs.sort();
+        documents.extend(docs);
+    }
+    for path in documents {
+        for (i, line) in read(&path).lines().enumerate() {
+            if line.contains("../shared") || line.contains("DESIGN.md") {
+                findings.push(Finding {
+                    path: path.clone(),
+                    line: i + 1,
+                    message: "cites a file outside the repository".into(),
+                });
+            }
+        }
+    }
+    findings
+}
+
 /// `.rs` files directly in a crate's `tests/` folder: each is a test binary of its own.
 pub fn check_test_binaries(root: &Path) -> Vec<Finding> {
     let mut findings = Vec::new();
@@ -334,6 +396,7 @@ pub fn check(root: &Path) -> Vec<Finding> {
     findings.extend(check_sources(&root.join("xtask")));
     findings.extend(check_layers(root));
     findings.extend(check_docs(root));
+    findings.extend(check_documents(root));
     findings.extend(check_outputs(&root.join("crates")));
     findings.extend(check_outputs(&root.join("xtask")));
     let known = |f: &Finding, (path, what): &(&str, &str)| {
@@ -389,6 +452,28 @@ mod tests {
         )
         .unwrap();
         d
+    }
+
+    /// A long README, a long validation line outside a code block (not inside one) and a
+    /// citation outside the repository are found.
+    #[test]
+    fn planted_document_findings_are_found() {
+        let d = scratch("documents");
+        std::fs::create_dir_all(d.join("docs")).unwrap();
+        std::fs::write(d.join("README.md"), "line\n".repeat(README_MAX_LINES + 1)).unwrap();
+        let long = "x".repeat(VALIDATION_MAX_LINE + 1);
+        std::fs::write(
+            d.join("docs/validation.md"),
+            format!("# V\n```text\n{long}\n```\n{long}\nsee ../shared/x\n"),
+        )
+        .unwrap();
+        let f = check_documents(&d);
+        let lines: Vec<(usize, bool)> = f
+            .iter()
+            .map(|f| (f.line, f.path.ends_with("README.md")))
+            .collect();
+        assert_eq!(lines, [(0, true), (5, false), (6, false)], "{f:?}");
+        std::fs::remove_dir_all(&d).ok();
     }
 
     /// The workspace itself is tidy.

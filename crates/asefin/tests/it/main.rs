@@ -13,6 +13,7 @@ mod imported_tables;
 mod journeys;
 mod lco;
 mod matched_point;
+mod model_reference;
 mod monte_carlo;
 mod nastran_deck;
 mod nastran_export;
