@@ -49,14 +49,15 @@ fn analytic_hinge_inertia(j_shaft: f64, point_masses: &[PointMass], fin: &FinStr
     j
 }
 
-/// M_cc within 0.1 % of the analytic inertia, clamped root and on a shaft with point masses.
+/// M_cc equals the analytic inertia to round-off (1e-12; measured 4.4e-16 and 0), clamped root
+/// and on a shaft with point masses: the consistent mass integrates (x − x_h)² exactly.
 #[test]
 fn hinge_mode_mass_is_the_analytic_moment_of_inertia() {
     let clamped = reference_fin(None, &[]);
     let model = clamped.modal_model(5, 0.02).unwrap();
     let j = analytic_hinge_inertia(0.0, &[], &clamped);
     assert!(
-        (model.m_cc() / j - 1.0).abs() < 1e-3,
+        (model.m_cc() / j - 1.0).abs() < 1e-12,
         "M_cc {} analytic {j}",
         model.m_cc()
     );
@@ -79,7 +80,7 @@ fn hinge_mode_mass_is_the_analytic_moment_of_inertia() {
     let model = on_shaft.modal_model(5, 0.02).unwrap();
     let j = analytic_hinge_inertia(3e-5, &masses, &on_shaft);
     assert!(
-        (model.m_cc() / j - 1.0).abs() < 1e-3,
+        (model.m_cc() / j - 1.0).abs() < 1e-12,
         "M_cc {} analytic {j}",
         model.m_cc()
     );
@@ -119,15 +120,17 @@ fn stiff_plate_on_soft_shaft_gives_shaft_torsion_frequency() {
     let j_fin = analytic_hinge_inertia(0.0, &[], &fin);
     let f = (k_theta / (j_fin + j_s / 3.0)).sqrt() / (2.0 * std::f64::consts::PI);
     let f1 = model.elastic_frequencies_hz()[0];
+    // Measured −2.6e-7 (the stiff plate's own flexibility): twice that.
     assert!(
-        (f1 / f - 1.0).abs() < 0.01,
+        (f1 / f - 1.0).abs() < 6e-7,
         "f1 = {f1} Hz, √(K/J)/2π = {f} Hz"
     );
     assert!(model.elastic_frequencies_hz()[1] > 20.0 * f1);
     // Mass-normalized rigid rotation: θ_root² (J_fin + J_s/3) = 1 (sign: largest w positive).
     let expected_root = 1.0 / (j_fin + j_s / 3.0).sqrt();
+    // Measured −5.3e-7: twice that.
     assert!(
-        (model.root_rotation()[0].abs() / expected_root - 1.0).abs() < 0.01,
+        (model.root_rotation()[0].abs() / expected_root - 1.0).abs() < 1.1e-6,
         "{:?}",
         model.root_rotation()
     );

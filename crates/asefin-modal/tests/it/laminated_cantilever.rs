@@ -380,8 +380,8 @@ fn percent(x: &[f64], reference: &[f64]) -> Vec<String> {
 
 /// Kosmatka's cantilevered graphite/epoxy plate (9 × 3 × 0.1 in, [±22.5/0₂/−22.5/0₂/+22.5/0₂]s,
 /// D16, D26 ≠ 0), the fin model at 16 × 48 MITC4: the modes come in the published order
-/// (1B, 1T, 2B, 2T, 3B, checked from the shapes); modes 1–5 within 3 % of the paper's finite
-/// elements; modes 1–4 within 3 % of the measurements and mode 5 (3rd bending) within 5 %
+/// (1B, 1T, 2B, 2T, 3B, checked from the shapes); modes 1–5 within 1.1 % of the paper's finite
+/// elements (measured 0.53 %); modes 1–4 within 3 % of the measurements and mode 5 (3rd bending) within 5 %
 /// (it is 3.8 % above the measurement, as the paper's own finite elements are, +3.6 %: the 3 %
 /// criterion is not met against the experiment for that mode); within 3 % of the Kirchhoff
 /// Ritz solution of the same D (the classical plate is 0.2–1.3 % stiffer: transverse shear).
@@ -403,7 +403,8 @@ fn kosmatka_cantilever_matches_published_frequencies() {
         "{hz:.1?}"
     );
     let fe_err = max_error(&hz, &KOSMATKA_FE_HZ);
-    assert!(fe_err < 0.03, "{hz:.1?}: {:.2} %", 100.0 * fe_err);
+    // Against the paper's finite elements: measured 0.53 % (mode 2), twice that.
+    assert!(fe_err < 0.011, "{hz:.1?}: {:.2} %", 100.0 * fe_err);
     let measured_err = max_error(&hz[..4], &KOSMATKA_MEASURED_HZ[..4]);
     assert!(
         measured_err < 0.03,

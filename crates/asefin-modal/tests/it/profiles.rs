@@ -99,7 +99,7 @@ fn strip_frequency(c: f64, l: f64, thickness: Thickness, nc: usize, ns: usize) -
 
 /// A strip 20 mm × 400 mm, t/c from 0.10 at the root to 0.05 at the tip (t = 2 → 1 mm,
 /// α = 0.5): on a coarse 2 × 10 mesh with element-integrated sections the first bending
-/// frequency is within 2 % of the tapered beam, both for a `flat` profile (thickness
+/// frequency is within 0.5 % of the tapered beam (measured 0.25 %), both for a `flat` profile (thickness
 /// uniform along the chord, linear in span) and for a double wedge (EI = E c t_max³/48,
 /// m = ρ c t_max/2: still ∝ t_max³ and t_max). The double wedge with the centroid thickness
 /// of each element instead misses by about 30 % (⟨t³⟩ = t_max³/8 instead of t_max³/4 on each
@@ -135,8 +135,10 @@ fn tapered_strip_first_bending_matches_the_tapered_beam() {
             "{kind:?}: lambda {lambda:.5}, FE {fe:.4} Hz, beam {beam:.4} Hz, error {:+.3} %",
             100.0 * err
         );
+        // Measured −0.250 % (flat) and −0.249 % (double wedge), the mesh's discretization
+        // error: twice that.
         assert!(
-            err.abs() < 0.02,
+            err.abs() < 0.005,
             "{kind:?}: FE {fe:.3} Hz, beam {beam:.3} Hz, error {:.3} %",
             100.0 * err
         );
