@@ -631,7 +631,7 @@ fn exact_2d_modes(
 /// The elastic-mode path: shapes given at the boxes' force and collocation points with their
 /// slopes (as the spline gives them), interpolated inside each box by the method. A parabolic
 /// camber mode with pitch, on the root strip against the exact 2-D theory at Mach 1.5, k = 0,
-/// 0.5, 1.5: measured within 0.15 % of the largest element (tolerance 0.3 %).
+/// 0.5, 1.5: measured within 0.056 % of the largest element (tolerance 0.12 %, twice that).
 #[test]
 fn a_cambering_mode_through_the_box_shapes() {
     let mach = 1.5f64;
@@ -692,7 +692,7 @@ fn a_cambering_mode_through_the_box_shapes() {
                 let error = (got[i][j] - exact[i][j]).norm() / scale;
                 worst = worst.max(error);
                 assert!(
-                    error < 0.003,
+                    error < 0.0012,
                     "k {k} Q[{i}{j}]: {} vs {}",
                     got[i][j],
                     exact[i][j]

@@ -22,9 +22,10 @@ fn steady_lift_slope(model: &AeroModel, mach: f64) -> f64 {
 }
 
 /// Steady lift slope of rectangular flat wings, AR 2, 4, 8, extrapolated in 1/N (spanwise)
-/// from 8×8·AR/2… meshes, within 2 % of lifting-surface values 2.47, 3.61, 4.59 /rad
-/// (Lan's quasi-vortex-lattice and Wagner/Multhopp lifting-surface results as quoted in the
-/// issue). Helmbold's value is 5–7 % higher.
+/// from 8×8·AR/2… meshes, within 0.5 % of the lifting-surface values 2.47, 3.61, 4.59 /rad
+/// usually tabulated for these wings (Lan's quasi-vortex-lattice method, 1974; Multhopp's
+/// lifting-surface theory), given to three digits (±0.2 %): measured +0.19, +0.06, −0.08 %.
+/// Helmbold's value is 4–8 % higher.
 #[test]
 fn rectangular_wing_lift_slopes_converge_to_lifting_surface_values() {
     for (ar, reference) in [(2.0, 2.47), (4.0, 3.61), (8.0, 4.59)] {
@@ -45,7 +46,7 @@ fn rectangular_wing_lift_slopes_converge_to_lifting_surface_values() {
             "AR {ar}: no monotone convergence {coarse} -> {fine}"
         );
         assert!(
-            (extrapolated - reference).abs() < 0.02 * reference,
+            (extrapolated - reference).abs() < 0.005 * reference,
             "AR {ar}: extrapolated {extrapolated} vs {reference}"
         );
         assert!(

@@ -78,11 +78,70 @@ fn discover(toml_path: &str, doc_path: &str, found: &mut BTreeSet<String>) {
     }
 }
 
+/// The key paths docs/model.md documents: the first cell of its table rows (`` | `fin.span` | ``)
+/// and the tables named by its headings (`## [fin]`, `### [[envelope.methods]]`).
+fn documented() -> (BTreeSet<String>, BTreeSet<String>) {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs/model.md");
+    let text = std::fs::read_to_string(path).unwrap();
+    let (mut rows, mut tables) = (BTreeSet::new(), BTreeSet::new());
+    for line in text.lines() {
+        if let Some(cell) = line.strip_prefix("| `") {
+            if let Some((key, _)) = cell.split_once('`') {
+                rows.insert(key.to_string());
+            }
+        } else if line.starts_with('#') {
+            let heading = line.trim_start_matches('#').trim();
+            if let Some(name) = heading.strip_prefix('[') {
+                let name = name.trim_start_matches('[');
+                if let Some((name, _)) = name.split_once(']') {
+                    // `[laminae.<name>]` heads the named tables of `laminae`.
+                    tables.insert(name.trim_end_matches(".<name>").to_string());
+                }
+            }
+        }
+    }
+    (rows, tables)
+}
+
+/// Every key the model file accepts has a row in docs/model.md (every table a heading or a
+/// row), and every documented key is one the model file accepts.
 #[test]
 fn every_model_key_is_documented() {
     let mut found = BTreeSet::new();
     discover("", "", &mut found);
-    for k in &found {
-        eprintln!("KEY {k}");
+    // The discovery reaches nested, array and named tables.
+    for key in [
+        "fin.root_chord",
+        "envelope.mach_range.count",
+        "envelope.methods.mach_min",
+        "laminae.<name>.e1",
+        "plies.angle_deg",
+        "controller.kp",
+    ] {
+        assert!(found.contains(key), "{key} not discovered: {found:?}");
     }
+    let is_table = |k: &str| found.iter().any(|o| o.starts_with(&format!("{k}.")));
+    let (rows, tables) = documented();
+    let mut problems = Vec::new();
+    for key in &found {
+        let table = is_table(key);
+        if !table && !rows.contains(key) {
+            problems.push(format!(
+                "`{key}` is a model key without a row in docs/model.md"
+            ));
+        }
+        if table && !tables.contains(key) && !rows.contains(key) {
+            problems.push(format!(
+                "[{key}] is a model table without a heading in docs/model.md"
+            ));
+        }
+    }
+    for key in rows.iter().chain(&tables) {
+        if !found.contains(key) {
+            problems.push(format!(
+                "`{key}` is documented in docs/model.md but not a model key"
+            ));
+        }
+    }
+    assert!(problems.is_empty(), "{}", problems.join("\n"));
 }
