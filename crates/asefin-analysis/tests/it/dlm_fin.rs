@@ -109,12 +109,14 @@ fn state_space_and_pk_agree_on_dlm_fin() {
         pk.report.first_flutter().unwrap(),
         ss.report.first_flutter().unwrap(),
     );
+    // The 4-lag Roger fit against p-k on the table itself: measured −0.23 % in speed, −0.86 % in
+    // frequency; twice those.
     assert!(
-        (fs.velocity / fp.velocity - 1.0).abs() < 0.02,
+        (fs.velocity / fp.velocity - 1.0).abs() < 0.005,
         "{} vs {}",
         fs.velocity,
         fp.velocity
     );
-    assert!((fs.frequency_hz / fp.frequency_hz - 1.0).abs() < 0.02);
+    assert!((fs.frequency_hz / fp.frequency_hz - 1.0).abs() < 0.018);
     assert_eq!(fs.mode, fp.mode);
 }

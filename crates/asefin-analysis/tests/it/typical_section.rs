@@ -92,7 +92,8 @@ fn velocity_grid(s: &TypicalSection) -> Vec<f64> {
 }
 
 /// Source: the k-method at g = 0 with exact C(k) is the flutter determinant itself; it must
-/// agree with the published U/(bω_θ) ≈ 2.18 (Hodges & Pierce) to 1 %.
+/// agree with the published U/(bω_θ) ≈ 2.18 (Hodges & Pierce): measured +0.18 %, asserted within
+/// 0.4 % (the published value has three digits, ±0.23 %).
 #[test]
 fn exact_flutter_determinant_matches_published_speed() {
     let s = TypicalSection::hodges_pierce();
@@ -102,11 +103,13 @@ fn exact_flutter_determinant_matches_published_speed() {
         "exact: U/(b w_theta) = {v:.5}, w/w_theta = {:.5}",
         w / s.omega_theta
     );
-    assert!((v / PUBLISHED_FLUTTER_SPEED - 1.0).abs() < 0.01, "{v}");
+    assert!((v / PUBLISHED_FLUTTER_SPEED - 1.0).abs() < 0.004, "{v}");
 }
 
 /// Source: Hodges & Pierce §5.5 (U/(bω_θ) ≈ 2.18) and the exact flutter determinant for the
-/// frequency; p-k on the tabulated Q(k) must match both to 1 %.
+/// frequency; p-k on the tabulated Q(k) must match the published speed within 0.4 % (its three
+/// digits) and the exact determinant within 1e-6 (the spline of the tabulated Q(k) between its
+/// points; measured 4.1e-7 in speed, 2.8e-7 in frequency).
 #[test]
 fn pk_flutter_speed_and_frequency() {
     let s = TypicalSection::hodges_pierce();
@@ -131,9 +134,14 @@ fn pk_flutter_speed_and_frequency() {
         w / s.omega_theta,
         f.mode
     );
-    assert!((v / PUBLISHED_FLUTTER_SPEED - 1.0).abs() < 0.01, "{v}");
-    assert!((f.velocity / u_exact - 1.0).abs() < 0.01);
-    assert!((w / w_exact - 1.0).abs() < 0.01, "{w} vs {w_exact}");
+    eprintln!(
+        "p-k against the exact determinant: U {:.2e}, ω {:.2e}",
+        f.velocity / u_exact - 1.0,
+        w / w_exact - 1.0
+    );
+    assert!((v / PUBLISHED_FLUTTER_SPEED - 1.0).abs() < 0.004, "{v}");
+    assert!((f.velocity / u_exact - 1.0).abs() < 1e-6);
+    assert!((w / w_exact - 1.0).abs() < 1e-6, "{w} vs {w_exact}");
     assert!((f.dynamic_pressure - 0.5 * s.rho * f.velocity * f.velocity).abs() < 1e-9);
     // Static divergence, analytic: det(K − q Q_R(0)) = 0 ⇒ U_D/(bω_θ) = √(μ r² / (1 + 2a)) = √8.
     let d = result.report.first_divergence().unwrap();
@@ -152,8 +160,9 @@ fn lags() -> Vec<f64> {
 }
 
 /// Source: same references; the Roger RFA of the imported table (asefin-rfa) and the hinge-held
-/// Karpel state space (asefin-statespace) give a root locus whose flutter point matches to 2 %
-/// and agrees with p-k to 2 %.
+/// Karpel state space (asefin-statespace) give a root locus whose flutter point matches the
+/// published speed within 0.4 % (three digits) and the exact determinant within 0.15 % in speed
+/// and frequency (measured −0.065 %, −0.054 %: the 4-lag fit), and p-k within 0.15 %.
 #[test]
 fn state_space_flutter_speed_and_frequency() {
     let s = TypicalSection::hodges_pierce();
@@ -187,9 +196,9 @@ fn state_space_flutter_speed_and_frequency() {
         w / s.omega_theta,
         f.mode
     );
-    assert!((v / PUBLISHED_FLUTTER_SPEED - 1.0).abs() < 0.02, "{v}");
-    assert!((f.velocity / u_exact - 1.0).abs() < 0.02);
-    assert!((w / w_exact - 1.0).abs() < 0.02);
+    assert!((v / PUBLISHED_FLUTTER_SPEED - 1.0).abs() < 0.004, "{v}");
+    assert!((f.velocity / u_exact - 1.0).abs() < 1.5e-3);
+    assert!((w / w_exact - 1.0).abs() < 1.5e-3);
     let pk = pk_flutter(
         &pk_problem(&s),
         &schedule,
@@ -198,8 +207,8 @@ fn state_space_flutter_speed_and_frequency() {
     )
     .unwrap();
     let fp = pk.report.first_flutter().unwrap();
-    assert!((f.velocity / fp.velocity - 1.0).abs() < 0.02);
-    assert!((f.frequency_hz / fp.frequency_hz - 1.0).abs() < 0.02);
+    assert!((f.velocity / fp.velocity - 1.0).abs() < 1.5e-3);
+    assert!((f.frequency_hz / fp.frequency_hz - 1.0).abs() < 1.5e-3);
     assert_eq!(f.mode, fp.mode);
     // Divergence U_D/(bω_θ) = √8 (analytic; the RFA is exact at k = 0, so A0 = Q_R(0)).
     let d = result.report.first_divergence().unwrap();
@@ -211,7 +220,9 @@ fn state_space_flutter_speed_and_frequency() {
 }
 
 /// Source: same references, second state-space path: the test's own least-squares Roger fit
-/// and own Karpel assembly (no asefin-rfa / asefin-statespace), p-k on Q(k) given directly.
+/// and own Karpel assembly (no asefin-rfa / asefin-statespace), p-k on Q(k) given directly:
+/// published speed within 0.4 %, the exact determinant and p-k within 0.1 % (measured +0.025 %,
+/// −0.06 % in frequency).
 #[test]
 fn state_space_flutter_own_assembly() {
     let s = TypicalSection::hodges_pierce();
@@ -243,9 +254,9 @@ fn state_space_flutter_own_assembly() {
         w / s.omega_theta,
         f.mode
     );
-    assert!((v / PUBLISHED_FLUTTER_SPEED - 1.0).abs() < 0.02, "{v}");
-    assert!((f.velocity / u_exact - 1.0).abs() < 0.02);
-    assert!((w / w_exact - 1.0).abs() < 0.02);
+    assert!((v / PUBLISHED_FLUTTER_SPEED - 1.0).abs() < 0.004, "{v}");
+    assert!((f.velocity / u_exact - 1.0).abs() < 1e-3);
+    assert!((w / w_exact - 1.0).abs() < 1.2e-3);
 
     let pk = pk_flutter(
         &direct_pk_problem(&s),
@@ -255,6 +266,6 @@ fn state_space_flutter_own_assembly() {
     )
     .unwrap();
     let fp = pk.report.first_flutter().unwrap();
-    assert!((f.velocity / fp.velocity - 1.0).abs() < 0.02);
+    assert!((f.velocity / fp.velocity - 1.0).abs() < 1e-3);
     assert_eq!(f.mode, fp.mode);
 }

@@ -46,9 +46,10 @@ fn clamped_root_flutter_by_two_methods_and_as_the_stiff_shaft_limit() {
     eprintln!(
         "clamped root: p-k {u_pk:.2} m/s {f_pk:.1} Hz; state space {u_ss:.2} m/s {f_ss:.1} Hz"
     );
-    // The speeds agree to 0.1 %; the frequencies to 3 % (the 4-lag Roger fit at k ≈ 0.2 of
-    // this cantilever, whose flutter mode is stiffer than the reference fin's).
-    assert!((u_ss - u_pk).abs() < 0.01 * u_pk, "{u_ss} vs {u_pk}");
+    // The speeds agree to 0.054 % (asserted 0.11 %, twice that); the frequencies to 2.8 %
+    // (asserted 4 %: the 4-lag Roger fit at k ≈ 0.2 of this cantilever, whose flutter mode is
+    // stiffer than the reference fin's).
+    assert!((u_ss - u_pk).abs() < 1.1e-3 * u_pk, "{u_ss} vs {u_pk}");
     assert!((f_ss - f_pk).abs() < 0.04 * f_pk, "{f_ss} vs {f_pk}");
 
     let stiff = fin_with_shaft(
@@ -57,14 +58,24 @@ fn clamped_root_flutter_by_two_methods_and_as_the_stiff_shaft_limit() {
     let clamped_modes = clamped.modal().unwrap().elastic_frequencies_hz().to_vec();
     let stiff_modes = stiff.modal().unwrap().elastic_frequencies_hz().to_vec();
     for (c, s) in clamped_modes.iter().zip(&stiff_modes) {
+        // Measured 1.33e-4 (the 10⁹ springs' compliance and the shaft's 10⁻⁹ inertia): twice that.
         assert!(
-            (c - s).abs() < 1e-3 * c,
+            (c - s).abs() < 3e-4 * c,
             "{clamped_modes:?} vs {stiff_modes:?}"
         );
     }
     let (u_stiff, f_stiff) = first_flutter(&stiff, FlutterMethod::Pk);
-    eprintln!("stiff shaft: p-k {u_stiff:.2} m/s {f_stiff:.1} Hz");
-    assert!((u_stiff - u_pk).abs() < 2e-3 * u_pk, "{u_stiff} vs {u_pk}");
+    eprintln!(
+        "stiff shaft: p-k {u_stiff:.2} m/s {f_stiff:.1} Hz (against clamped {:.2e}; modes {:.2e})",
+        u_stiff / u_pk - 1.0,
+        clamped_modes
+            .iter()
+            .zip(&stiff_modes)
+            .map(|(c, s)| (s / c - 1.0).abs())
+            .fold(0.0, f64::max)
+    );
+    // Measured −1.4e-6: twice that.
+    assert!((u_stiff - u_pk).abs() < 3e-6 * u_pk, "{u_stiff} vs {u_pk}");
     // The reference fin's compliant shaft flutters lower than the clamped cantilever.
     let (u_reference, _) = first_flutter(
         &fin_with_shaft(&{

@@ -285,7 +285,7 @@ fn double_wedge_gaf_matches_the_closed_forms() {
 
 /// Flutter of the section at τ = 0, 0.03, 0.06, 0.10 × orders 1, 2, 3 through the pipeline
 /// (p-k; the state space at the thickest order-3 case) against the independent closed-form
-/// section, within 0.05 %; and the trend: thickness lowers the flutter speed at orders 2
+/// section, within 1.1e-6 (twice the measured); and the trend: thickness lowers the flutter speed at orders 2
 /// and 3, more with τ, order 3 below order 2.
 #[test]
 fn thickness_effect_on_flutter_matches_the_independent_section() {
@@ -303,13 +303,12 @@ fn thickness_effect_on_flutter_matches_the_independent_section() {
                 let (u, f) = asefin_flutter(&pipeline, method, u_ref);
                 let (du, df) = ((u - u_ref) / u_ref, (f - f_ref) / f_ref);
                 eprintln!(
-                    "τ = {tau:.2}, order {order}, {method:?}: U_F {u:.3} m/s (index {:.4}), f {f:.4} Hz; independent {u_ref:.3} m/s, {f_ref:.4} Hz ({:+.4} %, {:+.4} %)",
-                    u / (B * OMEGA_ALPHA),
-                    100.0 * du,
-                    100.0 * df
+                    "τ = {tau:.2}, order {order}, {method:?}: U_F {u:.3} m/s (index {:.4}), f {f:.4} Hz; independent {u_ref:.3} m/s, {f_ref:.4} Hz ({du:+.2e}, {df:+.2e})",
+                    u / (B * OMEGA_ALPHA)
                 );
+                // Measured at most 5.4e-7 (the p-k and the section's root finding): twice that.
                 assert!(
-                    du.abs() < 5e-4 && df.abs() < 5e-4,
+                    du.abs() < 1.1e-6 && df.abs() < 1.1e-6,
                     "τ = {tau}, order {order}, {method:?}: U_F {u} vs {u_ref} m/s, f {f} vs {f_ref} Hz"
                 );
             }
@@ -345,7 +344,7 @@ fn thickness_effect_on_flutter_matches_the_independent_section() {
 
 /// Ashley & Zartarian (1956): the influence of thickness grows with the Mach number. The
 /// order-3 flutter speed of the τ = 0.06 double wedge relative to the flat plate's at
-/// M = 2, 3, 5, through the pipeline's p-k (against the independent section, 0.05 %).
+/// M = 2, 3, 5, through the pipeline's p-k (against the independent section, to round-off).
 #[test]
 fn thickness_effect_grows_with_mach() {
     let tau = 0.06;
@@ -355,8 +354,9 @@ fn thickness_effect_grows_with_mach() {
         for (slot, order) in [(0, 1u8), (1, 3)] {
             let (u_ref, _) = independent_flutter(order, tau, mach);
             let (u, _) = asefin_flutter(&section_model(order, tau, mach), FlutterMethod::Pk, u_ref);
+            // Measured to round-off (0 and 1.1e-16): a round-off bound.
             assert!(
-                (u / u_ref - 1.0).abs() < 5e-4,
+                (u / u_ref - 1.0).abs() < 1e-9,
                 "M = {mach}, order {order}: {u} vs {u_ref}"
             );
             speeds[slot] = u;

@@ -218,9 +218,11 @@ fn rigid_fin_flutter_matches_an_independent_typical_section() {
         stop: 200.0,
         count: 80,
     };
+    // Measured: p-k +0.014 % in speed, −0.014 % in frequency (the modes' GAF against the
+    // rigid coefficients); state space −0.09 %, +0.21 % (the 4-lag fit). Twice those.
     for (method, tolerance) in [
-        (FlutterMethod::Pk, 0.002),
-        (FlutterMethod::StateSpace, 0.01),
+        (FlutterMethod::Pk, 3e-4),
+        (FlutterMethod::StateSpace, 4.5e-3),
     ] {
         let result = asefin::analyses::flutter(&pipeline, method, &grid).unwrap();
         let first = result.report.first_flutter().expect("flutter found");
