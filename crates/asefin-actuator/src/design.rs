@@ -54,9 +54,12 @@ impl Default for PdDesignSpec {
         Self {
             damping_ratio: 0.8,
             settling_time_target: 0.030,
-            settling_band: 0.02,
-            steady_state_error: 0.02,
-            step_amplitudes: vec![1f64.to_radians(), 15f64.to_radians()],
+            settling_band: crate::requirements::TABLE_1_SETTLING_BAND,
+            steady_state_error: crate::requirements::TABLE_1_STEADY_STATE_ERROR,
+            step_amplitudes: crate::requirements::TABLE_1_STEPS_DEG
+                .iter()
+                .map(|a| a.to_radians())
+                .collect(),
             derivative_filter_time_constant: None,
             natural_frequency_range: (10.0, 5000.0, 400),
         }

@@ -16,6 +16,20 @@ use crate::topology::{self, RigidFin, THETA_COM};
 use asefin_sim::{StepMetrics, format_poles};
 use serde::{Deserialize, Serialize};
 
+/// Table 1: the largest 2 %-settling time for commands up to 15° \[s\].
+pub const TABLE_1_SETTLING_TIME: f64 = 0.050;
+/// Table 1: the settling band, a fraction of the final value [-].
+pub const TABLE_1_SETTLING_BAND: f64 = 0.02;
+/// Table 1: the largest steady-state angular position error, a fraction [-].
+pub const TABLE_1_STEADY_STATE_ERROR: f64 = 0.02;
+/// Table 1: the maximum load torque at the fin [N·m].
+pub const TABLE_1_MAX_LOAD_TORQUE: f64 = 6.0;
+/// Table 1: the minimum fin angular speed at the maximum load torque [°/s] (degrees at the
+/// edge: the paper's unit).
+pub const TABLE_1_MIN_FIN_SPEED_DEG: f64 = 300.0;
+/// Table 1: the step commands at which settling is checked [°].
+pub const TABLE_1_STEPS_DEG: [f64; 2] = [1.0, 15.0];
+
 /// The requirements of Table 1 (SI units).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Requirements {
@@ -37,12 +51,12 @@ impl Requirements {
     /// Table 1 of the paper: 50 ms, 2 % (band and error), 1° and 15° steps, 6 N·m, 300 °/s.
     pub fn table_1() -> Self {
         Self {
-            settling_time: 0.050,
-            settling_band: 0.02,
-            step_amplitudes: vec![1f64.to_radians(), 15f64.to_radians()],
-            steady_state_error: 0.02,
-            max_load_torque: 6.0,
-            min_fin_speed_at_max_load: 300f64.to_radians(),
+            settling_time: TABLE_1_SETTLING_TIME,
+            settling_band: TABLE_1_SETTLING_BAND,
+            step_amplitudes: TABLE_1_STEPS_DEG.iter().map(|a| a.to_radians()).collect(),
+            steady_state_error: TABLE_1_STEADY_STATE_ERROR,
+            max_load_torque: TABLE_1_MAX_LOAD_TORQUE,
+            min_fin_speed_at_max_load: TABLE_1_MIN_FIN_SPEED_DEG.to_radians(),
         }
     }
 }

@@ -208,7 +208,7 @@ pub(super) fn claim_05(pipeline: &Pipeline, steps: &Steps) -> Result<Claim, Stri
         let pitch = h1
             .signal(&asefin::pipeline::corner_pitch_output_name(element))
             .map_err(err)?;
-        let (overshoot, deflection) = overshoot_and_static(pitch, amplitude);
+        let (overshoot, deflection) = overshoot_and_static(&h1.time, pitch, amplitude)?;
         let _ = write!(
             pitch_text,
             "el. {element}: overshoot {overshoot:.1} %, static {deflection:+.1} %; "
@@ -218,7 +218,7 @@ pub(super) fn claim_05(pipeline: &Pipeline, steps: &Steps) -> Result<Claim, Stri
         let x = positions[modal.grid_index(grid).map_err(err)?][0];
         let name = asefin::pipeline::corner_output_name(element);
         let (_, equivalent) =
-            overshoot_and_static(&corner_angle(h1, &name, x, hinge_x)?, amplitude);
+            overshoot_and_static(&h1.time, &corner_angle(h1, &name, x, hinge_x)?, amplitude)?;
         let _ = write!(equivalent_text, "{equivalent:+.1} %, ");
     }
     Ok(Claim {
@@ -258,7 +258,7 @@ pub(super) fn corner_and_rigid_responses(
         let pitch = h1
             .signal(&asefin::pipeline::corner_pitch_output_name(element))
             .map_err(err)?;
-        corners.push(overshoot_and_static(pitch, amplitude));
+        corners.push(overshoot_and_static(&h1.time, pitch, amplitude)?);
     }
     let rigid = steps
         .rigid_lim
@@ -267,7 +267,11 @@ pub(super) fn corner_and_rigid_responses(
         .map_err(err)?;
     Ok((
         corners,
-        overshoot_and_static(rigid, steps.rigid_lim.amplitude),
+        overshoot_and_static(
+            &steps.rigid_lim.history.time,
+            rigid,
+            steps.rigid_lim.amplitude,
+        )?,
     ))
 }
 

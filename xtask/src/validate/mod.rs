@@ -43,11 +43,13 @@ use verdicts::UNIT_STEP_DEG;
 const DURATION: f64 = 0.3;
 const AEM2_DURATION: f64 = 0.6;
 const SAMPLE: f64 = 5.0e-5;
-/// Table 1 of the paper.
-const SETTLING_REQUIREMENT: f64 = 0.050;
-const STEADY_STATE_ERROR_REQUIREMENT: f64 = 2.0;
-/// Table 1's settling band [%]: smaller excursions past the final value are not overshoot.
-const SETTLING_BAND_PERCENT: f64 = 2.0;
+/// Table 1 of the paper (asefin-actuator's, the one definition): the settling time \[s\].
+const SETTLING_REQUIREMENT: f64 = asefin_actuator::requirements::TABLE_1_SETTLING_TIME;
+/// Table 1's steady-state error \[%\].
+const STEADY_STATE_ERROR_REQUIREMENT: f64 =
+    100.0 * asefin_actuator::requirements::TABLE_1_STEADY_STATE_ERROR;
+/// Table 1's settling band \[%\]: smaller excursions past the final value are not overshoot.
+const SETTLING_BAND_PERCENT: f64 = 100.0 * asefin_actuator::requirements::TABLE_1_SETTLING_BAND;
 
 fn err(e: impl std::fmt::Display) -> String {
     e.to_string()

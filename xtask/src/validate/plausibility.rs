@@ -14,7 +14,7 @@ use asefin::Pipeline;
 use asefin::analyses;
 
 /// Table 1's load torque \[N·m\].
-const TABLE_1_LOAD: f64 = 6.0;
+const TABLE_1_LOAD: f64 = asefin_actuator::requirements::TABLE_1_MAX_LOAD_TORQUE;
 
 /// The numbers of [`print()`].
 #[derive(Debug, Clone, PartialEq)]

@@ -36,15 +36,20 @@ pub(super) const SUSTAINED_FRACTION: f64 = 0.01;
 /// End of the paper's "first 50 ms" window \[s\].
 pub(super) const EARLY_WINDOW: f64 = 0.05;
 
-/// Overshoot \[%\] of `y` beyond its final value (last 10 %) and its static deviation from
-/// `command` \[%\].
-pub(super) fn overshoot_and_static(y: &[f64], command: f64) -> (f64, f64) {
-    let fin = tail_mean(y, 0.1);
-    let peak = y.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-    (
-        100.0 * (peak - fin) / fin.abs().max(1e-12),
-        100.0 * (fin - command) / command,
-    )
+/// Overshoot \[%\] of `y` (sampled at `time`) beyond its final value and its static deviation
+/// from `command` \[%\]: asefin-sim's step metrics (the one definition of overshoot; final
+/// value the mean of the last 10 % of the record).
+pub(super) fn overshoot_and_static(
+    time: &[f64],
+    y: &[f64],
+    command: f64,
+) -> Result<(f64, f64), String> {
+    let m = asefin_sim::StepMetrics::from_samples(time, y, command, 0.0)
+        .map_err(|e| format!("step metrics: {e}"))?;
+    Ok((
+        m.overshoot_percent(),
+        100.0 * (m.final_value - command) / command,
+    ))
 }
 
 /// Claim 5: some corner overshoots beyond the settling band and some corner's static value
@@ -177,22 +182,22 @@ mod tests {
     fn claim_5_needs_overshoot_and_static_deflection() {
         let t = time(3000, 1e-4);
         let smooth: Vec<f64> = t.iter().map(|t| 1.0 - (-t / 0.01).exp()).collect();
-        let c = overshoot_and_static(&smooth, 1.0);
+        let c = overshoot_and_static(&t, &smooth, 1.0).unwrap();
         assert!(!corners_overshoot_with_static_deflection(&[c, c]));
         let ringing: Vec<f64> = t
             .iter()
             .map(|t| 1.15 * (1.0 - (-t / 0.03).exp() * (t * 400.0).cos()))
             .collect();
-        let r = overshoot_and_static(&ringing, 1.0);
+        let r = overshoot_and_static(&t, &ringing, 1.0).unwrap();
         assert!(r.0 > 20.0 && (r.1 - 15.0).abs() < 0.5, "{r:?}");
         assert!(corners_overshoot_with_static_deflection(&[c, r]));
         // Static deflection without overshoot is not enough.
         let no_overshoot: Vec<f64> = t.iter().map(|t| 1.15 * (1.0 - (-t / 0.01).exp())).collect();
-        let s = overshoot_and_static(&no_overshoot, 1.0);
+        let s = overshoot_and_static(&t, &no_overshoot, 1.0).unwrap();
         assert!(s.1 > 10.0 && !corners_overshoot_with_static_deflection(&[s]));
         // Overshoot without static deflection is not enough.
         let no_static: Vec<f64> = ringing.iter().map(|y| y / 1.15).collect();
-        let n = overshoot_and_static(&no_static, 1.0);
+        let n = overshoot_and_static(&t, &no_static, 1.0).unwrap();
         assert!(!corners_overshoot_with_static_deflection(&[n]));
     }
 
