@@ -169,6 +169,7 @@ pub(super) fn rigid_and_elastic_differ(rigid: (f64, f64), corners: &[(f64, f64)]
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
 
