@@ -83,14 +83,6 @@ pub enum AnalysisError {
         /// The underlying error, as text.
         message: String,
     },
-    /// Writing a CSV or SVG output failed.
-    #[error("writing {what}: {message}")]
-    Output {
-        /// The output.
-        what: String,
-        /// The underlying error, as text.
-        message: String,
-    },
 }
 
 /// Result type of asefin-analysis.

@@ -28,8 +28,8 @@
 //!   isolated first, [`spectrum`]).
 //! - **Monte Carlo** ([`montecarlo`]): input distributions, the sampler whose draws depend
 //!   only on (seed, sample index), and the estimators of the outputs with their intervals.
-//! - **Output** ([`output`]): CSV tables (V-g-f branches, crossings, margins vs a parameter);
-//!   the `asefin` facade draws the figures.
+//! - The results are data (serde types); the `asefin` facade writes their tables and draws
+//!   their figures.
 //!
 //! Conventions: SI units, radians inside; GAF force = q Q(k) ζ with k = ωb/U and e^{iωt};
 //! eigenvalues λ [1/s] of e^{λt}; damping g = 2 Re λ/|λ| (positive = unstable), or MSC Nastran's
@@ -70,7 +70,6 @@ pub mod flutter;
 pub mod gaf_interp;
 pub mod margins;
 pub mod montecarlo;
-pub mod output;
 pub mod pk;
 pub mod roots;
 pub mod schedule;

@@ -247,8 +247,7 @@ pub(super) fn write_figures(
     )
     .map_err(err)?;
     asefin_core::io::write_atomic_with(&dir.join("table2_branches.csv"), |w| {
-        asefin_analysis::output::write_branches_csv(w, flutter)
-            .map_err(|e| std::io::Error::other(e.to_string()))
+        asefin::report::csv::write_branches_csv(w, flutter)
     })
     .map_err(err)?;
     Ok(())

@@ -4,7 +4,6 @@
 
 use crate::support;
 
-use asefin_analysis::output::{write_branches_csv, write_crossings_csv, write_margins_csv};
 use asefin_analysis::{
     AnalysisError, FlightCondition, FlightSchedule, MarginOptions, ModeLabels,
     StateSpaceFlutterOptions, loop_stability, run_sweep, run_sweep_with_threads,
@@ -258,8 +257,8 @@ fn bad_input_gives_clear_errors() {
 }
 
 /// Source: the CLI contract of issue 8 — `{"flutter": [{"velocity", "frequency_hz", "mode",
-/// "dynamic_pressure"}], "divergence": [...], "method": "state-space"}`; and the CSV/SVG
-/// writers produce the advertised headers and files.
+/// "dynamic_pressure"}], "divergence": [...], "method": "state-space"}` (the facade's CSV
+/// tables of the same data are tested in `asefin`'s `report_csv`).
 #[test]
 fn json_fields_and_outputs() {
     let schedule = FlightSchedule::Fixed {
@@ -276,30 +275,6 @@ fn json_fields_and_outputs() {
         assert!(f.get(key).is_some(), "missing {key}");
     }
     assert!(json["divergence"].as_array().unwrap().is_empty());
-
-    let mut csv = Vec::new();
-    write_branches_csv(&mut csv, &r).unwrap();
-    let text = String::from_utf8(csv).unwrap();
-    assert!(text.starts_with("mode,velocity,dynamic_pressure,mach,frequency_hz,damping"));
-    assert_eq!(text.lines().count(), 1 + 2 * r.branches[0].points.len());
-    let mut csv = Vec::new();
-    write_crossings_csv(&mut csv, &r.report).unwrap();
-    assert!(String::from_utf8(csv).unwrap().contains("flutter,torsion,"));
-
-    let l = companion(4.0, [1.0, 3.0, 3.0]);
-    let m = vec![
-        loop_stability(&l, &MarginOptions::default())
-            .unwrap()
-            .margins;
-        2
-    ];
-    let mut csv = Vec::new();
-    write_margins_csv(&mut csv, "gain", &[1.0, 2.0], &m).unwrap();
-    assert!(
-        String::from_utf8(csv)
-            .unwrap()
-            .starts_with("gain,gain_margin_db")
-    );
 }
 
 /// Source: ISA-1976 via asefin-core — a one-mode model whose damping 2ζω(1 − M/0.5) vanishes

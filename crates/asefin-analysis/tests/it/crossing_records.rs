@@ -64,29 +64,6 @@ fn a_crossing_carries_its_flight_condition() {
             "{key}"
         );
     }
-    let mut csv = Vec::new();
-    asefin_analysis::output::write_crossings_csv(&mut csv, &r.report).unwrap();
-    let text = String::from_utf8(csv).unwrap();
-    let mut lines = text.lines();
-    assert_eq!(
-        lines.next(),
-        Some(
-            "kind,mode,velocity,dynamic_pressure,frequency_hz,altitude,density,flight_mach,aero_mach,equivalent_airspeed"
-        )
-    );
-    let row: Vec<&str> = lines.next().unwrap().split(',').collect();
-    assert_eq!(
-        (row[0], row[1], row[5], row[8]),
-        ("flutter", "mode 1", "5000", "0.75")
-    );
-    let mut csv = Vec::new();
-    asefin_analysis::output::write_branches_csv(&mut csv, &r).unwrap();
-    let text = String::from_utf8(csv).unwrap();
-    assert!(
-        text.lines()
-            .all(|l| l.ends_with(",damping_convention") || l.ends_with(",asefin"))
-    );
-
     // A schedule of density and Mach only: no altitude, no flight Mach (null in JSON).
     let r = one_mode_flutter(&FlightSchedule::Fixed {
         density: 1.225,

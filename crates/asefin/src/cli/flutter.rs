@@ -68,12 +68,11 @@ pub fn run(
         None
     };
     if let Some(mut dir) = OutputDir::open(output, "flutter")? {
-        let io = |e: asefin_analysis::AnalysisError| std::io::Error::other(e.to_string());
         dir.write_with("flutter_branches.csv", |w| {
-            asefin_analysis::output::write_branches_csv(w, &result).map_err(io)
+            asefin::report::csv::write_branches_csv(w, &result)
         })?;
         dir.write_with("flutter_crossings.csv", |w| {
-            asefin_analysis::output::write_crossings_csv(w, &result.report).map_err(io)
+            asefin::report::csv::write_crossings_csv(w, &result.report)
         })?;
         // Every figure names its method and flight condition (the aerodynamics' Mach number
         // and the altitude whose density the velocities fly at).
@@ -370,10 +369,9 @@ fn run_deck(
         ));
     }
     if let Some(mut dir) = OutputDir::open(output, "flutter")? {
-        let io = |e: asefin_analysis::AnalysisError| std::io::Error::other(e.to_string());
         for (i, p) in points.iter().enumerate() {
             dir.write_with(&format!("flutter_crossings_{}.csv", i + 1), |w| {
-                asefin_analysis::output::write_crossings_csv(w, &p.analysis.report).map_err(io)
+                asefin::report::csv::write_crossings_csv(w, &p.analysis.report)
             })?;
         }
         dir.finish()?;

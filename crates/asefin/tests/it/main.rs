@@ -24,4 +24,5 @@ mod piston_theory;
 mod piston_typical_section;
 mod plausibility;
 mod power_limited_requirements;
+mod report_csv;
 mod rigid_fin_flutter;

@@ -1,7 +1,10 @@
-//! Serializable reports printed by the `asefin` commands (`--json`) and their terminal tables.
+//! Serializable reports printed by the `asefin` commands (`--json`), their terminal tables and
+//! the CSV tables of their outputs ([`csv`]).
 //!
 //! The binary stays thin: it parses arguments, calls [`crate::Pipeline`] and one function of
 //! this module, and prints.
+
+pub mod csv;
 
 use asefin_modal::{FinSummary, ModalModel};
 use serde::Serialize;
