@@ -90,6 +90,13 @@ impl AeroSection {
             .unwrap_or_else(|| asefin_aero::AeroMethod::for_mach(self.mach))
     }
 
+    /// Whether asefin computes this table by the doublet lattice (`source = "compute"` and the
+    /// doublet-lattice method): the tables whose factors a study shares and whose Mach number
+    /// the transonic warning reads.
+    pub fn is_computed_doublet_lattice(&self) -> bool {
+        self.source == Source::Compute && self.method() == asefin_aero::AeroMethod::DoubletLattice
+    }
+
     /// The supersonic lifting surface with `supersonic_chordwise_boxes`.
     pub fn supersonic_lifting_surface(&self) -> asefin_aero::supersonic::SupersonicLiftingSurface {
         asefin_aero::supersonic::SupersonicLiftingSurface {

@@ -606,9 +606,7 @@ impl ModelFile {
             }
         }
         if let Some(a) = self.aero.as_ref().filter(|a| {
-            a.source == Source::Compute
-                && a.method() == asefin_aero::AeroMethod::DoubletLattice
-                && a.mach >= asefin_aero::method::TRANSONIC_START
+            a.is_computed_doublet_lattice() && a.mach >= asefin_aero::method::TRANSONIC_START
         }) {
             warn(
                 "aero",

@@ -94,10 +94,11 @@ impl Study {
             None => vec![self.section.parameter.as_str()],
         };
         let aero_key = |k: &&str| k.starts_with("aero.") || PLANFORM_KEYS.contains(k);
-        self.model.aero.as_ref().is_some_and(|a| {
-            a.source == crate::model::Source::Compute
-                && a.method() == asefin_aero::AeroMethod::DoubletLattice
-        }) && !keys.iter().any(aero_key)
+        self.model
+            .aero
+            .as_ref()
+            .is_some_and(crate::model::AeroSection::is_computed_doublet_lattice)
+            && !keys.iter().any(aero_key)
     }
 
     /// The factors every point reuses ([`Study::shares_aerodynamics`]), built once.
