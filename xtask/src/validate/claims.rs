@@ -335,6 +335,11 @@ pub(super) fn claim_07(steps: &Steps) -> Result<Claim, String> {
     })
 }
 
+/// Claim 8's "no overshoot" \[%\]: the paper's power-limited 15° response (Fig. 12) shows none
+/// at the figure's resolution, so an excursion past the final value above 0.5 % (a quarter of
+/// Table 1's 2 % band, visible on such a plot) fails it.
+pub(super) const NO_OVERSHOOT_PERCENT: f64 = 0.5;
+
 /// Claim 8: AEM1 +15° limited: no overshoot, the voltage saturated longer than for 1°.
 pub(super) fn claim_08(steps: &Steps) -> Result<Claim, String> {
     let (aem1_15, mn) = (&steps.aem1_15, &steps.aem1_lim.summary.metrics);
@@ -351,7 +356,7 @@ pub(super) fn claim_08(steps: &Steps) -> Result<Claim, String> {
             1e3 * mn.voltage_saturated_time
         ),
         kind: Kind::Qualitative,
-        passed: m15.overshoot_percent() <= 0.5
+        passed: m15.overshoot_percent() <= NO_OVERSHOOT_PERCENT
             && m15.voltage_saturated_time > mn.voltage_saturated_time,
     })
 }
