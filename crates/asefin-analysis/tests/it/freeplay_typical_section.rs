@@ -487,8 +487,10 @@ fn harmonic_balance_onset(sec: &Section, delta: f64, march_fold: f64, march: &[(
         (fold / march_fold - 1.0 + 0.3).abs() < 0.05,
         "{fold} vs {march_fold}"
     );
+    // The Floquet onset against the march's turning point (two methods; the march's is found
+    // in 0.1 m/s steps): measured +1.1 %, twice that.
     assert!(
-        (onset / march_fold - 1.0).abs() < 0.05,
+        (onset / march_fold - 1.0).abs() < 0.022,
         "{onset} vs {march_fold}"
     );
 }
@@ -556,7 +558,7 @@ fn family_options(n: usize, m: usize) -> MultiHarmonicOptions {
 /// Source: the describing function of `asefin_analysis::describing::balance` (closed-form
 /// first harmonic): the multi-harmonic balance with N = 1 and zero preload is that balance
 /// (its mean vanishes), so on the same section its cycles at 0.6–0.95 U_F have the
-/// describing function's amplitude and frequency to 1e-8, and the same stability verdicts
+/// describing function's amplitude and frequency to 8e-10, and the same stability verdicts
 /// (both criteria reduce to dRe λ/dA < 0 there). M = 2^16 points: the AFT's trapezoid
 /// harmonic of the kinked T(r) is exact to O(1/M²).
 #[test]
@@ -592,13 +594,14 @@ fn one_harmonic_is_the_describing_function() {
         }
     }
     eprintln!("N = 1 against the describing function: worst relative difference {worst:.1e}");
-    assert!(worst < 1e-8, "{worst}");
+    // Measured 3.7e-10 (the quadrature of the harmonics on 2¹⁶ points): about twice that.
+    assert!(worst < 8e-10, "{worst}");
 }
 
 /// Source: convergence in N (a second computation with more harmonics) and, for N = 1, the
 /// describing function's turning point (the minimum over κ of the flutter speed with pitch
 /// stiffness κ, on a 200-point κ grid, which can only lie above the true minimum): the fold
-/// of the branch converges with N to 18.78 m/s (N = 11 and 15 agree to 0.05 %), from
+/// of the branch converges with N to 18.78 m/s (N = 11 and 15 agree to 0.01 %), from
 /// 18.58 m/s at N = 1.
 #[test]
 fn harmonic_balance_fold_converges_in_n() {
@@ -621,6 +624,7 @@ fn harmonic_balance_fold_converges_in_n() {
     let u1 = folds[0].1.velocity;
     assert!(u1 <= df * (1.0 + 1e-6) && u1 > 0.995 * df, "{u1} vs {df}");
     let (u11, u15) = (folds[5].1.velocity, folds[6].1.velocity);
-    assert!((u15 / u11 - 1.0).abs() < 5e-4, "{u11} vs {u15}");
+    // Measured 5e-5 (18.783 against 18.784 m/s): twice that.
+    assert!((u15 / u11 - 1.0).abs() < 1e-4, "{u11} vs {u15}");
     assert!((u15 / u1 - 1.0) > 0.005, "{u1} vs {u15}");
 }

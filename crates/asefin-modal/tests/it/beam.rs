@@ -98,9 +98,9 @@ fn cantilever_modes(n: usize, length: f64, kind: MassMatrix) -> Vec<f64> {
     w2
 }
 
-/// 20 elements: consistent mass bending +5.4e-8 (tolerance 1e-6), torsion +2.6e-4 (2e-3, the
-/// linear rod's O(h²)); lumped mass bending −1.1e-3 (3e-3; no torsion mode, the rotations
-/// being massless).
+/// 20 elements: consistent mass bending +5.4e-8 (tolerance 1.2e-7), torsion +2.6e-4 (5.5e-4,
+/// the linear rod's O(h²)); lumped mass bending −1.1e-3 (2.4e-3; no torsion mode, the rotations
+/// being massless). Each tolerance is about twice the measured error.
 #[test]
 fn cantilever_bending_and_torsion_frequencies() {
     let s = section();
@@ -110,8 +110,8 @@ fn cantilever_bending_and_torsion_frequencies() {
     let torsion = std::f64::consts::PI / (2.0 * length)
         * (s.shear_modulus * s.torsion_constant / (s.density * (s.i1 + s.i2))).sqrt();
     for (kind, tol_bend, tol_tors) in [
-        (MassMatrix::Consistent, 1e-6, 2e-3),
-        (MassMatrix::Lumped, 3e-3, f64::INFINITY),
+        (MassMatrix::Consistent, 1.2e-7, 5.5e-4),
+        (MassMatrix::Lumped, 2.4e-3, f64::INFINITY),
     ] {
         let w: Vec<f64> = cantilever_modes(20, length, kind)
             .iter()

@@ -480,9 +480,11 @@ fn aerodynamic_damping_raises_lambda_towards_coalescence() {
         let (pk, exact) = damped_lambda(&panel, density);
         let mass_ratio = density * A / (RHO_PLATE * T);
         eprintln!(
-            "ρa/(ρ_m t) = {mass_ratio:.4}: λ_f p-k {pk:.2}, exact {exact:.2}, coalescence {coalescence:.2}"
+            "ρa/(ρ_m t) = {mass_ratio:.4}: λ_f p-k {pk:.2}, exact {exact:.2} ({:+.1e}), coalescence {coalescence:.2}",
+            pk / exact - 1.0
         );
-        assert!((pk / exact - 1.0).abs() < 1e-3, "p-k {pk} vs exact {exact}");
+        // Measured −9.0e-7 and −1.9e-8 (p-k's root finding): twice the larger.
+        assert!((pk / exact - 1.0).abs() < 2e-6, "p-k {pk} vs exact {exact}");
         assert!(exact > coalescence && exact < previous, "{exact}");
         previous = exact;
     }
