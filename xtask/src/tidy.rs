@@ -306,10 +306,21 @@ pub const VALIDATION_MAX_LINE: usize = 200;
 
 /// The documents a newcomer reads: README.md at most [`README_MAX_LINES`] lines,
 /// docs/validation.md without a line over [`VALIDATION_MAX_LINE`] characters outside code
-/// blocks, and no document citing files outside the repository (`../shared`, `DESIGN.md`).
+/// blocks, and no document citing files outside the repository (`../shared`, `DESIGN.md`, an
+/// absolute `/work/` path). A document that cannot be read is a finding.
 pub fn check_documents(root: &Path) -> Vec<Finding> {
+    let unreadable = std::cell::RefCell::new(Vec::new());
+    let read = |path: &Path| {
+        std::fs::read_to_string(path).unwrap_or_else(|e| {
+            unreadable.borrow_mut().push(Finding {
+                path: path.to_path_buf(),
+                line: 0,
+                message: format!("cannot be read: {e}"),
+            });
+            String::new()
+        })
+    };
     let mut findings = Vec::new();
-    let read = |path: &Path| std::fs::read_to_string(path).unwrap_or_default();
     let readme = root.join("README.md");
     let lines = read(&readme).lines().count();
     if lines > README_MAX_LINES {
@@ -349,7 +360,7 @@ pub fn check_documents(root: &Path) -> Vec<Finding> {
     }
     for path in documents {
         for (i, line) in read(&path).lines().enumerate() {
-            if line.contains("../shared") || line.contains("DESIGN.md") {
+            if line.contains("../shared") || line.contains("DESIGN.md") || line.contains("/work/") {
                 findings.push(Finding {
                     path: path.clone(),
                     line: i + 1,
@@ -358,6 +369,7 @@ pub fn check_documents(root: &Path) -> Vec<Finding> {
             }
         }
     }
+    findings.extend(unreadable.into_inner());
     findings
 }
 
@@ -473,6 +485,10 @@ mod tests {
             .map(|f| (f.line, f.path.ends_with("README.md")))
             .collect();
         assert_eq!(lines, [(0, true), (5, false), (6, false)], "{f:?}");
+        std::fs::remove_file(d.join("docs/validation.md")).unwrap();
+        assert!(check_documents(&d).iter().any(
+            |f| f.path.ends_with("docs/validation.md") && f.message.contains("cannot be read")
+        ));
         std::fs::remove_dir_all(&d).ok();
     }
 

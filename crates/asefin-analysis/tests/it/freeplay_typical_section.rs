@@ -400,7 +400,7 @@ fn onset_of_the_limit_cycles() {
 /// - the cycle between that fold and the march's turning point is unstable although the
 ///   amplitude rises with speed there (the fold rule calls it stable): a complex pair of
 ///   Floquet multipliers leaves the unit circle (a torus bifurcation), and the speed where
-///   it does is the march's onset within 5 % (measured 1.1 %); the multipliers' product obeys
+///   it does is the march's onset within 2.2 % (measured 1.1 %); the multipliers' product obeys
 ///   Liouville's formula exp(tr A · T).
 fn harmonic_balance_onset(sec: &Section, delta: f64, march_fold: f64, march: &[(f64, f64)]) {
     let n = 11;

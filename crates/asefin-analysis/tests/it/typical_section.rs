@@ -108,8 +108,8 @@ fn exact_flutter_determinant_matches_published_speed() {
 
 /// Source: Hodges & Pierce §5.5 (U/(bω_θ) ≈ 2.18) and the exact flutter determinant for the
 /// frequency; p-k on the tabulated Q(k) must match the published speed within 0.4 % (its three
-/// digits) and the exact determinant within 1e-6 (the spline of the tabulated Q(k) between its
-/// points; measured 4.1e-7 in speed, 2.8e-7 in frequency).
+/// digits) and the exact determinant within 1e-5 (measured 4.1e-7 in speed, 2.8e-7 in
+/// frequency; the bound is the crossing search's precision, not the spline's error).
 #[test]
 fn pk_flutter_speed_and_frequency() {
     let s = TypicalSection::hodges_pierce();
@@ -140,8 +140,8 @@ fn pk_flutter_speed_and_frequency() {
         w / w_exact - 1.0
     );
     assert!((v / PUBLISHED_FLUTTER_SPEED - 1.0).abs() < 0.004, "{v}");
-    assert!((f.velocity / u_exact - 1.0).abs() < 1e-6);
-    assert!((w / w_exact - 1.0).abs() < 1e-6, "{w} vs {w_exact}");
+    assert!((f.velocity / u_exact - 1.0).abs() < 1e-5);
+    assert!((w / w_exact - 1.0).abs() < 1e-5, "{w} vs {w_exact}");
     assert!((f.dynamic_pressure - 0.5 * s.rho * f.velocity * f.velocity).abs() < 1e-9);
     // Static divergence, analytic: det(K − q Q_R(0)) = 0 ⇒ U_D/(bω_θ) = √(μ r² / (1 + 2a)) = √8.
     let d = result.report.first_divergence().unwrap();
@@ -221,8 +221,8 @@ fn state_space_flutter_speed_and_frequency() {
 
 /// Source: same references, second state-space path: the test's own least-squares Roger fit
 /// and own Karpel assembly (no asefin-rfa / asefin-statespace), p-k on Q(k) given directly:
-/// published speed within 0.4 %, the exact determinant and p-k within 0.1 % (measured +0.025 %,
-/// −0.06 % in frequency).
+/// published speed within 0.4 %, the exact determinant and p-k within 0.05 % in speed and 0.12 %
+/// in frequency (measured +0.025 %, −0.06 %).
 #[test]
 fn state_space_flutter_own_assembly() {
     let s = TypicalSection::hodges_pierce();
@@ -255,7 +255,7 @@ fn state_space_flutter_own_assembly() {
         f.mode
     );
     assert!((v / PUBLISHED_FLUTTER_SPEED - 1.0).abs() < 0.004, "{v}");
-    assert!((f.velocity / u_exact - 1.0).abs() < 1e-3);
+    assert!((f.velocity / u_exact - 1.0).abs() < 5e-4);
     assert!((w / w_exact - 1.0).abs() < 1.2e-3);
 
     let pk = pk_flutter(
@@ -266,6 +266,6 @@ fn state_space_flutter_own_assembly() {
     )
     .unwrap();
     let fp = pk.report.first_flutter().unwrap();
-    assert!((f.velocity / fp.velocity - 1.0).abs() < 1e-3);
+    assert!((f.velocity / fp.velocity - 1.0).abs() < 5e-4);
     assert_eq!(f.mode, fp.mode);
 }

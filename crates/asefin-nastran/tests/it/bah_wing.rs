@@ -284,34 +284,39 @@ const WIDE_INTERVAL_END: f64 = 0.05;
 /// measured, 5.4e-4 (subcase 2 mode 7 at k ≈ 0.33).
 const TABULATED: f64 = 1e-3;
 
-/// Checks every oscillatory root of the f06 against asefin's root on the same branch at the same
-/// velocity, with asefin's spline (`cubic`). Inside the tabulated k: |Δλ|/|λ| < `TABULATED`.
-/// Below `WIDE_INTERVAL_END` the bound adds twice the distance between asefin's roots with two
-/// interpolants of the same table (`linear`: linear in k), the model-form uncertainty of Q there;
-/// Nastran's own interpolant measured within 1.3 times that distance (subcase 1 mode 4, k ≈ 0.005).
-fn check(subcase: u32, cubic: &Comparison, linear: &Comparison) {
+/// Relative eigenvalue tolerance below `WIDE_INTERVAL_END`: twice the largest measured there,
+/// 4.9e-2 (subcase 2 mode 2 at 334 m/s, k = 0.008).
+const WIDE_INTERVAL: f64 = 0.1;
+
+/// The worst ratio of error to bound over every oscillatory root of the f06, against asefin's
+/// root on the same branch at the same velocity with asefin's spline (`cubic`); the check passes
+/// below 1. Inside the tabulated k the bound is |Δλ|/|λ| < `TABULATED`. Below
+/// `WIDE_INTERVAL_END` both of these hold: `WIDE_INTERVAL`, and 1e-3 plus twice the distance
+/// between asefin's roots with two interpolants of the same table (`linear`: linear in k), the
+/// model-form uncertainty of Q there (Nastran's own interpolant measured within 1.3 times that
+/// distance, subcase 1 mode 4, k ≈ 0.005).
+fn worst_ratio(subcase: u32, cubic: &Comparison, linear: &Comparison) -> f64 {
     assert_eq!(cubic.rows.len(), linear.rows.len());
-    let mut worst = (0.0_f64, 0.0_f64);
+    let (mut worst, mut ratio) = ((0.0_f64, 0.0_f64), 0.0_f64);
     for (c, l) in cubic.rows.iter().zip(&linear.rows) {
         assert_eq!((c.mode, c.asefin_branch), (l.mode, l.asefin_branch));
         let (nastran, asefin) = c.eigenvalue;
         let scale = nastran.norm();
         let error = (asefin - nastran).norm() / scale;
-        let bound = if c.kfreq < WIDE_INTERVAL_END {
-            TABULATED + 2.0 * (asefin - l.eigenvalue.1).norm() / scale
+        let here = if c.kfreq < WIDE_INTERVAL_END {
+            let interpolant = TABULATED + 2.0 * (asefin - l.eigenvalue.1).norm() / scale;
+            (error / WIDE_INTERVAL).max(error / interpolant)
         } else {
-            TABULATED
+            error / TABULATED
         };
-        assert!(
-            error < bound,
-            "subcase {subcase} point {} V {} k {}: |dλ|/|λ| {error:.3e} against {bound:.3e} \
-             (f {:?}, g {:?})",
-            c.mode,
-            c.velocity,
-            c.kfreq,
-            c.frequency,
-            c.damping
-        );
+        if here >= 1.0 {
+            eprintln!(
+                "subcase {subcase} point {} V {} k {}: |dλ|/|λ| {error:.3e}, {here:.2} of its bound \
+                 (f {:?}, g {:?})",
+                c.mode, c.velocity, c.kfreq, c.frequency, c.damping
+            );
+        }
+        ratio = ratio.max(here);
         let slot = if c.kfreq < WIDE_INTERVAL_END {
             &mut worst.1
         } else {
@@ -320,11 +325,18 @@ fn check(subcase: u32, cubic: &Comparison, linear: &Comparison) {
         *slot = slot.max(error);
     }
     eprintln!(
-        "subcase {subcase}: {} roots, worst |dλ|/|λ| {:.2e} tabulated k, {:.2e} below k = 0.05",
+        "subcase {subcase}: {} roots, worst |dλ|/|λ| {:.2e} tabulated k, {:.2e} below k = 0.05; \
+         {ratio:.2} of the bound",
         cubic.rows.len(),
         worst.0,
         worst.1
     );
+    ratio
+}
+
+fn check(subcase: u32, cubic: &Comparison, linear: &Comparison) {
+    let ratio = worst_ratio(subcase, cubic, linear);
+    assert!(ratio < 1.0, "subcase {subcase}: {ratio:.2} of the bound");
 }
 
 /// Each Nastran POINT on one asefin branch: (POINT, asefin branch), both 1-based.
@@ -399,14 +411,14 @@ fn real_roots_are_counted() {
 }
 
 /// Negative control: Nastran's table with its imaginary part (the aerodynamic damping) 3 % too
-/// small, a factor error in one term of the p-k equation, fails the check of subcase 2.
+/// small, a factor error in one term of the p-k equation, exceeds the bound of subcase 2.
 #[test]
 fn a_damping_term_three_percent_low_fails_the_check() {
     let wrong = compare_with(2, 502, Interp::Cubic, 0.97);
     let linear = compare_with(2, 502, Interp::Linear, 0.97);
-    let outcome = std::panic::catch_unwind(|| check(2, &wrong, &linear));
+    let ratio = worst_ratio(2, &wrong, &linear);
     assert!(
-        outcome.is_err(),
-        "a 3 % error in Im Q passed the BAH comparison"
+        ratio > 1.0,
+        "a 3 % error in Im Q passed the BAH comparison ({ratio:.2})"
     );
 }

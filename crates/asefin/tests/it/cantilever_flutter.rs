@@ -74,8 +74,9 @@ fn clamped_root_flutter_by_two_methods_and_as_the_stiff_shaft_limit() {
             .map(|(c, s)| (s / c - 1.0).abs())
             .fold(0.0, f64::max)
     );
-    // Measured −1.4e-6: twice that.
-    assert!((u_stiff - u_pk).abs() < 3e-6 * u_pk, "{u_stiff} vs {u_pk}");
+    // Measured −1.4e-6; the bound is the crossing search's precision (1e-3 m/s, 2e-6 of
+    // U_F) with a factor of 5.
+    assert!((u_stiff - u_pk).abs() < 1e-5 * u_pk, "{u_stiff} vs {u_pk}");
     // The reference fin's compliant shaft flutters lower than the clamped cantilever.
     let (u_reference, _) = first_flutter(
         &fin_with_shaft(&{

@@ -36,26 +36,39 @@ fn expected_keys(message: &str) -> Option<Vec<String>> {
     )
 }
 
-/// The keys accepted in the table at TOML path `path`, and whether the table is a map of named
-/// tables (`[laminae.NAME]`): tried as a table, an array of tables, a map of named tables and an
-/// array of named tables.
-fn table_keys(path: &str) -> Option<(Vec<String>, bool)> {
-    if path.is_empty() {
-        return expected_keys(&error_of(&format!("{PROBE} = 0\n"))).map(|k| (k, false));
-    }
-    [
-        (format!("[{path}]\n{PROBE} = 0\n"), false),
-        (format!("[[{path}]]\n{PROBE} = 0\n"), false),
-        (format!("[{path}.name]\n{PROBE} = 0\n"), true),
-    ]
-    .into_iter()
-    .find_map(|(text, named)| expected_keys(&error_of(&text)).map(|k| (k, named)))
+/// How a table was written when the deserializer listed its keys.
+#[derive(Clone, Copy, PartialEq)]
+enum Form {
+    /// `[path]`.
+    Table,
+    /// `[[path]]`, an array of tables.
+    Array,
+    /// `[path.NAME]`, a map of named tables.
+    Named,
 }
 
-/// Every key path below the table at TOML path `toml_path` (`""` for the file's top level),
-/// written as documented (`doc_path`: a named table's name as `<name>`).
-fn discover(toml_path: &str, doc_path: &str, found: &mut BTreeSet<String>) {
-    let Some((keys, named)) = table_keys(toml_path) else {
+/// The keys accepted in the table at TOML path `path` (after the TOML lines `opener` that open
+/// its parents), and how the table is written: tried as a table, an array of tables and a map of
+/// named tables.
+fn table_keys(opener: &str, path: &str) -> Option<(Vec<String>, Form)> {
+    if path.is_empty() {
+        return expected_keys(&error_of(&format!("{PROBE} = 0\n"))).map(|k| (k, Form::Table));
+    }
+    [
+        (format!("{opener}[{path}]\n{PROBE} = 0\n"), Form::Table),
+        (format!("{opener}[[{path}]]\n{PROBE} = 0\n"), Form::Array),
+        (format!("{opener}[{path}.name]\n{PROBE} = 0\n"), Form::Named),
+    ]
+    .into_iter()
+    .find_map(|(text, form)| expected_keys(&error_of(&text)).map(|k| (k, form)))
+}
+
+/// Every key path below the table at TOML path `toml_path` (`""` for the file's top level; its
+/// parents opened by the TOML lines `opener`), written as documented (`doc_path`: a named
+/// table's name as `<name>`). The children of an array of tables are probed inside its last
+/// element (`[[path]]` then `[path.key]`).
+fn discover(opener: &str, toml_path: &str, doc_path: &str, found: &mut BTreeSet<String>) {
+    let Some((keys, form)) = table_keys(opener, toml_path) else {
         return;
     };
     let join = |base: &str, key: &str| {
@@ -65,15 +78,27 @@ fn discover(toml_path: &str, doc_path: &str, found: &mut BTreeSet<String>) {
             format!("{base}.{key}")
         }
     };
-    let (toml_base, doc_base) = if named {
-        (join(toml_path, "name"), join(doc_path, "<name>"))
-    } else {
-        (toml_path.to_string(), doc_path.to_string())
+    let (opener, toml_base, doc_base) = match form {
+        Form::Table => (
+            opener.to_string(),
+            toml_path.to_string(),
+            doc_path.to_string(),
+        ),
+        Form::Array => (
+            format!("{opener}[[{toml_path}]]\n"),
+            toml_path.to_string(),
+            doc_path.to_string(),
+        ),
+        Form::Named => (
+            opener.to_string(),
+            join(toml_path, "name"),
+            join(doc_path, "<name>"),
+        ),
     };
     for key in keys {
         let doc = join(&doc_base, &key);
         if found.insert(doc.clone()) {
-            discover(&join(&toml_base, &key), &doc, found);
+            discover(&opener, &join(&toml_base, &key), &doc, found);
         }
     }
 }
@@ -108,7 +133,7 @@ fn documented() -> (BTreeSet<String>, BTreeSet<String>) {
 #[test]
 fn every_model_key_is_documented() {
     let mut found = BTreeSet::new();
-    discover("", "", &mut found);
+    discover("", "", "", &mut found);
     // The discovery reaches nested, array and named tables.
     for key in [
         "fin.root_chord",

@@ -483,8 +483,9 @@ fn aerodynamic_damping_raises_lambda_towards_coalescence() {
             "ρa/(ρ_m t) = {mass_ratio:.4}: λ_f p-k {pk:.2}, exact {exact:.2} ({:+.1e}), coalescence {coalescence:.2}",
             pk / exact - 1.0
         );
-        // Measured −9.0e-7 and −1.9e-8 (p-k's root finding): twice the larger.
-        assert!((pk / exact - 1.0).abs() < 2e-6, "p-k {pk} vs exact {exact}");
+        // Measured −9.0e-7 and −1.9e-8: the bound is p-k's crossing search's precision
+        // (1e-3 m/s in U, doubled in λ ∝ U²) with a margin, not the measured error.
+        assert!((pk / exact - 1.0).abs() < 1e-5, "p-k {pk} vs exact {exact}");
         assert!(exact > coalescence && exact < previous, "{exact}");
         previous = exact;
     }

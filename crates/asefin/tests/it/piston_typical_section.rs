@@ -285,7 +285,7 @@ fn double_wedge_gaf_matches_the_closed_forms() {
 
 /// Flutter of the section at τ = 0, 0.03, 0.06, 0.10 × orders 1, 2, 3 through the pipeline
 /// (p-k; the state space at the thickest order-3 case) against the independent closed-form
-/// section, within 1.1e-6 (twice the measured); and the trend: thickness lowers the flutter speed at orders 2
+/// section, within 1e-5 (the crossing search's precision; measured 5.4e-7); and the trend: thickness lowers the flutter speed at orders 2
 /// and 3, more with τ, order 3 below order 2.
 #[test]
 fn thickness_effect_on_flutter_matches_the_independent_section() {
@@ -306,9 +306,10 @@ fn thickness_effect_on_flutter_matches_the_independent_section() {
                     "τ = {tau:.2}, order {order}, {method:?}: U_F {u:.3} m/s (index {:.4}), f {f:.4} Hz; independent {u_ref:.3} m/s, {f_ref:.4} Hz ({du:+.2e}, {df:+.2e})",
                     u / (B * OMEGA_ALPHA)
                 );
-                // Measured at most 5.4e-7 (the p-k and the section's root finding): twice that.
+                // Measured at most 5.4e-7; the grid is centred on the section's speed, so the
+                // bound is the crossing search's precision (1e-3 m/s, 3–5e-6 of U_F) × 2.
                 assert!(
-                    du.abs() < 1.1e-6 && df.abs() < 1.1e-6,
+                    du.abs() < 1e-5 && df.abs() < 1e-5,
                     "τ = {tau}, order {order}, {method:?}: U_F {u} vs {u_ref} m/s, f {f} vs {f_ref} Hz"
                 );
             }
@@ -344,7 +345,7 @@ fn thickness_effect_on_flutter_matches_the_independent_section() {
 
 /// Ashley & Zartarian (1956): the influence of thickness grows with the Mach number. The
 /// order-3 flutter speed of the τ = 0.06 double wedge relative to the flat plate's at
-/// M = 2, 3, 5, through the pipeline's p-k (against the independent section, to round-off).
+/// M = 2, 3, 5, through the pipeline's p-k (against the independent section, 1e-5).
 #[test]
 fn thickness_effect_grows_with_mach() {
     let tau = 0.06;
@@ -354,9 +355,10 @@ fn thickness_effect_grows_with_mach() {
         for (slot, order) in [(0, 1u8), (1, 3)] {
             let (u_ref, _) = independent_flutter(order, tau, mach);
             let (u, _) = asefin_flutter(&section_model(order, tau, mach), FlutterMethod::Pk, u_ref);
-            // Measured to round-off (0 and 1.1e-16): a round-off bound.
+            // Measured to round-off (0 and 1.1e-16) on a grid centred on the section's speed:
+            // the bound is the crossing search's precision (1e-3 m/s) × 2.
             assert!(
-                (u / u_ref - 1.0).abs() < 1e-9,
+                (u / u_ref - 1.0).abs() < 1e-5,
                 "M = {mach}, order {order}: {u} vs {u_ref}"
             );
             speeds[slot] = u;

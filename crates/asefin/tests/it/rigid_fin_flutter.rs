@@ -339,10 +339,11 @@ fn rigid_fin_piston_theory_flutter_matches_the_closed_form_section() {
             "piston theory {method:?}: U_F {:.4} m/s, f {:.4} Hz; closed form {u_ref:.4} m/s, {f_ref:.4} Hz ({du:+.1e}, {df:+.1e})",
             first.velocity, first.frequency_hz
         );
-        // Measured 1.2e-16 in speed and 1.2e-9 in frequency (the crossing's interpolation):
-        // the frequency to twice that, the speed to round-off.
+        // Measured 1.2e-16 in speed and 1.2e-9 in frequency, but the grid holds the closed
+        // form's speed as a node: the bound is the crossing search's own precision, its
+        // velocity tolerance of 1e-3 m/s (4e-6 of U_F), with a factor of 2.5.
         assert!(
-            du.abs() < 1e-12 && df.abs() < 2.5e-9,
+            du.abs() < 1e-5 && df.abs() < 1e-5,
             "{method:?}: U_F {} vs {u_ref} m/s ({:+.3} %), f {} vs {f_ref} Hz ({:+.3} %)",
             first.velocity,
             100.0 * du,
