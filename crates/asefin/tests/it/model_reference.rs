@@ -1,5 +1,6 @@
 //! docs/model.md against the model file's schema: every key the model file accepts is
-//! documented, and every documented key is accepted.
+//! documented, every documented key is accepted, and every value documented for a string key
+//! is one the file accepts.
 //!
 //! The schema is read from the deserializer itself: a table holding one unknown key makes serde
 //! list the keys that table accepts ("unknown field `…`, expected one of …"), and a key whose
@@ -8,7 +9,7 @@
 
 #![allow(clippy::unwrap_used)]
 
-use std::collections::BTreeSet;
+use std::collections::{BTreeMap, BTreeSet};
 
 const PROBE: &str = "zz_probe_key";
 
@@ -67,7 +68,13 @@ fn table_keys(opener: &str, path: &str) -> Option<(Vec<String>, Form)> {
 /// parents opened by the TOML lines `opener`), written as documented (`doc_path`: a named
 /// table's name as `<name>`). The children of an array of tables are probed inside its last
 /// element (`[[path]]` then `[path.key]`).
-fn discover(opener: &str, toml_path: &str, doc_path: &str, found: &mut BTreeSet<String>) {
+fn discover(
+    opener: &str,
+    toml_path: &str,
+    doc_path: &str,
+    found: &mut BTreeSet<String>,
+    headers: &mut BTreeMap<String, String>,
+) {
     let Some((keys, form)) = table_keys(opener, toml_path) else {
         return;
     };
@@ -95,10 +102,17 @@ fn discover(opener: &str, toml_path: &str, doc_path: &str, found: &mut BTreeSet<
             join(doc_path, "<name>"),
         ),
     };
+    // The TOML lines that open this table, so that `key = value` after them sets one key.
+    let header = match form {
+        _ if toml_path.is_empty() => String::new(),
+        Form::Array => opener.clone(),
+        Form::Table | Form::Named => format!("{opener}[{toml_base}]\n"),
+    };
     for key in keys {
         let doc = join(&doc_base, &key);
         if found.insert(doc.clone()) {
-            discover(&opener, &join(&toml_base, &key), &doc, found);
+            headers.insert(doc.clone(), format!("{header}{key}"));
+            discover(&opener, &join(&toml_base, &key), &doc, found, headers);
         }
     }
 }
@@ -133,7 +147,7 @@ fn documented() -> (BTreeSet<String>, BTreeSet<String>) {
 #[test]
 fn every_model_key_is_documented() {
     let mut found = BTreeSet::new();
-    discover("", "", "", &mut found);
+    discover("", "", "", &mut found, &mut BTreeMap::new());
     // The discovery reaches nested, array and named tables.
     for key in [
         "fin.root_chord",
@@ -168,5 +182,51 @@ fn every_model_key_is_documented() {
             ));
         }
     }
+    assert!(problems.is_empty(), "{}", problems.join("\n"));
+}
+
+/// The values docs/model.md lists for a string key (`string: a \| b \| c`) are values the
+/// deserializer accepts: a value of each such key set to an unknown string makes serde list the
+/// variants it expects, and every documented value must be among them.
+#[test]
+fn documented_string_values_are_accepted() {
+    let (mut found, mut headers) = (BTreeSet::new(), BTreeMap::new());
+    discover("", "", "", &mut found, &mut headers);
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs/model.md");
+    let text = std::fs::read_to_string(path).unwrap();
+    let (mut checked, mut problems) = (0, Vec::new());
+    for line in text.lines().filter(|l| l.starts_with("| `")) {
+        let cells: Vec<&str> = line.split(" | ").collect();
+        let key = cells[0].trim_start_matches("| `").trim_end_matches('`');
+        let Some(values) = cells.get(3).and_then(|c| c.strip_prefix("string: ")) else {
+            continue;
+        };
+        let values: Vec<&str> = values
+            .split(';')
+            .next()
+            .unwrap_or_default()
+            .split("\\|")
+            .map(str::trim)
+            .collect();
+        if values.iter().any(|v| v.contains(' ') || v.contains('`')) {
+            continue; // a description, not a list of values
+        }
+        let header = &headers[key];
+        let message = error_of(&format!("{header} = \"{PROBE}\"\n"));
+        let Some(rest) = message.split_once(&format!("unknown variant `{PROBE}`")) else {
+            problems.push(format!("`{key}`: no list of variants in \"{message}\""));
+            continue;
+        };
+        let accepted: Vec<&str> = rest.1.split('`').skip(1).step_by(2).collect();
+        checked += 1;
+        for v in &values {
+            if !accepted.contains(v) {
+                problems.push(format!(
+                    "`{key}` = \"{v}\" is documented, the file accepts {accepted:?}"
+                ));
+            }
+        }
+    }
+    assert!(checked >= 10, "{checked} string keys checked");
     assert!(problems.is_empty(), "{}", problems.join("\n"));
 }
