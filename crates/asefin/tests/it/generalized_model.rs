@@ -273,8 +273,10 @@ fn json_import() -> Pipeline {
     Pipeline::new(model)
 }
 
-/// Source: the reference fin's JSON import (second route to the same matrices). Root locus,
-/// p-k, RFA and the aeroelastic state space of the OP4 model equal it to 1e-9.
+/// Plumbing: the reference fin's JSON import is a second route to the same matrices. Root
+/// locus, p-k, RFA and the aeroelastic state space of the OP4 model equal it to 1e-9. The OP4
+/// reader's independent checks are pyNastran's readings (`asefin-nastran` `op4_pynastran`) and
+/// the BAH wing's QHH against MSC Nastran's f06 (`bah_cli_summary_against_the_f06`).
 #[test]
 fn reference_fin_through_op4_equals_the_json_import() {
     let op4 = Pipeline::from_path(&data("reference-fin-op4.toml")).unwrap();

@@ -9,6 +9,12 @@
 //!   crossing with its density, Mach, velocity and frequency, equal to the flutter of the
 //!   model file with its root clamped (no `[shaft]`);
 //! - the model-file errors of a deck model name the key and the deck's card.
+//!
+//! These are plumbing tests: the deck and the model file describe the same fin, so they check
+//! the reading, not the numbers. The deck path's independent checks are the pyNastran readings
+//! of the same cards (`asefin-nastran` `fin_deck`), the user's deck of `journeys.rs`
+//! (`thin_wing_from_a_users_nastran_deck`: mass against ρtS, modes and flutter against its
+//! trapezoid model file and against p-k) and the BAH wing against MSC Nastran's f06.
 #![allow(clippy::unwrap_used)]
 
 use asefin::Pipeline;
