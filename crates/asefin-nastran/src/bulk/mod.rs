@@ -27,7 +27,7 @@ pub use aero::{Aefact, Aeros, Caero1, Mkaero, Paero1, SetList, Spline, mkaero_de
 pub use scalar::{Cmass2, Tabdmp1};
 pub use structural::{
     BarOrientation, Cbar, Cbush, Celas, Conm2, Cord2r, Cquad4, Ctria3, Eigen, Grid, Mat1, Mat8,
-    Pbar, Pbush, Pcomp, PcompPly, Pelas, Pshell, Rbe2, Spc,
+    Pbar, Pbush, Pcomp, PcompPly, Pelas, PlateElement, Pshell, Rbe2, Spc,
 };
 
 /// Plot and bookkeeping cards that do not change a model (listed once as ignored).

@@ -107,79 +107,53 @@ impl Cord2r {
     }
 }
 
+/// A plate element card with `N` corner grids: [`Cquad4`] (N = 4) or [`Ctria3`] (N = 3, which
+/// asefin builds as the MITC4 element with its last edge collapsed). The two cards share their
+/// layout: EID, PID, the N grids, THETA/MCID, ZOFFS, and the corner thicknesses from field 10.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PlateElement<const N: usize> {
+    /// Element id.
+    pub id: i64,
+    /// PSHELL or PCOMP id.
+    pub pid: i64,
+    /// Corner grids G1–GN.
+    pub grids: [i64; N],
+    /// Material angle THETA \[deg\] (blank = 0), or the MCID system given as an integer.
+    pub theta: String,
+    /// Offset ZOFFS (deck length unit).
+    pub zoffs: f64,
+    /// Corner thicknesses T1–TN (blank = the property's).
+    pub corner_thickness: [Option<f64>; N],
+    /// Where the card is.
+    pub card: Card,
+}
+
 /// CQUAD4: a four-node plate element.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Cquad4 {
-    /// Element id.
-    pub id: i64,
-    /// PSHELL or PCOMP id.
-    pub pid: i64,
-    /// Corner grids G1–G4.
-    pub grids: [i64; 4],
-    /// Material angle THETA \[deg\] (blank = 0), or the MCID system given as an integer.
-    pub theta: String,
-    /// Offset ZOFFS (deck length unit).
-    pub zoffs: f64,
-    /// Corner thicknesses T1–T4 (blank = the property's).
-    pub corner_thickness: [Option<f64>; 4],
-    /// Where the card is.
-    pub card: Card,
-}
+pub type Cquad4 = PlateElement<4>;
 
-impl Cquad4 {
+/// CTRIA3: a three-node plate element.
+pub type Ctria3 = PlateElement<3>;
+
+impl<const N: usize> PlateElement<N> {
     pub(super) fn parse(c: &Card) -> Result<Self> {
+        const GRIDS: [&str; 4] = ["G1", "G2", "G3", "G4"];
+        const { assert!(N == 3 || N == 4, "a plate element has 3 or 4 corner grids") };
         let id = c.req_int(0, "EID")?;
+        let mut grids = [0; N];
+        for (i, g) in grids.iter_mut().enumerate() {
+            *g = c.req_int(2 + i, GRIDS[i])?;
+        }
+        let mut corner_thickness = [None; N];
+        for (i, t) in corner_thickness.iter_mut().enumerate() {
+            *t = c.real(10 + i)?;
+        }
         Ok(Self {
             id,
             pid: c.int_or(1, id)?,
-            grids: [
-                c.req_int(2, "G1")?,
-                c.req_int(3, "G2")?,
-                c.req_int(4, "G3")?,
-                c.req_int(5, "G4")?,
-            ],
-            theta: c.field(6).to_string(),
-            zoffs: c.real_or(7, 0.0)?,
-            corner_thickness: [c.real(10)?, c.real(11)?, c.real(12)?, c.real(13)?],
-            card: c.clone(),
-        })
-    }
-}
-
-/// CTRIA3: a three-node plate element (asefin builds it as the MITC4 element with its last
-/// edge collapsed).
-#[derive(Debug, Clone, PartialEq)]
-pub struct Ctria3 {
-    /// Element id.
-    pub id: i64,
-    /// PSHELL or PCOMP id.
-    pub pid: i64,
-    /// Corner grids G1–G3.
-    pub grids: [i64; 3],
-    /// Material angle THETA \[deg\] (blank = 0), or the MCID system given as an integer.
-    pub theta: String,
-    /// Offset ZOFFS (deck length unit).
-    pub zoffs: f64,
-    /// Corner thicknesses T1–T3 (blank = the property's).
-    pub corner_thickness: [Option<f64>; 3],
-    /// Where the card is.
-    pub card: Card,
-}
-
-impl Ctria3 {
-    pub(super) fn parse(c: &Card) -> Result<Self> {
-        let id = c.req_int(0, "EID")?;
-        Ok(Self {
-            id,
-            pid: c.int_or(1, id)?,
-            grids: [
-                c.req_int(2, "G1")?,
-                c.req_int(3, "G2")?,
-                c.req_int(4, "G3")?,
-            ],
-            theta: c.field(5).to_string(),
-            zoffs: c.real_or(6, 0.0)?,
-            corner_thickness: [c.real(10)?, c.real(11)?, c.real(12)?],
+            grids,
+            theta: c.field(2 + N).to_string(),
+            zoffs: c.real_or(3 + N, 0.0)?,
+            corner_thickness,
             card: c.clone(),
         })
     }
