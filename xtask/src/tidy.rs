@@ -299,6 +299,15 @@ pub fn check_outputs(root: &Path) -> Vec<Finding> {
     findings
 }
 
+/// Text that cites a file outside the repository: the workspace's shared folder, its design
+/// notes, an absolute path of the build machine (written in parts, so that this file does not
+/// cite them itself).
+pub const OUTSIDE_REFERENCES: [&str; 3] = [
+    concat!("..", "/", "shared"),
+    concat!("DESIGN", ".", "md"),
+    concat!("/", "work", "/"),
+];
+
 /// Longest README, in lines.
 pub const README_MAX_LINES: usize = 150;
 /// Longest line of docs/validation.md outside code blocks, in characters.
@@ -306,13 +315,13 @@ pub const VALIDATION_MAX_LINE: usize = 200;
 
 /// The documents a newcomer reads: README.md at most [`README_MAX_LINES`] lines,
 /// docs/validation.md without a line over [`VALIDATION_MAX_LINE`] characters outside code
-/// blocks, and no document citing files outside the repository (`../shared`, `DESIGN.md`, an
-/// absolute `/work/` path). A document that cannot be read is a finding.
+/// blocks, and no document citing files outside the repository ([`OUTSIDE_REFERENCES`]). A
+/// document that cannot be read is a finding.
 pub fn check_documents(root: &Path) -> Vec<Finding> {
-    let unreadable = std::cell::RefCell::new(Vec::new());
-    let read = |path: &Path| {
+    let mut findings = Vec::new();
+    let read = |path: &Path, findings: &mut Vec<Finding>| {
         std::fs::read_to_string(path).unwrap_or_else(|e| {
-            unreadable.borrow_mut().push(Finding {
+            findings.push(Finding {
                 path: path.to_path_buf(),
                 line: 0,
                 message: format!("cannot be read: {e}"),
@@ -320,9 +329,8 @@ pub fn check_documents(root: &Path) -> Vec<Finding> {
             String::new()
         })
     };
-    let mut findings = Vec::new();
     let readme = root.join("README.md");
-    let lines = read(&readme).lines().count();
+    let lines = read(&readme, &mut findings).lines().count();
     if lines > README_MAX_LINES {
         findings.push(Finding {
             path: readme.clone(),
@@ -334,7 +342,7 @@ pub fn check_documents(root: &Path) -> Vec<Finding> {
     }
     let validation = root.join("docs/validation.md");
     let mut in_code = false;
-    for (i, line) in read(&validation).lines().enumerate() {
+    for (i, line) in read(&validation, &mut findings).lines().enumerate() {
         if line.starts_with("```") {
             in_code = !in_code;
         } else if !in_code && line.chars().count() > VALIDATION_MAX_LINE {
@@ -359,8 +367,8 @@ pub fn check_documents(root: &Path) -> Vec<Finding> {
         documents.extend(docs);
     }
     for path in documents {
-        for (i, line) in read(&path).lines().enumerate() {
-            if line.contains("../shared") || line.contains("DESIGN.md") || line.contains("/work/") {
+        for (i, line) in read(&path, &mut findings).lines().enumerate() {
+            if OUTSIDE_REFERENCES.iter().any(|r| line.contains(r)) {
                 findings.push(Finding {
                     path: path.clone(),
                     line: i + 1,
@@ -369,7 +377,6 @@ pub fn check_documents(root: &Path) -> Vec<Finding> {
             }
         }
     }
-    findings.extend(unreadable.into_inner());
     findings
 }
 
@@ -476,7 +483,10 @@ mod tests {
         let long = "x".repeat(VALIDATION_MAX_LINE + 1);
         std::fs::write(
             d.join("docs/validation.md"),
-            format!("# V\n```text\n{long}\n```\n{long}\nsee ../shared/x\n"),
+            format!(
+                "# V\n```text\n{long}\n```\n{long}\nsee {}/x\n",
+                OUTSIDE_REFERENCES[0]
+            ),
         )
         .unwrap();
         let f = check_documents(&d);

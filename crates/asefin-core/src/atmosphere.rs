@@ -101,6 +101,12 @@ impl Atmosphere {
                 range: format!("{MIN_ALTITUDE} ..= {MAX_ALTITUDE}"),
             });
         }
+        Ok(Self::standard(altitude))
+    }
+
+    /// The ISA-1976 state at a finite geometric altitude within the model's range (checked by
+    /// the callers).
+    fn standard(altitude: f64) -> Self {
         let h = EARTH_RADIUS * altitude / (EARTH_RADIUS + altitude);
         let mut base_t = SEA_LEVEL_TEMPERATURE;
         let mut base_p = SEA_LEVEL_PRESSURE;
@@ -126,13 +132,13 @@ impl Atmosphere {
         }
         let density = pressure / (GAS_CONSTANT_AIR * temperature);
         let speed_of_sound = (HEAT_CAPACITY_RATIO * GAS_CONSTANT_AIR * temperature).sqrt();
-        Ok(Self {
+        Self {
             altitude: Some(altitude),
             temperature,
             pressure,
             density,
             speed_of_sound,
-        })
+        }
     }
 
     /// The ISA-1976 state at `altitude` \[m\] clamped into the model's range
@@ -144,18 +150,7 @@ impl Atmosphere {
         } else {
             altitude.clamp(MIN_ALTITUDE, MAX_ALTITUDE)
         };
-        match Self::at_altitude(h) {
-            Ok(air) => air,
-            // Unreachable: h is finite and inside the range.
-            Err(_) => Self {
-                altitude: Some(0.0),
-                temperature: SEA_LEVEL_TEMPERATURE,
-                pressure: SEA_LEVEL_PRESSURE,
-                density: SEA_LEVEL_DENSITY,
-                speed_of_sound: (HEAT_CAPACITY_RATIO * GAS_CONSTANT_AIR * SEA_LEVEL_TEMPERATURE)
-                    .sqrt(),
-            },
-        }
+        Self::standard(h)
     }
 
     /// The air of density `density` [kg/m³] at static temperature `temperature` \[K\] (both
