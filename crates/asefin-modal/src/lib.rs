@@ -79,6 +79,7 @@
 pub mod beam;
 mod cost;
 mod error;
+pub mod grid_model;
 pub mod interpolate;
 mod json_path;
 pub mod laminate;
@@ -92,6 +93,7 @@ pub mod section;
 pub mod structure;
 
 pub use error::{ModalError, Result};
+pub use grid_model::{GridModel, GridModes, RodSection};
 pub use interpolate::PointShapes;
 pub use laminate::{Lamina, Laminate, PlateLaw, Ply};
 pub use material::{Material, PlateMaterial, Thickness};

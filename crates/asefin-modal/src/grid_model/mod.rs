@@ -1,0 +1,489 @@
+//! A structure on grid points with six degrees of freedom each, the way a Nastran deck defines
+//! one (its g-set): any elements between any grids, rigid elements, single-point constraints,
+//! springs and masses to ground, and the free-vibration modes of whatever support results
+//! (clamped, on springs, or free-free with rigid-body modes).
+//!
+//! This is the general counterpart of [`crate::FinStructure`] (a plate fin with its hinge
+//! shaft and the paper's hinge-mode partition): it carries no knowledge of a fin, and reading
+//! a deck into it is asefin-nastran's job.
+//!
+//! # Degrees of freedom
+//! Grid `g` (0-based, in the order given to [`GridModel::new`]) has the components 1–6
+//! (u_x, u_y, u_z, θ_x, θ_y, θ_z), numbered `6 g + component − 1` ([`GridModel::dof`]). The
+//! components are in the basic axes, or in the grid's own displacement axes when
+//! [`GridModel::set_displacement_axes`] gives them (Nastran's GRID CD): element matrices are
+//! formed in the basic axes and rotated, u_basic = Rᵀ u_local for the translations and the
+//! rotations alike.
+//!
+//! # Elements
+//! - [`GridModel::add_beam`]: the two-node Euler–Bernoulli beam of [`crate::beam`] (CBAR);
+//! - [`GridModel::add_rod`]: axial and torsional stiffness only (CROD, CONROD), mass ρAL/2 per end
+//!   on the translations (lumped) or ρAL/6 [[2, 1], [1, 2]] on each translation (consistent);
+//! - [`GridModel::add_spring`] and [`GridModel::add_scalar_mass`]: between two components or to
+//!   ground (CELAS1/2, CMASS1/2);
+//! - [`GridModel::add_point_mass`]: a rigid body at an offset r from a grid, with its inertia
+//!   J about its own centre (CONM2): with u_p = u − [r]ₓ θ,
+//!   M = [[m I, −m [r]ₓ], [m [r]ₓ, J + m (|r|² I − r rᵀ)]];
+//! - [`GridModel::add_rigid`]: components of a dependent grid moving with an independent grid
+//!   as a rigid body, u_d = u_i + θ_i × (x_d − x_i), θ_d = θ_i (RBE2, RBAR), small rotations.
+//!
+//! # Constraints and modes
+//! [`GridModel::fix`] holds a component (SPC, SPC1, GRID PS). The free components are those
+//! neither held nor dependent; every element matrix is scattered directly onto them through
+//! the constraint relations (a dependent component may depend on another dependent one, as
+//! a chain of RBARs), so the full g-set matrices are never formed. [`GridModel::modes`]
+//! solves K φ = ω² M φ on the free components by the inverse form of
+//! `crate::structure::lowest_modes` (massless components allowed); when K is singular
+//! (rigid-body freedom) it solves the shifted pencil (K − σ M) φ = (ω² − σ) M φ with
+//! σ = −10⁻⁶ tr K / tr M, so rigid-body modes come out at ω² ≈ 0.
+//!
+//! ```
+//! use asefin_modal::grid_model::GridModel;
+//! // A 2 kg mass on a 800 N/m spring to ground, the other components held.
+//! let mut model = GridModel::new(vec![[0.0, 0.0, 0.0]])?;
+//! model.add_spring((0, 3), None, 800.0)?;
+//! model.add_scalar_mass((0, 3), None, 2.0)?;
+//! for c in [1, 2, 4, 5, 6] { model.fix(0, c)?; }
+//! let modes = model.modes(1)?;
+//! assert!((modes.eigenvalues[0] - 400.0).abs() < 1e-9);
+//! # Ok::<(), asefin_modal::ModalError>(())
+//! ```
+
+use crate::beam::{BeamAxes, BeamSection, beam_mass, beam_stiffness};
+use crate::error::{ModalError, Result, finite, non_negative};
+use crate::plate::MassMatrix;
+use asefin_core::Mat;
+use std::collections::BTreeMap;
+
+mod constraints;
+mod modes;
+
+pub use modes::GridModes;
+
+/// Components per grid.
+pub const COMPONENTS: usize = 6;
+
+/// One component of one grid: (0-based grid index, component 1–6).
+pub type Component = (usize, usize);
+
+/// The section of a rod (CROD/PROD, CONROD): axial and torsional stiffness only.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RodSection {
+    /// Cross-section area A \[m²\].
+    pub area: f64,
+    /// Torsion constant J \[m⁴\].
+    pub torsion_constant: f64,
+    /// Young's modulus E \[Pa\].
+    pub youngs_modulus: f64,
+    /// Shear modulus G \[Pa\].
+    pub shear_modulus: f64,
+    /// Mass per unit length ρA + non-structural mass [kg/m].
+    pub mass_per_length: f64,
+}
+
+/// An element matrix on a list of g-set components (basic-axes components before the grid's
+/// displacement axes are applied).
+#[derive(Debug, Clone, PartialEq)]
+struct ElementMatrix {
+    /// Components in element order.
+    components: Vec<Component>,
+    /// Row-major square matrix over `components`.
+    values: Vec<f64>,
+    /// Stiffness (true) or mass (false).
+    stiffness: bool,
+}
+
+/// A rigid relation: a dependent component moving with its independent grid.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct RigidLink {
+    /// The independent grid (all six components).
+    independent: usize,
+}
+
+/// A structure on grids with six components each (module docs).
+#[derive(Debug, Clone, PartialEq)]
+pub struct GridModel {
+    /// Grid positions in the basic axes \[m\].
+    positions: Vec<[f64; 3]>,
+    /// Displacement axes per grid (rows in the basic axes), `None` for the basic axes.
+    axes: Vec<Option<[[f64; 3]; 3]>>,
+    /// Element stiffness and mass matrices.
+    elements: Vec<ElementMatrix>,
+    /// Dependent components and their rigid link.
+    dependent: BTreeMap<Component, RigidLink>,
+    /// Held components.
+    fixed: std::collections::BTreeSet<Component>,
+}
+
+impl GridModel {
+    /// A model of the grids at `positions` (basic axes, m), no elements yet.
+    ///
+    /// # Errors
+    /// [`ModalError::InvalidCount`] for no grids, [`ModalError::InvalidParameter`] for a
+    /// non-finite coordinate.
+    pub fn new(positions: Vec<[f64; 3]>) -> Result<Self> {
+        if positions.is_empty() {
+            return Err(ModalError::InvalidCount {
+                field: "grids".into(),
+                value: 0,
+                expected: "at least one grid".into(),
+            });
+        }
+        for (g, p) in positions.iter().enumerate() {
+            for x in p {
+                finite(&format!("grid {} coordinate", g + 1), *x, "m")?;
+            }
+        }
+        let n = positions.len();
+        Ok(Self {
+            positions,
+            axes: vec![None; n],
+            elements: Vec::new(),
+            dependent: BTreeMap::new(),
+            fixed: Default::default(),
+        })
+    }
+
+    /// Number of grids.
+    pub fn grid_count(&self) -> usize {
+        self.positions.len()
+    }
+
+    /// Position of grid `g` in the basic axes \[m\].
+    pub fn position(&self, g: usize) -> Option<[f64; 3]> {
+        self.positions.get(g).copied()
+    }
+
+    /// The g-set index `6 g + component − 1` of `(g, component)`.
+    pub fn dof((g, component): Component) -> usize {
+        COMPONENTS * g + component - 1
+    }
+
+    /// Gives grid `g` its own displacement axes: `rows` are its unit axes in the basic axes
+    /// (Nastran's CD system at the grid). Its components, constraints and mode shapes are
+    /// then in these axes.
+    ///
+    /// # Errors
+    /// [`ModalError::UnknownGrid`], or [`ModalError::InvalidParameter`] when `rows` is not
+    /// orthonormal to 1e-9.
+    pub fn set_displacement_axes(&mut self, g: usize, rows: [[f64; 3]; 3]) -> Result<()> {
+        self.check_grid(g, "displacement axes")?;
+        for i in 0..3 {
+            for j in 0..3 {
+                let dot: f64 = (0..3).map(|k| rows[i][k] * rows[j][k]).sum();
+                let want = if i == j { 1.0 } else { 0.0 };
+                if !((dot - want).abs() <= 1e-9) {
+                    return Err(ModalError::InvalidParameter {
+                        field: format!("grid {} displacement axes", g + 1),
+                        value: dot,
+                        expected: "orthonormal rows (a rectangular system)".into(),
+                    });
+                }
+            }
+        }
+        self.axes[g] = Some(rows);
+        Ok(())
+    }
+
+    fn check_grid(&self, g: usize, what: &str) -> Result<()> {
+        if g < self.positions.len() {
+            Ok(())
+        } else {
+            Err(ModalError::UnknownGrid {
+                field: what.into(),
+                grid: g + 1,
+                max_grid: self.positions.len(),
+            })
+        }
+    }
+
+    fn check_component(&self, (g, c): Component, what: &str) -> Result<()> {
+        self.check_grid(g, what)?;
+        if (1..=COMPONENTS).contains(&c) {
+            Ok(())
+        } else {
+            Err(ModalError::InvalidCount {
+                field: format!("{what} component"),
+                value: c,
+                expected: "a component 1-6".into(),
+            })
+        }
+    }
+
+    /// The twelve basic-axes components of grids `a` and `b`.
+    fn two_grid_components(a: usize, b: usize) -> Vec<Component> {
+        (1..=COMPONENTS)
+            .map(|c| (a, c))
+            .chain((1..=COMPONENTS).map(|c| (b, c)))
+            .collect()
+    }
+
+    fn push_matrix<const N: usize>(
+        &mut self,
+        components: Vec<Component>,
+        m: &asefin_core::geometry::SMatrix<f64, N, N>,
+        stiffness: bool,
+    ) {
+        let values = (0..N * N).map(|k| m[(k / N, k % N)]).collect();
+        self.elements.push(ElementMatrix {
+            components,
+            values,
+            stiffness,
+        });
+    }
+
+    /// A beam from grid `a` to grid `b` with orientation vector `v` (basic axes, any length;
+    /// it and the axis span plane 1), its stiffness and its mass of `mass` kind
+    /// ([`crate::beam`]).
+    ///
+    /// # Errors
+    /// [`ModalError::UnknownGrid`]; [`ModalError::InvalidParameter`] for coincident grids, a v
+    /// along the axis, or a negative or non-finite section value.
+    pub fn add_beam(
+        &mut self,
+        (a, b): (usize, usize),
+        v: [f64; 3],
+        section: &BeamSection,
+        mass: MassMatrix,
+    ) -> Result<()> {
+        self.check_grid(a, "beam end A")?;
+        self.check_grid(b, "beam end B")?;
+        for (what, x, unit) in [
+            ("beam area", section.area, "m²"),
+            ("beam I1", section.i1, "m⁴"),
+            ("beam I2", section.i2, "m⁴"),
+            ("beam torsion constant J", section.torsion_constant, "m⁴"),
+            ("beam Young's modulus", section.youngs_modulus, "Pa"),
+            ("beam shear modulus", section.shear_modulus, "Pa"),
+            ("beam density", section.density, "kg/m³"),
+        ] {
+            non_negative(what, x, unit)?;
+        }
+        let axes = BeamAxes::new(self.positions[a], self.positions[b], v)?;
+        let components = Self::two_grid_components(a, b);
+        self.push_matrix(
+            components.clone(),
+            &beam_stiffness(&axes, section),
+            true,
+        );
+        if section.density > 0.0 {
+            self.push_matrix(components, &beam_mass(&axes, section, mass), false);
+        }
+        Ok(())
+    }
+
+    /// A rod from grid `a` to grid `b`: EA/L along the axis and GJ/L about it, its mass of
+    /// `mass` kind (module docs).
+    ///
+    /// # Errors
+    /// As [`GridModel::add_beam`].
+    pub fn add_rod(
+        &mut self,
+        (a, b): (usize, usize),
+        section: &RodSection,
+        mass: MassMatrix,
+    ) -> Result<()> {
+        self.check_grid(a, "rod end A")?;
+        self.check_grid(b, "rod end B")?;
+        for (what, x, unit) in [
+            ("rod area", section.area, "m²"),
+            ("rod torsion constant J", section.torsion_constant, "m⁴"),
+            ("rod Young's modulus", section.youngs_modulus, "Pa"),
+            ("rod shear modulus", section.shear_modulus, "Pa"),
+            ("rod mass per length", section.mass_per_length, "kg/m"),
+        ] {
+            non_negative(what, x, unit)?;
+        }
+        let (pa, pb) = (self.positions[a], self.positions[b]);
+        let d = [pb[0] - pa[0], pb[1] - pa[1], pb[2] - pa[2]];
+        // Any vector off the axis: the rod has no bending stiffness.
+        let v = if d[0].abs() <= d[1].abs().max(d[2].abs()) {
+            [1.0, 0.0, 0.0]
+        } else {
+            [0.0, 1.0, 0.0]
+        };
+        let axes = BeamAxes::new(pa, pb, v)?;
+        let beam = BeamSection {
+            area: section.area,
+            i1: 0.0,
+            i2: 0.0,
+            torsion_constant: section.torsion_constant,
+            youngs_modulus: section.youngs_modulus,
+            shear_modulus: section.shear_modulus,
+            density: 0.0,
+        };
+        let components = Self::two_grid_components(a, b);
+        self.push_matrix(components.clone(), &beam_stiffness(&axes, &beam), true);
+        let total = section.mass_per_length * axes.length;
+        if total > 0.0 {
+            let mut m = crate::beam::BeamMatrix::zeros();
+            for t in 0..3 {
+                match mass {
+                    MassMatrix::Lumped => {
+                        m[(t, t)] = 0.5 * total;
+                        m[(6 + t, 6 + t)] = 0.5 * total;
+                    }
+                    MassMatrix::Consistent => {
+                        m[(t, t)] = total / 3.0;
+                        m[(6 + t, 6 + t)] = total / 3.0;
+                        m[(t, 6 + t)] = total / 6.0;
+                        m[(6 + t, t)] = total / 6.0;
+                    }
+                }
+            }
+            self.push_matrix(components, &m, false);
+        }
+        Ok(())
+    }
+
+    /// A scalar element of value `value` between components `a` and `b` (or `a` and ground).
+    fn add_scalar(
+        &mut self,
+        a: Component,
+        b: Option<Component>,
+        value: f64,
+        stiffness: bool,
+    ) -> Result<()> {
+        let what = if stiffness { "spring" } else { "scalar mass" };
+        self.check_component(a, what)?;
+        finite(what, value, if stiffness { "N/m" } else { "kg" })?;
+        match b {
+            Some(b) => {
+                self.check_component(b, what)?;
+                self.elements.push(ElementMatrix {
+                    components: vec![a, b],
+                    values: vec![value, -value, -value, value],
+                    stiffness,
+                });
+            }
+            None => self.elements.push(ElementMatrix {
+                components: vec![a],
+                values: vec![value],
+                stiffness,
+            }),
+        }
+        Ok(())
+    }
+
+    /// A scalar spring of stiffness `k` [N/m or N·m/rad] between components `a` and `b`, or from
+    /// `a` to ground (b = None). The components are the grids' displacement components.
+    ///
+    /// # Errors
+    /// An unknown grid or component, a non-finite `k`.
+    pub fn add_spring(&mut self, a: Component, b: Option<Component>, k: f64) -> Result<()> {
+        self.add_scalar(a, b, k, true)
+    }
+
+    /// A scalar mass `m` [kg or kg·m²] between components `a` and `b` (or on `a`).
+    ///
+    /// # Errors
+    /// As [`GridModel::add_spring`].
+    pub fn add_scalar_mass(&mut self, a: Component, b: Option<Component>, m: f64) -> Result<()> {
+        self.add_scalar(a, b, m, false)
+    }
+
+    /// A rigid body of mass `mass` \[kg\] whose centre is at `offset` \[m\] from grid `g` (basic
+    /// axes), with the inertia tensor `inertia` [kg·m²] about its centre (basic axes,
+    /// symmetric); module docs for the matrix.
+    ///
+    /// # Errors
+    /// An unknown grid, a negative mass, a non-finite offset or inertia.
+    pub fn add_point_mass(
+        &mut self,
+        g: usize,
+        mass: f64,
+        offset: [f64; 3],
+        inertia: [[f64; 3]; 3],
+    ) -> Result<()> {
+        self.check_grid(g, "point mass")?;
+        non_negative("point mass", mass, "kg")?;
+        for x in offset {
+            finite("point mass offset", x, "m")?;
+        }
+        for row in inertia {
+            for x in row {
+                finite("point mass inertia", x, "kg·m²")?;
+            }
+        }
+        let r = offset;
+        // [r]ₓ, the cross-product matrix: [r]ₓ a = r × a.
+        let rx = [[0.0, -r[2], r[1]], [r[2], 0.0, -r[0]], [-r[1], r[0], 0.0]];
+        let rr: f64 = r.iter().map(|x| x * x).sum();
+        let mut m = asefin_core::geometry::SMatrix::<f64, 6, 6>::zeros();
+        for i in 0..3 {
+            m[(i, i)] = mass;
+            for j in 0..3 {
+                m[(i, 3 + j)] = -mass * rx[i][j];
+                m[(3 + i, j)] = mass * rx[i][j];
+                let parallel_axis = mass * (if i == j { rr } else { 0.0 } - r[i] * r[j]);
+                m[(3 + i, 3 + j)] = 0.5 * (inertia[i][j] + inertia[j][i]) + parallel_axis;
+            }
+        }
+        let components = (1..=COMPONENTS).map(|c| (g, c)).collect();
+        self.push_matrix(components, &m, false);
+        Ok(())
+    }
+
+    /// Makes `components` (1–6, in the dependent grid's displacement axes) of grid
+    /// `dependent` move rigidly with grid `independent` (module docs).
+    ///
+    /// # Errors
+    /// [`ModalError::UnknownGrid`], [`ModalError::InvalidCount`] for a component outside 1–6,
+    /// [`ModalError::InvalidModalData`] for a component made dependent twice or a grid
+    /// dependent on itself.
+    pub fn add_rigid(
+        &mut self,
+        independent: usize,
+        dependent: usize,
+        components: &[usize],
+    ) -> Result<()> {
+        self.check_grid(independent, "rigid element independent grid")?;
+        self.check_grid(dependent, "rigid element dependent grid")?;
+        if independent == dependent {
+            return Err(ModalError::InvalidModalData {
+                field: format!("rigid element on grid {}", dependent + 1),
+                reason: "a grid cannot depend on itself".into(),
+            });
+        }
+        for &c in components {
+            self.check_component((dependent, c), "rigid element dependent")?;
+            if self
+                .dependent
+                .insert((dependent, c), RigidLink { independent })
+                .is_some()
+            {
+                return Err(ModalError::InvalidModalData {
+                    field: format!("grid {} component {c}", dependent + 1),
+                    reason: "dependent in two rigid elements".into(),
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// Holds component `component` (1–6) of grid `g` (a single-point constraint; holding it
+    /// twice is allowed).
+    ///
+    /// # Errors
+    /// An unknown grid or component.
+    pub fn fix(&mut self, g: usize, component: usize) -> Result<()> {
+        self.check_component((g, component), "single-point constraint")?;
+        self.fixed.insert((g, component));
+        Ok(())
+    }
+
+    /// The stiffness K and mass M on the free components, and those components in order
+    /// (module docs).
+    ///
+    /// # Errors
+    /// [`ModalError::InvalidModalData`] for a held component that is also dependent, or rigid
+    /// elements that depend on each other in a loop.
+    pub fn free_matrices(&self) -> Result<(Mat<f64>, Mat<f64>, Vec<Component>)> {
+        let relations = constraints::Relations::new(self)?;
+        let (k, m) = self.assemble(&relations);
+        Ok((k, m, relations.free))
+    }
+}
+
+#[cfg(test)]
+mod tests;
