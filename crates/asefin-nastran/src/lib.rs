@@ -18,6 +18,9 @@
 //! - [`bulk`]: [`bulk::BulkData`] — the typed cards of a fin deck (GRID, CQUAD4, PSHELL, MAT1,
 //!   PCOMP, MAT8, CONM2, springs, RBE2, SPC, EIGRL, CAERO1, SPLINE1/4, MKAERO, PARAM, …); unknown
 //!   cards refused by name, file and line, plot cards listed as ignored.
+//! - [`structure`]: [`structure::DeckStructure`] — the general structure of a deck (stick
+//!   models, rigid bodies on springs, any support) in its own six-component grids, on
+//!   asefin-modal's `GridModel`, and its normal modes.
 //! - [`fin`]: [`fin::FinDeck`] — asefin's own fin model from a deck (the general mesh, plate law,
 //!   masses, hinge spring and root tie, boxes, Mach/k lists, flutter conditions), on asefin-modal.
 //!
@@ -43,6 +46,7 @@ pub mod fin;
 pub mod op4;
 mod op4_binary;
 pub mod op4_write;
+pub mod structure;
 
 pub use bulk_write::{Field, FieldFormat, nastran_real, write_card};
 pub use cards::{Aero, Card, Deck, Flutter, aero, flfact, flutter, mkaero_pairs, parse_real};

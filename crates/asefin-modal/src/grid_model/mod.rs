@@ -81,12 +81,14 @@ pub struct RodSection {
     pub mass_per_length: f64,
 }
 
-/// An element matrix on a list of g-set components (basic-axes components before the grid's
-/// displacement axes are applied).
+/// An element matrix on a list of grid components.
 #[derive(Debug, Clone, PartialEq)]
 struct ElementMatrix {
-    /// Components in element order.
+    /// Components in element order: basic-axes components (rotated to the grids'
+    /// displacement axes on assembly), or, for `in_displacement_axes`, the grids' own.
     components: Vec<Component>,
+    /// Whether `components` are already in the grids' displacement axes (scalar elements).
+    in_displacement_axes: bool,
     /// Row-major square matrix over `components`.
     values: Vec<f64>,
     /// Stiffness (true) or mass (false).
@@ -227,6 +229,7 @@ impl GridModel {
         let values = (0..N * N).map(|k| m[(k / N, k % N)]).collect();
         self.elements.push(ElementMatrix {
             components,
+            in_displacement_axes: false,
             values,
             stiffness,
         });
@@ -352,12 +355,14 @@ impl GridModel {
                 self.check_component(b, what)?;
                 self.elements.push(ElementMatrix {
                     components: vec![a, b],
+                    in_displacement_axes: true,
                     values: vec![value, -value, -value, value],
                     stiffness,
                 });
             }
             None => self.elements.push(ElementMatrix {
                 components: vec![a],
+                in_displacement_axes: true,
                 values: vec![value],
                 stiffness,
             }),

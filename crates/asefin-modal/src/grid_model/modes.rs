@@ -107,7 +107,13 @@ impl GridModel {
             let rows: Vec<_> = e
                 .components
                 .iter()
-                .map(|&c| relations.basic_component(self, c))
+                .map(|&c| {
+                    if e.in_displacement_axes {
+                        relations.local(GridModel::dof(c)).clone()
+                    } else {
+                        relations.basic_component(self, c)
+                    }
+                })
                 .collect();
             let target = if e.stiffness { &mut k } else { &mut m };
             let d = e.components.len();

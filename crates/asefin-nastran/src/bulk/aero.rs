@@ -286,3 +286,54 @@ pub fn mkaero_deck_pairs(deck: &crate::cards::Deck) -> Result<Vec<(f64, f64)>> {
     }
     Ok(pairs)
 }
+
+/// SPLINE2: a beam spline from the grids of SET1 `setg` to boxes `boxes` of CAERO `caero`,
+/// along the y axis of system `cid` (read and listed; the general structure's aerodynamics
+/// do not use it yet).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Spline2 {
+    /// Element id.
+    pub id: i64,
+    /// CAERO id.
+    pub caero: i64,
+    /// First and last box ids.
+    pub boxes: (i64, i64),
+    /// SET1 of the structural grids.
+    pub setg: i64,
+    /// Linear attachment flexibility DZ.
+    pub dz: f64,
+    /// Torsional flexibility ratio DTOR (EI/GJ).
+    pub dtor: f64,
+    /// Coordinate system whose y axis is the spline axis (0 = basic).
+    pub cid: i64,
+    /// Rotational attachment flexibilities DTHX, DTHY (`None` = blank: no attachment).
+    pub rotation_flexibility: [Option<f64>; 2],
+    /// USAGE (`BOTH` default, `FORCE`, `DISP`).
+    pub usage: String,
+    /// Where the card is.
+    pub card: Card,
+}
+
+impl HasId for Spline2 {
+    fn id(&self) -> i64 {
+        self.id
+    }
+}
+
+impl Spline2 {
+    pub(super) fn parse(c: &Card) -> Result<Self> {
+        let usage = c.field(11).to_ascii_uppercase();
+        Ok(Self {
+            id: c.req_int(0, "EID")?,
+            caero: c.req_int(1, "CAERO")?,
+            boxes: (c.req_int(2, "ID1")?, c.req_int(3, "ID2")?),
+            setg: c.req_int(4, "SETG")?,
+            dz: c.real_or(5, 0.0)?,
+            dtor: c.real_or(6, 1.0)?,
+            cid: c.int_or(7, 0)?,
+            rotation_flexibility: [c.real(8)?, c.real(9)?],
+            usage: if usage.is_empty() { "BOTH".into() } else { usage },
+            card: c.clone(),
+        })
+    }
+}

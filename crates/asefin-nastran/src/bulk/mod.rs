@@ -20,10 +20,14 @@ use crate::error::{NastranError, Result};
 use std::collections::BTreeMap;
 
 mod aero;
+mod line;
 mod scalar;
 mod structural;
 
-pub use aero::{Aefact, Aeros, Caero1, Mkaero, Paero1, SetList, Spline, mkaero_deck_pairs};
+pub use aero::{
+    Aefact, Aeros, Caero1, Mkaero, Paero1, SetList, Spline, Spline2, mkaero_deck_pairs,
+};
+pub use line::{Prod, Rbar, Rod, RodProperty};
 pub use scalar::{Cmass2, Tabdmp1};
 pub use structural::{
     BarOrientation, Cbar, Cbush, Celas, Conm2, Cord2r, Cquad4, Ctria3, Eigen, Grid, Mat1, Mat8,
@@ -75,6 +79,12 @@ pub struct BulkData {
     pub pbars: BTreeMap<i64, Pbar>,
     /// RBE2 by element id.
     pub rbe2s: BTreeMap<i64, Rbe2>,
+    /// RBAR by element id.
+    pub rbars: BTreeMap<i64, Rbar>,
+    /// CROD and CONROD by element id.
+    pub rods: BTreeMap<i64, Rod>,
+    /// PROD by property id.
+    pub prods: BTreeMap<i64, Prod>,
     /// SPC1 and SPC constraints (every card, in order).
     pub spcs: Vec<Spc>,
     /// EIGRL and EIGR by set id.
@@ -87,6 +97,8 @@ pub struct BulkData {
     pub aefacts: BTreeMap<i64, Aefact>,
     /// SPLINE1 and SPLINE4 by element id.
     pub splines: BTreeMap<i64, Spline>,
+    /// SPLINE2 by element id.
+    pub spline2s: BTreeMap<i64, Spline2>,
     /// SET1 by set id (THRU expanded).
     pub set1s: BTreeMap<i64, SetList>,
     /// AELIST by set id (THRU expanded).
@@ -147,12 +159,20 @@ impl BulkData {
                 "CBAR" => insert(&mut b.cbars, c, Cbar::parse(c)?)?,
                 "PBAR" => insert(&mut b.pbars, c, Pbar::parse(c)?)?,
                 "RBE2" => insert(&mut b.rbe2s, c, Rbe2::parse(c)?)?,
+                "RBAR" => insert(&mut b.rbars, c, Rbar::parse(c)?)?,
+                "CROD" | "CONROD" => insert(&mut b.rods, c, Rod::parse(c)?)?,
+                "PROD" => insert(&mut b.prods, c, Prod::parse(c)?)?,
                 "SPC1" | "SPC" => b.spcs.extend(Spc::parse(c)?),
                 "EIGRL" | "EIGR" => insert(&mut b.eigens, c, Eigen::parse(c)?)?,
                 "CAERO1" => insert(&mut b.caero1s, c, Caero1::parse(c)?)?,
                 "PAERO1" => insert(&mut b.paero1s, c, Paero1::parse(c)?)?,
                 "AEFACT" => insert(&mut b.aefacts, c, Aefact::parse(c)?)?,
                 "SPLINE1" | "SPLINE4" => insert(&mut b.splines, c, Spline::parse(c)?)?,
+                "SPLINE2" => insert(&mut b.spline2s, c, Spline2::parse(c)?)?,
+                // MDLPRM's HDF5 output switches (HDF5, H5…) change no answer; others would.
+                "MDLPRM" if is_output_mdlprm(c) => {
+                    *ignored.entry("MDLPRM".to_string()).or_default() += 1;
+                }
                 "SET1" => insert(&mut b.set1s, c, SetList::parse(c)?)?,
                 "AELIST" => insert(&mut b.aelists, c, SetList::parse(c)?)?,
                 "AEROS" => b.aeros = Some(Aeros::parse(c)?),
@@ -194,6 +214,49 @@ impl BulkData {
         Ok(b)
     }
 
+    /// Origin and unit axes (rows) in the basic system of coordinate system `cid` (0 = basic),
+    /// CORD2R reference chains resolved; `card` is the card that names `cid` (for errors).
+    ///
+    /// # Errors
+    /// [`NastranError::Card`] naming `card` when `cid` is not a CORD2R of the deck or its
+    /// chain does not end at the basic system within 32 links.
+    pub fn basic_axes(&self, cid: i64, card: &Card) -> Result<([f64; 3], [[f64; 3]; 3])> {
+        let mut chain = Vec::new();
+        let mut id = cid;
+        while id != 0 {
+            if chain.len() == 32 {
+                return Err(card_error(card, "CORD2R reference chain longer than 32 (a cycle?)"));
+            }
+            let c = self.coords.get(&id).ok_or_else(|| {
+                card_error(card, format!("coordinate system {id} is not a CORD2R of the deck"))
+            })?;
+            chain.push(c.axes()?);
+            id = c.rid;
+        }
+        let mut origin = [0.0; 3];
+        let mut axes = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+        // From the system nearest the basic one outwards.
+        for (o, e) in chain.into_iter().rev() {
+            let at = |v: [f64; 3]| [0, 1, 2].map(|k| (0..3).map(|i| v[i] * axes[i][k]).sum::<f64>());
+            let new_origin = at(o);
+            origin = [0, 1, 2].map(|k| origin[k] + new_origin[k]);
+            axes = e.map(at);
+        }
+        Ok((origin, axes))
+    }
+
+    /// Point `x` of system `cp` in the basic system (`card` names `cp`, for errors).
+    ///
+    /// # Errors
+    /// As [`BulkData::basic_axes`].
+    pub fn to_basic(&self, x: [f64; 3], cp: i64, card: &Card) -> Result<[f64; 3]> {
+        if cp == 0 {
+            return Ok(x);
+        }
+        let (o, e) = self.basic_axes(cp, card)?;
+        Ok([0, 1, 2].map(|k| o[k] + x[0] * e[0][k] + x[1] * e[1][k] + x[2] * e[2][k]))
+    }
+
     /// PARAM `name` as a real number, `None` when absent.
     ///
     /// # Errors
@@ -214,10 +277,22 @@ impl BulkData {
 /// The model cards [`BulkData::from_deck`] types.
 pub const MODEL_CARDS: &[&str] = &[
     "GRID", "CORD2R", "CQUAD4", "CTRIA3", "PSHELL", "PCOMP", "MAT1", "MAT8", "CONM2", "CMASS2",
-    "CELAS1", "CELAS2", "PELAS", "CBUSH", "PBUSH", "CBAR", "PBAR", "RBE2", "SPC1", "SPC", "EIGRL",
-    "EIGR", "CAERO1", "PAERO1", "AEFACT", "SPLINE1", "SPLINE4", "SET1", "AELIST", "AERO", "AEROS",
-    "MKAERO1", "MKAERO2", "FLFACT", "FLUTTER", "TABDMP1", "PARAM",
+    "CELAS1", "CELAS2", "PELAS", "CBUSH", "PBUSH", "CBAR", "PBAR", "CROD", "CONROD", "PROD",
+    "RBE2", "RBAR", "SPC1", "SPC", "EIGRL", "EIGR", "CAERO1", "PAERO1", "AEFACT", "SPLINE1",
+    "SPLINE2", "SPLINE4", "SET1", "AELIST", "AERO", "AEROS", "MKAERO1", "MKAERO2", "FLFACT",
+    "FLUTTER", "TABDMP1", "PARAM",
 ];
+
+/// Whether an MDLPRM card sets only HDF5 output switches (`HDF5`, `H5…` names), which change
+/// no answer.
+fn is_output_mdlprm(c: &Card) -> bool {
+    let names: Vec<&str> = c.fields.iter().step_by(2).map(|f| f.trim()).collect();
+    !names.is_empty()
+        && names.iter().all(|n| {
+            let n = n.to_ascii_uppercase();
+            n.is_empty() || n == "HDF5" || n.starts_with("H5")
+        })
+}
 
 /// Typed cards that carry their id.
 trait HasId {

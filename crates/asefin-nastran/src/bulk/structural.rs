@@ -294,6 +294,17 @@ impl Mat1 {
             card: c.clone(),
         })
     }
+
+    /// Young's and shear moduli (E, G) by Nastran's rule: the blank one of E, G, NU from
+    /// E = 2 (1 + NU) G, the given ones as written; only one given, the other modulus 0.
+    pub fn moduli(&self) -> (f64, f64) {
+        match (self.e, self.g, self.nu) {
+            (Some(e), Some(g), _) => (e, g),
+            (Some(e), None, Some(nu)) => (e, e / (2.0 * (1.0 + nu))),
+            (None, Some(g), Some(nu)) => (2.0 * g * (1.0 + nu), g),
+            (e, g, _) => (e.unwrap_or(0.0), g.unwrap_or(0.0)),
+        }
+    }
 }
 
 /// MAT8: an orthotropic lamina.

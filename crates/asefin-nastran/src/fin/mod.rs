@@ -187,6 +187,7 @@ impl FinDeck {
     /// As [`FinDeck::read`].
     pub fn from_deck(deck: &Deck, file: &Path, options: &DeckOptions) -> Result<Self> {
         let bulk = BulkData::from_deck(deck)?;
+        refuse_stick_cards(&bulk)?;
         let ctx = Context {
             bulk: &bulk,
             file,
@@ -365,6 +366,26 @@ impl FinDeck {
     }
 }
 
+/// The cards of a stick or general model that the plate-fin builder does not take (it ties
+/// the root by one RBE2 and splines every plate grid to the boxes): an error naming the first.
+fn refuse_stick_cards(bulk: &BulkData) -> Result<()> {
+    let first = [
+        bulk.rbars.values().next().map(|r| &r.card),
+        bulk.rods.values().next().map(|r| &r.card),
+        bulk.spline2s.values().next().map(|s| &s.card),
+    ];
+    match first.into_iter().flatten().next() {
+        Some(card) => Err(crate::bulk::card_error(
+            card,
+            format!(
+                "the plate-fin builder (a plate tied to its hinge) does not take {} cards; a stick or general model is read as a general structure (`asefin modes <deck>.bdf`)",
+                card.name
+            ),
+        )),
+        None => Ok(()),
+    }
+}
+
 /// What the parts of the builder share.
 struct Context<'a> {
     bulk: &'a BulkData,
@@ -409,23 +430,7 @@ impl Context<'_> {
 
     /// Point `x` of system `cp` in the basic system.
     fn to_basic(&self, x: [f64; 3], cp: i64, card: &crate::cards::Card) -> Result<[f64; 3]> {
-        let mut p = x;
-        let mut cid = cp;
-        for _ in 0..32 {
-            if cid == 0 {
-                return Ok(p);
-            }
-            let c = self.bulk.coords.get(&cid).ok_or_else(|| {
-                self.at(
-                    card,
-                    format!("coordinate system {cid} is not a CORD2R of the deck"),
-                )
-            })?;
-            let (o, e) = c.axes()?;
-            p = [0, 1, 2].map(|k| o[k] + p[0] * e[0][k] + p[1] * e[1][k] + p[2] * e[2][k]);
-            cid = c.rid;
-        }
-        Err(self.at(card, "CORD2R reference chain longer than 32 (a cycle?)"))
+        self.bulk.to_basic(x, cp, card)
     }
 
     /// PARAM,WTMASS (1 when absent).

@@ -3,6 +3,7 @@
 mod bah_inputs;
 mod bah_wing;
 mod field_formats;
+mod general_structure;
 mod fin_deck;
 mod fin_properties;
 mod fin_spindle;

@@ -1,0 +1,171 @@
+//! Rods and rigid bars of a stick model: CROD with its PROD, CONROD (the property on the
+//! element), and RBAR (a rigid bar between two grids), as MSC Nastran's Quick Reference Guide
+//! lays them out.
+
+use super::{Fields, HasId, card_error};
+use crate::cards::Card;
+use crate::error::Result;
+
+/// A rod's section: PROD's fields, or CONROD's own.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RodProperty {
+    /// Material id (MAT1).
+    pub mid: i64,
+    /// Area A (deck units).
+    pub area: f64,
+    /// Torsion constant J.
+    pub torsion_constant: f64,
+    /// Non-structural mass per length NSM.
+    pub nsm: f64,
+}
+
+impl RodProperty {
+    /// Fields MID, A, J, C, NSM from data field `from` on (C, the stress coefficient, unused).
+    fn parse(c: &Card, from: usize) -> Result<Self> {
+        Ok(Self {
+            mid: c.req_int(from, "MID")?,
+            area: c.real_or(from + 1, 0.0)?,
+            torsion_constant: c.real_or(from + 2, 0.0)?,
+            nsm: c.real_or(from + 4, 0.0)?,
+        })
+    }
+}
+
+/// CROD (property by PROD id) or CONROD (property on the card).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Rod {
+    /// Element id.
+    pub id: i64,
+    /// End grids.
+    pub grids: [i64; 2],
+    /// CROD: its PROD id; CONROD: `None`.
+    pub pid: Option<i64>,
+    /// CONROD: its section; CROD: `None` (see [`Prod`]).
+    pub section: Option<RodProperty>,
+    /// Where the card is.
+    pub card: Card,
+}
+
+impl Rod {
+    pub(super) fn parse(c: &Card) -> Result<Self> {
+        let id = c.req_int(0, "EID")?;
+        if c.name == "CONROD" {
+            return Ok(Self {
+                id,
+                grids: [c.req_int(1, "G1")?, c.req_int(2, "G2")?],
+                pid: None,
+                section: Some(RodProperty::parse(c, 3)?),
+                card: c.clone(),
+            });
+        }
+        Ok(Self {
+            id,
+            grids: [c.req_int(2, "G1")?, c.req_int(3, "G2")?],
+            pid: Some(c.int_or(1, id)?),
+            section: None,
+            card: c.clone(),
+        })
+    }
+}
+
+/// PROD: a rod property.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Prod {
+    /// Property id.
+    pub id: i64,
+    /// Its section.
+    pub section: RodProperty,
+    /// Where the card is.
+    pub card: Card,
+}
+
+impl Prod {
+    pub(super) fn parse(c: &Card) -> Result<Self> {
+        Ok(Self {
+            id: c.req_int(0, "PID")?,
+            section: RodProperty::parse(c, 1)?,
+            card: c.clone(),
+        })
+    }
+}
+
+/// RBAR: a rigid bar from GA to GB, with the independent components CNA/CNB and the dependent
+/// ones CMA/CMB (blank CMA and CMB: the complement of CNA and CNB).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Rbar {
+    /// Element id.
+    pub id: i64,
+    /// End grids GA, GB.
+    pub grids: [i64; 2],
+    /// Independent components at A and B (digits, empty for none).
+    pub independent: [String; 2],
+    /// Dependent components at A and B (digits, empty for none) as written.
+    pub dependent: [String; 2],
+    /// Where the card is.
+    pub card: Card,
+}
+
+impl Rbar {
+    pub(super) fn parse(c: &Card) -> Result<Self> {
+        let digits = |i: usize| -> Result<String> {
+            let f = c.field(i).trim();
+            if f.chars().all(|ch| ('1'..='6').contains(&ch)) {
+                Ok(f.to_string())
+            } else {
+                Err(card_error(
+                    c,
+                    format!("field {} = {f:?}: expected component digits 1-6", i + 2),
+                ))
+            }
+        };
+        Ok(Self {
+            id: c.req_int(0, "EID")?,
+            grids: [c.req_int(1, "GA")?, c.req_int(2, "GB")?],
+            independent: [digits(3)?, digits(4)?],
+            dependent: [digits(5)?, digits(6)?],
+            card: c.clone(),
+        })
+    }
+
+    /// (independent end, dependent end, dependent components) when one end holds all six
+    /// independent components, the only form asefin reads.
+    ///
+    /// # Errors
+    /// [`crate::NastranError::Card`] for independent components split between the ends.
+    pub fn rigid_link(&self) -> Result<(i64, i64, Vec<u8>)> {
+        let all = |s: &str| (1..=6u8).all(|k| s.contains(char::from(b'0' + k)));
+        let components = |written: &str, independent: &str| -> Vec<u8> {
+            (1..=6u8)
+                .filter(|k| {
+                    let ch = char::from(b'0' + k);
+                    if written.is_empty() {
+                        !independent.contains(ch)
+                    } else {
+                        written.contains(ch)
+                    }
+                })
+                .collect()
+        };
+        let [na, nb] = &self.independent;
+        let [ma, mb] = &self.dependent;
+        let blank_dependent = ma.is_empty() && mb.is_empty();
+        let (ma, mb) = if blank_dependent {
+            (components("", na), components("", nb))
+        } else {
+            (components(ma, ""), components(mb, ""))
+        };
+        match (all(na) && nb.is_empty() && ma.is_empty(), all(nb) && na.is_empty() && mb.is_empty()) {
+            (true, _) => Ok((self.grids[0], self.grids[1], mb)),
+            (_, true) => Ok((self.grids[1], self.grids[0], ma)),
+            _ => Err(card_error(
+                &self.card,
+                "asefin reads an RBAR whose six independent components are all at one end (CNA = 123456 or CNB = 123456), the other end dependent",
+            )),
+        }
+    }
+}
+
+macro_rules! has_id {
+    ($($t:ty),*) => { $(impl HasId for $t { fn id(&self) -> i64 { self.id } })* };
+}
+has_id!(Rod, Prod, Rbar);

@@ -1,0 +1,446 @@
+//! The general structure of a deck: whatever its bulk data defines, in the deck's own degrees
+//! of freedom (six per GRID), as asefin-modal's [`GridModel`], with no hinge and no fin
+//! assumed. A stick wing (CBAR, CONM2, RBAR), a rigid body on springs, or a clamped,
+//! spring-supported or free-free model all read; their modes are the deck's normal modes.
+//!
+//! What is read, and how:
+//! - GRID in any CORD2R system (CP), displacement systems CD by CORD2R (the components,
+//!   constraints and shapes of the grid are then in that system), permanent constraints PS;
+//! - CBAR + PBAR + MAT1: the Euler–Bernoulli beam with St-Venant torsion, orientation by
+//!   X1–X3 (in GA's displacement system) or G0, mass ρA (lumped, or consistent with
+//!   PARAM,COUPMASS > 0) and torsional inertia ρ(I1 + I2) when consistent; E and G by MAT1's rule
+//!   ([`crate::bulk::Mat1::moduli`]). Refused (one-line error naming the card): offsets, pin
+//!   flags, PBAR K1/K2 (shear flexibility), I12 and NSM;
+//! - CROD + PROD, CONROD: EA/L and GJ/L, mass ρA + NSM;
+//! - CELAS1 (PELAS) / CELAS2 between two grid components or to ground, CMASS2 likewise;
+//!   CBUSH with K1–K6 on coincident grids or to ground, in GA's displacement system (CID blank)
+//!   or the basic one (CID = 0);
+//! - CONM2 with its offset and inertia in the basic system (CID = 0), in a CORD2R system
+//!   (CID > 0), or at the absolute centre of gravity (CID = −1); the products of inertia enter
+//!   with Nastran's sign, J = [[I11, −I21, −I31], [−I21, I22, −I32], [−I31, −I32, I33]];
+//! - RBE2 (GN independent, components CM of every GMi dependent) and RBAR with all six
+//!   independent components at one end;
+//! - SPC1, SPC (every card: the case control is not read) and GRID PS;
+//! - PARAM,WTMASS (every mass and density), PARAM,COUPMASS; EIGRL/EIGR's ND (the first card).
+//!
+//! Shells (CQUAD4, CTRIA3) need in-plane stiffness the general assembly does not have yet:
+//! such a deck is refused here, and a plate fin tied to its hinge is read by [`crate::fin`].
+//!
+//! ```
+//! use asefin_nastran::{Deck, bulk::BulkData, structure::DeckStructure};
+//! // A 2 kg mass on a 800 N/m spring in z, the other components held.
+//! let deck = Deck::parse(
+//!     "GRID,1,,0.,0.,0.,,12456\nCELAS2,1,800.,1,3\nCMASS2,2,2.,1,3\n",
+//!     "spring.bdf",
+//! ).unwrap();
+//! let s = DeckStructure::from_bulk(&BulkData::from_deck(&deck).unwrap(), "spring.bdf".as_ref()).unwrap();
+//! let modes = s.model.modes(1).unwrap();
+//! assert!((modes.frequencies_hz()[0] - 20f64.sqrt() / std::f64::consts::PI).abs() < 1e-12);
+//! ```
+
+use crate::bulk::{BarOrientation, BulkData, card_error};
+use crate::cards::Card;
+use crate::error::{NastranError, Result};
+use asefin_modal::beam::BeamSection;
+use asefin_modal::{GridModel, MassMatrix, RodSection};
+use std::collections::BTreeMap;
+use std::path::Path;
+
+/// A deck's general structure (module docs).
+#[derive(Debug, Clone, PartialEq)]
+pub struct DeckStructure {
+    /// The model, grid `i` being the deck's GRID `grid_ids[i]`.
+    pub model: GridModel,
+    /// The deck's grid ids in increasing order.
+    pub grid_ids: Vec<i64>,
+    /// Modes requested by the first EIGRL/EIGR (ND), if any.
+    pub requested_modes: Option<usize>,
+    /// What was read in a way worth saying (mass kind, PARAMs).
+    pub notes: Vec<String>,
+}
+
+/// What the builder's steps share.
+struct Builder<'a> {
+    bulk: &'a BulkData,
+    index: BTreeMap<i64, usize>,
+    basic: Vec<[f64; 3]>,
+    wtmass: f64,
+    mass: MassMatrix,
+}
+
+impl Builder<'_> {
+    fn grid(&self, id: i64, card: &Card) -> Result<usize> {
+        self.index
+            .get(&id)
+            .copied()
+            .ok_or_else(|| card_error(card, format!("grid {id} is not a GRID of the deck")))
+    }
+
+    fn modal(card: &Card) -> impl Fn(asefin_modal::ModalError) -> NastranError + '_ {
+        move |e| card_error(card, e.to_string())
+    }
+
+    /// The moduli and density of MAT1 `mid` named by `card`.
+    fn mat1(&self, mid: i64, card: &Card) -> Result<(f64, f64, f64)> {
+        let m = self.bulk.mat1s.get(&mid).ok_or_else(|| {
+            card_error(card, format!("material {mid} is not a MAT1 of the deck"))
+        })?;
+        let (e, g) = m.moduli();
+        Ok((e, g, m.rho * self.wtmass))
+    }
+
+    /// The displacement axes (rows in basic) of grid `id`, `None` for the basic system.
+    fn displacement_axes(&self, id: i64) -> Result<Option<[[f64; 3]; 3]>> {
+        let g = &self.bulk.grids[&id];
+        if g.cd == 0 {
+            return Ok(None);
+        }
+        Ok(Some(self.bulk.basic_axes(g.cd, &g.card)?.1))
+    }
+}
+
+/// Component digits of a field (e.g. `123456`), refusing anything else.
+fn components(digits: &str, card: &Card) -> Result<Vec<usize>> {
+    digits
+        .chars()
+        .map(|ch| match ch.to_digit(10) {
+            Some(d @ 1..=6) => Ok(d as usize),
+            _ => Err(card_error(
+                card,
+                format!("components {digits:?}: expected digits 1-6"),
+            )),
+        })
+        .collect()
+}
+
+impl DeckStructure {
+    /// Builds the general structure of `bulk` (`file` names the deck in errors about the
+    /// deck as a whole).
+    ///
+    /// # Errors
+    /// [`NastranError::Card`] naming the card, its file and line, for a card the general
+    /// assembly refuses (module docs), a missing grid, property or material, or a value
+    /// asefin-modal rejects.
+    pub fn from_bulk(bulk: &BulkData, file: &Path) -> Result<Self> {
+        if let Some(q) = bulk
+            .quads
+            .values()
+            .map(|q| &q.card)
+            .chain(bulk.trias.values().map(|t| &t.card))
+            .next()
+        {
+            return Err(card_error(
+                q,
+                "shell elements are not in asefin's general structure yet (no in-plane stiffness): a plate fin tied to its hinge is read with hinge_spring or hinge_grid",
+            ));
+        }
+        if bulk.grids.is_empty() {
+            return Err(NastranError::Card {
+                file: file.to_path_buf(),
+                line: 0,
+                card: "GRID".into(),
+                message: "the deck has no GRID".into(),
+            });
+        }
+        let grid_ids: Vec<i64> = bulk.grids.keys().copied().collect();
+        let index = grid_ids.iter().enumerate().map(|(i, id)| (*id, i)).collect();
+        let basic = bulk
+            .grids
+            .values()
+            .map(|g| bulk.to_basic(g.x, g.cp, &g.card))
+            .collect::<Result<Vec<_>>>()?;
+        let mut notes = Vec::new();
+        let wtmass = bulk.param_real("WTMASS")?.unwrap_or(1.0);
+        if wtmass != 1.0 {
+            notes.push(format!("PARAM,WTMASS = {wtmass}: every mass and density scaled"));
+        }
+        let mass = match bulk.param_real("COUPMASS")? {
+            Some(v) if v > 0.0 => MassMatrix::Consistent,
+            _ => MassMatrix::Lumped,
+        };
+        let b = Builder {
+            bulk,
+            index,
+            basic: basic.clone(),
+            wtmass,
+            mass,
+        };
+        let mut model = GridModel::new(basic).map_err(|e| NastranError::Card {
+            file: file.to_path_buf(),
+            line: 0,
+            card: "GRID".into(),
+            message: e.to_string(),
+        })?;
+        for (i, id) in grid_ids.iter().enumerate() {
+            if let Some(rows) = b.displacement_axes(*id)? {
+                model
+                    .set_displacement_axes(i, rows)
+                    .map_err(Builder::modal(&bulk.grids[id].card))?;
+            }
+        }
+        bars(&b, &mut model)?;
+        rods(&b, &mut model)?;
+        scalars(&b, &mut model)?;
+        masses(&b, &mut model)?;
+        rigid(&b, &mut model)?;
+        constraints(&b, &mut model)?;
+        let requested_modes = bulk
+            .eigens
+            .values()
+            .next()
+            .and_then(|e| e.count)
+            .and_then(|n| usize::try_from(n).ok());
+        Ok(Self {
+            model,
+            grid_ids,
+            requested_modes,
+            notes,
+        })
+    }
+}
+
+/// CBAR + PBAR + MAT1.
+fn bars(b: &Builder<'_>, model: &mut GridModel) -> Result<()> {
+    for bar in b.bulk.cbars.values() {
+        let c = &bar.card;
+        if bar.offsets.iter().any(|o| *o != 0.0) {
+            return Err(card_error(c, "offsets W1A-W3B are not read yet"));
+        }
+        if bar.pins.iter().any(|p| !p.trim().is_empty() && p.trim() != "0") {
+            return Err(card_error(c, "pin flags PA/PB are not read yet"));
+        }
+        let p = b.bulk.pbars.get(&bar.pid).ok_or_else(|| {
+            card_error(c, format!("property {} is not a PBAR of the deck", bar.pid))
+        })?;
+        if p.shear_factors.iter().any(Option::is_some) || p.i12 != 0.0 || p.nsm != 0.0 {
+            return Err(card_error(
+                &p.card,
+                "K1/K2 (shear flexibility), I12 and NSM are not read yet: leave them blank",
+            ));
+        }
+        let (e, g, rho) = b.mat1(p.mid, &p.card)?;
+        let [i1, i2, j] = p.i1_i2_j;
+        let section = BeamSection {
+            area: p.area,
+            i1,
+            i2,
+            torsion_constant: j,
+            youngs_modulus: e,
+            shear_modulus: g,
+            density: rho,
+        };
+        let (ga, gb) = (b.grid(bar.grids[0], c)?, b.grid(bar.grids[1], c)?);
+        let v = match bar.orientation {
+            // X1-X3 are in GA's displacement system.
+            Some(BarOrientation::Vector(v)) => match b.displacement_axes(bar.grids[0])? {
+                None => v,
+                Some(rows) => [0, 1, 2].map(|k| (0..3).map(|i| v[i] * rows[i][k]).sum()),
+            },
+            Some(BarOrientation::Grid(g0)) => {
+                let x0 = b.basic[b.grid(g0, c)?];
+                let xa = b.basic[ga];
+                [x0[0] - xa[0], x0[1] - xa[1], x0[2] - xa[2]]
+            }
+            None => {
+                return Err(card_error(
+                    c,
+                    "the orientation X1-X3 or G0 (fields 6-8) is blank",
+                ));
+            }
+        };
+        model
+            .add_beam((ga, gb), v, &section, b.mass)
+            .map_err(Builder::modal(c))?;
+    }
+    Ok(())
+}
+
+/// CROD + PROD, CONROD.
+fn rods(b: &Builder<'_>, model: &mut GridModel) -> Result<()> {
+    for rod in b.bulk.rods.values() {
+        let c = &rod.card;
+        let section = match (rod.section, rod.pid) {
+            (Some(s), _) => s,
+            (None, Some(pid)) => {
+                b.bulk
+                    .prods
+                    .get(&pid)
+                    .ok_or_else(|| card_error(c, format!("property {pid} is not a PROD of the deck")))?
+                    .section
+            }
+            (None, None) => return Err(card_error(c, "no property")),
+        };
+        let (e, g, rho) = b.mat1(section.mid, c)?;
+        let rs = RodSection {
+            area: section.area,
+            torsion_constant: section.torsion_constant,
+            youngs_modulus: e,
+            shear_modulus: g,
+            mass_per_length: rho * section.area + section.nsm * b.wtmass,
+        };
+        let (ga, gb) = (b.grid(rod.grids[0], c)?, b.grid(rod.grids[1], c)?);
+        model
+            .add_rod((ga, gb), &rs, b.mass)
+            .map_err(Builder::modal(c))?;
+    }
+    Ok(())
+}
+
+/// CELAS1/CELAS2, CBUSH, CMASS2.
+fn scalars(b: &Builder<'_>, model: &mut GridModel) -> Result<()> {
+    let end = |e: Option<(i64, u8)>, c: &Card| -> Result<Option<(usize, usize)>> {
+        e.map(|(g, k)| Ok((b.grid(g, c)?, usize::from(k))))
+            .transpose()
+    };
+    for s in b.bulk.celas.values() {
+        let c = &s.card;
+        let k = match (s.k, s.pid) {
+            (Some(k), _) => k,
+            (None, Some(pid)) => {
+                b.bulk
+                    .pelas
+                    .get(&pid)
+                    .ok_or_else(|| card_error(c, format!("property {pid} is not a PELAS of the deck")))?
+                    .k
+            }
+            (None, None) => return Err(card_error(c, "no stiffness")),
+        };
+        let (e1, e2) = (end(s.end1, c)?, end(s.end2, c)?);
+        let (a, other) = match (e1, e2) {
+            (Some(a), other) => (a, other),
+            (None, Some(a)) => (a, None),
+            (None, None) => return Err(card_error(c, "both ends are blank")),
+        };
+        model.add_spring(a, other, k).map_err(Builder::modal(c))?;
+    }
+    for m in b.bulk.cmass2s.values() {
+        let c = &m.card;
+        let (e1, e2) = (end(m.end1, c)?, end(m.end2, c)?);
+        let (a, other) = match (e1, e2) {
+            (Some(a), other) => (a, other),
+            (None, Some(a)) => (a, None),
+            (None, None) => return Err(card_error(c, "both ends are blank")),
+        };
+        model
+            .add_scalar_mass(a, other, m.mass * b.wtmass)
+            .map_err(Builder::modal(c))?;
+    }
+    for bush in b.bulk.cbushes.values() {
+        let c = &bush.card;
+        let p = b.bulk.pbushes.get(&bush.pid).ok_or_else(|| {
+            card_error(c, format!("property {} is not a PBUSH of the deck", bush.pid))
+        })?;
+        let ga = b.grid(bush.ga, c)?;
+        let gb = bush.gb.map(|g| b.grid(g, c)).transpose()?;
+        if let Some(gb) = gb
+            && b.basic[ga] != b.basic[gb]
+        {
+            return Err(card_error(
+                c,
+                "a CBUSH between grids at different points is not read yet (its element axes run from GA to GB): put GB at GA",
+            ));
+        }
+        match bush.cid {
+            None => {}
+            Some(0) if b.bulk.grids[&bush.ga].cd == 0 => {}
+            Some(cid) => {
+                return Err(card_error(
+                    c,
+                    format!("CID = {cid}: asefin reads a CBUSH in GA's displacement system (CID blank, or 0 with GA in the basic system)"),
+                ));
+            }
+        }
+        for (k, value) in p.k.iter().enumerate() {
+            if *value != 0.0 {
+                model
+                    .add_spring((ga, k + 1), gb.map(|g| (g, k + 1)), *value)
+                    .map_err(Builder::modal(c))?;
+            }
+        }
+    }
+    Ok(())
+}
+
+/// CONM2.
+fn masses(b: &Builder<'_>, model: &mut GridModel) -> Result<()> {
+    for m in b.bulk.conm2s.values() {
+        let c = &m.card;
+        let g = b.grid(m.grid, c)?;
+        let [i11, i21, i22, i31, i32, i33] = m.inertia;
+        let local = [[i11, -i21, -i31], [-i21, i22, -i32], [-i31, -i32, i33]];
+        let (offset, inertia) = match m.cid {
+            0 => (m.offset, local),
+            -1 => {
+                let x = b.basic[g];
+                ([0, 1, 2].map(|k| m.offset[k] - x[k]), local)
+            }
+            cid => {
+                let (_, rows) = b.bulk.basic_axes(cid, c)?;
+                // v_basic = Rᵀ v_local; J_basic = Rᵀ J R.
+                let offset = [0, 1, 2].map(|k| (0..3).map(|i| m.offset[i] * rows[i][k]).sum());
+                let mut j = [[0.0; 3]; 3];
+                for (r, row) in j.iter_mut().enumerate() {
+                    for (s, v) in row.iter_mut().enumerate() {
+                        *v = (0..3)
+                            .flat_map(|p| (0..3).map(move |q| (p, q)))
+                            .map(|(p, q)| rows[p][r] * local[p][q] * rows[q][s])
+                            .sum();
+                    }
+                }
+                (offset, j)
+            }
+        };
+        let inertia = inertia.map(|row| row.map(|v| v * b.wtmass));
+        model
+            .add_point_mass(g, m.mass * b.wtmass, offset, inertia)
+            .map_err(Builder::modal(c))?;
+    }
+    Ok(())
+}
+
+/// RBE2 and RBAR.
+fn rigid(b: &Builder<'_>, model: &mut GridModel) -> Result<()> {
+    for r in b.bulk.rbe2s.values() {
+        let c = &r.card;
+        let gn = b.grid(r.gn, c)?;
+        let comps = components(&r.cm, c)?;
+        for gm in &r.gm {
+            model
+                .add_rigid(gn, b.grid(*gm, c)?, &comps)
+                .map_err(Builder::modal(c))?;
+        }
+    }
+    for r in b.bulk.rbars.values() {
+        let c = &r.card;
+        let (independent, dependent, comps) = r.rigid_link()?;
+        let comps: Vec<usize> = comps.into_iter().map(usize::from).collect();
+        model
+            .add_rigid(b.grid(independent, c)?, b.grid(dependent, c)?, &comps)
+            .map_err(Builder::modal(c))?;
+    }
+    Ok(())
+}
+
+/// SPC1, SPC and GRID PS.
+fn constraints(b: &Builder<'_>, model: &mut GridModel) -> Result<()> {
+    for s in &b.bulk.spcs {
+        let c = &s.card;
+        let comps = components(&s.components, c)?;
+        for g in &s.grids {
+            let i = b.grid(*g, c)?;
+            for k in &comps {
+                model.fix(i, *k).map_err(Builder::modal(c))?;
+            }
+        }
+    }
+    for g in b.bulk.grids.values() {
+        if g.ps.trim().is_empty() {
+            continue;
+        }
+        let i = b.grid(g.id, &g.card)?;
+        for k in components(g.ps.trim(), &g.card)? {
+            model.fix(i, k).map_err(Builder::modal(&g.card))?;
+        }
+    }
+    Ok(())
+}
