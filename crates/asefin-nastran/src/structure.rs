@@ -82,9 +82,10 @@ impl Builder<'_> {
 
     /// The moduli and density of MAT1 `mid` named by `card`.
     fn mat1(&self, mid: i64, card: &Card) -> Result<(f64, f64, f64)> {
-        let m = self.bulk.mat1s.get(&mid).ok_or_else(|| {
-            card_error(card, format!("material {mid} is not a MAT1 of the deck"))
-        })?;
+        let m =
+            self.bulk.mat1s.get(&mid).ok_or_else(|| {
+                card_error(card, format!("material {mid} is not a MAT1 of the deck"))
+            })?;
         let (e, g) = m.moduli();
         Ok((e, g, m.rho * self.wtmass))
     }
@@ -143,7 +144,11 @@ impl DeckStructure {
             });
         }
         let grid_ids: Vec<i64> = bulk.grids.keys().copied().collect();
-        let index = grid_ids.iter().enumerate().map(|(i, id)| (*id, i)).collect();
+        let index = grid_ids
+            .iter()
+            .enumerate()
+            .map(|(i, id)| (*id, i))
+            .collect();
         let basic = bulk
             .grids
             .values()
@@ -152,7 +157,9 @@ impl DeckStructure {
         let mut notes = Vec::new();
         let wtmass = bulk.param_real("WTMASS")?.unwrap_or(1.0);
         if wtmass != 1.0 {
-            notes.push(format!("PARAM,WTMASS = {wtmass}: every mass and density scaled"));
+            notes.push(format!(
+                "PARAM,WTMASS = {wtmass}: every mass and density scaled"
+            ));
         }
         let mass = match bulk.param_real("COUPMASS")? {
             Some(v) if v > 0.0 => MassMatrix::Consistent,
@@ -206,7 +213,11 @@ fn bars(b: &Builder<'_>, model: &mut GridModel) -> Result<()> {
         if bar.offsets.iter().any(|o| *o != 0.0) {
             return Err(card_error(c, "offsets W1A-W3B are not read yet"));
         }
-        if bar.pins.iter().any(|p| !p.trim().is_empty() && p.trim() != "0") {
+        if bar
+            .pins
+            .iter()
+            .any(|p| !p.trim().is_empty() && p.trim() != "0")
+        {
             return Err(card_error(c, "pin flags PA/PB are not read yet"));
         }
         let p = b.bulk.pbars.get(&bar.pid).ok_or_else(|| {
@@ -265,7 +276,9 @@ fn rods(b: &Builder<'_>, model: &mut GridModel) -> Result<()> {
                 b.bulk
                     .prods
                     .get(&pid)
-                    .ok_or_else(|| card_error(c, format!("property {pid} is not a PROD of the deck")))?
+                    .ok_or_else(|| {
+                        card_error(c, format!("property {pid} is not a PROD of the deck"))
+                    })?
                     .section
             }
             (None, None) => return Err(card_error(c, "no property")),
@@ -300,7 +313,9 @@ fn scalars(b: &Builder<'_>, model: &mut GridModel) -> Result<()> {
                 b.bulk
                     .pelas
                     .get(&pid)
-                    .ok_or_else(|| card_error(c, format!("property {pid} is not a PELAS of the deck")))?
+                    .ok_or_else(|| {
+                        card_error(c, format!("property {pid} is not a PELAS of the deck"))
+                    })?
                     .k
             }
             (None, None) => return Err(card_error(c, "no stiffness")),
@@ -328,7 +343,10 @@ fn scalars(b: &Builder<'_>, model: &mut GridModel) -> Result<()> {
     for bush in b.bulk.cbushes.values() {
         let c = &bush.card;
         let p = b.bulk.pbushes.get(&bush.pid).ok_or_else(|| {
-            card_error(c, format!("property {} is not a PBUSH of the deck", bush.pid))
+            card_error(
+                c,
+                format!("property {} is not a PBUSH of the deck", bush.pid),
+            )
         })?;
         let ga = b.grid(bush.ga, c)?;
         let gb = bush.gb.map(|g| b.grid(g, c)).transpose()?;
@@ -346,7 +364,9 @@ fn scalars(b: &Builder<'_>, model: &mut GridModel) -> Result<()> {
             Some(cid) => {
                 return Err(card_error(
                     c,
-                    format!("CID = {cid}: asefin reads a CBUSH in GA's displacement system (CID blank, or 0 with GA in the basic system)"),
+                    format!(
+                        "CID = {cid}: asefin reads a CBUSH in GA's displacement system (CID blank, or 0 with GA in the basic system)"
+                    ),
                 ));
             }
         }

@@ -138,9 +138,10 @@ enum Command {
         /// The model file (TOML).
         model: PathBuf,
     },
-    /// Natural frequencies, modal masses and hinge inertia of the fin.
+    /// Natural frequencies, modal masses and hinge inertia of the fin; for a Nastran deck
+    /// (.bdf, .dat, .nas), the normal modes of its general structure.
     Modes {
-        /// The model file (TOML).
+        /// The model file (TOML), or a Nastran deck.
         model: PathBuf,
         #[command(flatten)]
         output: Output,

@@ -58,7 +58,10 @@ impl Relations {
             let mut stack = Vec::new();
             resolve(model, c, &mut resolved, &mut stack)?;
         }
-        let local = resolved.into_iter().map(Option::unwrap_or_default).collect();
+        let local = resolved
+            .into_iter()
+            .map(Option::unwrap_or_default)
+            .collect();
         Ok(Self { free, local })
     }
 

@@ -264,11 +264,7 @@ impl GridModel {
         }
         let axes = BeamAxes::new(self.positions[a], self.positions[b], v)?;
         let components = Self::two_grid_components(a, b);
-        self.push_matrix(
-            components.clone(),
-            &beam_stiffness(&axes, section),
-            true,
-        );
+        self.push_matrix(components.clone(), &beam_stiffness(&axes, section), true);
         if section.density > 0.0 {
             self.push_matrix(components, &beam_mass(&axes, section, mass), false);
         }

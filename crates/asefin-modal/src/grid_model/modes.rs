@@ -86,7 +86,8 @@ impl GridModel {
                     let trace_m: f64 = (0..n).map(|i| m[(i, i)]).sum();
                     let sigma = -RELATIVE_SHIFT * trace_k / trace_m;
                     let shifted = Mat::from_fn(n, n, |i, j| k[(i, j)] - sigma * m[(i, j)]);
-                    let (l, v) = lowest_modes(shifted.as_ref(), m.as_ref(), count, EigenSolver::Auto)?;
+                    let (l, v) =
+                        lowest_modes(shifted.as_ref(), m.as_ref(), count, EigenSolver::Auto)?;
                     (l.into_iter().map(|l| l + sigma).collect(), v, sigma)
                 }
                 Err(e) => return Err(e),

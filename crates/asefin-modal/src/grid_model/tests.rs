@@ -103,7 +103,9 @@ fn cantilever_bending_and_torsion_match_the_closed_forms() {
 #[test]
 fn free_free_beam_has_six_rigid_body_modes_then_its_first_bending_pair() {
     let l = 1.0;
-    let modes = beam_line(30, l, unit([0.0, 1.0, 0.0]), true).modes(8).unwrap();
+    let modes = beam_line(30, l, unit([0.0, 1.0, 0.0]), true)
+        .modes(8)
+        .unwrap();
     assert!(modes.shift < 0.0);
     assert_eq!(modes.rigid_body_count(1e-9), 6);
     let f = modes.frequencies_hz();
@@ -120,10 +122,18 @@ fn free_free_beam_has_six_rigid_body_modes_then_its_first_bending_pair() {
     assert_eq!(free.len(), 31 * 6);
     let phi = modes.shapes.col(7);
     let mass: f64 = (0..free.len())
-        .map(|i| (0..free.len()).map(|j| phi[i] * m[(i, j)] * phi[j]).sum::<f64>())
+        .map(|i| {
+            (0..free.len())
+                .map(|j| phi[i] * m[(i, j)] * phi[j])
+                .sum::<f64>()
+        })
         .sum();
     let stiffness: f64 = (0..free.len())
-        .map(|i| (0..free.len()).map(|j| phi[i] * k[(i, j)] * phi[j]).sum::<f64>())
+        .map(|i| {
+            (0..free.len())
+                .map(|j| phi[i] * k[(i, j)] * phi[j])
+                .sum::<f64>()
+        })
         .sum();
     assert!((mass - 1.0).abs() < 1e-10);
     assert!((stiffness / modes.eigenvalues[7] - 1.0).abs() < 1e-9);
@@ -131,12 +141,22 @@ fn free_free_beam_has_six_rigid_body_modes_then_its_first_bending_pair() {
 
 #[test]
 fn displacement_axes_do_not_change_the_frequencies() {
-    let plain = beam_line(12, 1.0, unit([1.0, 0.0, 0.2]), false).modes(6).unwrap();
+    let plain = beam_line(12, 1.0, unit([1.0, 0.0, 0.2]), false)
+        .modes(6)
+        .unwrap();
     let mut rotated = beam_line(12, 1.0, unit([1.0, 0.0, 0.2]), false);
     // Every grid's components in axes turned 30° about z then 20° about x.
     let (a, b) = (30f64.to_radians(), 20f64.to_radians());
-    let rz = [[a.cos(), a.sin(), 0.0], [-a.sin(), a.cos(), 0.0], [0.0, 0.0, 1.0]];
-    let rx = [[1.0, 0.0, 0.0], [0.0, b.cos(), b.sin()], [0.0, -b.sin(), b.cos()]];
+    let rz = [
+        [a.cos(), a.sin(), 0.0],
+        [-a.sin(), a.cos(), 0.0],
+        [0.0, 0.0, 1.0],
+    ];
+    let rx = [
+        [1.0, 0.0, 0.0],
+        [0.0, b.cos(), b.sin()],
+        [0.0, -b.sin(), b.cos()],
+    ];
     let mut rows = [[0.0; 3]; 3];
     for i in 0..3 {
         for j in 0..3 {
@@ -155,7 +175,11 @@ fn displacement_axes_do_not_change_the_frequencies() {
 #[test]
 fn a_rigid_element_carries_a_mass_as_an_offset_does() {
     // A 3 kg body at (0.2, −0.1, 0.05) from grid 0: by offset, and on grid 1 tied rigidly.
-    let inertia = [[0.02, 0.001, 0.0], [0.001, 0.03, -0.002], [0.0, -0.002, 0.01]];
+    let inertia = [
+        [0.02, 0.001, 0.0],
+        [0.001, 0.03, -0.002],
+        [0.0, -0.002, 0.01],
+    ];
     let offset = [0.2, -0.1, 0.05];
     let mut by_offset = GridModel::new(vec![[0.0; 3], offset]).unwrap();
     by_offset.add_point_mass(0, 3.0, offset, inertia).unwrap();
@@ -181,7 +205,10 @@ fn constraint_errors_name_the_component() {
     model.add_rigid(0, 1, &[3]).unwrap();
     model.fix(1, 3).unwrap();
     let e = model.modes(1).unwrap_err().to_string();
-    assert!(e.contains("grid 2 component 3") && e.contains("m-set"), "{e}");
+    assert!(
+        e.contains("grid 2 component 3") && e.contains("m-set"),
+        "{e}"
+    );
 
     let mut looped = GridModel::new(vec![[0.0; 3], [1.0, 0.0, 0.0]]).unwrap();
     looped.add_rigid(0, 1, &[1]).unwrap();
@@ -193,7 +220,10 @@ fn constraint_errors_name_the_component() {
     loose.add_spring((0, 3), None, 10.0).unwrap();
     loose.add_scalar_mass((0, 3), None, 1.0).unwrap();
     let e = loose.modes(1).unwrap_err().to_string();
-    assert!(e.contains("grid 1 component 1") && e.contains("neither"), "{e}");
+    assert!(
+        e.contains("grid 1 component 1") && e.contains("neither"),
+        "{e}"
+    );
 }
 
 proptest! {

@@ -332,7 +332,11 @@ impl Spline2 {
             dtor: c.real_or(6, 1.0)?,
             cid: c.int_or(7, 0)?,
             rotation_flexibility: [c.real(8)?, c.real(9)?],
-            usage: if usage.is_empty() { "BOTH".into() } else { usage },
+            usage: if usage.is_empty() {
+                "BOTH".into()
+            } else {
+                usage
+            },
             card: c.clone(),
         })
     }

@@ -154,7 +154,10 @@ impl Rbar {
         } else {
             (components(ma, ""), components(mb, ""))
         };
-        match (all(na) && nb.is_empty() && ma.is_empty(), all(nb) && na.is_empty() && mb.is_empty()) {
+        match (
+            all(na) && nb.is_empty() && ma.is_empty(),
+            all(nb) && na.is_empty() && mb.is_empty(),
+        ) {
             (true, _) => Ok((self.grids[0], self.grids[1], mb)),
             (_, true) => Ok((self.grids[1], self.grids[0], ma)),
             _ => Err(card_error(

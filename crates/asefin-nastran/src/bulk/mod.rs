@@ -225,10 +225,16 @@ impl BulkData {
         let mut id = cid;
         while id != 0 {
             if chain.len() == 32 {
-                return Err(card_error(card, "CORD2R reference chain longer than 32 (a cycle?)"));
+                return Err(card_error(
+                    card,
+                    "CORD2R reference chain longer than 32 (a cycle?)",
+                ));
             }
             let c = self.coords.get(&id).ok_or_else(|| {
-                card_error(card, format!("coordinate system {id} is not a CORD2R of the deck"))
+                card_error(
+                    card,
+                    format!("coordinate system {id} is not a CORD2R of the deck"),
+                )
             })?;
             chain.push(c.axes()?);
             id = c.rid;
@@ -237,7 +243,8 @@ impl BulkData {
         let mut axes = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
         // From the system nearest the basic one outwards.
         for (o, e) in chain.into_iter().rev() {
-            let at = |v: [f64; 3]| [0, 1, 2].map(|k| (0..3).map(|i| v[i] * axes[i][k]).sum::<f64>());
+            let at =
+                |v: [f64; 3]| [0, 1, 2].map(|k| (0..3).map(|i| v[i] * axes[i][k]).sum::<f64>());
             let new_origin = at(o);
             origin = [0, 1, 2].map(|k| origin[k] + new_origin[k]);
             axes = e.map(at);

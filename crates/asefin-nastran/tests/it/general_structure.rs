@@ -41,3 +41,200 @@ fn bah_wing_bulk_data_gives_nastrans_normal_modes() {
         );
     }
 }
+
+/// The general structure of deck `text`.
+fn structure(text: &str) -> DeckStructure {
+    let deck = Deck::parse(text, "user.bdf").unwrap();
+    DeckStructure::from_bulk(&BulkData::from_deck(&deck).unwrap(), "user.bdf".as_ref()).unwrap()
+}
+
+/// A steel cantilever along x written as a user would: `n` CBARs of a 20 × 10 mm solid
+/// rectangle oriented by G0 = grid 99 above the root (v = +z, whatever the displacement
+/// systems: X1-X3 would be in GA's), root clamped by SPC1, coupled mass, every grid in
+/// displacement system `cd`.
+fn cantilever_deck(n: usize, length: f64, cd: i64) -> String {
+    let (b, h) = (0.02_f64, 0.01_f64);
+    let (area, i_z, i_y) = (b * h, h * b.powi(3) / 12.0, b * h.powi(3) / 12.0);
+    let mut s = String::from(
+        "PARAM,COUPMASS,1\nMAT1,1,2.1e11,,0.3,7850.\nCORD2R,7,,0.,0.,0.,0.3,0.4,0.866,\n,1.,0.,0.\nSPC1,1,123456,1\n",
+    );
+    s += &format!(
+        "PBAR,1,1,{area:e},{i_y:e},{i_z:e},{:e}\n",
+        0.5 * (i_y + i_z)
+    );
+    for g in 0..=n {
+        s += &format!(
+            "GRID,{},,{:e},0.,0.,{cd}\n",
+            g + 1,
+            length * g as f64 / n as f64
+        );
+    }
+    s += "GRID,99,,0.,0.,1.,,123456\n";
+    for e in 0..n {
+        s += &format!("CBAR,{},1,{},{},99\n", e + 1, e + 1, e + 2);
+    }
+    s
+}
+
+#[test]
+fn cbar_cantilever_deck_bends_in_both_planes_as_euler_bernoulli() {
+    let (n, l) = (30, 0.8);
+    let f = structure(&cantilever_deck(n, l, 0))
+        .model
+        .modes(2)
+        .unwrap()
+        .frequencies_hz();
+    // v = +z makes plane 1 the xz plane: I1 (= b h³/12, the thin way) bends in z.
+    let (b, h) = (0.02_f64, 0.01_f64);
+    let area = b * h;
+    let first = |i: f64| {
+        (1.875_104_07_f64 / l).powi(2) * (2.1e11 * i / (7850.0 * area)).sqrt()
+            / (2.0 * std::f64::consts::PI)
+    };
+    let (thin, wide) = (first(b * h.powi(3) / 12.0), first(h * b.powi(3) / 12.0));
+    // Blevins' β₁L = 1.875104 (9 digits); 30 consistent-mass elements: measured 9.2e-9.
+    for (got, want) in f.iter().zip([thin, wide]) {
+        assert!(
+            (got / want - 1.0).abs() < 2e-8,
+            "{got} Hz against {want} Hz"
+        );
+    }
+}
+
+#[test]
+fn displacement_systems_turn_the_components_not_the_modes() {
+    let basic = structure(&cantilever_deck(10, 0.8, 0))
+        .model
+        .modes(6)
+        .unwrap();
+    let turned = structure(&cantilever_deck(10, 0.8, 7))
+        .model
+        .modes(6)
+        .unwrap();
+    for (a, b) in basic.eigenvalues.iter().zip(&turned.eigenvalues) {
+        assert!((a / b - 1.0).abs() < 1e-9, "{a} against {b}");
+    }
+    // The tip's translation in system 7, turned back by the system's axes (e_z along B − A,
+    // e_y = e_z × (C − A), e_x = e_y × e_z), is the basic one (up to the mode's sign).
+    let unit = |v: [f64; 3]| v.map(|x| x / (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt());
+    let cross = |a: [f64; 3], b: [f64; 3]| {
+        [
+            a[1] * b[2] - a[2] * b[1],
+            a[2] * b[0] - a[0] * b[2],
+            a[0] * b[1] - a[1] * b[0],
+        ]
+    };
+    let ez = unit([0.3, 0.4, 0.866]);
+    let ey = unit(cross(ez, [1.0, 0.0, 0.0]));
+    let ex = cross(ey, ez);
+    let tip = 6 * 10;
+    for mode in 0..6 {
+        let local: Vec<f64> = (0..3).map(|k| turned.shapes[(tip + k, mode)]).collect();
+        let back: Vec<f64> = (0..3)
+            .map(|k| local[0] * ex[k] + local[1] * ey[k] + local[2] * ez[k])
+            .collect();
+        let plain: Vec<f64> = (0..3).map(|k| basic.shapes[(tip + k, mode)]).collect();
+        let sign = if back.iter().zip(&plain).map(|(a, b)| a * b).sum::<f64>() < 0.0 {
+            -1.0
+        } else {
+            1.0
+        };
+        let scale = plain.iter().map(|x| x.abs()).fold(0.0, f64::max);
+        for (b, p) in back.iter().zip(&plain) {
+            assert!(
+                (sign * b - p).abs() <= 1e-8 * scale,
+                "mode {mode}: {back:?} against {plain:?}"
+            );
+        }
+    }
+}
+
+#[test]
+fn conrod_deck_stretches_at_the_quarter_wave() {
+    // An aluminium CONROD chain along y, clamped at grid 1; every other component of every
+    // grid held by GRID PS, so only stretching is left.
+    let (n, l) = (40, 2.0);
+    let mut s = String::from("PARAM,COUPMASS,1\nMAT1,3,7.0e10,,0.33,2700.\nSPC1,1,2,1\n");
+    for g in 0..=n {
+        s += &format!(
+            "GRID,{},,0.,{:e},0.,,13456\n",
+            g + 1,
+            l * g as f64 / n as f64
+        );
+    }
+    for e in 0..n {
+        s += &format!("CONROD,{},{},{},3,1.e-4,1.e-9\n", e + 1, e + 1, e + 2);
+    }
+    let f = structure(&s).model.modes(1).unwrap().frequencies_hz()[0];
+    // Clamped-free rod: f = √(E/ρ) / 4L; 40 linear elements: measured 1.3e-4 high.
+    let want = (7.0e10_f64 / 2700.0).sqrt() / (4.0 * l);
+    assert!((f / want - 1.0).abs() < 2.6e-4, "{f} Hz against {want} Hz");
+}
+
+#[test]
+fn conm2_offset_in_any_system_is_the_same_body() {
+    // One 4 kg body 0.3 m aft and 0.1 m above grid 1, with inertia, on six springs to
+    // ground: its offset given in the basic system, as the absolute CG (CID = -1), and in
+    // a CORD2R turned 90° about z (x' = y, y' = -x).
+    let springs = "GRID,1,,1.,2.,0.\nCELAS2,11,1.e4,1,1\nCELAS2,12,2.e4,1,2\nCELAS2,13,3.e4,1,3\nCELAS2,14,4.e3,1,4\nCELAS2,15,5.e3,1,5\nCELAS2,16,6.e3,1,6\nCORD2R,5,,0.,0.,0.,0.,0.,1.,\n,0.,1.,0.\n";
+    let decks = [
+        "CONM2,1,1,0,4.,0.3,0.,0.1,\n,0.02,0.001,0.03,0.,0.,0.04\n",
+        "CONM2,1,1,-1,4.,1.3,2.,0.1,\n,0.02,0.001,0.03,0.,0.,0.04\n",
+        // In system 5 the offset (0.3, 0, 0.1) is (0, −0.3, 0.1) and the inertia's x and y
+        // swap, I21 changing sign.
+        "CONM2,1,1,5,4.,0.,-0.3,0.1,\n,0.03,-0.001,0.02,0.,0.,0.04\n",
+    ];
+    let modes: Vec<Vec<f64>> = decks
+        .iter()
+        .map(|d| {
+            structure(&format!("{springs}{d}"))
+                .model
+                .modes(6)
+                .unwrap()
+                .eigenvalues
+        })
+        .collect();
+    for other in &modes[1..] {
+        for (a, b) in modes[0].iter().zip(other) {
+            assert!((a / b - 1.0).abs() < 1e-12, "{a} against {b}");
+        }
+    }
+}
+
+#[test]
+fn bad_decks_name_card_file_and_line() {
+    let error = |text: &str| {
+        let deck = Deck::parse(text, "user.bdf").unwrap();
+        DeckStructure::from_bulk(&BulkData::from_deck(&deck).unwrap(), "user.bdf".as_ref())
+            .and_then(|s| {
+                s.model
+                    .modes(2)
+                    .map_err(|e| asefin_nastran::NastranError::Card {
+                        file: "user.bdf".into(),
+                        line: 0,
+                        card: "modes".into(),
+                        message: e.to_string(),
+                    })
+            })
+            .unwrap_err()
+            .to_string()
+    };
+    let e = error("GRID,1,,0.,0.,0.\nGRID,2,,1.,0.,0.\nCBAR,7,9,1,2,0.,0.,1.\n");
+    assert!(
+        e.contains("user.bdf:3") && e.contains("CBAR 7") && e.contains("PBAR"),
+        "{e}"
+    );
+    let e = error("GRID,1,,0.,0.,0.\nGRID,2,,1.,0.,0.\nRBAR,5,1,2,123,456\n");
+    assert!(
+        e.contains("user.bdf:3") && e.contains("RBAR 5") && e.contains("one end"),
+        "{e}"
+    );
+    // A rod's grids have no stiffness and no mass in their bending rotations.
+    let e = error(
+        "MAT1,3,7.0e10,,0.33,2700.\nGRID,1,,0.,0.,0.,,123456\nGRID,2,,0.,1.,0.\nCONROD,1,1,2,3,1.e-4,1.e-9\n",
+    );
+    assert!(
+        e.contains("grid 2 component 4") && e.contains("neither stiffness nor mass"),
+        "{e}"
+    );
+}

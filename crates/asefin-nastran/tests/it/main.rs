@@ -3,10 +3,10 @@
 mod bah_inputs;
 mod bah_wing;
 mod field_formats;
-mod general_structure;
 mod fin_deck;
 mod fin_properties;
 mod fin_spindle;
+mod general_structure;
 mod op4_binary;
 mod op4_pynastran;
 mod op4_roundtrip;

@@ -11,6 +11,9 @@ use std::path::Path;
 /// `mode_<n>.svg` for every mode (0 = hinge; none for a generalized-matrix model),
 /// `thickness.svg` and, for a laminate, `layup.svg`.
 pub fn run(model: &Path, output: &Output) -> CliResult {
+    if is_nastran_deck(model) {
+        return run_deck(model, output);
+    }
     let pipeline = super::load(model)?;
     let modal = pipeline.modal()?;
     let fin = pipeline.fin_summary()?;
@@ -43,6 +46,53 @@ pub fn run(model: &Path, output: &Output) -> CliResult {
             "{}generalized-matrix model: no mode shapes (no modal masses per unit peak, no plots); the total mass is the sum of the generalized masses\n",
             report.table()
         ))
+    } else {
+        print_text(&report.table())
+    }
+}
+
+/// Whether `path` names a Nastran deck (`.bdf`, `.dat`, `.nas`, `.blk`, any case) rather than
+/// a model file.
+fn is_nastran_deck(path: &Path) -> bool {
+    path.extension()
+        .and_then(|e| e.to_str())
+        .is_some_and(|e| ["bdf", "dat", "nas", "blk"].contains(&e.to_ascii_lowercase().as_str()))
+}
+
+/// The normal modes of a deck's general structure: its EIGRL/EIGR count (10 without one);
+/// the ignored cards listed once on stderr; with `--out`, `deck_modes.json`.
+fn run_deck(path: &Path, output: &Output) -> CliResult {
+    use asefin_nastran::{Deck, bulk::BulkData, structure::DeckStructure};
+    let input = |e: asefin_nastran::NastranError| super::CliError::Input(e.to_string());
+    let deck = Deck::read(path).map_err(input)?;
+    let bulk = BulkData::from_deck(&deck).map_err(input)?;
+    let structure = DeckStructure::from_bulk(&bulk, path).map_err(input)?;
+    let count = structure.requested_modes.unwrap_or(10);
+    let modes = structure
+        .model
+        .modes(count)
+        .map_err(|e| super::CliError::Input(format!("{}: {e}", path.display())))?;
+    let mut report = asefin::report::DeckModesReport::new(
+        &path.display().to_string(),
+        structure.grid_ids.len(),
+        &modes,
+    );
+    report.notes = structure.notes.clone();
+    report.ignored = bulk.ignored.clone();
+    if !bulk.ignored.is_empty() {
+        eprintln!(
+            "{}: ignored (no change to the answer): {}",
+            path.display(),
+            bulk.ignored.join(", ")
+        );
+    }
+    if let Some(mut dir) = OutputDir::open(output, "modes")? {
+        let text = serde_json::to_string_pretty(&report).map_err(err)?;
+        dir.write("deck_modes.json", &format!("{text}\n"))?;
+        dir.finish()?;
+    }
+    if output.json {
+        print_json(&report)
     } else {
         print_text(&report.table())
     }

@@ -5,6 +5,9 @@
 //! this module, and prints.
 
 pub mod csv;
+mod deck_modes;
+
+pub use deck_modes::{DeckMode, DeckModesReport};
 
 use asefin_modal::{FinSummary, ModalModel};
 use serde::Serialize;

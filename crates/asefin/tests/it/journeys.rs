@@ -605,3 +605,39 @@ fn rigid_canard_inertia_and_flutter() {
     );
     assert!((ss[0] / pk[0] - 1.0).abs() < 1e-3, "{ss:?} {pk:?}");
 }
+
+#[test]
+fn bah_stick_wing_modes_from_its_nastran_deck() {
+    // A Nastran user's SOL 145 deck as it is (CBAR stick, RBE2/RBAR, CONM2, body free in
+    // plunge and pitch): `asefin modes` reads its general structure.
+    let deck = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../asefin-nastran/tests/data/bah_plane/bah_plane_qhh.bdf");
+    let v = json("modes", &deck, &[]);
+    let modes = v["modes"].as_array().unwrap();
+    assert_eq!(modes.len(), 8, "EIGR's ND = 8");
+    assert_eq!(v["rigid_body_modes"], 2);
+    assert!(modes[..2].iter().all(|m| m["rigid_body"] == true));
+    // The f06's REAL EIGENVALUES (before augmentation), cycles of modes 3-8.
+    let f06 = [2.454016, 3.753996, 8.702604, 9.002153, 14.50673, 22.15914];
+    for (m, want) in modes[2..].iter().zip(f06) {
+        let got = m["cycles"].as_f64().unwrap();
+        assert!(
+            (got / want - 1.0).abs() < 1e-6,
+            "{got} Hz against {want} Hz"
+        );
+    }
+    // The table says what was solved; the ignored output PARAMs are listed once on stderr.
+    let out = Command::new(env!("CARGO_BIN_EXE_asefin"))
+        .args(["modes"])
+        .arg(&deck)
+        .output()
+        .unwrap();
+    let table = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        table.contains("general structure") && table.contains("2.454016E+00"),
+        "{table}"
+    );
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(stderr.matches("ignored").count(), 1, "{stderr}");
+    assert!(stderr.contains("PARAM,POST"), "{stderr}");
+}
