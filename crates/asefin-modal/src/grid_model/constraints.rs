@@ -16,7 +16,7 @@ pub(super) struct Relations {
     local: Vec<Combination>,
 }
 
-/// The cross-product matrix [r]ₓ (so that [r]ₓ a = r × a).
+/// The cross-product matrix \[r\]ₓ (so that \[r\]ₓ a = r × a).
 fn cross_matrix(r: [f64; 3]) -> [[f64; 3]; 3] {
     [[0.0, -r[2], r[1]], [r[2], 0.0, -r[0]], [-r[1], r[0], 0.0]]
 }

@@ -22,8 +22,8 @@
 //! - [`GridModel::add_spring`] and [`GridModel::add_scalar_mass`]: between two components or to
 //!   ground (CELAS1/2, CMASS1/2);
 //! - [`GridModel::add_point_mass`]: a rigid body at an offset r from a grid, with its inertia
-//!   J about its own centre (CONM2): with u_p = u − [r]ₓ θ,
-//!   M = [[m I, −m [r]ₓ], [m [r]ₓ, J + m (|r|² I − r rᵀ)]];
+//!   J about its own centre (CONM2): with u_p = u − \[r\]ₓ θ,
+//!   M = [[m I, −m \[r\]ₓ], [m \[r\]ₓ, J + m (|r|² I − r rᵀ)]];
 //! - [`GridModel::add_rigid`]: components of a dependent grid moving with an independent grid
 //!   as a rigid body, u_d = u_i + θ_i × (x_d − x_i), θ_d = θ_i (RBE2, RBAR), small rotations.
 //!
@@ -174,7 +174,7 @@ impl GridModel {
             for j in 0..3 {
                 let dot: f64 = (0..3).map(|k| rows[i][k] * rows[j][k]).sum();
                 let want = if i == j { 1.0 } else { 0.0 };
-                if !((dot - want).abs() <= 1e-9) {
+                if (dot - want).abs() > 1e-9 || dot.is_nan() {
                     return Err(ModalError::InvalidParameter {
                         field: format!("grid {} displacement axes", g + 1),
                         value: dot,
