@@ -35,7 +35,8 @@
 //! ).unwrap();
 //! let s = DeckStructure::from_bulk(&BulkData::from_deck(&deck).unwrap(), "spring.bdf".as_ref()).unwrap();
 //! let modes = s.model.modes(1).unwrap();
-//! assert!((modes.frequencies_hz()[0] - 20f64.sqrt() / std::f64::consts::PI).abs() < 1e-12);
+//! // ω = √(800 / 2) = 20 rad/s.
+//! assert!((modes.frequencies_hz()[0] - 10.0 / std::f64::consts::PI).abs() < 1e-12);
 //! ```
 
 use crate::bulk::{BarOrientation, BulkData, card_error};
