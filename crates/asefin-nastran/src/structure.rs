@@ -20,7 +20,8 @@
 //!   with Nastran's sign, J = [[I11, −I21, −I31], [−I21, I22, −I32], [−I31, −I32, I33]];
 //! - RBE2 (GN independent, components CM of every GMi dependent) and RBAR with all six
 //!   independent components at one end;
-//! - SPC1, SPC (every card: the case control is not read) and GRID PS;
+//! - SPC1, SPC (every card: the case control is not read) and GRID PS; components with neither
+//!   stiffness nor mass held as Nastran's AUTOSPC holds them (PARAM,AUTOSPC,NO refuses them);
 //! - PARAM,WTMASS (every mass and density), PARAM,COUPMASS; EIGRL/EIGR's ND (the first card).
 //!
 //! Shells (CQUAD4, CTRIA3) need in-plane stiffness the general assembly does not have yet:
@@ -185,6 +186,13 @@ impl DeckStructure {
                     .set_displacement_axes(i, rows)
                     .map_err(Builder::modal(&bulk.grids[id].card))?;
             }
+        }
+        if bulk
+            .params
+            .get("AUTOSPC")
+            .is_some_and(|v| v.trim().eq_ignore_ascii_case("NO"))
+        {
+            model.set_auto_hold(false);
         }
         bars(&b, &mut model)?;
         rods(&b, &mut model)?;

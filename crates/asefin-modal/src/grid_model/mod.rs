@@ -28,8 +28,9 @@
 //!   as a rigid body, u_d = u_i + θ_i × (x_d − x_i), θ_d = θ_i (RBE2, RBAR), small rotations.
 //!
 //! # Constraints and modes
-//! [`GridModel::fix`] holds a component (SPC, SPC1, GRID PS). The free components are those
-//! neither held nor dependent; every element matrix is scattered directly onto them through
+//! [`GridModel::fix`] holds a component (SPC, SPC1, GRID PS); a free component with neither
+//! stiffness nor mass is held as well, as Nastran's AUTOSPC does, and listed
+//! ([`GridModel::set_auto_hold`]). The free components are those neither held nor dependent; every element matrix is scattered directly onto them through
 //! the constraint relations (a dependent component may depend on another dependent one, as
 //! a chain of RBARs), so the full g-set matrices are never formed. [`GridModel::modes`]
 //! solves K φ = ω² M φ on the free components by the inverse form of
@@ -115,6 +116,9 @@ pub struct GridModel {
     dependent: BTreeMap<Component, RigidLink>,
     /// Held components.
     fixed: std::collections::BTreeSet<Component>,
+    /// Whether [`GridModel::modes`] holds free components with neither stiffness nor mass
+    /// (Nastran's PARAM,AUTOSPC,YES) instead of refusing them.
+    auto_hold: bool,
 }
 
 impl GridModel {
@@ -143,6 +147,7 @@ impl GridModel {
             elements: Vec::new(),
             dependent: BTreeMap::new(),
             fixed: Default::default(),
+            auto_hold: true,
         })
     }
 
@@ -471,6 +476,13 @@ impl GridModel {
         self.check_component((g, component), "single-point constraint")?;
         self.fixed.insert((g, component));
         Ok(())
+    }
+
+    /// Whether [`GridModel::modes`] holds the free components that have neither stiffness nor
+    /// mass (true, the default: Nastran's PARAM,AUTOSPC,YES; they are listed in
+    /// [`GridModes::auto_held`]) or refuses them (false).
+    pub fn set_auto_hold(&mut self, hold: bool) {
+        self.auto_hold = hold;
     }
 
     /// The stiffness K and mass M on the free components, and those components in order

@@ -20,6 +20,9 @@ pub struct GridModes {
     /// The shift σ of the pencil (K − σ M) that was solved \[rad²/s²\]; 0 when K is positive
     /// definite on the free components.
     pub shift: f64,
+    /// Free components with neither stiffness nor mass, held before solving (Nastran's
+    /// AUTOSPC), as (0-based grid, component 1–6).
+    pub auto_held: Vec<super::Component>,
 }
 
 impl GridModes {
@@ -49,12 +52,37 @@ impl GridModel {
     ///
     /// # Errors
     /// [`ModalError::InvalidCount`] for `count` = 0 or a model with no free component;
-    /// [`ModalError::InvalidModalData`] naming a free component with neither stiffness nor mass,
-    /// or the constraint errors of [`GridModel::free_matrices`]; [`ModalError::Mechanism`]
+    /// [`ModalError::InvalidModalData`] naming a free component with neither stiffness nor mass
+    /// when [`GridModel::set_auto_hold`] is off, or the constraint errors of [`GridModel::free_matrices`]; [`ModalError::Mechanism`]
     /// when K − σ M is still singular.
     pub fn modes(&self, count: usize) -> Result<GridModes> {
         let relations = Relations::new(self)?;
         let (k, m) = self.assemble(&relations);
+        let singular: Vec<super::Component> = relations
+            .free
+            .iter()
+            .enumerate()
+            .filter(|&(i, _)| {
+                (0..relations.free.len()).all(|j| k[(i, j)] == 0.0 && m[(i, j)] == 0.0)
+            })
+            .map(|(_, c)| *c)
+            .collect();
+        if let Some(&(g, c)) = singular.first()
+            && !self.auto_hold
+        {
+            return Err(ModalError::InvalidModalData {
+                field: format!("grid {} component {c}", g + 1),
+                reason: "has neither stiffness nor mass (a mechanism): hold it by a single-point constraint or connect it".into(),
+            });
+        }
+        if !singular.is_empty() {
+            let mut held = self.clone();
+            held.fixed.extend(singular.iter().copied());
+            held.auto_hold = false;
+            let mut modes = held.modes(count)?;
+            modes.auto_held = singular;
+            return Ok(modes);
+        }
         let n = relations.free.len();
         if count == 0 || n == 0 {
             return Err(ModalError::InvalidCount {
@@ -66,15 +94,6 @@ impl GridModel {
                 value: if n == 0 { n } else { count },
                 expected: "at least one".into(),
             });
-        }
-        for (i, &(g, c)) in relations.free.iter().enumerate() {
-            let coupled = (0..n).any(|j| k[(i, j)] != 0.0 || m[(i, j)] != 0.0);
-            if !coupled {
-                return Err(ModalError::InvalidModalData {
-                    field: format!("grid {} component {c}", g + 1),
-                    reason: "has neither stiffness nor mass (a mechanism): hold it by a single-point constraint or connect it".into(),
-                });
-            }
         }
         let with_mass = (0..n).filter(|&i| m[(i, i)] > 0.0).count();
         let count = count.min(with_mass.max(1));
@@ -96,6 +115,7 @@ impl GridModel {
             eigenvalues: lambdas,
             shapes: self.expand(&relations, vectors.as_ref()),
             shift,
+            auto_held: Vec::new(),
         })
     }
 

@@ -216,9 +216,18 @@ fn constraint_errors_name_the_component() {
     let e = looped.modes(1).unwrap_err().to_string();
     assert!(e.contains("loop"), "{e}");
 
+    // Five components with neither stiffness nor mass: held, as Nastran's AUTOSPC, and listed;
+    // refused when asked.
     let mut loose = GridModel::new(vec![[0.0; 3]]).unwrap();
     loose.add_spring((0, 3), None, 10.0).unwrap();
     loose.add_scalar_mass((0, 3), None, 1.0).unwrap();
+    let modes = loose.modes(1).unwrap();
+    assert_eq!(
+        modes.auto_held,
+        vec![(0, 1), (0, 2), (0, 4), (0, 5), (0, 6)]
+    );
+    assert!((modes.eigenvalues[0] - 10.0).abs() < 1e-12);
+    loose.set_auto_hold(false);
     let e = loose.modes(1).unwrap_err().to_string();
     assert!(
         e.contains("grid 1 component 1") && e.contains("neither"),

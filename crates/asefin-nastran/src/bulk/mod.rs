@@ -38,7 +38,7 @@ pub use structural::{
 pub const IGNORED_CARDS: &[&str] = &["PLOTEL", "DTI", "PAERO2", "PAERO3"];
 
 /// PARAMs that change asefin's answer and are honoured (the others are listed as ignored).
-pub const HONOURED_PARAMS: &[&str] = &["COUPMASS", "WTMASS", "G", "KDAMP"];
+pub const HONOURED_PARAMS: &[&str] = &["COUPMASS", "WTMASS", "G", "KDAMP", "AUTOSPC"];
 
 /// Every typed card of a deck, by id.
 #[derive(Debug, Clone, Default, PartialEq)]

@@ -229,12 +229,26 @@ fn bad_decks_name_card_file_and_line() {
         e.contains("user.bdf:3") && e.contains("RBAR 5") && e.contains("one end"),
         "{e}"
     );
-    // A rod's grids have no stiffness and no mass in their bending rotations.
-    let e = error(
-        "MAT1,3,7.0e10,,0.33,2700.\nGRID,1,,0.,0.,0.,,123456\nGRID,2,,0.,1.,0.\nCONROD,1,1,2,3,1.e-4,1.e-9\n",
-    );
+    // A rod's grids have no stiffness and no mass in their bending rotations: refused with
+    // PARAM,AUTOSPC,NO, held (and listed) by default, as Nastran does.
+    let rod = "MAT1,3,7.0e10,,0.33,2700.\nGRID,1,,0.,0.,0.,,123456\nGRID,2,,0.,1.,0.,,13\nCONROD,1,1,2,3,1.e-4,1.e-9\n";
+    let e = error(&format!("PARAM,AUTOSPC,NO\n{rod}"));
     assert!(
         e.contains("grid 2 component 4") && e.contains("neither stiffness nor mass"),
         "{e}"
+    );
+    let modes = structure(rod).model.modes(2).unwrap();
+    assert_eq!(modes.auto_held, vec![(1, 4), (1, 6)]);
+    // Left with mass: stretching only (component 2; the twist, 5, is massless). Clamped-free
+    // rod of one element and lumped mass ρAL/2 at the tip: ω² = EA/L / (ρAL/2) = 2E/(ρL²).
+    assert_eq!(
+        modes.eigenvalues.len(),
+        1,
+        "one mass-carrying free component"
+    );
+    let want = 2.0 * 7.0e10 / 2700.0;
+    assert!(
+        (modes.eigenvalues[0] / want - 1.0).abs() < 1e-12,
+        "{modes:?}"
     );
 }

@@ -78,6 +78,25 @@ fn run_deck(path: &Path, output: &Output) -> CliResult {
         &modes,
     );
     report.notes = structure.notes.clone();
+    if !modes.auto_held.is_empty() {
+        let listed: Vec<String> = modes
+            .auto_held
+            .iter()
+            .take(12)
+            .map(|&(g, c)| format!("{}:{c}", structure.grid_ids[g]))
+            .collect();
+        let more = modes.auto_held.len().saturating_sub(listed.len());
+        report.notes.push(format!(
+            "AUTOSPC: {} components with neither stiffness nor mass held (grid:component {}{})",
+            modes.auto_held.len(),
+            listed.join(", "),
+            if more > 0 {
+                format!(", … {more} more")
+            } else {
+                String::new()
+            }
+        ));
+    }
     report.ignored = bulk.ignored.clone();
     if !bulk.ignored.is_empty() {
         eprintln!(
