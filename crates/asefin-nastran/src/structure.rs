@@ -24,8 +24,10 @@
 //!   stiffness nor mass held as Nastran's AUTOSPC holds them (PARAM,AUTOSPC,NO refuses them);
 //! - PARAM,WTMASS (every mass and density), PARAM,COUPMASS; EIGRL/EIGR's ND (the first card).
 //!
-//! Shells (CQUAD4, CTRIA3) need in-plane stiffness the general assembly does not have yet:
-//! such a deck is refused here, and a plate fin tied to its hinge is read by [`crate::fin`].
+//! - CQUAD4 and CTRIA3 with PSHELL/MAT1 or PCOMP/MAT8, read and checked by the fin builder's
+//!   plate reader (one plate law, thickness per element, ZOFFS and 12I/T³ ≠ 1 refused; the
+//!   membrane from the plate law), each a flat shell: MITC4 bending, bilinear membrane and a
+//!   drilling penalty (asefin-modal `grid_model` shell docs).
 //!
 //! ```
 //! use asefin_nastran::{Deck, bulk::BulkData, structure::DeckStructure};
@@ -44,7 +46,8 @@ use crate::bulk::{BarOrientation, BulkData, card_error};
 use crate::cards::Card;
 use crate::error::{NastranError, Result};
 use asefin_modal::beam::BeamSection;
-use asefin_modal::{GridModel, MassMatrix, RodSection};
+use asefin_modal::plate::PlateSection;
+use asefin_modal::{GridModel, MassMatrix, PlateLaw, RodSection, ShellSection};
 use std::collections::BTreeMap;
 use std::path::Path;
 
@@ -125,18 +128,6 @@ impl DeckStructure {
     /// assembly refuses (module docs), a missing grid, property or material, or a value
     /// asefin-modal rejects.
     pub fn from_bulk(bulk: &BulkData, file: &Path) -> Result<Self> {
-        if let Some(q) = bulk
-            .quads
-            .values()
-            .map(|q| &q.card)
-            .chain(bulk.trias.values().map(|t| &t.card))
-            .next()
-        {
-            return Err(card_error(
-                q,
-                "shell elements are not in asefin's general structure yet (no in-plane stiffness): a plate fin tied to its hinge is read with hinge_spring or hinge_grid",
-            ));
-        }
         if bulk.grids.is_empty() {
             return Err(NastranError::Card {
                 file: file.to_path_buf(),
@@ -195,6 +186,9 @@ impl DeckStructure {
             model.set_auto_hold(false);
         }
         bars(&b, &mut model)?;
+        if !bulk.quads.is_empty() || !bulk.trias.is_empty() {
+            shells(&b, file, &mut model, &mut notes)?;
+        }
         rods(&b, &mut model)?;
         scalars(&b, &mut model)?;
         masses(&b, &mut model)?;
@@ -271,6 +265,61 @@ fn bars(b: &Builder<'_>, model: &mut GridModel) -> Result<()> {
         model
             .add_beam((ga, gb), v, &section, b.mass)
             .map_err(Builder::modal(c))?;
+    }
+    Ok(())
+}
+
+/// CQUAD4 and CTRIA3 with their PSHELL/MAT1 or PCOMP/MAT8 law, read by the fin builder's
+/// plate reader (its checks and notes): each a flat shell (asefin-modal `grid_model::shell`).
+fn shells(
+    b: &Builder<'_>,
+    file: &Path,
+    model: &mut GridModel,
+    notes: &mut Vec<String>,
+) -> Result<()> {
+    let (plate, plate_notes) = crate::fin::deck_plate(b.bulk, file)?;
+    notes.extend(plate_notes);
+    for (e, (corners, id)) in plate.elements.iter().zip(&plate.element_ids).enumerate() {
+        let card = b
+            .bulk
+            .quads
+            .get(id)
+            .map(|q| &q.card)
+            .or_else(|| b.bulk.trias.get(id).map(|t| &t.card))
+            .ok_or_else(|| NastranError::Card {
+                file: file.to_path_buf(),
+                line: 0,
+                card: format!("element {id}"),
+                message: "not a CQUAD4 or CTRIA3".into(),
+            })?;
+        let t = plate.thickness.of_element(e);
+        let section = match &plate.law {
+            PlateLaw::Isotropic(m) => {
+                let pm = m.plate_material().map_err(Builder::modal(card))?;
+                ShellSection {
+                    plate: PlateSection::homogeneous(&pm, t),
+                    membrane: pm.plane_stress * t,
+                }
+            }
+            PlateLaw::Orthotropic {
+                lamina, angle_deg, ..
+            } => {
+                let pm = lamina.plate_material(*angle_deg);
+                ShellSection {
+                    plate: PlateSection::homogeneous(&pm, t),
+                    membrane: pm.plane_stress * t,
+                }
+            }
+            PlateLaw::Laminate(l) => ShellSection {
+                plate: l.stiffness().section(),
+                membrane: l.stiffness().a,
+            },
+        };
+        let grids = [0, 1, 2, 3].map(|k| b.grid(corners[k], card));
+        let [g0, g1, g2, g3] = grids;
+        model
+            .add_shell([g0?, g1?, g2?, g3?], &section, plate.mass)
+            .map_err(Builder::modal(card))?;
     }
     Ok(())
 }

@@ -24,6 +24,8 @@
 //! - [`GridModel::add_point_mass`]: a rigid body at an offset r from a grid, with its inertia
 //!   J about its own centre (CONM2): with u_p = u − \[r\]ₓ θ,
 //!   M = [[m I, −m \[r\]ₓ], [m \[r\]ₓ, J + m (|r|² I − r rᵀ)]];
+//! - [`GridModel::add_shell`]: the flat shell (CQUAD4, CTRIA3): MITC4 bending, bilinear
+//!   membrane and a drilling penalty in the element frame (`shell` module docs);
 //! - [`GridModel::add_rigid`]: components of a dependent grid moving with an independent grid
 //!   as a rigid body, u_d = u_i + θ_i × (x_d − x_i), θ_d = θ_i (RBE2, RBAR), small rotations.
 //!
@@ -58,8 +60,10 @@ use std::collections::BTreeMap;
 
 mod constraints;
 mod modes;
+mod shell;
 
 pub use modes::GridModes;
+pub use shell::ShellSection;
 
 /// Components per grid.
 pub const COMPONENTS: usize = 6;

@@ -261,3 +261,113 @@ proptest! {
         prop_assert!((energy - want).abs() < 1e-12 * (1.0 + want));
     }
 }
+
+/// A 2 mm aluminium shell section (membrane A = t Q).
+fn aluminium_shell() -> ShellSection {
+    let pm = crate::Material::aluminium().plate_material().unwrap();
+    ShellSection {
+        plate: crate::plate::PlateSection::homogeneous(&pm, 0.002),
+        membrane: pm.plane_stress * 0.002,
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(48))]
+    /// A shell turned anywhere in space stores no energy in the six rigid motions
+    /// u = a + ω × x, θ = ω (membrane, bending, shear and the drilling penalty alike).
+    #[test]
+    fn shell_rigid_motions_store_no_energy(
+        angles in prop::array::uniform3(-3.0f64..3.0),
+        a in prop::array::uniform3(-1.0f64..1.0),
+        w in prop::array::uniform3(-1.0f64..1.0),
+        skew in -0.3f64..0.3,
+    ) {
+        let flat = [[0.0, 0.0], [0.3, 0.0], [0.35 + skew, 0.2], [skew, 0.25]];
+        let (c1, s1, c2, s2, c3, s3) = (
+            angles[0].cos(), angles[0].sin(), angles[1].cos(), angles[1].sin(),
+            angles[2].cos(), angles[2].sin(),
+        );
+        // R = Rz(a0) Ry(a1) Rx(a2).
+        let r = [
+            [c1 * c2, c1 * s2 * s3 - s1 * c3, c1 * s2 * c3 + s1 * s3],
+            [s1 * c2, s1 * s2 * s3 + c1 * c3, s1 * s2 * c3 - c1 * s3],
+            [-s2, c2 * s3, c2 * c3],
+        ];
+        let positions: Vec<[f64; 3]> = flat
+            .iter()
+            .map(|p| [0, 1, 2].map(|i| r[i][0] * p[0] + r[i][1] * p[1] + 0.5 * r[i][2]))
+            .collect();
+        let mut model = GridModel::new(positions.clone()).unwrap();
+        model.add_shell([0, 1, 2, 3], &aluminium_shell(), MassMatrix::Consistent).unwrap();
+        let (k, _, free) = model.free_matrices().unwrap();
+        let mut q = vec![0.0; free.len()];
+        for (g, x) in positions.iter().enumerate() {
+            let t = [w[1] * x[2] - w[2] * x[1], w[2] * x[0] - w[0] * x[2], w[0] * x[1] - w[1] * x[0]];
+            for c in 0..3 {
+                q[6 * g + c] = a[c] + t[c];
+                q[6 * g + 3 + c] = w[c];
+            }
+        }
+        let energy: f64 = (0..q.len()).map(|i| (0..q.len()).map(|j| q[i] * k[(i, j)] * q[j]).sum::<f64>()).sum();
+        let scale: f64 = (0..q.len()).map(|i| k[(i, i)]).sum::<f64>() * q.iter().map(|x| x * x).sum::<f64>();
+        prop_assert!(energy.abs() <= 1e-12 * scale, "{energy} against {scale}");
+    }
+}
+
+#[test]
+fn shell_cantilever_plate_is_the_fin_plate_turned_out_of_its_plane() {
+    // A 0.3 m square aluminium plate clamped along one edge, 16 × 16 shells in a plane turned
+    // 25° about x out of the basic xy plane, consistent mass, against the same plate as a
+    // fin (FinStructure, the MITC4 plate in its own plane, root clamped): the same bending
+    // element, so the same modes to rounding (the membrane and drilling terms do not act on
+    // a flat plate's bending), whatever the plane.
+    let (n, side, t) = (16, 0.3, 0.002);
+    let tilt = 25f64.to_radians();
+    let mut positions = Vec::new();
+    for j in 0..=n {
+        for i in 0..=n {
+            let (x, y) = (side * i as f64 / n as f64, side * j as f64 / n as f64);
+            positions.push([x, y * tilt.cos(), y * tilt.sin()]);
+        }
+    }
+    let id = |i: usize, j: usize| j * (n + 1) + i;
+    let mut model = GridModel::new(positions).unwrap();
+    let section = aluminium_shell();
+    for j in 0..n {
+        for i in 0..n {
+            let corners = [id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)];
+            model
+                .add_shell(corners, &section, MassMatrix::Consistent)
+                .unwrap();
+        }
+    }
+    for i in 0..=n {
+        for c in 1..=6 {
+            model.fix(id(i, 0), c).unwrap();
+        }
+    }
+    let shells = model.modes(5).unwrap();
+    let fin = crate::FinStructure::new(
+        crate::Planform {
+            root_chord: side,
+            tip_chord: side,
+            span: side,
+            le_sweep: 0.0,
+        },
+        crate::Material::aluminium(),
+        crate::Thickness::Uniform(t),
+        crate::MeshSpec {
+            chordwise: n,
+            spanwise: n,
+        },
+        None,
+        &[],
+        0.1,
+    )
+    .unwrap();
+    let (plate, _) = fin.elastic_modes(5).unwrap();
+    // Measured within 8.3e-11 (the shells' stiff membrane in the same eigenproblem).
+    for (s, p) in shells.eigenvalues.iter().zip(&plate) {
+        assert!((s / p - 1.0).abs() < 2e-10, "{s} against {p}");
+    }
+}

@@ -386,6 +386,21 @@ fn refuse_stick_cards(bulk: &BulkData) -> Result<()> {
     }
 }
 
+/// The plate of a deck read as the fin builder reads it (law, thickness, mass kind and every
+/// check of [`plate`]), for the shells of the general structure ([`crate::structure`]), with
+/// its notes.
+pub(crate) fn deck_plate(bulk: &BulkData, file: &Path) -> Result<(plate::Plate, Vec<String>)> {
+    let options = DeckOptions::default();
+    let ctx = Context {
+        bulk,
+        file,
+        options: &options,
+    };
+    let mut notes = Vec::new();
+    let plate = plate::plate(&ctx, &mut notes)?;
+    Ok((plate, notes))
+}
+
 /// What the parts of the builder share.
 struct Context<'a> {
     bulk: &'a BulkData,

@@ -11,7 +11,7 @@ use asefin_modal::{Lamina, Laminate, MassMatrix, Material, PlateLaw, Ply, PointM
 use std::collections::{BTreeMap, BTreeSet};
 
 /// The plate elements with their law.
-pub(super) struct Plate {
+pub(crate) struct Plate {
     /// Plate grid ids, increasing (asefin grid i + 1 = `grid_ids[i]`).
     pub grid_ids: Vec<i64>,
     /// CQUAD4 and CTRIA3 ids, increasing.
