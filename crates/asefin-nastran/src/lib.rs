@@ -15,8 +15,9 @@
 //! - [`cards`]: [`Deck`] — small, large and free field cards with continuations and INCLUDE;
 //!   [`mkaero_pairs`] gives the (Mach, k) order of Nastran's QHH matrices.
 //!
-//! - [`bulk`]: [`bulk::BulkData`] — the typed cards of a fin deck (GRID, CQUAD4, PSHELL, MAT1,
-//!   PCOMP, MAT8, CONM2, springs, RBE2, SPC, EIGRL, CAERO1, SPLINE1/4, MKAERO, PARAM, …); unknown
+//! - [`bulk`]: [`bulk::BulkData`] — the typed cards of a deck (GRID, CQUAD4, PSHELL, MAT1,
+//!   PCOMP, MAT8, CONM2, springs, bars, rods, RBE2, RBAR, SPC, EIGRL, CAERO1, SPLINE1/2/4,
+//!   MKAERO, PARAM, …); unknown
 //!   cards refused by name, file and line, plot cards listed as ignored.
 //! - [`structure`]: [`structure::DeckStructure`] — the general structure of a deck (stick
 //!   models, rigid bodies on springs, any support) in its own six-component grids, on

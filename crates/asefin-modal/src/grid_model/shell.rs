@@ -20,6 +20,7 @@
 //!   u and v.
 
 use super::{COMPONENTS, GridModel};
+use crate::beam::cross;
 use crate::error::{ModalError, Result};
 use crate::plate::{MassMatrix, PlateSection, mitc4_stiffness};
 use asefin_core::geometry::{Matrix3, SMatrix};
@@ -53,20 +54,17 @@ fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
 fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
-fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
 fn unit(a: [f64; 3]) -> Option<[f64; 3]> {
     let n = dot(a, a).sqrt();
     (n > 0.0 && n.is_finite()).then(|| a.map(|x| x / n))
 }
 
-/// The element frame (rows x_e, y_e, n) and the corners' plane coordinates (module docs).
-fn frame(p: [[f64; 3]; 4], what: &str) -> Result<([[f64; 3]; 3], [[f64; 2]; 4])> {
+/// An element frame: its axes x_e, y_e, n as rows (basic axes) and the corners' coordinates in
+/// its plane \[m\].
+type ElementFrame = ([[f64; 3]; 3], [[f64; 2]; 4]);
+
+/// The element frame of corners `p` (module docs).
+fn frame(p: [[f64; 3]; 4], what: &str) -> Result<ElementFrame> {
     let bad = |reason: &str, value: f64| ModalError::InvalidParameter {
         field: what.into(),
         value,

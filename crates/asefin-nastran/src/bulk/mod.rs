@@ -1,8 +1,9 @@
 //! Typed bulk-data cards of a fin deck, read from the generic [`Deck`] of
 //! [`crate::cards`]: the structure (GRID, CORD2R, CQUAD4, CTRIA3, PSHELL, PCOMP, MAT1, MAT8,
-//! CONM2, CELAS1/CELAS2 + PELAS, CBUSH + PBUSH, CBAR + PBAR, RBE2, SPC1/SPC, EIGRL/EIGR), the
-//! aerodynamics (CAERO1 + PAERO1 + AEFACT, SPLINE1, SPLINE4, SET1, AELIST, AERO, AEROS,
-//! MKAERO1/MKAERO2, FLFACT, FLUTTER) and PARAM.
+//! CONM2, CMASS2, CELAS1/CELAS2 + PELAS, CBUSH + PBUSH, CBAR + PBAR, CROD + PROD, CONROD, RBE2,
+//! RBAR, SPC1/SPC, EIGRL/EIGR), the aerodynamics (CAERO1 + PAERO1 + AEFACT, SPLINE1, SPLINE2,
+//! SPLINE4, SET1, AELIST, AERO, AEROS, MKAERO1/MKAERO2, FLFACT, FLUTTER) and PARAM; MDLPRM's
+//! HDF5 output switches are ignored.
 //!
 //! [`BulkData::from_deck`] sorts every card of the deck into one of three kinds:
 //! - a **model card** of the lists above: parsed into its typed struct (a malformed field is a

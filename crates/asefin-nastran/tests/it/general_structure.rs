@@ -1,6 +1,8 @@
 //! The general structure of a deck (`asefin_nastran::structure`) against independent truth:
 //! the BAH wing's bulk data (CBAR stick, RBE2 and RBAR chains, CONM2, SPC1 leaving plunge and
-//! pitch free) against MSC Nastran's own real eigenvalues in the deck's f06.
+//! pitch free) against MSC Nastran's own real eigenvalues in the deck's f06; decks written as
+//! users write them against closed forms (a CBAR cantilever, a CONROD chain, a rigid plate on
+//! plunge and pitch springs) and against the fin builder's reading of a plate deck.
 
 #![allow(clippy::unwrap_used)]
 
@@ -251,4 +253,90 @@ fn bad_decks_name_card_file_and_line() {
         (modes.eigenvalues[0] / want - 1.0).abs() < 1e-12,
         "{modes:?}"
     );
+}
+
+#[test]
+fn a_plate_deck_as_a_general_structure_has_the_fin_builders_modes() {
+    // The pure flutter deck of a clamped plate (SPC1 345 on the root grids, SPC1 126 on every
+    // grid, COUPMASS): read as a general structure (six components per grid, shells with
+    // membrane and drilling) and by the fin builder (the MITC4 plate alone): the same modes.
+    let path = data("decks/wing.bdf");
+    let general = DeckStructure::from_bulk(
+        &BulkData::from_deck(&Deck::read(&path).unwrap()).unwrap(),
+        &path,
+    )
+    .unwrap()
+    .model
+    .modes(8)
+    .unwrap();
+    assert_eq!(general.rigid_body_count(1e-9), 0);
+    let fin = asefin_nastran::fin::FinDeck::read(&path, &Default::default()).unwrap();
+    let (plate, _) = fin.structure().unwrap().elastic_modes(5).unwrap();
+    // Measured within 7.6e-13.
+    for (g, p) in general.eigenvalues.iter().zip(&plate) {
+        assert!((g / p - 1.0).abs() < 2e-12, "{g} against {p}");
+    }
+}
+
+#[test]
+fn rigid_plate_on_plunge_and_pitch_springs_is_the_typical_section() {
+    // A user's deck of the classic rigid plate on springs: a 0.4 × 0.3 m aluminium plate
+    // (3 × 2 CQUAD4s), every plate grid tied by one RBE2 to grid 100 on the pitch axis 0.1 m
+    // behind the leading edge, CELAS2 plunge and pitch springs to ground, SPC1 on the other
+    // components, MDLPRM for HDF5 output.
+    let (chord, span, t, rho) = (0.4_f64, 0.3_f64, 0.004_f64, 2700.0_f64);
+    let (x0, kh, ka) = (0.1_f64, 2.0e5_f64, 3.0e3_f64);
+    let mut s = String::from(
+        "MDLPRM,HDF5,1\nPARAM,COUPMASS,1\nMAT1,1,7.0e10,,0.3,2700.\nPSHELL,1,1,0.004,1,,1\n",
+    );
+    let id = |i: usize, j: usize| 1 + i + 4 * j;
+    for j in 0..3 {
+        for i in 0..4 {
+            s += &format!(
+                "GRID,{},,{:e},{:e},0.\n",
+                id(i, j),
+                chord * i as f64 / 3.0,
+                span * j as f64 / 2.0
+            );
+        }
+    }
+    for j in 0..2 {
+        for i in 0..3 {
+            s += &format!(
+                "CQUAD4,{},1,{},{},{},{}\n",
+                10 + i + 3 * j,
+                id(i, j),
+                id(i + 1, j),
+                id(i + 1, j + 1),
+                id(i, j + 1)
+            );
+        }
+    }
+    s += &format!("GRID,100,,{x0:e},0.15,0.\nRBE2,200,100,123456,1,THRU,12\n");
+    s += &format!("CELAS2,301,{kh:e},100,3\nCELAS2,302,{ka:e},100,5\nSPC1,1,1246,100\n");
+    let deck = Deck::parse(&s, "plate-on-springs.bdf").unwrap();
+    let bulk = BulkData::from_deck(&deck).unwrap();
+    assert_eq!(bulk.ignored, vec!["MDLPRM".to_string()]);
+    let modes = DeckStructure::from_bulk(&bulk, "plate-on-springs.bdf".as_ref())
+        .unwrap()
+        .model
+        .modes(2)
+        .unwrap();
+    // Closed form: plunge h (z of grid 100) and pitch α about +y (z = h − α (x − x0)):
+    // M = [[m, −S], [−S, I]], S = m (x_cg − x0), I = m ((x_cg − x0)² + (c² + t²)/12) (the
+    // plate's own inertia, its thickness included: the consistent mass carries ρt³/12);
+    // K = diag(k_h, k_α); ω² from det(K − ω² M) = 0.
+    let m = rho * t * chord * span;
+    let arm = 0.5 * chord - x0;
+    let (sm, im) = (m * arm, m * (arm * arm + (chord * chord + t * t) / 12.0));
+    let (a, b, c) = (m * im - sm * sm, -(kh * im + ka * m), kh * ka);
+    let root = (b * b - 4.0 * a * c).sqrt();
+    let want = [(-b - root) / (2.0 * a), (-b + root) / (2.0 * a)];
+    // Measured within 1.6e-12 (leaving out the plate's t²/12 would be 1e-4 off).
+    for (got, want) in modes.eigenvalues.iter().zip(want) {
+        assert!(
+            (got / want - 1.0).abs() < 4e-12,
+            "ω² = {got} against {want}"
+        );
+    }
 }
