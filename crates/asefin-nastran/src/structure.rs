@@ -4,8 +4,9 @@
 //! spring-supported or free-free model all read; their modes are the deck's normal modes.
 //!
 //! What is read, and how:
-//! - GRID in any CORD2R system (CP), displacement systems CD by CORD2R (the components,
-//!   constraints and shapes of the grid are then in that system), permanent constraints PS;
+//! - GRID in any CORD2R, CORD2C or CORD2S system (CP), displacement systems CD of any of the
+//!   three (the components, constraints and shapes of the grid are then along the system's
+//!   local axes at the grid: e_R, e_θ, e_z for a cylinder), permanent constraints PS;
 //! - CBAR + PBAR + MAT1: the Euler–Bernoulli beam with St-Venant torsion, orientation by
 //!   X1–X3 (in GA's displacement system) or G0, mass ρA (lumped, or consistent with
 //!   PARAM,COUPMASS > 0) and torsional inertia ρ(I1 + I2) when consistent; E and G by MAT1's rule
@@ -19,7 +20,9 @@
 //!   (CID > 0), or at the absolute centre of gravity (CID = −1); the products of inertia enter
 //!   with Nastran's sign, J = [[I11, −I21, −I31], [−I21, I22, −I32], [−I31, −I32, I33]];
 //! - RBE2 (GN independent, components CM of every GMi dependent) and RBAR with all six
-//!   independent components at one end;
+//!   independent components at one end; RBE3 (REFC of the reference grid the weighted
+//!   least-squares average of the groups' motion, rotation weights scaled by the mean distance
+//!   squared; grids in the basic system; UM, ALPHA refused); MPC (A₁u₁ + Σ Aᵢuᵢ = 0, every card);
 //! - SPC1, SPC (every card: the case control is not read) and GRID PS; components with neither
 //!   stiffness nor mass held as Nastran's AUTOSPC holds them (PARAM,AUTOSPC,NO refuses them);
 //! - PARAM,WTMASS (every mass and density), PARAM,COUPMASS; EIGRL/EIGR's ND (the first card).
@@ -42,7 +45,7 @@
 //! assert!((modes.frequencies_hz()[0] - 10.0 / std::f64::consts::PI).abs() < 1e-12);
 //! ```
 
-use crate::bulk::{BarOrientation, BulkData, card_error};
+use crate::bulk::{BarOrientation, BulkData, CoordKind, card_error};
 use crate::cards::Card;
 use crate::error::{NastranError, Result};
 use asefin_modal::beam::BeamSection;
@@ -95,13 +98,15 @@ impl Builder<'_> {
         Ok((e, g, m.rho * self.wtmass))
     }
 
-    /// The displacement axes (rows in basic) of grid `id`, `None` for the basic system.
+    /// The displacement axes (rows in basic) of grid `id` at its position, `None` for the
+    /// basic system.
     fn displacement_axes(&self, id: i64) -> Result<Option<[[f64; 3]; 3]>> {
         let g = &self.bulk.grids[&id];
         if g.cd == 0 {
             return Ok(None);
         }
-        Ok(Some(self.bulk.basic_axes(g.cd, &g.card)?.1))
+        let position = self.basic[self.grid(id, &g.card)?];
+        Ok(Some(self.bulk.displacement_axes(g.cd, position, &g.card)?))
     }
 }
 
@@ -453,6 +458,18 @@ fn masses(b: &Builder<'_>, model: &mut GridModel) -> Result<()> {
                 ([0, 1, 2].map(|k| m.offset[k] - x[k]), local)
             }
             cid => {
+                if b.bulk
+                    .coords
+                    .get(&cid)
+                    .is_some_and(|s| s.kind != CoordKind::Rectangular)
+                {
+                    return Err(card_error(
+                        c,
+                        format!(
+                            "CID = {cid} is cylindrical or spherical: asefin reads CONM2 offsets in a rectangular system"
+                        ),
+                    ));
+                }
                 let (_, rows) = b.bulk.basic_axes(cid, c)?;
                 // v_basic = Rᵀ v_local; J_basic = Rᵀ J R.
                 let offset = [0, 1, 2].map(|k| (0..3).map(|i| m.offset[i] * rows[i][k]).sum());
@@ -476,7 +493,7 @@ fn masses(b: &Builder<'_>, model: &mut GridModel) -> Result<()> {
     Ok(())
 }
 
-/// RBE2 and RBAR.
+/// RBE2, RBE3, MPC and RBAR.
 fn rigid(b: &Builder<'_>, model: &mut GridModel) -> Result<()> {
     for r in b.bulk.rbe2s.values() {
         let c = &r.card;
@@ -487,6 +504,38 @@ fn rigid(b: &Builder<'_>, model: &mut GridModel) -> Result<()> {
                 .add_rigid(gn, b.grid(*gm, c)?, &comps)
                 .map_err(Builder::modal(c))?;
         }
+    }
+    for r in b.bulk.rbe3s.values() {
+        let c = &r.card;
+        let reference = b.grid(r.reference, c)?;
+        let groups = r
+            .groups
+            .iter()
+            .map(|(w, comps, grids)| {
+                Ok((
+                    *w,
+                    components(comps, c)?,
+                    grids
+                        .iter()
+                        .map(|g| b.grid(*g, c))
+                        .collect::<Result<Vec<_>>>()?,
+                ))
+            })
+            .collect::<Result<Vec<_>>>()?;
+        model
+            .add_weighted_average(reference, &components(&r.components, c)?, &groups)
+            .map_err(Builder::modal(c))?;
+    }
+    for m in &b.bulk.mpcs {
+        let c = &m.card;
+        let (g, k, a) = m.terms[0];
+        let terms = m.terms[1..]
+            .iter()
+            .map(|&(g, k, coef)| Ok(((b.grid(g, c)?, usize::from(k)), -coef / a)))
+            .collect::<Result<Vec<_>>>()?;
+        model
+            .add_relation((b.grid(g, c)?, usize::from(k)), &terms)
+            .map_err(Builder::modal(c))?;
     }
     for r in b.bulk.rbars.values() {
         let c = &r.card;

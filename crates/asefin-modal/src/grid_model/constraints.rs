@@ -1,6 +1,7 @@
 //! The constraint relations of a [`GridModel`]: every g-set component as a linear combination
 //! of the free components (held: none; free: itself; dependent: its rigid link's motion of the
-//! independent grid, resolved through chains of rigid elements).
+//! independent grid, or its relation's combination, resolved through chains of rigid elements
+//! and relations).
 
 use super::{COMPONENTS, Component, GridModel};
 use crate::error::{ModalError, Result};
@@ -120,8 +121,25 @@ fn resolve(
         });
     }
     stack.push(c);
-    let link = model.dependent[&c];
-    let i = link.independent;
+    static NONE: Combination = Vec::new();
+    let i = match &model.dependent[&c] {
+        super::Link::Rigid { independent } => *independent,
+        super::Link::Combination(terms) => {
+            for (t, _) in terms {
+                if resolved[GridModel::dof(*t)].is_none() {
+                    resolve(model, *t, resolved, stack)?;
+                }
+            }
+            stack.pop();
+            let mut value = Vec::new();
+            for (t, coef) in terms {
+                let at = resolved[GridModel::dof(*t)].as_ref().unwrap_or(&NONE);
+                value.extend(at.iter().map(|&(p, a)| (p, a * coef)));
+            }
+            resolved[d] = Some(value);
+            return Ok(());
+        }
+    };
     // The independent grid's six components must be resolved first.
     for k in 1..=COMPONENTS {
         let dk = GridModel::dof((i, k));
@@ -130,7 +148,6 @@ fn resolve(
         }
     }
     stack.pop();
-    static NONE: Combination = Vec::new();
     let at = |d: usize| -> &Combination { resolved[d].as_ref().unwrap_or(&NONE) };
     let basic_independent: Vec<Combination> = (1..=COMPONENTS)
         .map(|k| basic_of(model, (i, k), at))

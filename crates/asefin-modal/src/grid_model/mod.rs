@@ -27,7 +27,10 @@
 //! - [`GridModel::add_shell`]: the flat shell (CQUAD4, CTRIA3): MITC4 bending, bilinear
 //!   membrane and a drilling penalty in the element frame (`shell` module docs);
 //! - [`GridModel::add_rigid`]: components of a dependent grid moving with an independent grid
-//!   as a rigid body, u_d = u_i + θ_i × (x_d − x_i), θ_d = θ_i (RBE2, RBAR), small rotations.
+//!   as a rigid body, u_d = u_i + θ_i × (x_d − x_i), θ_d = θ_i (RBE2, RBAR), small rotations;
+//! - [`GridModel::add_relation`]: a component as a linear combination of others (MPC);
+//! - [`GridModel::add_weighted_average`]: a reference grid's components as the weighted
+//!   least-squares motion of other grids (RBE3).
 //!
 //! # Constraints and modes
 //! [`GridModel::fix`] holds a component (SPC, SPC1, GRID PS); a free component with neither
@@ -100,11 +103,16 @@ struct ElementMatrix {
     stiffness: bool,
 }
 
-/// A rigid relation: a dependent component moving with its independent grid.
-#[derive(Debug, Clone, Copy, PartialEq)]
-struct RigidLink {
-    /// The independent grid (all six components).
-    independent: usize,
+/// How a dependent component moves.
+#[derive(Debug, Clone, PartialEq)]
+enum Link {
+    /// Rigidly with the independent grid (all six components).
+    Rigid {
+        /// The independent grid.
+        independent: usize,
+    },
+    /// As a linear combination of other components (displacement axes): MPC, RBE3.
+    Combination(Vec<(Component, f64)>),
 }
 
 /// A structure on grids with six components each (module docs).
@@ -116,8 +124,8 @@ pub struct GridModel {
     axes: Vec<Option<[[f64; 3]; 3]>>,
     /// Element stiffness and mass matrices.
     elements: Vec<ElementMatrix>,
-    /// Dependent components and their rigid link.
-    dependent: BTreeMap<Component, RigidLink>,
+    /// Dependent components and how they move.
+    dependent: BTreeMap<Component, Link>,
     /// Held components.
     fixed: std::collections::BTreeSet<Component>,
     /// Whether [`GridModel::modes`] holds free components with neither stiffness nor mass
@@ -457,16 +465,127 @@ impl GridModel {
         }
         for &c in components {
             self.check_component((dependent, c), "rigid element dependent")?;
-            if self
-                .dependent
-                .insert((dependent, c), RigidLink { independent })
-                .is_some()
-            {
+            self.make_dependent((dependent, c), Link::Rigid { independent })?;
+        }
+        Ok(())
+    }
+
+    fn make_dependent(&mut self, (g, c): Component, link: Link) -> Result<()> {
+        if self.dependent.insert((g, c), link).is_some() {
+            return Err(ModalError::InvalidModalData {
+                field: format!("grid {} component {c}", g + 1),
+                reason: "dependent in two rigid elements or relations".into(),
+            });
+        }
+        Ok(())
+    }
+
+    /// Makes component `dependent` the linear combination Σ c_k u_k of the components `terms`
+    /// (displacement axes), a multipoint constraint (MPC).
+    ///
+    /// # Errors
+    /// An unknown grid or component; a component made dependent twice.
+    pub fn add_relation(&mut self, dependent: Component, terms: &[(Component, f64)]) -> Result<()> {
+        self.check_component(dependent, "relation dependent")?;
+        for (t, c) in terms {
+            self.check_component(*t, "relation term")?;
+            finite("relation coefficient", *c, "-")?;
+        }
+        self.make_dependent(dependent, Link::Combination(terms.to_vec()))
+    }
+
+    /// Makes `components` of grid `reference` the weighted least-squares average of the motion
+    /// of the independent grids (Nastran's RBE3): each group (weight w, components, grids)
+    /// contributes rows u_i,c = u_r,c + (θ_r × (x_i − x_r))_c (translations) and θ_i,c = θ_r,c
+    /// (rotations) with weight w, the rotations' weight scaled by L², L the mean distance of
+    /// the independent grids from the reference; u_r = (Gᵀ W G)⁺ Gᵀ W u (the pseudo-inverse
+    /// leaves a motion the grids do not determine at zero). The grids must be in the basic
+    /// axes.
+    ///
+    /// # Errors
+    /// An unknown grid or component, a negative or non-finite weight, a grid with
+    /// displacement axes, or no independent component.
+    pub fn add_weighted_average(
+        &mut self,
+        reference: usize,
+        components: &[usize],
+        groups: &[(f64, Vec<usize>, Vec<usize>)],
+    ) -> Result<()> {
+        self.check_grid(reference, "weighted average reference")?;
+        let xr = self.positions[reference];
+        let mut rows: Vec<(Component, [f64; 6], f64)> = Vec::new();
+        let mut distance = 0.0;
+        let mut grids = 0usize;
+        for (weight, comps, group) in groups {
+            non_negative("weighted average weight", *weight, "-")?;
+            for &g in group {
+                self.check_grid(g, "weighted average grid")?;
+                let d = [0, 1, 2].map(|k| self.positions[g][k] - xr[k]);
+                distance += d.iter().map(|x| x * x).sum::<f64>().sqrt();
+                grids += 1;
+                for &c in comps {
+                    self.check_component((g, c), "weighted average")?;
+                    let mut row = [0.0; 6];
+                    row[c - 1] = 1.0;
+                    if c <= 3 {
+                        // (θ × d)_c = −([d]ₓ θ)_c.
+                        let rx = [[0.0, -d[2], d[1]], [d[2], 0.0, -d[0]], [-d[1], d[0], 0.0]];
+                        for j in 0..3 {
+                            row[3 + j] = -rx[c - 1][j];
+                        }
+                    }
+                    rows.push(((g, c), row, *weight));
+                }
+            }
+        }
+        for &g in std::iter::once(&reference).chain(rows.iter().map(|((g, _), _, _)| g)) {
+            if self.axes[g].is_some() {
                 return Err(ModalError::InvalidModalData {
-                    field: format!("grid {} component {c}", dependent + 1),
-                    reason: "dependent in two rigid elements".into(),
+                    field: format!("grid {}", g + 1),
+                    reason: "a weighted average (RBE3) takes grids in the basic axes".into(),
                 });
             }
+        }
+        if rows.is_empty() {
+            return Err(ModalError::InvalidCount {
+                field: "weighted average components".into(),
+                value: 0,
+                expected: "at least one independent component".into(),
+            });
+        }
+        let length = distance / grids as f64;
+        let scale = |c: usize| if c > 3 { length * length } else { 1.0 };
+        let mut normal = Mat::<f64>::zeros(6, 6);
+        for ((_, c), row, w) in &rows {
+            for i in 0..6 {
+                for j in 0..6 {
+                    normal[(i, j)] += row[i] * w * scale(*c) * row[j];
+                }
+            }
+        }
+        let eig = asefin_core::linalg::symmetric_eigen(normal.as_ref(), "RBE3 normal matrix")?;
+        let largest = eig.eigenvalues.iter().fold(0.0f64, |m, l| m.max(l.abs()));
+        let mut inverse = Mat::<f64>::zeros(6, 6);
+        for (k, &l) in eig.eigenvalues.iter().enumerate() {
+            if l > 1e-12 * largest {
+                for i in 0..6 {
+                    for j in 0..6 {
+                        inverse[(i, j)] += eig.eigenvectors[(i, k)] * eig.eigenvectors[(j, k)] / l;
+                    }
+                }
+            }
+        }
+        for &c in components {
+            self.check_component((reference, c), "weighted average reference")?;
+            let terms: Vec<(Component, f64)> = rows
+                .iter()
+                .map(|(comp, row, w)| {
+                    let coef: f64 = (0..6).map(|j| inverse[(c - 1, j)] * row[j]).sum();
+                    (*comp, coef * w * scale(comp.1))
+                })
+                .filter(|(_, coef)| *coef != 0.0)
+                .collect();
+            self.make_dependent((reference, c), Link::Combination(terms))?;
         }
         Ok(())
     }

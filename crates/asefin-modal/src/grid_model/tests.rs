@@ -371,3 +371,40 @@ fn shell_cantilever_plate_is_the_fin_plate_turned_out_of_its_plane() {
         assert!((s / p - 1.0).abs() < 2e-10, "{s} against {p}");
     }
 }
+
+#[test]
+fn weighted_average_is_the_weighted_least_squares_fit() {
+    // Three grids at x = 0, 1, 2 on springs k in z, a mass m on a reference grid at x = 1
+    // carrying z as their weighted average (weights 1, 4, 1): the weighted least-squares line
+    // z = a + b x has z(1) = (z₀ + 4 z₁ + z₂)/6 (the symmetric weights cancel b), so
+    // M = m v vᵀ with v = (1, 4, 1)/6 and ω² = k / (m |v|²) = 2 k / m.
+    let (k, m) = (5.0e3, 1.5);
+    let mut model = GridModel::new(vec![
+        [0.0; 3],
+        [1.0, 0.0, 0.0],
+        [2.0, 0.0, 0.0],
+        [1.0, 0.0, 0.0],
+    ])
+    .unwrap();
+    for g in 0..4 {
+        for c in [1, 2, 4, 5, 6] {
+            model.fix(g, c).unwrap();
+        }
+    }
+    for g in 0..3 {
+        model.add_spring((g, 3), None, k).unwrap();
+    }
+    model.add_scalar_mass((3, 3), None, m).unwrap();
+    model
+        .add_weighted_average(
+            3,
+            &[3],
+            &[(1.0, vec![3], vec![0, 2]), (4.0, vec![3], vec![1])],
+        )
+        .unwrap();
+    let modes = model.modes(1).unwrap();
+    assert!(
+        (modes.eigenvalues[0] / (2.0 * k / m) - 1.0).abs() < 1e-12,
+        "{modes:?}"
+    );
+}

@@ -1,6 +1,6 @@
-//! Rods and rigid bars of a stick model: CROD with its PROD, CONROD (the property on the
-//! element), and RBAR (a rigid bar between two grids), as MSC Nastran's Quick Reference Guide
-//! lays them out.
+//! Rods, rigid bars and the constraint elements of a stick model: CROD with its PROD, CONROD
+//! (the property on the element), RBAR (a rigid bar between two grids), RBE3 (a weighted
+//! average) and MPC (a linear relation), as MSC Nastran's Quick Reference Guide lays them out.
 
 use super::{Fields, HasId, card_error};
 use crate::cards::Card;
@@ -172,3 +172,122 @@ macro_rules! has_id {
     ($($t:ty),*) => { $(impl HasId for $t { fn id(&self) -> i64 { self.id } })* };
 }
 has_id!(Rod, Prod, Rbar);
+
+/// RBE3: the reference grid's components REFC as the weighted average of the motion of the
+/// independent grids, in groups of (weight, components, grids).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Rbe3 {
+    /// Element id.
+    pub id: i64,
+    /// Reference (dependent) grid.
+    pub reference: i64,
+    /// Reference components REFC (digits).
+    pub components: String,
+    /// (weight WTi, components Ci, grids Gi,j) groups.
+    pub groups: Vec<(f64, String, Vec<i64>)>,
+    /// Where the card is.
+    pub card: Card,
+}
+
+impl Rbe3 {
+    pub(super) fn parse(c: &Card) -> Result<Self> {
+        let mut groups: Vec<(f64, String, Vec<i64>)> = Vec::new();
+        let mut i = 4;
+        while i < c.fields.len() {
+            let f = c.field(i).trim();
+            if f.is_empty() {
+                i += 1;
+                continue;
+            }
+            let upper = f.to_ascii_uppercase();
+            if ["UM", "ALPHA", "SCALE", "TREF"].contains(&upper.as_str()) {
+                return Err(card_error(
+                    c,
+                    format!(
+                        "{upper} is not read yet: asefin reads REFGRID, REFC and the weight groups"
+                    ),
+                ));
+            }
+            if f.contains('.') || upper.contains('E') {
+                let weight = c.req_real(i, "WT")?;
+                let comps = c.field(i + 1).trim().to_string();
+                groups.push((weight, comps, Vec::new()));
+                i += 2;
+                continue;
+            }
+            match (groups.last_mut(), c.int(i)?) {
+                (Some(g), Some(grid)) => g.2.push(grid),
+                _ => {
+                    return Err(card_error(
+                        c,
+                        format!(
+                            "field {} = {f:?}: expected a weight (real) before the grids",
+                            i + 2
+                        ),
+                    ));
+                }
+            }
+            i += 1;
+        }
+        Ok(Self {
+            id: c.req_int(0, "EID")?,
+            reference: c.req_int(2, "REFGRID")?,
+            components: c.field(3).trim().to_string(),
+            groups,
+            card: c.clone(),
+        })
+    }
+}
+
+/// MPC: A₁ u₁ + Σ Aᵢ uᵢ = 0, its first term the dependent component.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Mpc {
+    /// Set id.
+    pub sid: i64,
+    /// (grid, component 1–6, coefficient) terms, the dependent first.
+    pub terms: Vec<(i64, u8, f64)>,
+    /// Where the card is.
+    pub card: Card,
+}
+
+impl Mpc {
+    pub(super) fn parse(c: &Card) -> Result<Self> {
+        let mut terms = Vec::new();
+        let mut line = 0;
+        while 8 * line + 1 < c.fields.len() {
+            for at in [8 * line + 1, 8 * line + 4] {
+                if let Some(g) = c.int(at)? {
+                    let comp = c.int_or(at + 1, 0)?;
+                    let Ok(k @ 1..=6) = u8::try_from(comp) else {
+                        return Err(card_error(
+                            c,
+                            format!("component {comp} of grid {g}: expected 1 to 6"),
+                        ));
+                    };
+                    terms.push((g, k, c.req_real(at + 2, "A")?));
+                }
+            }
+            line += 1;
+        }
+        match terms.first() {
+            Some((_, _, a)) if *a != 0.0 => {}
+            _ => {
+                return Err(card_error(
+                    c,
+                    "the first term (the dependent component) needs A1 ≠ 0",
+                ));
+            }
+        }
+        Ok(Self {
+            sid: c.req_int(0, "SID")?,
+            terms,
+            card: c.clone(),
+        })
+    }
+}
+
+impl HasId for Rbe3 {
+    fn id(&self) -> i64 {
+        self.id
+    }
+}

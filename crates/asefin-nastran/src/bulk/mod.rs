@@ -1,7 +1,7 @@
 //! Typed bulk-data cards of a fin deck, read from the generic [`Deck`] of
 //! [`crate::cards`]: the structure (GRID, CORD2R, CQUAD4, CTRIA3, PSHELL, PCOMP, MAT1, MAT8,
 //! CONM2, CMASS2, CELAS1/CELAS2 + PELAS, CBUSH + PBUSH, CBAR + PBAR, CROD + PROD, CONROD, RBE2,
-//! RBAR, SPC1/SPC, EIGRL/EIGR), the aerodynamics (CAERO1 + PAERO1 + AEFACT, SPLINE1, SPLINE2,
+//! RBAR, RBE3, MPC, SPC1/SPC, EIGRL/EIGR), the aerodynamics (CAERO1 + PAERO1 + AEFACT, SPLINE1, SPLINE2,
 //! SPLINE4, SET1, AELIST, AERO, AEROS, MKAERO1/MKAERO2, FLFACT, FLUTTER) and PARAM; MDLPRM's
 //! HDF5 output switches are ignored.
 //!
@@ -21,6 +21,7 @@ use crate::error::{NastranError, Result};
 use std::collections::BTreeMap;
 
 mod aero;
+mod coords;
 mod line;
 mod scalar;
 mod structural;
@@ -28,11 +29,12 @@ mod structural;
 pub use aero::{
     Aefact, Aeros, Caero1, Mkaero, Paero1, SetList, Spline, Spline2, mkaero_deck_pairs,
 };
-pub use line::{Prod, Rbar, Rod, RodProperty};
+pub use coords::{CoordKind, Cord2r};
+pub use line::{Mpc, Prod, Rbar, Rbe3, Rod, RodProperty};
 pub use scalar::{Cmass2, Tabdmp1};
 pub use structural::{
-    BarOrientation, Cbar, Cbush, Celas, Conm2, Cord2r, Cquad4, Ctria3, Eigen, Grid, Mat1, Mat8,
-    Pbar, Pbush, Pcomp, PcompPly, Pelas, PlateElement, Pshell, Rbe2, Spc,
+    BarOrientation, Cbar, Cbush, Celas, Conm2, Cquad4, Ctria3, Eigen, Grid, Mat1, Mat8, Pbar,
+    Pbush, Pcomp, PcompPly, Pelas, PlateElement, Pshell, Rbe2, Spc,
 };
 
 /// Plot and bookkeeping cards that do not change a model (listed once as ignored).
@@ -82,6 +84,10 @@ pub struct BulkData {
     pub rbe2s: BTreeMap<i64, Rbe2>,
     /// RBAR by element id.
     pub rbars: BTreeMap<i64, Rbar>,
+    /// RBE3 by element id.
+    pub rbe3s: BTreeMap<i64, Rbe3>,
+    /// MPC cards, in order (every card applies: the case control is not read).
+    pub mpcs: Vec<Mpc>,
     /// CROD and CONROD by element id.
     pub rods: BTreeMap<i64, Rod>,
     /// PROD by property id.
@@ -139,7 +145,7 @@ impl BulkData {
         for c in &deck.cards {
             match c.name.as_str() {
                 "GRID" => insert(&mut b.grids, c, Grid::parse(c)?)?,
-                "CORD2R" => insert(&mut b.coords, c, Cord2r::parse(c)?)?,
+                "CORD2R" | "CORD2C" | "CORD2S" => insert(&mut b.coords, c, Cord2r::parse(c)?)?,
                 "CQUAD4" => insert(&mut b.quads, c, Cquad4::parse(c)?)?,
                 "CTRIA3" => insert(&mut b.trias, c, Ctria3::parse(c)?)?,
                 "PSHELL" => insert(&mut b.pshells, c, Pshell::parse(c)?)?,
@@ -161,6 +167,8 @@ impl BulkData {
                 "PBAR" => insert(&mut b.pbars, c, Pbar::parse(c)?)?,
                 "RBE2" => insert(&mut b.rbe2s, c, Rbe2::parse(c)?)?,
                 "RBAR" => insert(&mut b.rbars, c, Rbar::parse(c)?)?,
+                "RBE3" => insert(&mut b.rbe3s, c, Rbe3::parse(c)?)?,
+                "MPC" => b.mpcs.push(Mpc::parse(c)?),
                 "CROD" | "CONROD" => insert(&mut b.rods, c, Rod::parse(c)?)?,
                 "PROD" => insert(&mut b.prods, c, Prod::parse(c)?)?,
                 "SPC1" | "SPC" => b.spcs.extend(Spc::parse(c)?),
@@ -215,54 +223,83 @@ impl BulkData {
         Ok(b)
     }
 
-    /// Origin and unit axes (rows) in the basic system of coordinate system `cid` (0 = basic),
-    /// CORD2R reference chains resolved; `card` is the card that names `cid` (for errors).
+    /// Origin and unit axes (rows) in the basic system of coordinate system `cid` (0 = basic):
+    /// its points A, B, C taken to the basic system through its reference system (of any
+    /// kind); `card` is the card that names `cid` (for errors).
     ///
     /// # Errors
-    /// [`NastranError::Card`] naming `card` when `cid` is not a CORD2R of the deck or its
+    /// [`NastranError::Card`] naming `card` when `cid` is not a CORD2R/C/S of the deck or its
     /// chain does not end at the basic system within 32 links.
     pub fn basic_axes(&self, cid: i64, card: &Card) -> Result<([f64; 3], [[f64; 3]; 3])> {
-        let mut chain = Vec::new();
-        let mut id = cid;
-        while id != 0 {
-            if chain.len() == 32 {
-                return Err(card_error(
-                    card,
-                    "CORD2R reference chain longer than 32 (a cycle?)",
-                ));
-            }
-            let c = self.coords.get(&id).ok_or_else(|| {
-                card_error(
-                    card,
-                    format!("coordinate system {id} is not a CORD2R of the deck"),
-                )
-            })?;
-            chain.push(c.axes()?);
-            id = c.rid;
-        }
-        let mut origin = [0.0; 3];
-        let mut axes = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
-        // From the system nearest the basic one outwards.
-        for (o, e) in chain.into_iter().rev() {
-            let at =
-                |v: [f64; 3]| [0, 1, 2].map(|k| (0..3).map(|i| v[i] * axes[i][k]).sum::<f64>());
-            let new_origin = at(o);
-            origin = [0, 1, 2].map(|k| origin[k] + new_origin[k]);
-            axes = e.map(at);
-        }
-        Ok((origin, axes))
+        self.basic_axes_within(cid, card, 0)
     }
 
-    /// Point `x` of system `cp` in the basic system (`card` names `cp`, for errors).
+    fn basic_axes_within(
+        &self,
+        cid: i64,
+        card: &Card,
+        depth: usize,
+    ) -> Result<([f64; 3], [[f64; 3]; 3])> {
+        if cid == 0 {
+            return Ok((
+                [0.0; 3],
+                [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+            ));
+        }
+        if depth == 32 {
+            return Err(card_error(
+                card,
+                "coordinate-system reference chain longer than 32 (a cycle?)",
+            ));
+        }
+        let c = self.coords.get(&cid).ok_or_else(|| {
+            card_error(
+                card,
+                format!("coordinate system {cid} is not a CORD2R, CORD2C or CORD2S of the deck"),
+            )
+        })?;
+        let [a, b, p] = [c.a, c.b, c.c].map(|x| self.to_basic_within(x, c.rid, card, depth + 1));
+        coords::axes_from_points(a?, b?, p?, &c.card)
+    }
+
+    /// Point `x` of system `cp` (its own kind of coordinates) in the basic system (`card`
+    /// names `cp`, for errors).
     ///
     /// # Errors
     /// As [`BulkData::basic_axes`].
     pub fn to_basic(&self, x: [f64; 3], cp: i64, card: &Card) -> Result<[f64; 3]> {
+        self.to_basic_within(x, cp, card, 0)
+    }
+
+    fn to_basic_within(&self, x: [f64; 3], cp: i64, card: &Card, depth: usize) -> Result<[f64; 3]> {
         if cp == 0 {
             return Ok(x);
         }
-        let (o, e) = self.basic_axes(cp, card)?;
-        Ok([0, 1, 2].map(|k| o[k] + x[0] * e[0][k] + x[1] * e[1][k] + x[2] * e[2][k]))
+        let (o, e) = self.basic_axes_within(cp, card, depth)?;
+        let r = self.coords[&cp].kind.to_rectangular(x);
+        Ok([0, 1, 2].map(|k| o[k] + r[0] * e[0][k] + r[1] * e[1][k] + r[2] * e[2][k]))
+    }
+
+    /// The displacement axes (rows, in the basic system) of system `cd` at the point
+    /// `position` (basic): a rectangular system's axes, or the local e_R, e_θ, e_z (cylindrical)
+    /// and e_R, e_θ, e_φ (spherical) there.
+    ///
+    /// # Errors
+    /// As [`BulkData::basic_axes`].
+    pub fn displacement_axes(
+        &self,
+        cd: i64,
+        position: [f64; 3],
+        card: &Card,
+    ) -> Result<[[f64; 3]; 3]> {
+        let (o, e) = self.basic_axes(cd, card)?;
+        let Some(system) = self.coords.get(&cd) else {
+            return Ok(e);
+        };
+        let d = [0, 1, 2].map(|k| position[k] - o[k]);
+        let r = e.map(|row| row[0] * d[0] + row[1] * d[1] + row[2] * d[2]);
+        let local = system.kind.local_axes(r);
+        Ok(local.map(|l| [0, 1, 2].map(|k| l[0] * e[0][k] + l[1] * e[1][k] + l[2] * e[2][k])))
     }
 
     /// PARAM `name` as a real number, `None` when absent.
@@ -284,11 +321,11 @@ impl BulkData {
 
 /// The model cards [`BulkData::from_deck`] types.
 pub const MODEL_CARDS: &[&str] = &[
-    "GRID", "CORD2R", "CQUAD4", "CTRIA3", "PSHELL", "PCOMP", "MAT1", "MAT8", "CONM2", "CMASS2",
-    "CELAS1", "CELAS2", "PELAS", "CBUSH", "PBUSH", "CBAR", "PBAR", "CROD", "CONROD", "PROD",
-    "RBE2", "RBAR", "SPC1", "SPC", "EIGRL", "EIGR", "CAERO1", "PAERO1", "AEFACT", "SPLINE1",
-    "SPLINE2", "SPLINE4", "SET1", "AELIST", "AERO", "AEROS", "MKAERO1", "MKAERO2", "FLFACT",
-    "FLUTTER", "TABDMP1", "PARAM",
+    "GRID", "CORD2R", "CORD2C", "CORD2S", "CQUAD4", "CTRIA3", "PSHELL", "PCOMP", "MAT1", "MAT8",
+    "CONM2", "CMASS2", "CELAS1", "CELAS2", "PELAS", "CBUSH", "PBUSH", "CBAR", "PBAR", "CROD",
+    "CONROD", "PROD", "RBE2", "RBAR", "RBE3", "MPC", "SPC1", "SPC", "EIGRL", "EIGR", "CAERO1",
+    "PAERO1", "AEFACT", "SPLINE1", "SPLINE2", "SPLINE4", "SET1", "AELIST", "AERO", "AEROS",
+    "MKAERO1", "MKAERO2", "FLFACT", "FLUTTER", "TABDMP1", "PARAM",
 ];
 
 /// Whether an MDLPRM card sets only HDF5 output switches (`HDF5`, `H5…` names), which change

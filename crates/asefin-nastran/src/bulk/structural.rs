@@ -1,4 +1,4 @@
-//! Structural cards of a fin deck: grids and coordinate systems, plate elements and their
+//! Structural cards of a fin deck: grids (their coordinate systems in `coords`), plate elements and their
 //! properties and materials, concentrated masses, springs, bushes, bars, rigid elements,
 //! constraints and eigenvalue requests. Units are the deck's (SI for asefin's builder, or
 //! masses scaled by PARAM,WTMASS).
@@ -11,8 +11,8 @@ macro_rules! has_id {
     ($($t:ty),*) => { $(impl HasId for $t { fn id(&self) -> i64 { self.id } })* };
 }
 has_id!(
-    Grid, Cord2r, Cquad4, Ctria3, Pshell, Pcomp, Mat1, Mat8, Conm2, Celas, Cbush, Pbush, Cbar,
-    Pbar, Rbe2, Eigen
+    Grid, Cquad4, Ctria3, Pshell, Pcomp, Mat1, Mat8, Conm2, Celas, Cbush, Pbush, Cbar, Pbar, Rbe2,
+    Eigen
 );
 
 /// GRID: a grid point.
@@ -42,68 +42,6 @@ impl Grid {
             ps: c.field(6).to_string(),
             card: c.clone(),
         })
-    }
-}
-
-/// CORD2R: a rectangular coordinate system by three points A (origin), B (on z), C (in the
-/// xz plane), given in system `rid`.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Cord2r {
-    /// System id.
-    pub id: i64,
-    /// Reference system of A, B, C (0 = basic).
-    pub rid: i64,
-    /// Origin A.
-    pub a: [f64; 3],
-    /// A point B on the z axis.
-    pub b: [f64; 3],
-    /// A point C in the xz plane.
-    pub c: [f64; 3],
-    /// Where the card is.
-    pub card: Card,
-}
-
-impl Cord2r {
-    pub(super) fn parse(c: &Card) -> Result<Self> {
-        let p = |i: usize| -> Result<[f64; 3]> {
-            Ok([
-                c.real_or(i, 0.0)?,
-                c.real_or(i + 1, 0.0)?,
-                c.real_or(i + 2, 0.0)?,
-            ])
-        };
-        Ok(Self {
-            id: c.req_int(0, "CID")?,
-            rid: c.int_or(1, 0)?,
-            a: p(2)?,
-            b: p(5)?,
-            c: p(8)?,
-            card: c.clone(),
-        })
-    }
-
-    /// Origin and unit axes (rows e_x, e_y, e_z) in the reference system.
-    ///
-    /// # Errors
-    /// [`crate::NastranError::Card`] when A, B, C are (nearly) collinear.
-    pub fn axes(&self) -> Result<([f64; 3], [[f64; 3]; 3])> {
-        let sub = |p: [f64; 3], q: [f64; 3]| [p[0] - q[0], p[1] - q[1], p[2] - q[2]];
-        let cross = |u: [f64; 3], v: [f64; 3]| {
-            [
-                u[1] * v[2] - u[2] * v[1],
-                u[2] * v[0] - u[0] * v[2],
-                u[0] * v[1] - u[1] * v[0],
-            ]
-        };
-        let unit = |u: [f64; 3]| -> Option<[f64; 3]> {
-            let n = (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]).sqrt();
-            (n > 0.0 && n.is_finite()).then(|| u.map(|v| v / n))
-        };
-        let err = || card_error(&self.card, "points A, B and C must not be collinear");
-        let ez = unit(sub(self.b, self.a)).ok_or_else(err)?;
-        let ey = unit(cross(ez, sub(self.c, self.a))).ok_or_else(err)?;
-        let ex = cross(ey, ez);
-        Ok((self.a, [ex, ey, ez]))
     }
 }
 

@@ -340,3 +340,67 @@ fn rigid_plate_on_plunge_and_pitch_springs_is_the_typical_section() {
         );
     }
 }
+
+/// Two grids 1 m apart on springs k in z (their other components held) and a mass m on a
+/// reference grid at `x_ref` between them carried by `link` (an RBE3 or an MPC on grid 3).
+fn two_springs_and_a_carried_mass(x_ref: f64, link: &str) -> Vec<f64> {
+    let deck = format!(
+        "GRID,1,,0.,0.,0.,,12456\nGRID,2,,1.,0.,0.,,12456\nGRID,3,,{x_ref:e},0.,0.,,12456\n\
+         CELAS2,11,1.e4,1,3\nCELAS2,12,1.e4,2,3\nCMASS2,21,2.,3,3\n{link}"
+    );
+    structure(&deck).model.modes(1).unwrap().eigenvalues
+}
+
+#[test]
+fn rbe3_is_the_least_squares_motion_of_its_grids() {
+    // RBE3 of grid 3's z on grids 1 and 2 (z, weight 1 and 3): the plane through the two
+    // grids' motion, z₃ = (1 − ξ) z₁ + ξ z₂ whatever the weights (two grids determine it).
+    // With M = m v vᵀ, v = (1 − ξ, ξ), K = k I: ω² = k / (m |v|²).
+    let (k, m) = (1.0e4, 2.0);
+    for xi in [0.5, 0.25] {
+        let rbe3 = "RBE3,30,,3,3,1.,3,1,,\n,3.,3,2\n";
+        let got = two_springs_and_a_carried_mass(xi, rbe3);
+        let want = k / (m * ((1.0 - xi) * (1.0 - xi) + xi * xi));
+        assert!(
+            (got[0] / want - 1.0).abs() < 1e-12,
+            "ξ = {xi}: {} against {want}",
+            got[0]
+        );
+        // The same relation written as an MPC: z₃ − (1 − ξ) z₁ − ξ z₂ = 0.
+        let mpc = format!("MPC,1,3,3,1.,1,3,{:e},\n,,2,3,{:e}\n", -(1.0 - xi), -xi);
+        let by_mpc = two_springs_and_a_carried_mass(xi, &mpc);
+        assert!(
+            (by_mpc[0] / want - 1.0).abs() < 1e-12,
+            "MPC: {} against {want}",
+            by_mpc[0]
+        );
+    }
+}
+
+#[test]
+fn cylindrical_and_spherical_systems_place_and_turn_a_grid() {
+    // A one-element CONROD from a clamped grid at the origin to a grid written at R = 2 m,
+    // θ = 90° in a CORD2C (and R = 2 m, θ = 90°, φ = 90° in a CORD2S) about basic z: the end
+    // is at basic (0, 2, 0), and its displacement system's component 1 (e_R) is along the rod.
+    // Holding 2-6 in that system leaves the stretching only: ω² = 2E/(ρL²) (lumped).
+    let want = 2.0 * 7.0e10 / (2700.0 * 4.0);
+    for (card, x) in [
+        ("CORD2C,3,,0.,0.,0.,0.,0.,1.,\n,1.,0.,0.\n", "2.,90.,0."),
+        ("CORD2S,3,,0.,0.,0.,0.,0.,1.,\n,1.,0.,0.\n", "2.,90.,90."),
+    ] {
+        let deck = format!(
+            "{card}MAT1,3,7.0e10,,0.33,2700.\nGRID,1,,0.,0.,0.,,123456\nGRID,2,3,{x},3,23456\nCONROD,1,1,2,3,1.e-4,1.e-9\n"
+        );
+        let s = structure(&deck);
+        let end = s.model.position(1).unwrap();
+        assert!(
+            (end[0]).abs() < 1e-15 && (end[1] - 2.0).abs() < 1e-15 && end[2].abs() < 1e-15,
+            "{end:?}"
+        );
+        let modes = s.model.modes(1).unwrap();
+        assert!(
+            (modes.eigenvalues[0] / want - 1.0).abs() < 1e-12,
+            "{card}: {modes:?}"
+        );
+    }
+}
