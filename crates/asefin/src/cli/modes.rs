@@ -78,6 +78,12 @@ fn run_deck(path: &Path, output: &Output) -> CliResult {
         &modes,
     );
     report.notes = structure.notes.clone();
+    if modes.eigenvalues.len() < count {
+        report.notes.push(format!(
+            "{} of the {count} modes asked for: the structure has no more free components with mass",
+            modes.eigenvalues.len()
+        ));
+    }
     if !modes.auto_held.is_empty() {
         let listed: Vec<String> = modes
             .auto_held
