@@ -23,8 +23,9 @@
 //!   independent components at one end; RBE3 (REFC of the reference grid the weighted
 //!   least-squares average of the groups' motion, rotation weights scaled by the mean distance
 //!   squared; grids in the basic system; UM, ALPHA refused); MPC (A₁u₁ + Σ Aᵢuᵢ = 0, every card);
-//! - SPC1, SPC (every card: the case control is not read) and GRID PS; components with neither
-//!   stiffness nor mass held as Nastran's AUTOSPC holds them (PARAM,AUTOSPC,NO refuses them);
+//! - SPC1, SPC (every card: the case control is not read) and GRID PS; components their grid's
+//!   stiffness does not hold are held as Nastran's AUTOSPC holds them (PARAM,AUTOSPC,NO refuses
+//!   them);
 //! - PARAM,WTMASS (every mass and density), PARAM,COUPMASS; EIGRL/EIGR's ND (the first card).
 //!
 //! - CQUAD4 and CTRIA3 with PSHELL/MAT1 or PCOMP/MAT8, read and checked by the fin builder's
@@ -48,6 +49,7 @@
 use crate::bulk::{BarOrientation, BulkData, CoordKind, card_error};
 use crate::cards::Card;
 use crate::error::{NastranError, Result};
+use asefin_core::geometry::Matrix3;
 use asefin_modal::beam::BeamSection;
 use asefin_modal::plate::PlateSection;
 use asefin_modal::{GridModel, MassMatrix, PlateLaw, RodSection, ShellSection};
@@ -285,12 +287,12 @@ fn shells(
     let (plate, plate_notes) = crate::fin::deck_plate(b.bulk, file)?;
     notes.extend(plate_notes);
     for (e, (corners, id)) in plate.elements.iter().zip(&plate.element_ids).enumerate() {
-        let card = b
+        let (card, pid) = b
             .bulk
             .quads
             .get(id)
-            .map(|q| &q.card)
-            .or_else(|| b.bulk.trias.get(id).map(|t| &t.card))
+            .map(|q| (&q.card, q.pid))
+            .or_else(|| b.bulk.trias.get(id).map(|t| (&t.card, t.pid)))
             .ok_or_else(|| NastranError::Card {
                 file: file.to_path_buf(),
                 line: 0,
@@ -320,6 +322,10 @@ fn shells(
                 membrane: l.stiffness().a,
             },
         };
+        let section = ShellSection {
+            membrane: membrane(b, pid, t, section.membrane)?,
+            ..section
+        };
         let grids = [0, 1, 2, 3].map(|k| b.grid(corners[k], card));
         let [g0, g1, g2, g3] = grids;
         model
@@ -327,6 +333,39 @@ fn shells(
             .map_err(Builder::modal(card))?;
     }
     Ok(())
+}
+
+/// The membrane stiffness A [N/m] of property `pid` at thickness `t`: a PSHELL's is its MID1's
+/// (none when MID1 is blank, the plate law's `law` when MID1 is the bending material MID2, a
+/// MAT1's plane stress t E/(1 − ν²) [[1, ν, 0], [ν, 1, 0], [0, 0, (1 − ν)/2]] otherwise); a
+/// PCOMP's the laminate's A (`law`).
+fn membrane(b: &Builder<'_>, pid: i64, t: f64, law: Matrix3<f64>) -> Result<Matrix3<f64>> {
+    let Some(p) = b.bulk.pshells.get(&pid) else {
+        return Ok(law);
+    };
+    match p.mid1 {
+        None => Ok(Matrix3::zeros()),
+        Some(mid) if Some(mid) == p.mid2 => Ok(law),
+        Some(mid) => {
+            let m = b.bulk.mat1s.get(&mid).ok_or_else(|| {
+                card_error(&p.card, format!("MID1 = {mid} is not a MAT1 of the deck (asefin reads a MAT1 membrane, or MID1 = MID2)"))
+            })?;
+            let (e, g) = m.moduli();
+            let nu = if g > 0.0 { e / (2.0 * g) - 1.0 } else { 0.0 };
+            let q = t * e / (1.0 - nu * nu);
+            Ok(Matrix3::new(
+                q,
+                q * nu,
+                0.0,
+                q * nu,
+                q,
+                0.0,
+                0.0,
+                0.0,
+                q * (1.0 - nu) / 2.0,
+            ))
+        }
+    }
 }
 
 /// CROD + PROD, CONROD.
@@ -421,9 +460,22 @@ fn scalars(b: &Builder<'_>, model: &mut GridModel) -> Result<()> {
                 "a CBUSH between grids at different points is not read yet (its element axes run from GA to GB): put GB at GA",
             ));
         }
+        let cd = |g: i64| b.bulk.grids.get(&g).map_or(0, |g| g.cd);
+        if let Some(gb) = bush.gb
+            && cd(gb) != cd(bush.ga)
+        {
+            return Err(card_error(
+                c,
+                format!(
+                    "GA and GB have displacement systems {} and {}: asefin reads a CBUSH whose ends share one",
+                    cd(bush.ga),
+                    cd(gb)
+                ),
+            ));
+        }
         match bush.cid {
             None => {}
-            Some(0) if b.bulk.grids[&bush.ga].cd == 0 => {}
+            Some(0) if cd(bush.ga) == 0 => {}
             Some(cid) => {
                 return Err(card_error(
                     c,
@@ -561,7 +613,7 @@ fn constraints(b: &Builder<'_>, model: &mut GridModel) -> Result<()> {
         }
     }
     for g in b.bulk.grids.values() {
-        if g.ps.trim().is_empty() {
+        if g.ps.trim().is_empty() || g.ps.trim() == "0" {
             continue;
         }
         let i = b.grid(g.id, &g.card)?;

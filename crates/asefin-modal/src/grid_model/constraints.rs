@@ -78,6 +78,21 @@ impl Relations {
     }
 }
 
+/// `terms` with the entries of one free component added together (chains of rigid elements
+/// would otherwise repeat them at every link).
+fn merged(mut terms: Combination) -> Combination {
+    terms.sort_by_key(|&(i, _)| i);
+    let mut out: Combination = Vec::with_capacity(terms.len());
+    for (i, a) in terms {
+        match out.last_mut() {
+            Some((j, b)) if *j == i => *b += a,
+            _ => out.push((i, a)),
+        }
+    }
+    out.retain(|&(_, a)| a != 0.0);
+    out
+}
+
 /// Basic-axes component `(g, c)` from the grid's local components given by `local` (the
 /// g-set index to its combination).
 fn basic_of<'a>(
@@ -97,7 +112,7 @@ fn basic_of<'a>(
                     out.extend(local(d).iter().map(|&(i, a)| (i, a * w)));
                 }
             }
-            out
+            merged(out)
         }
     }
 }
@@ -136,7 +151,7 @@ fn resolve(
                 let at = resolved[GridModel::dof(*t)].as_ref().unwrap_or(&NONE);
                 value.extend(at.iter().map(|&(p, a)| (p, a * coef)));
             }
-            resolved[d] = Some(value);
+            resolved[d] = Some(merged(value));
             return Ok(());
         }
     };
@@ -164,7 +179,7 @@ fn resolve(
                 }
             }
         }
-        out
+        merged(out)
     };
     let value = match model.axes[c.0] {
         None => basic_dependent(c.1),
@@ -183,6 +198,6 @@ fn resolve(
             out
         }
     };
-    resolved[d] = Some(value);
+    resolved[d] = Some(merged(value));
     Ok(())
 }

@@ -20,7 +20,7 @@
 //! - [`GridModel::add_rod`]: axial and torsional stiffness only (CROD, CONROD), mass ρAL/2 per end
 //!   on the translations (lumped) or ρAL/6 [[2, 1], [1, 2]] on each translation (consistent);
 //! - [`GridModel::add_spring`] and [`GridModel::add_scalar_mass`]: between two components or to
-//!   ground (CELAS1/2, CMASS1/2);
+//!   ground (CELAS1/2, CMASS2);
 //! - [`GridModel::add_point_mass`]: a rigid body at an offset r from a grid, with its inertia
 //!   J about its own centre (CONM2): with u_p = u − \[r\]ₓ θ,
 //!   M = [[m I, −m \[r\]ₓ], [m \[r\]ₓ, J + m (|r|² I − r rᵀ)]];
@@ -33,9 +33,10 @@
 //!   least-squares motion of other grids (RBE3).
 //!
 //! # Constraints and modes
-//! [`GridModel::fix`] holds a component (SPC, SPC1, GRID PS); a free component with neither
-//! stiffness nor mass is held as well, as Nastran's AUTOSPC does, and listed
-//! ([`GridModel::set_auto_hold`]). The free components are those neither held nor dependent; every element matrix is scattered directly onto them through
+//! [`GridModel::fix`] holds a component (SPC, SPC1, GRID PS); a free component its grid's
+//! stiffness does not hold (a singular direction of the grid's 3 × 3 translation or rotation
+//! block of K, below 10⁻⁸ of its largest eigenvalue) is held as well, as Nastran's AUTOSPC
+//! does, and listed ([`GridModel::set_auto_hold`]). The free components are those neither held nor dependent; every element matrix is scattered directly onto them through
 //! the constraint relations (a dependent component may depend on another dependent one, as
 //! a chain of RBARs), so the full g-set matrices are never formed. [`GridModel::modes`]
 //! solves K φ = ω² M φ on the free components by the inverse form of
@@ -128,7 +129,7 @@ pub struct GridModel {
     dependent: BTreeMap<Component, Link>,
     /// Held components.
     fixed: std::collections::BTreeSet<Component>,
-    /// Whether [`GridModel::modes`] holds free components with neither stiffness nor mass
+    /// Whether [`GridModel::modes`] holds free components their grid's stiffness does not hold
     /// (Nastran's PARAM,AUTOSPC,YES) instead of refusing them.
     auto_hold: bool,
 }
@@ -601,8 +602,8 @@ impl GridModel {
         Ok(())
     }
 
-    /// Whether [`GridModel::modes`] holds the free components that have neither stiffness nor
-    /// mass (true, the default: Nastran's PARAM,AUTOSPC,YES; they are listed in
+    /// Whether [`GridModel::modes`] holds the free components their grid's stiffness does not
+    /// hold (true, the default: Nastran's PARAM,AUTOSPC,YES; they are listed in
     /// [`GridModes::auto_held`]) or refuses them (false).
     pub fn set_auto_hold(&mut self, hold: bool) {
         self.auto_hold = hold;

@@ -20,7 +20,7 @@ pub struct GridModes {
     /// The shift σ of the pencil (K − σ M) that was solved \[rad²/s²\]; 0 when K is positive
     /// definite on the free components.
     pub shift: f64,
-    /// Free components with neither stiffness nor mass, held before solving (Nastran's
+    /// Free components their grid's stiffness does not hold, held before solving (Nastran's
     /// AUTOSPC), as (0-based grid, component 1–6).
     pub auto_held: Vec<super::Component>,
 }
@@ -43,6 +43,46 @@ impl GridModes {
     }
 }
 
+/// Ratio to the largest eigenvalue of a grid's 3 × 3 stiffness block below which a direction
+/// is singular (Nastran's EPZERO default).
+const SINGULAR_RATIO: f64 = 1e-8;
+
+/// The free components that a grid's own stiffness does not hold, as Nastran's AUTOSPC finds
+/// them: for each grid, the 3 × 3 blocks of K on its free translations and on its free
+/// rotations; each eigenvector of an eigenvalue below [`SINGULAR_RATIO`] times the block's
+/// largest (every direction of a zero block) holds the component it points along most.
+fn singular_components(relations: &Relations, k: MatRef<'_, f64>) -> Result<Vec<super::Component>> {
+    let mut by_grid: std::collections::BTreeMap<(usize, bool), Vec<usize>> = Default::default();
+    for (i, &(g, c)) in relations.free.iter().enumerate() {
+        by_grid.entry((g, c > 3)).or_default().push(i);
+    }
+    let mut out = Vec::new();
+    for idx in by_grid.values() {
+        let block = Mat::from_fn(idx.len(), idx.len(), |a, b| k[(idx[a], idx[b])]);
+        let eig = asefin_core::linalg::symmetric_eigen(block.as_ref(), "grid stiffness block")?;
+        let largest = eig.eigenvalues.iter().fold(0.0f64, |m, l| m.max(l.abs()));
+        let mut held: Vec<usize> = Vec::new();
+        for (j, &l) in eig.eigenvalues.iter().enumerate() {
+            if largest > 0.0 && l.abs() > SINGULAR_RATIO * largest {
+                continue;
+            }
+            let along = (0..idx.len())
+                .filter(|a| !held.contains(a))
+                .max_by(|&a, &b| {
+                    eig.eigenvectors[(a, j)]
+                        .abs()
+                        .total_cmp(&eig.eigenvectors[(b, j)].abs())
+                });
+            if let Some(a) = along {
+                held.push(a);
+            }
+        }
+        out.extend(held.into_iter().map(|a| relations.free[idx[a]]));
+    }
+    out.sort_unstable();
+    Ok(out)
+}
+
 /// Shift of the pencil for a singular K, relative to tr K / tr M.
 const RELATIVE_SHIFT: f64 = 1e-6;
 
@@ -52,27 +92,19 @@ impl GridModel {
     ///
     /// # Errors
     /// [`ModalError::InvalidCount`] for `count` = 0 or a model with no free component;
-    /// [`ModalError::InvalidModalData`] naming a free component with neither stiffness nor mass
+    /// [`ModalError::InvalidModalData`] naming a free component without stiffness at its grid
     /// when [`GridModel::set_auto_hold`] is off, or the constraint errors of [`GridModel::free_matrices`]; [`ModalError::Mechanism`]
     /// when K − σ M is still singular.
     pub fn modes(&self, count: usize) -> Result<GridModes> {
         let relations = Relations::new(self)?;
         let (k, m) = self.assemble(&relations);
-        let singular: Vec<super::Component> = relations
-            .free
-            .iter()
-            .enumerate()
-            .filter(|&(i, _)| {
-                (0..relations.free.len()).all(|j| k[(i, j)] == 0.0 && m[(i, j)] == 0.0)
-            })
-            .map(|(_, c)| *c)
-            .collect();
+        let singular = singular_components(&relations, k.as_ref())?;
         if let Some(&(g, c)) = singular.first()
             && !self.auto_hold
         {
             return Err(ModalError::InvalidModalData {
                 field: format!("grid {} component {c}", g + 1),
-                reason: "has neither stiffness nor mass (a mechanism): hold it by a single-point constraint or connect it".into(),
+                reason: "has no stiffness at its grid (a mechanism): hold it by a single-point constraint or connect it".into(),
             });
         }
         if !singular.is_empty() {
@@ -97,20 +129,43 @@ impl GridModel {
         }
         let with_mass = (0..n).filter(|&i| m[(i, i)] > 0.0).count();
         let count = count.min(with_mass.max(1));
-        let (lambdas, vectors, shift) =
+        // Unshifted first; a singular K (a mechanism, or pivots lost to rounding) shifted.
+        let singular_k = |e: &ModalError| {
+            matches!(
+                e,
+                ModalError::Mechanism { .. } | ModalError::StiffnessConditioning { .. }
+            )
+        };
+        let solve = |count: usize| -> Result<(Vec<f64>, Mat<f64>, f64)> {
             match lowest_modes(k.as_ref(), m.as_ref(), count, EigenSolver::Auto) {
-                Ok((l, v)) => (l, v, 0.0),
-                Err(ModalError::Mechanism { .. }) => {
+                Ok((l, v)) => Ok((l, v, 0.0)),
+                Err(e) if singular_k(&e) => {
                     let trace_k: f64 = (0..n).map(|i| k[(i, i)]).sum();
                     let trace_m: f64 = (0..n).map(|i| m[(i, i)]).sum();
                     let sigma = -RELATIVE_SHIFT * trace_k / trace_m;
                     let shifted = Mat::from_fn(n, n, |i, j| k[(i, j)] - sigma * m[(i, j)]);
                     let (l, v) =
                         lowest_modes(shifted.as_ref(), m.as_ref(), count, EigenSolver::Auto)?;
-                    (l.into_iter().map(|l| l + sigma).collect(), v, sigma)
+                    Ok((l.into_iter().map(|l| l + sigma).collect(), v, sigma))
                 }
-                Err(e) => return Err(e),
-            };
+                Err(e) => Err(e),
+            }
+        };
+        // M may have a lower rank than its non-zero diagonal (a CONM2 offset without inertia):
+        // the modes past its rank are massless (μ = 0 in the inverse form), so fewer are
+        // returned.
+        let mut count = count;
+        let (lambdas, vectors, shift) = loop {
+            match solve(count) {
+                Err(
+                    ModalError::StiffnessConditioning { index, .. }
+                    | ModalError::Mechanism { index, .. },
+                ) if index > 1 && index <= count => {
+                    count = index - 1;
+                }
+                other => break other?,
+            }
+        };
         Ok(GridModes {
             eigenvalues: lambdas,
             shapes: self.expand(&relations, vectors.as_ref()),

@@ -216,7 +216,7 @@ fn constraint_errors_name_the_component() {
     let e = looped.modes(1).unwrap_err().to_string();
     assert!(e.contains("loop"), "{e}");
 
-    // Five components with neither stiffness nor mass: held, as Nastran's AUTOSPC, and listed;
+    // Five components without stiffness: held, as Nastran's AUTOSPC, and listed;
     // refused when asked.
     let mut loose = GridModel::new(vec![[0.0; 3]]).unwrap();
     loose.add_spring((0, 3), None, 10.0).unwrap();
@@ -230,7 +230,7 @@ fn constraint_errors_name_the_component() {
     loose.set_auto_hold(false);
     let e = loose.modes(1).unwrap_err().to_string();
     assert!(
-        e.contains("grid 1 component 1") && e.contains("neither"),
+        e.contains("grid 1 component 1") && e.contains("no stiffness"),
         "{e}"
     );
 }

@@ -109,6 +109,9 @@ impl Rbar {
     pub(super) fn parse(c: &Card) -> Result<Self> {
         let digits = |i: usize| -> Result<String> {
             let f = c.field(i).trim();
+            if f == "0" {
+                return Ok(String::new());
+            }
             if f.chars().all(|ch| ('1'..='6').contains(&ch)) {
                 Ok(f.to_string())
             } else {
@@ -128,32 +131,28 @@ impl Rbar {
     }
 
     /// (independent end, dependent end, dependent components) when one end holds all six
-    /// independent components, the only form asefin reads.
+    /// independent components, the only form asefin reads. CMA and CMB both blank: the
+    /// complements of CNA and CNB; one given: the other blank means none.
     ///
     /// # Errors
     /// [`crate::NastranError::Card`] for independent components split between the ends.
     pub fn rigid_link(&self) -> Result<(i64, i64, Vec<u8>)> {
-        let all = |s: &str| (1..=6u8).all(|k| s.contains(char::from(b'0' + k)));
-        let components = |written: &str, independent: &str| -> Vec<u8> {
+        let has = |s: &str, k: u8| s.contains(char::from(b'0' + k));
+        let all = |s: &str| (1..=6u8).all(|k| has(s, k));
+        let [na, nb] = &self.independent;
+        let [ma, mb] = &self.dependent;
+        let dependent_at = |written: &str, independent: &str| -> Vec<u8> {
             (1..=6u8)
-                .filter(|k| {
-                    let ch = char::from(b'0' + k);
-                    if written.is_empty() {
-                        !independent.contains(ch)
+                .filter(|&k| {
+                    if ma.is_empty() && mb.is_empty() {
+                        !has(independent, k)
                     } else {
-                        written.contains(ch)
+                        has(written, k)
                     }
                 })
                 .collect()
         };
-        let [na, nb] = &self.independent;
-        let [ma, mb] = &self.dependent;
-        let blank_dependent = ma.is_empty() && mb.is_empty();
-        let (ma, mb) = if blank_dependent {
-            (components("", na), components("", nb))
-        } else {
-            (components(ma, ""), components(mb, ""))
-        };
+        let (ma, mb) = (dependent_at(ma, na), dependent_at(mb, nb));
         match (
             all(na) && nb.is_empty() && ma.is_empty(),
             all(nb) && na.is_empty() && mb.is_empty(),

@@ -236,7 +236,7 @@ fn bad_decks_name_card_file_and_line() {
     let rod = "MAT1,3,7.0e10,,0.33,2700.\nGRID,1,,0.,0.,0.,,123456\nGRID,2,,0.,1.,0.,,13\nCONROD,1,1,2,3,1.e-4,1.e-9\n";
     let e = error(&format!("PARAM,AUTOSPC,NO\n{rod}"));
     assert!(
-        e.contains("grid 2 component 4") && e.contains("neither stiffness nor mass"),
+        e.contains("grid 2 component 4") && e.contains("no stiffness"),
         "{e}"
     );
     let modes = structure(rod).model.modes(2).unwrap();
@@ -379,23 +379,35 @@ fn rbe3_is_the_least_squares_motion_of_its_grids() {
 
 #[test]
 fn cylindrical_and_spherical_systems_place_and_turn_a_grid() {
-    // A one-element CONROD from a clamped grid at the origin to a grid written at R = 2 m,
-    // θ = 90° in a CORD2C (and R = 2 m, θ = 90°, φ = 90° in a CORD2S) about basic z: the end
-    // is at basic (0, 2, 0), and its displacement system's component 1 (e_R) is along the rod.
+    // A one-element CONROD from a clamped grid at the origin to a grid written at R = 2 m in a
+    // CORD2C and in a CORD2S about basic z: the end is where the formulas put it, and its
+    // displacement system's component 1 (e_R) is along the rod.
     // Holding 2-6 in that system leaves the stretching only: ω² = 2E/(ρL²) (lumped).
     let want = 2.0 * 7.0e10 / (2700.0 * 4.0);
-    for (card, x) in [
-        ("CORD2C,3,,0.,0.,0.,0.,0.,1.,\n,1.,0.,0.\n", "2.,90.,0."),
-        ("CORD2S,3,,0.,0.,0.,0.,0.,1.,\n,1.,0.,0.\n", "2.,90.,90."),
+    // At θ = 30° (and φ = 60°) the end is off the basic axes, so a transposed or mis-signed
+    // local frame would leave a component without stiffness.
+    let (c30, s30) = (30f64.to_radians().cos(), 30f64.to_radians().sin());
+    let (c60, s60) = (60f64.to_radians().cos(), 60f64.to_radians().sin());
+    for (card, x, end) in [
+        (
+            "CORD2C,3,,0.,0.,0.,0.,0.,1.,\n,1.,0.,0.\n",
+            "2.,30.,0.",
+            [2.0 * c30, 2.0 * s30, 0.0],
+        ),
+        (
+            "CORD2S,3,,0.,0.,0.,0.,0.,1.,\n,1.,0.,0.\n",
+            "2.,30.,60.",
+            [2.0 * s30 * c60, 2.0 * s30 * s60, 2.0 * c30],
+        ),
     ] {
         let deck = format!(
             "{card}MAT1,3,7.0e10,,0.33,2700.\nGRID,1,,0.,0.,0.,,123456\nGRID,2,3,{x},3,23456\nCONROD,1,1,2,3,1.e-4,1.e-9\n"
         );
         let s = structure(&deck);
-        let end = s.model.position(1).unwrap();
+        let at = s.model.position(1).unwrap();
         assert!(
-            (end[0]).abs() < 1e-15 && (end[1] - 2.0).abs() < 1e-15 && end[2].abs() < 1e-15,
-            "{end:?}"
+            (0..3).all(|k| (at[k] - end[k]).abs() < 1e-15),
+            "{at:?} against {end:?}"
         );
         let modes = s.model.modes(1).unwrap();
         assert!(
@@ -403,4 +415,64 @@ fn cylindrical_and_spherical_systems_place_and_turn_a_grid() {
             "{card}: {modes:?}"
         );
     }
+}
+
+#[test]
+fn rbar_in_its_explicit_forms_is_the_same_link() {
+    // A 3 kg CONM2 on grid 2 carried by an RBAR from grid 1, which sits on a z spring to
+    // ground: ω² = k/m whichever way the RBAR names its dependent components.
+    let base = "GRID,1,,0.,0.,0.,,12456\nGRID,2,,0.5,0.,0.\nCELAS2,5,1.2e4,1,3\nCONM2,6,2,,3.\n";
+    for rbar in [
+        "RBAR,9,1,2,123456\n",
+        "RBAR,9,1,2,123456,,,123456\n",
+        "RBAR,9,2,1,,123456,123456\n",
+        "RBAR,9,1,2,123456,,0,123456\n",
+    ] {
+        let modes = structure(&format!("{base}{rbar}")).model.modes(1).unwrap();
+        assert!(
+            (modes.eigenvalues[0] / (1.2e4 / 3.0) - 1.0).abs() < 1e-12,
+            "{rbar}: {modes:?}"
+        );
+    }
+}
+
+#[test]
+fn conm2_products_of_inertia_enter_with_nastrans_sign() {
+    // One grid, translations held, a CONM2 with I11 = 2, I22 = 1, I21 = 0.5 (Nastran's
+    // J = [[I11, −I21], [−I21, I22]] about x, y), rotational springs k on 4 and 5 and a spring
+    // k between 4 and 5 (K = k [[2, −1], [−1, 2]]): det(K − ω² J) = 0 by hand; the opposite
+    // sign of I21 gives other roots.
+    let deck = "GRID,1,,0.,0.,0.,,1236\nCONM2,1,1,,1.,,,,\n,2.,0.5,1.,,,1.\n\
+                CELAS2,2,100.,1,4\nCELAS2,3,100.,1,5\nCELAS2,4,100.,1,4,1,5\n";
+    let got = structure(deck).model.modes(2).unwrap().eigenvalues;
+    let roots = |j12: f64| {
+        // det([[2k − 2w, −k − j12 w], [−k − j12 w, 2k − w]]) = 0, w = ω², k = 100.
+        let k = 100.0;
+        let (a, b, c) = (
+            2.0 - j12 * j12,
+            -(4.0 * k + 2.0 * k + 2.0 * k * j12),
+            3.0 * k * k,
+        );
+        let d = (b * b - 4.0 * a * c).sqrt();
+        [(-b - d) / (2.0 * a), (-b + d) / (2.0 * a)]
+    };
+    let (nastran, opposite) = (roots(-0.5), roots(0.5));
+    for (g, w) in got.iter().zip(nastran) {
+        assert!((g / w - 1.0).abs() < 1e-12, "{got:?} against {nastran:?}");
+    }
+    assert!(
+        (got[0] / opposite[0] - 1.0).abs() > 1e-2,
+        "the sign must matter: {opposite:?}"
+    );
+}
+
+#[test]
+fn a_mass_with_an_offset_and_no_inertia_has_three_modes() {
+    // A CONM2 0.2 m from its grid, no inertia: M has rank 3 on six components with mass on
+    // the diagonal; asking for six modes returns the three there are.
+    let deck = "GRID,1,,0.,0.,0.\nCONM2,1,1,,2.,0.2,0.,0.\n\
+                CELAS2,11,1.e3,1,1\nCELAS2,12,2.e3,1,2\nCELAS2,13,3.e3,1,3\n\
+                CELAS2,14,10.,1,4\nCELAS2,15,20.,1,5\nCELAS2,16,30.,1,6\n";
+    let modes = structure(deck).model.modes(6).unwrap();
+    assert_eq!(modes.eigenvalues.len(), 3, "{modes:?}");
 }

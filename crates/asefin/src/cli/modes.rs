@@ -93,7 +93,7 @@ fn run_deck(path: &Path, output: &Output) -> CliResult {
             .collect();
         let more = modes.auto_held.len().saturating_sub(listed.len());
         report.notes.push(format!(
-            "AUTOSPC: {} components with neither stiffness nor mass held (grid:component {}{})",
+            "AUTOSPC: {} components without stiffness at their grid held (grid:component {}{})",
             modes.auto_held.len(),
             listed.join(", "),
             if more > 0 {
