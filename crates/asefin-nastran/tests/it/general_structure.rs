@@ -476,3 +476,37 @@ fn a_mass_with_an_offset_and_no_inertia_has_three_modes() {
     let modes = structure(deck).model.modes(6).unwrap();
     assert_eq!(modes.eigenvalues.len(), 3, "{modes:?}");
 }
+
+#[test]
+fn ignored_cards_change_nothing_and_are_listed_once() {
+    // The BAH deck's structure with output and plot cards added (MDLPRM,HDF5, PARAM,POST,
+    // PLOTEL): the same modes bit for bit, each card listed once.
+    let path = data("bah_plane/bah_plane_qhh.bdf");
+    let plain = Deck::read(&path).unwrap();
+    let mut noisy = plain.clone();
+    let extra = Deck::parse(
+        "MDLPRM,HDF5,1\nPARAM,POST,-1\nPLOTEL,9001,1,6\nPLOTEL,9002,7,11\n",
+        "extra.bdf",
+    )
+    .unwrap();
+    noisy.cards.extend(extra.cards);
+    let modes = |deck: &Deck| {
+        let bulk = BulkData::from_deck(deck).unwrap();
+        let s = DeckStructure::from_bulk(&bulk, &path).unwrap();
+        (s.model.modes(8).unwrap().eigenvalues, bulk.ignored)
+    };
+    let (a, _) = modes(&plain);
+    let (b, ignored) = modes(&noisy);
+    assert_eq!(a, b);
+    assert_eq!(
+        ignored,
+        // The deck has its own PARAM,POST: two in all.
+        [
+            "MDLPRM",
+            "PARAM,LMODES",
+            "PARAM,OPPHIPA",
+            "PARAM,POST (2 cards)",
+            "PLOTEL (2 cards)"
+        ]
+    );
+}
