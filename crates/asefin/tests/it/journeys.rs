@@ -12,6 +12,8 @@
 //!   (its limit cycles are in `lco.rs`);
 //! - `thin-wing-clamped.toml`: a clamped 2 mm aluminium wing of aspect ratio 4, Mach 0.5;
 //! - `nastran-wing/wing.toml`: the same wing as a user's MSC Nastran SOL 145 deck, read as it is;
+//! - `nastran-plate-on-springs/plate_on_springs.bdf`: a rigid plate on plunge and pitch springs
+//!   (RBE2, CELAS2) in small fixed fields, and the BAH stick wing's deck, through `asefin modes`;
 //! - `clipped-delta-q-sweep.toml`: the clipped delta's dynamic-pressure study (the same fin's
 //!   envelope journey is `envelope_clearance.rs`, on `fixtures/clipped-delta-fin.toml`).
 #![allow(clippy::unwrap_used)]
@@ -640,4 +642,50 @@ fn bah_stick_wing_modes_from_its_nastran_deck() {
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert_eq!(stderr.matches("ignored").count(), 1, "{stderr}");
     assert!(stderr.contains("PARAM,POST"), "{stderr}");
+}
+
+#[test]
+fn rigid_plate_on_springs_from_a_fixed_format_deck() {
+    // `nastran-plate-on-springs/plate_on_springs.bdf`: a user's SOL 103 deck in small fixed
+    // fields (RBE2 continuation, EIGRL asking 4 modes, MDLPRM, PARAM,POST, PLOTEL): a 0.4 × 0.3 m,
+    // 4 mm aluminium plate (2 × 2 CQUAD4, coupled mass) tied to grid 100 on plunge (2e5 N/m)
+    // and pitch (3e3 N·m/rad) springs, the pitch axis 0.1 m behind the leading edge.
+    let deck = journey("nastran-plate-on-springs/plate_on_springs.bdf");
+    let v = json("modes", &deck, &[]);
+    let modes = v["modes"].as_array().unwrap();
+    assert_eq!(modes.len(), 2, "two free components with mass");
+    assert!(
+        v["notes"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|n| n.as_str().unwrap().contains("2 of the 4 modes"))
+    );
+    // The typical section by hand (the plate's own inertia with its thickness).
+    let (c, s, t, rho, x0, kh, ka) = (0.4_f64, 0.3, 0.004, 2700.0, 0.1, 2.0e5, 3.0e3);
+    let m = rho * t * c * s;
+    let arm = 0.5 * c - x0;
+    let (sm, im) = (m * arm, m * (arm * arm + (c * c + t * t) / 12.0));
+    let (a, b, k) = (m * im - sm * sm, -(kh * im + ka * m), kh * ka);
+    let d = (b * b - 4.0 * a * k).sqrt();
+    for (mode, want) in modes
+        .iter()
+        .zip([(-b - d) / (2.0 * a), (-b + d) / (2.0 * a)])
+    {
+        let got = mode["eigenvalue"].as_f64().unwrap();
+        assert!(
+            (got / want - 1.0).abs() < 1e-10,
+            "ω² = {got} against {want}"
+        );
+    }
+    let out = Command::new(env!("CARGO_BIN_EXE_asefin"))
+        .arg("modes")
+        .arg(&deck)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains("MDLPRM, PARAM,POST, PLOTEL") && stderr.matches("ignored").count() == 1,
+        "{stderr}"
+    );
 }
