@@ -338,9 +338,12 @@ impl NativeModel {
             let velocities = VelocityGrid::from_options(defaults, v_min, v_max, points)?;
             let result = analyses::flutter(p, method, &velocities)?;
             let semichord = p.reference_semichord_of_gaf()?;
-            Ok(result.with_damping_convention(damping, Some(semichord)))
+            let result = result.with_damping_convention(damping, Some(semichord));
+            let report = asefin::report::FlutterJson::of_sweep(p, &result, &velocities)?;
+            Ok((result, report))
         })?;
-        let text = json(py, &result.report)?;
+        let (result, report) = result;
+        let text = json(py, &report)?;
         let arrays = Arrays::new(py);
         let nb = result.branches.len();
         let nv = result.branches.first().map_or(0, |b| b.points.len());

@@ -9,7 +9,6 @@ use crate::analyses::flutter_on_schedule;
 use crate::pipeline::{Pipeline, Result};
 use asefin_analysis::{DampingConvention, FlightSchedule, FlutterAnalysis, FlutterMethod};
 use asefin_nastran::fin::FlutterCondition;
-use serde::Serialize;
 
 /// The analysis of one deck condition.
 #[derive(Debug, Clone)]
@@ -18,21 +17,6 @@ pub struct DeckFlutterPoint {
     pub condition: FlutterCondition,
     /// The flutter analysis there.
     pub analysis: FlutterAnalysis,
-}
-
-/// One flutter crossing of a deck condition, as `asefin flutter --json` lists it.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct DeckCrossing {
-    /// Air density ρ [kg/m³].
-    pub density: f64,
-    /// Mach number of the aerodynamics [-].
-    pub mach: f64,
-    /// Flutter velocity \[m/s\].
-    pub velocity: f64,
-    /// Flutter frequency \[Hz\].
-    pub frequency_hz: f64,
-    /// The in-vacuo mode of the branch that crosses.
-    pub mode: String,
 }
 
 /// The deck's flutter conditions of `pipeline`'s model (empty without a deck or FLUTTER card).
@@ -68,20 +52,4 @@ pub fn deck_flutter(
         });
     }
     Ok(out)
-}
-
-/// Every flutter crossing of `points`, condition by condition.
-pub fn crossings(points: &[DeckFlutterPoint]) -> Vec<DeckCrossing> {
-    points
-        .iter()
-        .flat_map(|p| {
-            p.analysis.report.flutter.iter().map(|x| DeckCrossing {
-                density: p.condition.density,
-                mach: p.condition.mach,
-                velocity: x.velocity,
-                frequency_hz: x.frequency_hz,
-                mode: x.mode.clone(),
-            })
-        })
-        .collect()
 }

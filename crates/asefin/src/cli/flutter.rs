@@ -8,6 +8,7 @@
 use super::{CliResult, Output, OutputDir, print_json, say};
 use asefin::analyses::{self, VelocityGrid};
 use asefin::nastran::{SummaryOptions, flutter_summaries, scheduled_flutter, scheduled_summaries};
+use asefin::report::{FlutterConditionJson, FlutterJson};
 use asefin_analysis::{DampingConvention, FlutterMethod, SEA_LEVEL_DENSITY};
 use asefin_nastran::write_flutter_summaries;
 use std::path::Path;
@@ -121,16 +122,9 @@ pub fn run(
         return super::print_text(&write_flutter_summaries(&summaries, &title, "PK METHOD"));
     }
     if output.json {
-        if matched {
-            return print_json(&serde_json::json!({
-                "flutter": result.report.flutter,
-                "divergence": result.report.divergence,
-                "method": result.report.method,
-                "damping_convention": result.report.damping_convention,
-                "matched_point": matched_point,
-            }));
-        }
-        return print_json(&result.report);
+        let mut json = FlutterJson::of_sweep(&pipeline, &result, &velocities)?;
+        json.matched_point = matched_point;
+        return print_json(&json);
     }
     say!(
         "method: {}; damping convention: {}",
@@ -269,23 +263,26 @@ fn run_schedule(
         return super::print_text(&f06);
     }
     if output.json {
-        let groups: Vec<_> = results
+        let conditions = results
             .iter()
-            .map(|r| {
-                serde_json::json!({
-                    "density_ratio": r.group.density_ratio,
-                    "density": r.group.density,
-                    "mach": r.group.mach,
-                    "flutter": r.analysis.report.flutter,
-                    "divergence": r.analysis.report.divergence,
-                })
+            .map(|r| FlutterConditionJson {
+                density_ratio: Some(r.group.density_ratio),
+                nastran_method: Some(schedule.method.nastran_name().into()),
+                ..FlutterConditionJson::new(
+                    &r.analysis.report,
+                    Some(r.group.density),
+                    r.group.mach,
+                    schedule.velocities.clone(),
+                )
             })
             .collect();
-        return print_json(&serde_json::json!({
-            "method": schedule.method,
-            "reference_density": schedule.reference_density,
-            "groups": groups,
-        }));
+        let damping = results
+            .first()
+            .map(|r| r.analysis.report.damping_convention)
+            .unwrap_or_default();
+        let mut json = FlutterJson::new(FlutterMethod::Pk, damping, conditions);
+        json.reference_density = Some(schedule.reference_density);
+        return print_json(&json);
     }
     say!(
         "p-k over the [flutter] schedule ({}, {} groups)",
@@ -339,7 +336,6 @@ fn run_deck(
     output: &Output,
 ) -> CliResult {
     let points = asefin::deck_flutter::deck_flutter(pipeline, method, damping)?;
-    let crossings = asefin::deck_flutter::crossings(&points);
     if let Some(columns) = nastran {
         // One FLUTTER SUMMARY per deck condition and branch, numbered on, as Nastran prints
         // them (its density ratios against the deck's own RHOREF).
@@ -377,24 +373,20 @@ fn run_deck(
         dir.finish()?;
     }
     if output.json {
-        let conditions: Vec<_> = points
+        let conditions = points
             .iter()
-            .map(|p| {
-                serde_json::json!({
-                    "method": p.condition.method,
-                    "density": p.condition.density,
-                    "mach": p.condition.mach,
-                    "velocities": p.condition.velocities,
-                    "report": p.analysis.report,
-                })
+            .map(|p| FlutterConditionJson {
+                density_ratio: Some(p.condition.density / p.condition.reference_density),
+                nastran_method: Some(p.condition.method.clone()),
+                ..FlutterConditionJson::new(
+                    &p.analysis.report,
+                    Some(p.condition.density),
+                    p.condition.mach,
+                    p.condition.velocities.clone(),
+                )
             })
             .collect();
-        return print_json(&serde_json::json!({
-            "method": method,
-            "damping_convention": damping,
-            "crossings": crossings,
-            "conditions": conditions,
-        }));
+        return print_json(&FlutterJson::new(method, damping, conditions));
     }
     say!(
         "method: {}; damping convention: {}; {} FLUTTER condition(s) of the deck",

@@ -6,8 +6,10 @@
 
 pub mod csv;
 mod deck_modes;
+mod flutter_json;
 
 pub use deck_modes::{DeckMode, DeckModesReport};
+pub use flutter_json::{FlutterConditionJson, FlutterJson};
 
 use asefin_modal::{FinSummary, ModalModel};
 use serde::Serialize;

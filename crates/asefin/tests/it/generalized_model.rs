@@ -216,8 +216,9 @@ fn bah_cli_summary_against_the_f06() {
         "--json",
     ]))
     .unwrap();
-    assert_eq!(json["groups"][0]["mach"], 0.2);
-    assert_eq!(json["groups"][0]["density"], 1.225);
+    assert_eq!(json["conditions"][0]["mach"], 0.2);
+    assert_eq!(json["conditions"][0]["density"], 1.225);
+    assert_eq!(json["reference_density"], 1.225);
 }
 
 /// The reference fin's committed modal and GAF JSON as one formatted OP4 file: MHH, KHH, BHH

@@ -490,7 +490,7 @@ fn thin_wing_from_a_users_nastran_deck() {
     // Flutter on the deck's own FLUTTER condition, by both methods.
     let deck_speeds = |method: &str| -> Vec<f64> {
         let v = json("flutter", &deck, &["--method", method]);
-        v["crossings"]
+        v["flutter"]
             .as_array()
             .unwrap()
             .iter()

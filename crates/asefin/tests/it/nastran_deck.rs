@@ -169,11 +169,15 @@ fn pure_flutter_deck_runs_asefin_flutter_json() {
         String::from_utf8_lossy(&out.stderr)
     );
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    let crossings = v["crossings"].as_array().unwrap();
+    // One schema whatever the model: the crossings under `flutter`, the deck's condition
+    // under `conditions`.
+    let crossings = v["flutter"].as_array().unwrap();
     assert!(!crossings.is_empty(), "{v}");
+    assert_eq!(v["conditions"][0]["mach"].as_f64(), Some(0.75));
+    assert_eq!(v["conditions"][0]["nastran_method"], "PK");
     for c in crossings {
         assert_eq!(c["density"].as_f64(), Some(1.225));
-        assert_eq!(c["mach"].as_f64(), Some(0.75));
+        assert_eq!(c["aero_mach"].as_f64(), Some(0.75));
         let (u, f) = (
             c["velocity"].as_f64().unwrap(),
             c["frequency_hz"].as_f64().unwrap(),
