@@ -29,8 +29,9 @@
 //! - PARAM,WTMASS (every mass and density), PARAM,COUPMASS; EIGRL/EIGR's ND (the first card).
 //!
 //! - CQUAD4 and CTRIA3 with PSHELL/MAT1 or PCOMP/MAT8, read and checked by the fin builder's
-//!   plate reader (one plate law, thickness per element, ZOFFS and 12I/T³ ≠ 1 refused; the
-//!   membrane from the plate law), each a flat shell: MITC4 bending, bilinear membrane and a
+//!   plate reader (one plate law, thickness per element, ZOFFS refused), PSHELL's 12I/T³ and
+//!   TS/T taken (bending and rotary inertia of 12I/T³ · T³, shear of TS/T · T; the fin builder
+//!   takes only the solid plate), the membrane MID1's, each a flat shell: MITC4 bending, bilinear membrane and a
 //!   drilling penalty (asefin-modal `grid_model` shell docs).
 //!
 //! ```
@@ -300,23 +301,25 @@ fn shells(
                 message: "not a CQUAD4 or CTRIA3".into(),
             })?;
         let t = plate.thickness.of_element(e);
+        // PSHELL 12I/T³ and TS/T: bending stiffness and rotary inertia of ⟨t³⟩ = 12I/T³ · T³,
+        // transverse shear TS/T · T (asefin's homogeneous section takes 5/6).
+        let (bending_ratio, shear_ratio, _) = plate.section_ratios[e];
+        let homogeneous = |pm: &asefin_modal::PlateMaterial| {
+            let mut plate = PlateSection::from_thickness_moments(pm, t, bending_ratio * t.powi(3));
+            let scale = shear_ratio / asefin_modal::plate::SHEAR_CORRECTION;
+            plate.shear = plate.shear.map(|row| row.map(|h| h * scale));
+            ShellSection {
+                plate,
+                membrane: pm.plane_stress * t,
+            }
+        };
         let section = match &plate.law {
             PlateLaw::Isotropic(m) => {
-                let pm = m.plate_material().map_err(Builder::modal(card))?;
-                ShellSection {
-                    plate: PlateSection::homogeneous(&pm, t),
-                    membrane: pm.plane_stress * t,
-                }
+                homogeneous(&m.plate_material().map_err(Builder::modal(card))?)
             }
             PlateLaw::Orthotropic {
                 lamina, angle_deg, ..
-            } => {
-                let pm = lamina.plate_material(*angle_deg);
-                ShellSection {
-                    plate: PlateSection::homogeneous(&pm, t),
-                    membrane: pm.plane_stress * t,
-                }
-            }
+            } => homogeneous(&lamina.plate_material(*angle_deg)),
             PlateLaw::Laminate(l) => ShellSection {
                 plate: l.stiffness().section(),
                 membrane: l.stiffness().a,

@@ -197,6 +197,7 @@ impl FinDeck {
         let basic = ctx.basic_coordinates()?;
         let aero_cards = aero::caero(&ctx)?;
         let plate = plate::plate(&ctx, &mut notes)?;
+        plate.check_solid()?;
         let hinge = hinge::hinge(&ctx, &plate, &basic)?;
         let origin = match &aero_cards {
             Some(c) => c.p1,

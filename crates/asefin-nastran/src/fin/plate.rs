@@ -27,6 +27,40 @@ pub(crate) struct Plate {
     /// GE of the plates' bending MAT1 when every PSHELL has the same (`None` for PCOMP plates
     /// or GE values that differ).
     pub structural_damping: Option<f64>,
+    /// Each element's PSHELL bending ratio 12I/T³ and shear ratio TS/T (1 and 5/6 for a PCOMP),
+    /// with the PSHELL card: the general structure takes them, the fin builder only the solid
+    /// plate ([`Plate::check_solid`]).
+    pub section_ratios: Vec<(f64, f64, Option<crate::cards::Card>)>,
+}
+
+impl Plate {
+    /// `Ok` when every element is a solid plate (12I/T³ = 1, TS/T = 5/6), as asefin's fin
+    /// plate takes it.
+    ///
+    /// # Errors
+    /// [`NastranError::Card`] naming the first PSHELL with another ratio.
+    pub(crate) fn check_solid(&self) -> Result<()> {
+        for (bending, shear, card) in &self.section_ratios {
+            let Some(card) = card else { continue };
+            if *bending != 1.0 {
+                return Err(crate::bulk::card_error(
+                    card,
+                    format!(
+                        "12I/T^3 = {bending}: asefin's fin plate is solid (1.0); a general structure (`asefin modes <deck>.bdf`) takes it"
+                    ),
+                ));
+            }
+            if (shear - 5.0 / 6.0).abs() > 1e-6 {
+                return Err(crate::bulk::card_error(
+                    card,
+                    format!(
+                        "TS/T = {shear}: asefin's fin plate takes the shear correction 5/6; a general structure (`asefin modes <deck>.bdf`) takes it"
+                    ),
+                ));
+            }
+        }
+        Ok(())
+    }
 }
 
 /// The fields of a CQUAD4 or CTRIA3 the plate reads.
@@ -106,6 +140,7 @@ pub(super) fn plate(ctx: &Context<'_>, notes: &mut Vec<String>) -> Result<Plate>
     let mut grid_set = BTreeSet::new();
     let mut elements = Vec::new();
     let mut thickness = Vec::new();
+    let mut section_ratios = Vec::new();
     let mut laws: Vec<(i64, PlateLaw)> = Vec::new();
     let mut damping = BTreeSet::new();
     for q in &cards {
@@ -128,6 +163,7 @@ pub(super) fn plate(ctx: &Context<'_>, notes: &mut Vec<String>) -> Result<Plate>
         let (law, t) = if let Some(p) = b.pshells.get(&q.pid) {
             let (law, t, ge) = pshell_law(ctx, p, wtmass, notes)?;
             damping.insert(ge.to_bits());
+            section_ratios.push((p.bending_ratio, p.shear_ratio, Some(p.card.clone())));
             (law, t)
         } else if let Some(p) = b.pcomps.get(&q.pid) {
             if q.theta.trim() != "0" {
@@ -136,6 +172,7 @@ pub(super) fn plate(ctx: &Context<'_>, notes: &mut Vec<String>) -> Result<Plate>
                     format!("a PCOMP element's material axis must be given as MCID = 0 (basic x, asefin's fin x) in field {}", if q.triangle { 7 } else { 8 }),
                 ));
             }
+            section_ratios.push((1.0, 5.0 / 6.0, None));
             pcomp_law(ctx, p, wtmass, notes)?
         } else {
             return Err(ctx.at(
@@ -179,6 +216,7 @@ pub(super) fn plate(ctx: &Context<'_>, notes: &mut Vec<String>) -> Result<Plate>
             1 => damping.first().map(|&g| f64::from_bits(g)),
             _ => None,
         },
+        section_ratios,
     })
 }
 
@@ -238,24 +276,6 @@ fn pshell_law(
             }
         }
         Some(_) => {}
-    }
-    if p.bending_ratio != 1.0 {
-        return Err(ctx.at(
-            &p.card,
-            format!(
-                "12I/T^3 = {}: asefin's plate is solid (1.0)",
-                p.bending_ratio
-            ),
-        ));
-    }
-    if (p.shear_ratio - 5.0 / 6.0).abs() > 1e-6 {
-        return Err(ctx.at(
-            &p.card,
-            format!(
-                "TS/T = {}: asefin's plate takes the shear correction 5/6",
-                p.shear_ratio
-            ),
-        ));
     }
     if p.nsm != 0.0 {
         return Err(ctx.at(

@@ -252,8 +252,33 @@ fn clipped_delta_titanium_fin() {
     );
     run("bode", &fin, &["--out", dir.join("bode").to_str().unwrap()]);
     check_svg(&dir.join("bode/bode.svg"));
-    // Not yet: the exported deck of a profiled fin (one PSHELL per element with 12I/T^3 =
-    // <t^3>/<t>^3) is refused on reading back ("asefin's plate is solid"); docs/validation.md §15.
+    // The exported deck of the profiled fin (one PSHELL per element with 12I/T^3 =
+    // <t^3>/<t>^3) reads back, as a general structure, to the model file's elastic modes.
+    let export = dir.join("nastran");
+    let exported = Command::new(env!("CARGO_BIN_EXE_asefin"))
+        .args(["export", "nastran"])
+        .arg(&fin)
+        .arg("--out")
+        .arg(&export)
+        .output()
+        .unwrap();
+    assert!(
+        exported.status.success(),
+        "{}",
+        String::from_utf8_lossy(&exported.stderr)
+    );
+    let deck_modes = json("modes", &export.join("sol103.bdf"), &[]);
+    let own = numbers(&json("modes", &fin, &[])["elastic_frequencies_hz"]);
+    let from_deck: Vec<f64> = deck_modes["modes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|m| m["cycles"].as_f64().unwrap())
+        .collect();
+    assert_eq!(from_deck.len(), own.len(), "{deck_modes}");
+    for (d, o) in from_deck.iter().zip(&own) {
+        assert!((d / o - 1.0).abs() < 1e-9, "deck {d} Hz, model file {o} Hz");
+    }
 }
 
 /// The clipped delta's dynamic-pressure study (`clipped-delta-q-sweep.toml`: 5 to 85 kPa at its

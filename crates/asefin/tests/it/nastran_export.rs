@@ -432,6 +432,32 @@ fn profiled_fin_keeps_each_elements_bending_thickness() {
     );
 }
 
+#[test]
+fn profiled_fin_deck_reads_back_as_a_general_structure() {
+    // The clipped-delta double-wedge fin (`fixtures/clipped-delta-fin.toml`): its exported
+    // SOL 103 deck (one PSHELL per element with 12I/T³ = ⟨t³⟩/⟨t⟩³, the shaft springs and
+    // masses, the transmission output clamped) read back by the general structure (shells with
+    // 12I/T³, membrane and drilling; CELAS2, CMASS2, RBE2, SPC1) has the model file's elastic
+    // modes. The fin builder refuses the deck (a solid plate only) and names the way.
+    let p = pipeline(&fixture("clipped-delta-fin.toml"));
+    let decks = export_decks(&p, FieldFormat::Large).unwrap();
+    let deck = Deck::parse(&decks.sol103, "sol103.bdf").unwrap();
+    let bulk = asefin_nastran::bulk::BulkData::from_deck(&deck).unwrap();
+    let structure =
+        asefin_nastran::structure::DeckStructure::from_bulk(&bulk, "sol103.bdf".as_ref()).unwrap();
+    let model = p.modal().unwrap().elastic_frequencies_hz();
+    let general = structure.model.modes(model.len()).unwrap().frequencies_hz();
+    for (g, m) in general.iter().zip(model) {
+        // Measured within 4.7e-12 (the deck's 16-character fields).
+        assert!((g / m - 1.0).abs() < 1e-11, "deck {g} Hz, model {m} Hz");
+    }
+    let e =
+        asefin_nastran::fin::FinDeck::from_deck(&deck, "sol103.bdf".as_ref(), &Default::default())
+            .unwrap_err()
+            .to_string();
+    assert!(e.contains("12I/T^3") && e.contains("asefin modes"), "{e}");
+}
+
 /// The command line: `asefin export nastran MODEL --out DIR` writes both decks and the
 /// manifest; `asefin flutter --format nastran` on a `[flutter]` schedule prints a summary the
 /// f06 reader reads, one POINT per elastic mode and group, the schedule's velocities as rows.
