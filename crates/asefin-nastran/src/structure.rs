@@ -609,6 +609,10 @@ fn constraints(b: &Builder<'_>, model: &mut GridModel) -> Result<()> {
         let c = &s.card;
         let comps = components(&s.components, c)?;
         for g in &s.grids {
+            // SPC1's THRU range need not hold grids only (Nastran's rule).
+            if s.thru && !b.index.contains_key(g) {
+                continue;
+            }
             let i = b.grid(*g, c)?;
             for k in &comps {
                 model.fix(i, *k).map_err(Builder::modal(c))?;

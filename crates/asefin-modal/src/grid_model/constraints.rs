@@ -155,8 +155,14 @@ fn resolve(
             return Ok(());
         }
     };
-    // The independent grid's six components must be resolved first.
-    for k in 1..=COMPONENTS {
+    // What the dependent component moves with must be resolved first: the independent grid's
+    // rotations for a rotation, all six for a translation (u_d = u_i − [r]ₓ θ_i).
+    let needed = if c.1 > 3 {
+        4..=COMPONENTS
+    } else {
+        1..=COMPONENTS
+    };
+    for k in needed {
         let dk = GridModel::dof((i, k));
         if resolved[dk].is_none() {
             resolve(model, (i, k), resolved, stack)?;

@@ -408,3 +408,24 @@ fn weighted_average_is_the_weighted_least_squares_fit() {
         "{modes:?}"
     );
 }
+
+#[test]
+fn a_rotation_depends_on_rotations_only() {
+    // Grid 0's rotations follow grid 1 and grid 1's translations follow grid 0: no loop (a
+    // rotation needs only the independent grid's rotations). A unit mass on grid 1's z and a
+    // spring k on grid 0's z: z₁ = z₀ (θ₀ = θ₁ carries no lever arm along z here, the grids
+    // sharing x and y), so ω² = k.
+    let mut model = GridModel::new(vec![[0.0; 3], [0.0, 0.0, 1.0]]).unwrap();
+    model.add_rigid(1, 0, &[4, 5, 6]).unwrap();
+    model.add_rigid(0, 1, &[1, 2, 3]).unwrap();
+    for c in [1, 2] {
+        model.fix(0, c).unwrap();
+    }
+    for c in [4, 5, 6] {
+        model.fix(1, c).unwrap();
+    }
+    model.add_spring((0, 3), None, 250.0).unwrap();
+    model.add_scalar_mass((1, 3), None, 1.0).unwrap();
+    let modes = model.modes(1).unwrap();
+    assert!((modes.eigenvalues[0] - 250.0).abs() < 1e-9, "{modes:?}");
+}

@@ -620,6 +620,9 @@ pub struct Spc {
     pub grids: Vec<i64>,
     /// Enforced value (SPC; 0 for SPC1).
     pub value: f64,
+    /// Whether the grids come from SPC1's THRU form (whose range may hold ids that are not
+    /// grids of the deck).
+    pub thru: bool,
     /// Where the card is.
     pub card: Card,
 }
@@ -633,6 +636,7 @@ impl Spc {
                 components: c.field(1).to_string(),
                 grids: c.id_list(2)?,
                 value: 0.0,
+                thru: (2..c.fields.len()).any(|i| c.field(i).eq_ignore_ascii_case("THRU")),
                 card: c.clone(),
             }]);
         }
@@ -644,6 +648,7 @@ impl Spc {
                     components: c.field(base + 1).to_string(),
                     grids: vec![g],
                     value: c.real_or(base + 2, 0.0)?,
+                    thru: false,
                     card: c.clone(),
                 });
             }

@@ -510,3 +510,18 @@ fn ignored_cards_change_nothing_and_are_listed_once() {
         ]
     );
 }
+
+#[test]
+fn spc1_thru_may_span_ids_that_are_not_grids() {
+    // SPC1 1 THRU 5 over grids 1, 2 and 5 only (Nastran accepts the gaps); a listed id that is
+    // not a grid is still an error.
+    let deck = "GRID,1,,0.,0.,0.\nGRID,2,,1.,0.,0.\nGRID,5,,2.,0.,0.\nGRID,9,,0.,0.,1.,,12456\n\
+                SPC1,1,123456,1,THRU,5\nCELAS2,1,400.,9,3\nCMASS2,2,1.,9,3\n";
+    let modes = structure(deck).model.modes(1).unwrap();
+    assert!((modes.eigenvalues[0] - 400.0).abs() < 1e-9, "{modes:?}");
+    let bad = Deck::parse("GRID,1,,0.,0.,0.\nSPC1,1,3,1,7\n", "user.bdf").unwrap();
+    let e = DeckStructure::from_bulk(&BulkData::from_deck(&bad).unwrap(), "user.bdf".as_ref())
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("grid 7"), "{e}");
+}
