@@ -41,12 +41,13 @@ pub type ElementMatrix = SMatrix<f64, 12, 12>;
 /// Shear correction factor k = 5/6.
 pub const SHEAR_CORRECTION: f64 = 5.0 / 6.0;
 
-const GAUSS: [f64; 2] = [-0.577_350_269_189_625_8, 0.577_350_269_189_625_8];
+/// The 2 × 2 Gauss points along each natural axis.
+pub(crate) const GAUSS: [f64; 2] = [-0.577_350_269_189_625_8, 0.577_350_269_189_625_8];
 const XI: [f64; 4] = [-1.0, 1.0, 1.0, -1.0];
 const ETA: [f64; 4] = [-1.0, -1.0, 1.0, 1.0];
 
 /// Bilinear shape functions and their natural derivatives at (ξ, η).
-fn shape(xi: f64, eta: f64) -> ([f64; 4], [f64; 4], [f64; 4]) {
+pub(crate) fn shape(xi: f64, eta: f64) -> ([f64; 4], [f64; 4], [f64; 4]) {
     let mut n = [0.0; 4];
     let mut dxi = [0.0; 4];
     let mut deta = [0.0; 4];
@@ -59,7 +60,7 @@ fn shape(xi: f64, eta: f64) -> ([f64; 4], [f64; 4], [f64; 4]) {
 }
 
 /// Jacobian rows [x_ξ, y_ξ], [x_η, y_η].
-fn jacobian(xy: &[[f64; 2]; 4], dxi: &[f64; 4], deta: &[f64; 4]) -> [[f64; 2]; 2] {
+pub(crate) fn jacobian(xy: &[[f64; 2]; 4], dxi: &[f64; 4], deta: &[f64; 4]) -> [[f64; 2]; 2] {
     let mut j = [[0.0; 2]; 2];
     for i in 0..4 {
         j[0][0] += dxi[i] * xy[i][0];

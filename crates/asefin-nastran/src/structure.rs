@@ -406,9 +406,18 @@ fn rods(b: &Builder<'_>, model: &mut GridModel) -> Result<()> {
 
 /// CELAS1/CELAS2, CBUSH, CMASS2.
 fn scalars(b: &Builder<'_>, model: &mut GridModel) -> Result<()> {
-    let end = |e: Option<(i64, u8)>, c: &Card| -> Result<Option<(usize, usize)>> {
+    use asefin_modal::grid_model::Component;
+    let end = |e: Option<(i64, u8)>, c: &Card| -> Result<Option<Component>> {
         e.map(|(g, k)| Ok((b.grid(g, c)?, usize::from(k))))
             .transpose()
+    };
+    // A scalar element's two ends, the first given one first (the other may be ground).
+    let ends = |e1, e2, c: &Card| -> Result<(Component, Option<Component>)> {
+        match (end(e1, c)?, end(e2, c)?) {
+            (Some(a), other) => Ok((a, other)),
+            (None, Some(a)) => Ok((a, None)),
+            (None, None) => Err(card_error(c, "both ends are blank")),
+        }
     };
     for s in b.bulk.celas.values() {
         let c = &s.card;
@@ -425,22 +434,12 @@ fn scalars(b: &Builder<'_>, model: &mut GridModel) -> Result<()> {
             }
             (None, None) => return Err(card_error(c, "no stiffness")),
         };
-        let (e1, e2) = (end(s.end1, c)?, end(s.end2, c)?);
-        let (a, other) = match (e1, e2) {
-            (Some(a), other) => (a, other),
-            (None, Some(a)) => (a, None),
-            (None, None) => return Err(card_error(c, "both ends are blank")),
-        };
+        let (a, other) = ends(s.end1, s.end2, c)?;
         model.add_spring(a, other, k).map_err(Builder::modal(c))?;
     }
     for m in b.bulk.cmass2s.values() {
         let c = &m.card;
-        let (e1, e2) = (end(m.end1, c)?, end(m.end2, c)?);
-        let (a, other) = match (e1, e2) {
-            (Some(a), other) => (a, other),
-            (None, Some(a)) => (a, None),
-            (None, None) => return Err(card_error(c, "both ends are blank")),
-        };
+        let (a, other) = ends(m.end1, m.end2, c)?;
         model
             .add_scalar_mass(a, other, m.mass * b.wtmass)
             .map_err(Builder::modal(c))?;

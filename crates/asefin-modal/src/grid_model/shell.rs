@@ -22,7 +22,7 @@
 use super::{COMPONENTS, GridModel};
 use crate::beam::cross;
 use crate::error::{ModalError, Result};
-use crate::plate::{MassMatrix, PlateSection, mitc4_stiffness};
+use crate::plate::{GAUSS, MassMatrix, PlateSection, jacobian, mitc4_stiffness, shape};
 use asefin_core::geometry::{Matrix3, SMatrix};
 
 /// The section of a shell element: the plate section (bending, transverse shear, mass) and the
@@ -43,10 +43,6 @@ const DRILLING_PENALTY: f64 = 1e-5;
 
 /// Largest warp accepted, relative to the longer diagonal.
 const WARP_LIMIT: f64 = 1e-2;
-
-const GAUSS: [f64; 2] = [-0.577_350_269_189_625_8, 0.577_350_269_189_625_8];
-const XI: [f64; 4] = [-1.0, 1.0, 1.0, -1.0];
-const ETA: [f64; 4] = [-1.0, -1.0, 1.0, 1.0];
 
 fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
@@ -104,20 +100,8 @@ fn frame(p: [[f64; 3]; 4], what: &str) -> Result<ElementFrame> {
 /// Bilinear shape functions and their Cartesian derivatives and the Jacobian determinant at
 /// (ξ, η).
 fn cartesian(xy: &[[f64; 2]; 4], xi: f64, eta: f64) -> ([f64; 4], [f64; 4], [f64; 4], f64) {
-    let mut n = [0.0; 4];
-    let (mut dxi, mut deta) = ([0.0; 4], [0.0; 4]);
-    for i in 0..4 {
-        n[i] = 0.25 * (1.0 + XI[i] * xi) * (1.0 + ETA[i] * eta);
-        dxi[i] = 0.25 * XI[i] * (1.0 + ETA[i] * eta);
-        deta[i] = 0.25 * ETA[i] * (1.0 + XI[i] * xi);
-    }
-    let mut j = [[0.0; 2]; 2];
-    for i in 0..4 {
-        j[0][0] += dxi[i] * xy[i][0];
-        j[0][1] += dxi[i] * xy[i][1];
-        j[1][0] += deta[i] * xy[i][0];
-        j[1][1] += deta[i] * xy[i][1];
-    }
+    let (n, dxi, deta) = shape(xi, eta);
+    let j = jacobian(xy, &dxi, &deta);
     let det = j[0][0] * j[1][1] - j[0][1] * j[1][0];
     let (mut dx, mut dy) = ([0.0; 4], [0.0; 4]);
     for i in 0..4 {
