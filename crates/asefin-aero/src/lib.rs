@@ -61,6 +61,7 @@
 
 #![cfg_attr(test, allow(clippy::unwrap_used))]
 
+pub mod beam_spline;
 pub mod dlm;
 mod error;
 pub mod geometry;
@@ -76,5 +77,6 @@ pub use error::{AeroError, Result};
 pub use geometry::{AeroBox, AeroModel, Divisions, LiftingSurface};
 pub use method::AeroMethod;
 pub use shapes::{BoxShapes, generalized_forces};
+pub use beam_spline::{BeamAttachment, BeamSpline};
 pub use spline::SurfaceSpline;
 pub use table::GafTable;

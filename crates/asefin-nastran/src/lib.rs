@@ -37,9 +37,11 @@
 
 #![cfg_attr(test, allow(clippy::unwrap_used))]
 
+pub mod aeroelastic;
 pub mod bulk;
 pub mod bulk_write;
 pub mod cards;
+pub mod case_control;
 pub mod error;
 pub mod f06;
 pub mod f06_write;

@@ -41,7 +41,7 @@ pub use structural::{
 pub const IGNORED_CARDS: &[&str] = &["PLOTEL", "DTI", "PAERO2", "PAERO3"];
 
 /// PARAMs that change asefin's answer and are honoured (the others are listed as ignored).
-pub const HONOURED_PARAMS: &[&str] = &["COUPMASS", "WTMASS", "G", "KDAMP", "AUTOSPC"];
+pub const HONOURED_PARAMS: &[&str] = &["COUPMASS", "WTMASS", "G", "KDAMP", "AUTOSPC", "LMODES"];
 
 /// Every typed card of a deck, by id.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -94,6 +94,10 @@ pub struct BulkData {
     pub prods: BTreeMap<i64, Prod>,
     /// SPC1 and SPC constraints (every card, in order).
     pub spcs: Vec<Spc>,
+    /// SPCADD: the SPC sets each set id joins.
+    pub spcadds: BTreeMap<i64, Vec<i64>>,
+    /// MPCADD: the MPC sets each set id joins.
+    pub mpcadds: BTreeMap<i64, Vec<i64>>,
     /// EIGRL and EIGR by set id.
     pub eigens: BTreeMap<i64, Eigen>,
     /// CAERO1 by element id.
@@ -172,6 +176,15 @@ impl BulkData {
                 "CROD" | "CONROD" => insert(&mut b.rods, c, Rod::parse(c)?)?,
                 "PROD" => insert(&mut b.prods, c, Prod::parse(c)?)?,
                 "SPC1" | "SPC" => b.spcs.extend(Spc::parse(c)?),
+                "SPCADD" | "MPCADD" => {
+                    let sets = SetList::parse(c)?;
+                    let map = if c.name == "SPCADD" {
+                        &mut b.spcadds
+                    } else {
+                        &mut b.mpcadds
+                    };
+                    insert_id(map, c, sets.id, sets.ids)?;
+                }
                 "EIGRL" | "EIGR" => insert(&mut b.eigens, c, Eigen::parse(c)?)?,
                 "CAERO1" => insert(&mut b.caero1s, c, Caero1::parse(c)?)?,
                 "PAERO1" => insert(&mut b.paero1s, c, Paero1::parse(c)?)?,
@@ -221,6 +234,47 @@ impl BulkData {
             })
             .collect();
         Ok(b)
+    }
+
+    /// Keeps the constraints a subcase selects: the SPC/SPC1 cards of set `spc` (or of the
+    /// sets its SPCADD joins) and the MPC cards of set `mpc` (or its MPCADD's); `None` keeps
+    /// none of that kind (Nastran applies only the sets the case control names; GRID PS stays).
+    ///
+    /// ```
+    /// use asefin_nastran::{Deck, bulk::BulkData};
+    /// let deck = Deck::parse("SPC1,1,3,7\nSPC1,2,4,7\nSPCADD,9,1,2\nSPC1,5,6,7\n", "c.bdf").unwrap();
+    /// let mut bulk = BulkData::from_deck(&deck).unwrap();
+    /// bulk.select_constraint_sets(Some(9), None).unwrap();
+    /// assert_eq!(bulk.spcs.iter().map(|s| s.sid).collect::<Vec<_>>(), vec![1, 2]);
+    /// ```
+    ///
+    /// # Errors
+    /// [`NastranError::Card`] when a selected set has no card (named as the case control's
+    /// request).
+    pub fn select_constraint_sets(&mut self, spc: Option<i64>, mpc: Option<i64>) -> Result<()> {
+        let sets = |id: Option<i64>, adds: &BTreeMap<i64, Vec<i64>>| -> Vec<i64> {
+            match id {
+                None => Vec::new(),
+                Some(id) => adds.get(&id).cloned().unwrap_or_else(|| vec![id]),
+            }
+        };
+        let (spc_sets, mpc_sets) = (sets(spc, &self.spcadds), sets(mpc, &self.mpcadds));
+        for (kind, id, wanted, present) in [
+            ("SPC", spc, &spc_sets, self.spcs.iter().map(|s| s.sid).collect::<Vec<_>>()),
+            ("MPC", mpc, &mpc_sets, self.mpcs.iter().map(|m| m.sid).collect()),
+        ] {
+            if let Some(missing) = wanted.iter().find(|w| !present.contains(w)) {
+                return Err(NastranError::Card {
+                    file: self.grids.values().next().map(|g| g.card.file.clone()).unwrap_or_default(),
+                    line: 0,
+                    card: format!("case control {kind} = {}", id.unwrap_or(0)),
+                    message: format!("no {kind} card of set {missing} in the bulk data"),
+                });
+            }
+        }
+        self.spcs.retain(|s| spc_sets.contains(&s.sid));
+        self.mpcs.retain(|m| mpc_sets.contains(&m.sid));
+        Ok(())
     }
 
     /// Origin and unit axes (rows) in the basic system of coordinate system `cid` (0 = basic):
@@ -323,7 +377,7 @@ impl BulkData {
 pub const MODEL_CARDS: &[&str] = &[
     "GRID", "CORD2R", "CORD2C", "CORD2S", "CQUAD4", "CTRIA3", "PSHELL", "PCOMP", "MAT1", "MAT8",
     "CONM2", "CMASS2", "CELAS1", "CELAS2", "PELAS", "CBUSH", "PBUSH", "CBAR", "PBAR", "CROD",
-    "CONROD", "PROD", "RBE2", "RBAR", "RBE3", "MPC", "SPC1", "SPC", "EIGRL", "EIGR", "CAERO1",
+    "CONROD", "PROD", "RBE2", "RBAR", "RBE3", "MPC", "MPCADD", "SPC1", "SPC", "SPCADD", "EIGRL", "EIGR", "CAERO1",
     "PAERO1", "AEFACT", "SPLINE1", "SPLINE2", "SPLINE4", "SET1", "AELIST", "AERO", "AEROS",
     "MKAERO1", "MKAERO2", "FLFACT", "FLUTTER", "TABDMP1", "PARAM",
 ];

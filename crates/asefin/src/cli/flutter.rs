@@ -9,7 +9,9 @@ use super::{CliResult, Output, OutputDir, print_json, say};
 use asefin::analyses::{self, VelocityGrid};
 use asefin::nastran::{SummaryOptions, flutter_summaries, scheduled_flutter, scheduled_summaries};
 use asefin::report::{FlutterConditionJson, FlutterJson};
-use asefin_analysis::{DampingConvention, FlutterMethod, SEA_LEVEL_DENSITY};
+use asefin_analysis::{
+    DampingConvention, FlutterMethod, FlutterSchedule, SEA_LEVEL_DENSITY, ScheduledFlutter,
+};
 use asefin_nastran::write_flutter_summaries;
 use std::path::Path;
 
@@ -36,6 +38,9 @@ pub fn run(
 ) -> CliResult {
     let (v_min, v_max, points) = grid;
     VelocityGrid::check_options(v_min, v_max, points)?;
+    if super::is_nastran_deck(model) {
+        return run_general_deck(model, method, grid, matched, nastran, output);
+    }
     let pipeline = super::load(model)?;
     if pipeline.model().flutter.is_some() {
         return run_schedule(&pipeline, method, grid, matched, nastran, output);
@@ -242,19 +247,148 @@ fn run_schedule(
             .into());
     };
     let results = scheduled_flutter(pipeline)?;
-    let options = SummaryOptions {
-        semichord: pipeline.reference_semichord_of_gaf()?,
-        reference_density: schedule.reference_density,
+    let run = ScheduleRun {
         subcase: 1,
-        method: schedule.method.nastran_name().into(),
-        density_and_mach_columns: nastran.unwrap_or(true),
+        schedule: &schedule,
+        results: &results,
+        semichord: pipeline.reference_semichord_of_gaf()?,
         xz_symmetric: pipeline.root_reflection(),
     };
-    let summaries = scheduled_summaries(&results, schedule.method, &options);
-    let label = format!("{} METHOD", schedule.method.nastran_name());
-    let f06 = write_flutter_summaries(&summaries, &pipeline.model().file_name, &label);
+    let header = format!(
+        "p-k over the [flutter] schedule ({}, {} groups)",
+        schedule.method.nastran_name(),
+        results.len()
+    );
+    present_schedules(
+        &[run],
+        &pipeline.model().file_name,
+        &[header, structural_damping(pipeline)?],
+        " m/s",
+        nastran,
+        output,
+    )
+}
+
+/// `asefin flutter DECK.bdf`: the deck taken as it is ([`asefin::nastran::general`]): p-k over
+/// the FLUTTER card of every subcase with an FMETHOD, velocities in the deck's units.
+fn run_general_deck(
+    path: &Path,
+    method: Option<FlutterMethod>,
+    grid: (Option<f64>, Option<f64>, Option<usize>),
+    matched: bool,
+    nastran: Option<bool>,
+    output: &Output,
+) -> CliResult {
+    if method == Some(FlutterMethod::StateSpace) {
+        return Err(super::bad_option(
+            "--method",
+            "state-space",
+            "p-k (a deck's FLUTTER card is a p-k analysis)",
+        ));
+    }
+    for (option, given) in [
+        ("--v-min", grid.0.is_some()),
+        ("--v-max", grid.1.is_some()),
+        ("--points", grid.2.is_some()),
+        ("--matched", matched),
+    ] {
+        if given {
+            return Err(super::bad_option(
+                option,
+                "(given)",
+                "no velocity-grid option: the deck's FLFACT gives the velocities",
+            ));
+        }
+    }
+    let deck = asefin::nastran::general::GeneralDeck::read(path)?;
+    if !deck.bulk.ignored.is_empty() {
+        eprintln!(
+            "{}: ignored (no change to the answer): {}",
+            path.display(),
+            deck.bulk.ignored.join(", ")
+        );
+    }
+    let subcases = deck.flutter()?;
+    let mut header = vec![format!(
+        "p-k over the deck's FLUTTER cards ({} subcase(s)); velocities, densities and lengths in the deck's units",
+        subcases.len()
+    )];
+    for s in &subcases {
+        let m = &s.modes;
+        header.push(format!(
+            "subcase {}: FLUTTER {} ({}), {} modes ({} rigid-body), the doublet lattice on {} boxes; no structural damping",
+            m.subcase.id,
+            m.subcase.fmethod.unwrap_or(0),
+            s.schedule.method.nastran_name(),
+            m.modes.eigenvalues.len(),
+            m.modes.rigid_body_count(1e-9),
+            s.box_count,
+        ));
+        header.extend(m.notes.iter().map(|n| format!("  note: {n}")));
+    }
+    let runs: Vec<ScheduleRun<'_>> = subcases
+        .iter()
+        .map(|s| ScheduleRun {
+            subcase: s.modes.subcase.id.max(1),
+            schedule: &s.schedule,
+            results: &s.results,
+            semichord: s.semichord,
+            xz_symmetric: s.xz_symmetric,
+        })
+        .collect();
+    let title = path
+        .file_name()
+        .map_or_else(|| path.display().to_string(), |n| n.to_string_lossy().into());
+    present_schedules(&runs, &title, &header, "", nastran, output)
+}
+
+/// One schedule's p-k results, as a subcase of a FLUTTER SUMMARY.
+pub(super) struct ScheduleRun<'a> {
+    /// The subcase number printed.
+    pub subcase: u32,
+    /// The schedule run.
+    pub schedule: &'a FlutterSchedule,
+    /// Its groups' results.
+    pub results: &'a [ScheduledFlutter],
+    /// Reference semichord b [m or deck length].
+    pub semichord: f64,
+    /// The XZ-SYMMETRY of the summary header.
+    pub xz_symmetric: bool,
+}
+
+/// The results of scheduled p-k runs: Nastran's FLUTTER SUMMARY (`nastran`), JSON, or the
+/// crossings of each group under the `header` lines; with `--out`, the summary as
+/// `flutter_summary.f06` and the groups as `flutter_schedule.json`.
+pub(super) fn present_schedules(
+    runs: &[ScheduleRun<'_>],
+    title: &str,
+    header: &[String],
+    velocity_unit: &str,
+    nastran: Option<bool>,
+    output: &Output,
+) -> CliResult {
+    let mut summaries = Vec::new();
+    let mut label = String::from("PK METHOD");
+    for run in runs {
+        let options = SummaryOptions {
+            semichord: run.semichord,
+            reference_density: run.schedule.reference_density,
+            subcase: run.subcase,
+            method: run.schedule.method.nastran_name().into(),
+            density_and_mach_columns: nastran.unwrap_or(true),
+            xz_symmetric: run.xz_symmetric,
+        };
+        let mut more = scheduled_summaries(run.results, run.schedule.method, &options);
+        for (i, s) in more.iter_mut().enumerate() {
+            s.point = summaries.len() + i + 1;
+        }
+        summaries.extend(more);
+        label = format!("{} METHOD", run.schedule.method.nastran_name());
+    }
+    let f06 = write_flutter_summaries(&summaries, title, &label);
     if let Some(mut dir) = OutputDir::open(output, "flutter")? {
-        let json = serde_json::to_string_pretty(&results).map_err(super::err)?;
+        let all: Vec<&ScheduledFlutter> = runs.iter().flat_map(|r| r.results).collect();
+        let json = serde_json::to_string_pretty(&all).map_err(super::err)?;
         dir.write("flutter_schedule.json", &json)?;
         dir.write("flutter_summary.f06", &f06)?;
         dir.finish()?;
@@ -263,63 +397,68 @@ fn run_schedule(
         return super::print_text(&f06);
     }
     if output.json {
-        let conditions = results
-            .iter()
-            .map(|r| FlutterConditionJson {
+        let mut conditions = Vec::new();
+        for run in runs {
+            let velocities = &run.schedule.velocities;
+            conditions.extend(run.results.iter().map(|r| FlutterConditionJson {
                 density_ratio: Some(r.group.density_ratio),
-                nastran_method: Some(schedule.method.nastran_name().into()),
+                nastran_method: Some(run.schedule.method.nastran_name().into()),
                 ..FlutterConditionJson::new(
                     &r.analysis.report,
                     Some(r.group.density),
                     r.group.mach,
-                    schedule.velocities.clone(),
+                    velocities.clone(),
                 )
-            })
-            .collect();
-        let damping = results
-            .first()
+            }));
+        }
+        let damping = runs
+            .iter()
+            .flat_map(|r| r.results)
+            .next()
             .map(|r| r.analysis.report.damping_convention)
             .unwrap_or_default();
         let mut json = FlutterJson::new(FlutterMethod::Pk, damping, conditions);
-        json.reference_density = Some(schedule.reference_density);
+        json.reference_density = runs.first().map(|r| r.schedule.reference_density);
         return print_json(&json);
     }
-    say!(
-        "p-k over the [flutter] schedule ({}, {} groups)",
-        schedule.method.nastran_name(),
-        results.len()
-    );
-    say!("{}", structural_damping(pipeline)?);
-    for r in &results {
-        let g = &r.group;
-        let crossings = &r.analysis.report;
-        if crossings.flutter.is_empty() && crossings.divergence.is_empty() {
-            say!(
-                "rho/rho_ref = {:.4}  M = {:.4}: no flutter between {:.1} and {:.1} m/s",
-                g.density_ratio,
-                g.mach,
-                g.velocities.first().copied().unwrap_or(f64::NAN),
-                g.velocities.last().copied().unwrap_or(f64::NAN)
-            );
+    for line in header {
+        say!("{line}");
+    }
+    for run in runs {
+        if runs.len() > 1 || run.subcase != 1 {
+            say!("subcase {}", run.subcase);
         }
-        for f in &crossings.flutter {
-            say!(
-                "rho/rho_ref = {:.4}  M = {:.4}: flutter    {:<12} U = {:8.2} m/s  f = {:7.2} Hz",
-                g.density_ratio,
-                g.mach,
-                f.mode,
-                f.velocity,
-                f.frequency_hz
-            );
-        }
-        for f in &crossings.divergence {
-            say!(
-                "rho/rho_ref = {:.4}  M = {:.4}: divergence {:<12} U = {:8.2} m/s",
-                g.density_ratio,
-                g.mach,
-                f.mode,
-                f.velocity
-            );
+        for r in run.results {
+            let g = &r.group;
+            let crossings = &r.analysis.report;
+            if crossings.flutter.is_empty() && crossings.divergence.is_empty() {
+                say!(
+                    "rho/rho_ref = {:.4}  M = {:.4}: no flutter between {:.1} and {:.1}{velocity_unit}",
+                    g.density_ratio,
+                    g.mach,
+                    g.velocities.first().copied().unwrap_or(f64::NAN),
+                    g.velocities.last().copied().unwrap_or(f64::NAN)
+                );
+            }
+            for f in &crossings.flutter {
+                say!(
+                    "rho/rho_ref = {:.4}  M = {:.4}: flutter    {:<12} U = {:8.2}{velocity_unit}  f = {:7.2} Hz",
+                    g.density_ratio,
+                    g.mach,
+                    f.mode,
+                    f.velocity,
+                    f.frequency_hz
+                );
+            }
+            for f in &crossings.divergence {
+                say!(
+                    "rho/rho_ref = {:.4}  M = {:.4}: divergence {:<12} U = {:8.2}{velocity_unit}",
+                    g.density_ratio,
+                    g.mach,
+                    f.mode,
+                    f.velocity
+                );
+            }
         }
     }
     Ok(())

@@ -108,6 +108,14 @@ pub fn err(e: impl std::fmt::Display) -> CliError {
     CliError::Analysis(e.to_string())
 }
 
+/// Whether `path` names a Nastran deck (`.bdf`, `.dat`, `.nas`, `.blk`, any case) rather than
+/// a model file.
+pub(crate) fn is_nastran_deck(path: &Path) -> bool {
+    path.extension()
+        .and_then(|e| e.to_str())
+        .is_some_and(|e| ["bdf", "dat", "nas", "blk"].contains(&e.to_ascii_lowercase().as_str()))
+}
+
 /// A bad command-line option: `OPTION VALUE: expected …` (exit 2).
 pub fn bad_option(option: &str, value: impl std::fmt::Display, expected: &str) -> CliError {
     CliError::from(PipelineError::InvalidOption {

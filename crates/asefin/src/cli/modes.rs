@@ -11,7 +11,7 @@ use std::path::Path;
 /// `mode_<n>.svg` for every mode (0 = hinge; none for a generalized-matrix model),
 /// `thickness.svg` and, for a laminate, `layup.svg`.
 pub fn run(model: &Path, output: &Output) -> CliResult {
-    if is_nastran_deck(model) {
+    if super::is_nastran_deck(model) {
         return run_deck(model, output);
     }
     let pipeline = super::load(model)?;
@@ -51,33 +51,25 @@ pub fn run(model: &Path, output: &Output) -> CliResult {
     }
 }
 
-/// Whether `path` names a Nastran deck (`.bdf`, `.dat`, `.nas`, `.blk`, any case) rather than
-/// a model file.
-fn is_nastran_deck(path: &Path) -> bool {
-    path.extension()
-        .and_then(|e| e.to_str())
-        .is_some_and(|e| ["bdf", "dat", "nas", "blk"].contains(&e.to_ascii_lowercase().as_str()))
-}
-
 /// The normal modes of a deck's general structure: its EIGRL/EIGR count (10 without one);
 /// the ignored cards listed once on stderr; with `--out`, `deck_modes.json`.
 fn run_deck(path: &Path, output: &Output) -> CliResult {
-    use asefin_nastran::{Deck, bulk::BulkData, structure::DeckStructure};
-    let input = |e: asefin_nastran::NastranError| super::CliError::Input(e.to_string());
-    let deck = Deck::read(path).map_err(input)?;
-    let bulk = BulkData::from_deck(&deck).map_err(input)?;
-    let structure = DeckStructure::from_bulk(&bulk, path).map_err(input)?;
-    let count = structure.requested_modes.unwrap_or(10);
-    let modes = structure
-        .model
-        .modes(count)
-        .map_err(|e| super::CliError::Input(format!("{}: {e}", path.display())))?;
+    let deck = asefin::nastran::general::GeneralDeck::read(path)?;
+    let subcase = deck.case_control.subcases().remove(0);
+    let asefin::nastran::general::SubcaseModes {
+        structure,
+        modes,
+        requested: count,
+        notes,
+        ..
+    } = deck.modes(&subcase, None)?;
+    let bulk = &deck.bulk;
     let mut report = asefin::report::DeckModesReport::new(
         &path.display().to_string(),
         structure.grid_ids.len(),
         &modes,
     );
-    report.notes = structure.notes.clone();
+    report.notes = notes;
     if modes.eigenvalues.len() < count {
         report.notes.push(format!(
             "{} of the {count} modes asked for: the structure has no more free components with mass",

@@ -8,6 +8,7 @@
 
 pub mod export;
 mod flutter;
+pub mod general;
 
 pub use export::{NastranDecks, export_decks, export_schedule};
 

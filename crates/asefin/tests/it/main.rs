@@ -3,6 +3,7 @@
 mod bad_input;
 mod cantilever_flutter;
 mod cli;
+mod deck_as_it_is;
 mod designed_gains;
 mod envelope;
 mod envelope_clearance;

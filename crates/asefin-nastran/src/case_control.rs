@@ -1,0 +1,183 @@
+//! The case control of a deck: what each SUBCASE selects (METHOD, FMETHOD, SPC, MPC, SDAMP),
+//! the lines above the first SUBCASE applying to every subcase unless it gives its own
+//! (Nastran's rule). Read from the main file between CEND (or the top, without executive
+//! control) and BEGIN BULK; `$` starts a comment; a key may be written with spaces around `=`.
+//! Other requests (output, titles, plot sets) do not change the answer and are not kept.
+//!
+//! ```
+//! use asefin_nastran::case_control::CaseControl;
+//! let text = "SOL 145\nCEND\nSPC = 101\nMETHOD = 401\nSUBCASE 1\n  FMETHOD = 501\n\
+//!             SUBCASE 2\n  FMETHOD = 502\n  SPC = 7\nBEGIN BULK\n";
+//! let cc = CaseControl::parse(text, "bah.bdf".as_ref()).unwrap();
+//! let subcases = cc.subcases();
+//! assert_eq!(subcases.len(), 2);
+//! assert_eq!((subcases[0].id, subcases[0].fmethod, subcases[0].spc), (1, Some(501), Some(101)));
+//! assert_eq!((subcases[1].fmethod, subcases[1].spc, subcases[1].method), (Some(502), Some(7), Some(401)));
+//! ```
+
+use crate::error::{NastranError, Result};
+use std::path::{Path, PathBuf};
+
+/// What one subcase selects (set ids of the bulk data).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Subcase {
+    /// Subcase number (1 for a deck without SUBCASE lines, as Nastran numbers it).
+    pub id: u32,
+    /// METHOD: the EIGRL/EIGR of the normal modes.
+    pub method: Option<i64>,
+    /// FMETHOD: the FLUTTER card.
+    pub fmethod: Option<i64>,
+    /// SPC: the single-point constraint set (SPC, SPC1, SPCADD).
+    pub spc: Option<i64>,
+    /// MPC: the multipoint constraint set (MPC, MPCADD).
+    pub mpc: Option<i64>,
+    /// SDAMP: the structural damping table (TABDMP1).
+    pub sdamp: Option<i64>,
+}
+
+/// A deck's case control (module docs).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct CaseControl {
+    /// Whether the file has a case control section at all (a BEGIN BULK line): a bulk-data
+    /// file alone has none.
+    pub present: bool,
+    /// The requests above the first SUBCASE.
+    pub global: Subcase,
+    /// The SUBCASE blocks, each with only its own requests.
+    pub blocks: Vec<Subcase>,
+    /// The file read.
+    pub file: PathBuf,
+}
+
+impl CaseControl {
+    /// Reads the case control of the deck `path` (its main file).
+    ///
+    /// # Errors
+    /// [`NastranError::Io`] for an unreadable file, [`NastranError::Card`] for a request whose
+    /// value is not a set id.
+    pub fn read(path: &Path) -> Result<Self> {
+        Self::parse(&crate::error::read_text(path)?, path)
+    }
+
+    /// Parses the case control of deck text (`file` names it in errors).
+    ///
+    /// # Errors
+    /// As [`CaseControl::read`].
+    pub fn parse(text: &str, file: &Path) -> Result<Self> {
+        let lines: Vec<&str> = text.lines().collect();
+        let upper = |l: &str| l.split('$').next().unwrap_or("").trim().to_ascii_uppercase();
+        let Some(bulk) = lines.iter().position(|l| upper(l).starts_with("BEGIN BULK")) else {
+            return Ok(Self {
+                file: file.to_path_buf(),
+                ..Self::default()
+            });
+        };
+        let start = lines[..bulk]
+            .iter()
+            .position(|l| upper(l) == "CEND")
+            .map_or(0, |i| i + 1);
+        let mut out = Self {
+            present: true,
+            file: file.to_path_buf(),
+            ..Self::default()
+        };
+        for (i, raw) in lines.iter().enumerate().take(bulk).skip(start) {
+            let line = upper(raw);
+            let bad = |message: String| NastranError::Card {
+                file: file.to_path_buf(),
+                line: i + 1,
+                card: "case control".into(),
+                message,
+            };
+            if let Some(rest) = line.strip_prefix("SUBCASE") {
+                let id = rest.trim().parse::<u32>().map_err(|_| {
+                    bad(format!("SUBCASE {:?}: expected a subcase number", rest.trim()))
+                })?;
+                out.blocks.push(Subcase {
+                    id,
+                    ..Subcase::default()
+                });
+                continue;
+            }
+            let Some((key, value)) = line.split_once('=') else {
+                continue;
+            };
+            // `METHOD(STRUCTURE) = 10` names the same request.
+            let key = key.split('(').next().unwrap_or("").trim();
+            let target = match out.blocks.last_mut() {
+                Some(b) => b,
+                None => &mut out.global,
+            };
+            let slot = match key {
+                "METHOD" | "METH" => &mut target.method,
+                "FMETHOD" | "FMETH" => &mut target.fmethod,
+                "SPC" => &mut target.spc,
+                "MPC" => &mut target.mpc,
+                "SDAMP" | "SDAMPING" => &mut target.sdamp,
+                _ => continue,
+            };
+            let value = value.trim();
+            *slot = Some(value.parse::<i64>().map_err(|_| {
+                bad(format!("{key} = {value}: expected a set id of the bulk data"))
+            })?);
+        }
+        Ok(out)
+    }
+
+    /// The subcases as they run: each block with the global requests it does not give itself;
+    /// the global requests alone (subcase 1) for a deck without SUBCASE lines.
+    pub fn subcases(&self) -> Vec<Subcase> {
+        if self.blocks.is_empty() {
+            return vec![Subcase {
+                id: 1,
+                ..self.global.clone()
+            }];
+        }
+        let g = &self.global;
+        self.blocks
+            .iter()
+            .map(|b| Subcase {
+                id: b.id,
+                method: b.method.or(g.method),
+                fmethod: b.fmethod.or(g.fmethod),
+                spc: b.spc.or(g.spc),
+                mpc: b.mpc.or(g.mpc),
+                sdamp: b.sdamp.or(g.sdamp),
+            })
+            .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_bulk_data_file_has_no_case_control() {
+        let cc = CaseControl::parse("GRID,1,,0.,0.,0.\n", "b.bdf".as_ref()).unwrap();
+        assert!(!cc.present);
+        assert_eq!(
+            cc.subcases(),
+            vec![Subcase {
+                id: 1,
+                ..Subcase::default()
+            }]
+        );
+    }
+
+    #[test]
+    fn requests_are_read_with_comments_abbreviations_and_qualifiers() {
+        let text = "ID X\nSOL 103\nCEND\n$ SPC = 9\nspc=3 $ the support\nMETH(STRUCTURE) = 10\nBEGIN BULK\nSPC = 4\n";
+        let cc = CaseControl::parse(text, "a.bdf".as_ref()).unwrap();
+        assert_eq!(cc.subcases()[0].spc, Some(3));
+        assert_eq!(cc.subcases()[0].method, Some(10));
+    }
+
+    #[test]
+    fn a_bad_request_names_its_line() {
+        let e = CaseControl::parse("CEND\nSPC = ALL\nBEGIN BULK\n", "a.bdf".as_ref())
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("a.bdf") && e.contains(":2") && e.contains("SPC = ALL"), "{e}");
+    }
+}

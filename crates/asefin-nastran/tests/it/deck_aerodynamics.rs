@@ -1,0 +1,99 @@
+//! The aerodynamics of a deck's general structure (`asefin_nastran::aeroelastic`) against
+//! MSC Nastran's own: the BAH wing's 228 doublet-lattice boxes (wing and tail CAERO1 in
+//! rotated CP systems, ACSID 2 with x and z flipped, SYMXZ = 1) carried by its two SPLINE2
+//! beam splines (one in CID 3) to asefin's modes of its bulk data, against the QHH matrices
+//! Nastran wrote in the deck's OP4 (the same modes to 2.2e-7 in frequency, mass-normalized
+//! both; Nastran's 9th and 10th columns are residual vectors, asefin's eigenmodes, so only the
+//! first eight are compared). Mode signs are arbitrary on both sides, so the comparison is of
+//! sign-free quantities: the diagonal Q_ii of the elastic modes, the products Q_ij Q_ji, and
+//! the trace and determinant of the rigid-body block (any rotation of the two ω ≈ 0 modes).
+
+#![allow(clippy::unwrap_used)]
+
+use asefin_aero::dlm::compute_gaf_from_box_shapes;
+use asefin_core::{Mat, c64};
+use asefin_nastran::aeroelastic::DeckAerodynamics;
+use asefin_nastran::bulk::BulkData;
+use asefin_nastran::structure::DeckStructure;
+use asefin_nastran::{Deck, Op4File, mkaero_pairs};
+use std::path::PathBuf;
+
+fn data(name: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/data")
+        .join(name)
+}
+
+fn relative(a: c64, b: c64) -> f64 {
+    (a - b).norm() / b.norm()
+}
+
+#[test]
+fn bah_wing_gaf_from_its_deck_is_nastrans_qhh() {
+    let path = data("bah_plane/bah_plane_qhh.bdf");
+    let deck = Deck::read(&path).unwrap();
+    let bulk = BulkData::from_deck(&deck).unwrap();
+    let structure = DeckStructure::from_bulk(&bulk, &path).unwrap();
+    let modes = structure.model.modes(8).unwrap();
+    let aero = DeckAerodynamics::from_bulk(&bulk, &deck, &structure).unwrap();
+    assert_eq!(aero.box_ids.len(), 200 + 28);
+    assert!(aero.notes.is_empty(), "every box is splined: {:?}", aero.notes);
+    let shapes = aero.box_shapes(modes.shapes.as_ref()).unwrap();
+    let names: Vec<String> = (1..=8).map(|i| format!("mode {i}")).collect();
+    let pairs = mkaero_pairs(&deck).unwrap();
+    let op4 = Op4File::read(data("bah_plane/bah_plane_qhh.op4")).unwrap();
+    let qhh: Vec<Mat<c64>> = op4.all("QHH").map(|m| m.to_complex()).collect();
+    // Elastic modes with aerodynamic load (mode 5 moves in its plane: Q = 0 on both sides).
+    let elastic = [2, 3, 5, 6, 7];
+    let (mut diagonal, mut products, mut rigid) = (0.0f64, 0.0f64, 0.0f64);
+    // The doublet lattice's box rule (Nastran's Δx < 0.08 U/f): ω Δx / U = k Δx / b ≤ 0.5.
+    // Above it (k > 1.14 here, the tail's boxes being the longest, 0.875; two wing boxes per
+    // wavelength at k = 10) neither lattice is
+    // converged and the two kernel approximations part (6 % at k = 3, 30 % at k = 10).
+    let widest = aero.model.boxes().iter().fold(0.0f64, |m, b| m.max(b.chord));
+    let k_max = 0.5 * aero.reference_semichord / widest;
+    let mut compared = 0;
+    for (&(mach, k), nastran) in pairs.iter().zip(&qhh) {
+        // Below k = 0.05 the imaginary parts are a few per mille of the real ones.
+        if !(0.05..=k_max).contains(&k) {
+            continue;
+        }
+        compared += 1;
+        let table = compute_gaf_from_box_shapes(
+            &aero.model,
+            &shapes,
+            &names,
+            mach,
+            aero.reference_semichord,
+            &[k],
+        )
+        .unwrap();
+        let q = &table.matrices[0];
+        for &i in &elastic {
+            diagonal = diagonal.max(relative(q[(i, i)], nastran[(i, i)]));
+            for &j in &elastic {
+                if j > i {
+                    let (a, b) = (q[(i, j)] * q[(j, i)], nastran[(i, j)] * nastran[(j, i)]);
+                    // Products of couplings smaller than 1 % of the diagonals' are noise.
+                    let scale = (nastran[(i, i)] * nastran[(j, j)]).norm();
+                    if b.norm() > 1e-2 * scale {
+                        products = products.max(relative(a, b));
+                    }
+                }
+            }
+        }
+        let trace = |m: &Mat<c64>| m[(0, 0)] + m[(1, 1)];
+        let det = |m: &Mat<c64>| m[(0, 0)] * m[(1, 1)] - m[(0, 1)] * m[(1, 0)];
+        rigid = rigid
+            .max(relative(trace(q), trace(nastran)))
+            .max(relative(det(q), det(nastran)));
+    }
+    assert_eq!(compared, 10, "k = 0.05-1 at Mach 0 and 0.2");
+    eprintln!("BAH Q against Nastran's QHH (k = 0.05-1): diagonal {diagonal:.2e}, products {products:.2e}, rigid block {rigid:.2e}");
+    // Measured: diagonal 1.1e-2, products 4.9e-2, rigid block 3.4e-2: two doublet-lattice
+    // codes (their kernel approximations) on one lattice; a spline's sign, axis or arm wrong
+    // moves them by O(1).
+    assert!(diagonal < 0.02, "diagonal {diagonal}");
+    assert!(products < 0.07, "products {products}");
+    assert!(rigid < 0.05, "rigid block {rigid}");
+}

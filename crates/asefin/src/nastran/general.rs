@@ -1,0 +1,312 @@
+//! A Nastran deck taken as it is (`asefin modes DECK.bdf`, `asefin flutter DECK.bdf`): its
+//! case control selects what runs, its general structure gives the modes, its CAERO1 panels
+//! and splines the aerodynamics, its FLUTTER cards the conditions. No hinge and no fin are
+//! assumed: a stick wing, a plate on springs or a free-free model flutters as the deck
+//! defines it.
+//!
+//! Per subcase (the lines above the first SUBCASE apply to all, Nastran's rule): SPC and MPC
+//! select the constraint sets (a deck without case control applies every SPC and MPC card),
+//! METHOD the EIGRL/EIGR whose ND sets the mode count, PARAM,LMODES the modes the flutter
+//! analysis keeps; FMETHOD the FLUTTER card (PK and PKNL: asefin's p-k over its FLFACT lists).
+//! The modes are mass-normalized (M = I, K = diag ω²), the GAF the doublet lattice's at each
+//! Mach number of the FLUTTER card, at the reduced frequencies of the nearest MKAERO Mach.
+//!
+//! Deviations from Nastran, said in the notes: Nastran augments the ND modes with residual
+//! vectors before keeping LMODES; asefin computes LMODES eigenmodes instead. Modal damping
+//! (SDAMP, PARAM,G) is refused rather than approximated; the modes are flown undamped.
+
+use crate::pipeline::{PipelineError, Result};
+use asefin_aero::GafTable;
+use asefin_aero::dlm::compute_gaf_from_box_shapes;
+use asefin_analysis::{
+    FlutterSchedule, GafInterpolant, ModeLabels, PkOptions, PkProblem, ScheduledFlutter,
+    pk_schedule,
+};
+use asefin_core::Mat;
+use asefin_modal::GridModes;
+use asefin_nastran::aeroelastic::DeckAerodynamics;
+use asefin_nastran::bulk::BulkData;
+use asefin_nastran::case_control::{CaseControl, Subcase};
+use asefin_nastran::structure::DeckStructure;
+use asefin_nastran::{Deck, NastranError};
+use std::path::{Path, PathBuf};
+
+/// Mode count without EIGRL/EIGR.
+pub const DEFAULT_MODE_COUNT: usize = 10;
+
+/// The deck as read: its cards, typed bulk data and case control.
+#[derive(Debug, Clone)]
+pub struct GeneralDeck {
+    /// The main file.
+    pub path: PathBuf,
+    /// Every bulk-data card (includes resolved).
+    pub deck: Deck,
+    /// The typed bulk data, every constraint set.
+    pub bulk: BulkData,
+    /// The case control.
+    pub case_control: CaseControl,
+}
+
+/// The normal modes one subcase selects.
+#[derive(Debug, Clone)]
+pub struct SubcaseModes {
+    /// The subcase.
+    pub subcase: Subcase,
+    /// Its general structure (its constraint sets only).
+    pub structure: DeckStructure,
+    /// Its bulk data, the constraint sets it selects only.
+    pub bulk: BulkData,
+    /// The modes (ND of its EIGRL/EIGR, or LMODES for flutter).
+    pub modes: GridModes,
+    /// The modes asked for.
+    pub requested: usize,
+    /// What was read in a way worth saying.
+    pub notes: Vec<String>,
+}
+
+/// The flutter analysis of one subcase.
+#[derive(Debug, Clone)]
+pub struct SubcaseFlutter {
+    /// The subcase and its modes.
+    pub modes: SubcaseModes,
+    /// Its FLUTTER card's schedule (deck units).
+    pub schedule: FlutterSchedule,
+    /// p-k over the schedule, group by group.
+    pub results: Vec<ScheduledFlutter>,
+    /// Reference semichord REFC/2 [deck length].
+    pub semichord: f64,
+    /// Whether AERO's SYMXZ mirrors the model.
+    pub xz_symmetric: bool,
+    /// Number of aerodynamic boxes (the mirror image not counted).
+    pub box_count: usize,
+}
+
+fn input(e: NastranError) -> PipelineError {
+    PipelineError::Inconsistent(e.to_string())
+}
+
+impl GeneralDeck {
+    /// Reads the deck `path` and its case control.
+    ///
+    /// # Errors
+    /// [`PipelineError::Inconsistent`] with the reader's one-line error (card, file, line).
+    pub fn read(path: &Path) -> Result<Self> {
+        let deck = Deck::read(path).map_err(input)?;
+        let bulk = BulkData::from_deck(&deck).map_err(input)?;
+        let case_control = CaseControl::read(path).map_err(input)?;
+        Ok(Self {
+            path: path.to_path_buf(),
+            deck,
+            bulk,
+            case_control,
+        })
+    }
+
+    /// The modes of `subcase`: its constraint sets, its METHOD's count (or `count`).
+    ///
+    /// # Errors
+    /// A selected set or METHOD missing from the bulk data, the structure's errors.
+    pub fn modes(&self, subcase: &Subcase, count: Option<usize>) -> Result<SubcaseModes> {
+        let mut bulk = self.bulk.clone();
+        let mut notes = Vec::new();
+        if self.case_control.present {
+            bulk.select_constraint_sets(subcase.spc, subcase.mpc)
+                .map_err(input)?;
+        } else if !bulk.spcs.is_empty() || !bulk.mpcs.is_empty() {
+            notes.push(
+                "no case control: every SPC and MPC card of the bulk data applies".to_string(),
+            );
+        }
+        let structure = DeckStructure::from_bulk(&bulk, &self.path).map_err(input)?;
+        let eigen = match subcase.method {
+            Some(id) => Some(bulk.eigens.get(&id).ok_or_else(|| {
+                PipelineError::Inconsistent(format!(
+                    "{}: case control METHOD = {id}: no EIGRL or EIGR {id} in the bulk data",
+                    self.path.display()
+                ))
+            })?),
+            None => bulk.eigens.values().next(),
+        };
+        let nd = eigen
+            .and_then(|e| e.count)
+            .and_then(|n| usize::try_from(n).ok())
+            .unwrap_or(DEFAULT_MODE_COUNT);
+        let requested = count.unwrap_or(nd);
+        let modes = structure.model.modes(requested).map_err(|e| {
+            PipelineError::Inconsistent(format!("{}: {e}", self.path.display()))
+        })?;
+        notes.extend(structure.notes.iter().cloned());
+        Ok(SubcaseModes {
+            subcase: subcase.clone(),
+            structure,
+            bulk,
+            modes,
+            requested,
+            notes,
+        })
+    }
+
+    /// The flutter analyses of every subcase with an FMETHOD (module docs).
+    ///
+    /// # Errors
+    /// No subcase with FMETHOD, SDAMP or PARAM,G (refused), the readers', the doublet
+    /// lattice's and the p-k analysis' errors.
+    pub fn flutter(&self) -> Result<Vec<SubcaseFlutter>> {
+        if self.bulk.params.contains_key("G") {
+            return Err(PipelineError::Inconsistent(format!(
+                "{}: PARAM,G: asefin's flutter of a deck as it is flies the modes undamped and takes no structural damping from it yet: remove it",
+                self.path.display()
+            )));
+        }
+        let subcases: Vec<Subcase> = self
+            .case_control
+            .subcases()
+            .into_iter()
+            .filter(|s| s.fmethod.is_some())
+            .collect();
+        let fmethod = |s: &Subcase| s.fmethod.unwrap_or(0);
+        let subcases = if subcases.is_empty() {
+            // A deck without FMETHOD: its only FLUTTER card, as Nastran would need it named.
+            let ids: Vec<i64> = self
+                .deck
+                .cards_named("FLUTTER")
+                .filter_map(|c| c.int(0).ok().flatten())
+                .collect();
+            match ids.as_slice() {
+                [id] => vec![Subcase {
+                    fmethod: Some(*id),
+                    ..self.case_control.subcases().remove(0)
+                }],
+                [] => {
+                    return Err(PipelineError::Inconsistent(format!(
+                        "{}: no FLUTTER card: asefin flutter runs the deck's FLUTTER/FLFACT request",
+                        self.path.display()
+                    )));
+                }
+                _ => {
+                    return Err(PipelineError::Inconsistent(format!(
+                        "{}: {} FLUTTER cards and no FMETHOD in the case control: name one by FMETHOD",
+                        self.path.display(),
+                        ids.len()
+                    )));
+                }
+            }
+        } else {
+            subcases
+        };
+        let lmodes = self
+            .bulk
+            .params
+            .get("LMODES")
+            .and_then(|v| v.trim().parse::<usize>().ok())
+            .filter(|&n| n > 0);
+        let mut out = Vec::new();
+        for subcase in subcases {
+            if let Some(table) = subcase.sdamp {
+                return Err(PipelineError::Inconsistent(format!(
+                    "{}: subcase {}: SDAMP = {table}: asefin's flutter of a deck as it is flies the modes undamped (no TABDMP1 yet): remove SDAMP",
+                    self.path.display(),
+                    subcase.id
+                )));
+            }
+            let mut modes = self.modes(&subcase, lmodes)?;
+            if let Some(n) = lmodes {
+                modes.notes.push(format!(
+                    "PARAM,LMODES = {n}: the {n} lowest eigenmodes (Nastran keeps LMODES of the ND modes augmented with residual vectors)"
+                ));
+            }
+            let aero = DeckAerodynamics::from_bulk(&modes.bulk, &self.deck, &modes.structure)
+                .map_err(input)?;
+            modes.notes.extend(aero.notes.iter().cloned());
+            let schedule = super::schedule_from_deck(&self.deck, fmethod(&subcase))
+                .map_err(input)?;
+            let problem = DeckFlutterProblem::new(&modes.modes, &aero)?;
+            let results = pk_schedule::<_, PipelineError>(
+                |mach| problem.at_mach(mach),
+                &schedule,
+                &PkOptions::default(),
+            )?;
+            out.push(SubcaseFlutter {
+                semichord: aero.reference_semichord,
+                xz_symmetric: aero.model.root_reflection(),
+                box_count: aero.model.box_count(),
+                modes,
+                schedule,
+                results,
+            });
+        }
+        Ok(out)
+    }
+}
+
+/// The p-k problem of a deck's modes and aerodynamics at any Mach number.
+pub struct DeckFlutterProblem<'a> {
+    aero: &'a DeckAerodynamics,
+    shapes: asefin_aero::BoxShapes,
+    eigenvalues: Vec<f64>,
+    names: Vec<String>,
+}
+
+impl<'a> DeckFlutterProblem<'a> {
+    /// The modes' shapes at the boxes of `aero`.
+    ///
+    /// # Errors
+    /// The splines' shape check.
+    pub fn new(modes: &GridModes, aero: &'a DeckAerodynamics) -> Result<Self> {
+        let shapes = aero.box_shapes(modes.shapes.as_ref()).map_err(input)?;
+        let names = (1..=modes.eigenvalues.len())
+            .map(|i| format!("mode {i}"))
+            .collect();
+        Ok(Self {
+            aero,
+            shapes,
+            eigenvalues: modes.eigenvalues.clone(),
+            names,
+        })
+    }
+
+    /// The doublet-lattice GAF at `mach`, at the reduced frequencies of the MKAERO Mach number
+    /// nearest it.
+    ///
+    /// # Errors
+    /// Fewer than two reduced frequencies, the doublet lattice's errors (its Mach range).
+    pub fn gaf_at(&self, mach: f64) -> Result<GafTable> {
+        let (nearest, ks) = self.aero.reduced_frequencies_at(mach);
+        if ks.len() < 2 {
+            return Err(PipelineError::Inconsistent(format!(
+                "MKAERO: {} reduced frequencies at Mach {nearest}: p-k interpolates Q(k) and needs at least two",
+                ks.len()
+            )));
+        }
+        Ok(compute_gaf_from_box_shapes(
+            &self.aero.model,
+            &self.shapes,
+            &self.names,
+            mach,
+            self.aero.reference_semichord,
+            &ks,
+        )?)
+    }
+
+    /// The p-k problem at `mach`: M = I, K = diag ω², no damping, Q(k) of [`Self::gaf_at`].
+    ///
+    /// # Errors
+    /// As [`Self::gaf_at`], and the interpolant's.
+    pub fn at_mach(&self, mach: f64) -> Result<PkProblem> {
+        let table = self.gaf_at(mach)?;
+        let n = self.eigenvalues.len();
+        Ok(PkProblem {
+            mass: Mat::identity(n, n),
+            damping: Mat::zeros(n, n),
+            stiffness: Mat::from_fn(n, n, |i, j| {
+                if i == j { self.eigenvalues[i] } else { 0.0 }
+            }),
+            semichord: self.aero.reference_semichord,
+            gaf: GafInterpolant::new(&table.reduced_frequencies, &table.matrices)?,
+            labels: ModeLabels {
+                frequencies: Some(self.eigenvalues.iter().map(|l| l.max(0.0).sqrt()).collect()),
+                ..ModeLabels::modal(self.names.clone())
+            },
+        })
+    }
+}

@@ -1,0 +1,148 @@
+//! Flutter of Nastran decks taken as they are (`asefin flutter DECK.bdf`, no model file, no
+//! hinge): the structure, the CAERO1 panels and splines, the case control's subcases and
+//! FLUTTER cards of the deck, against independent truth:
+//! - the BAH wing of an MSC Nastran SOL 145 run (CBAR stick and tail, SPLINE2 beam splines in
+//!   their own systems, ACSID and CAERO1 CP systems with flipped axes, SYMXZ): the flutter
+//!   crossing of its f06 FLUTTER SUMMARY (subcase 2) and the unstable root of subcase 1;
+//! - a rigid plate on plunge and pitch springs written by hand (RBE2, CELAS2 to ground,
+//!   SPLINE1): its divergence speed against the closed form of a rigid surface on a pitch
+//!   spring, K_θ = q_D S 2b C_Mθ(k = 0), C_Mθ from asefin's rigid-surface coefficients of
+//!   the same panel (the steady doublet lattice, not the deck's modes, splines or p-k).
+
+use asefin::nastran::general::GeneralDeck;
+use asefin_nastran::F06;
+use std::path::PathBuf;
+use std::process::Command;
+
+fn bah(name: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../asefin-nastran/tests/data/bah_plane")
+        .join(name)
+}
+
+fn plate_deck() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/data/journeys/nastran-plate-on-springs/plate_on_springs_sol145.bdf")
+}
+
+/// The velocity and frequency where POINT `point` of `subcase` of the f06 changes damping
+/// sign upwards (linear interpolation between its rows).
+fn f06_crossing(subcase: u32, point: usize) -> (f64, f64) {
+    let f06 = F06::read(bah("bah_plane_qhh.f06")).unwrap();
+    let summary = f06
+        .summaries_of(subcase)
+        .into_iter()
+        .find(|s| s.point == point)
+        .unwrap();
+    let rows = &summary.rows;
+    let i = (0..rows.len() - 1)
+        .find(|&i| rows[i].damping < 0.0 && rows[i + 1].damping >= 0.0)
+        .unwrap();
+    let (a, b) = (&rows[i], &rows[i + 1]);
+    let t = -a.damping / (b.damping - a.damping);
+    (
+        a.velocity + t * (b.velocity - a.velocity),
+        a.frequency + t * (b.frequency - a.frequency),
+    )
+}
+
+#[test]
+fn bah_wing_flutters_from_its_deck_where_nastran_says() {
+    let deck = GeneralDeck::read(&bah("bah_plane_qhh.bdf")).unwrap();
+    let subcases = deck.flutter().unwrap();
+    // SUBCASE 1 FMETHOD = 501 (Mach 0), SUBCASE 2 FMETHOD = 502 (Mach 0.2); SPC = 101 and
+    // METHOD = 401 above them; LMODES = 10.
+    assert_eq!(subcases.len(), 2);
+    assert_eq!(subcases[1].modes.subcase.fmethod, Some(502));
+    assert_eq!(subcases[1].modes.modes.eigenvalues.len(), 10);
+    // Subcase 2: the f06's only flutter crossing is POINT 4 at 394.0 (3.178 Hz). asefin's
+    // eigenmodes 9 and 10 stand where Nastran has residual vectors; measured 0.37 % in
+    // velocity and 0.1 % in frequency.
+    let (v_nastran, f_nastran) = f06_crossing(2, 4);
+    let report = &subcases[1].results[0].analysis.report;
+    assert_eq!(report.flutter.len(), 1, "{:?}", report.flutter);
+    let crossing = &report.flutter[0];
+    eprintln!(
+        "BAH subcase 2: asefin {} at {} Hz, Nastran {v_nastran} at {f_nastran} Hz",
+        crossing.velocity, crossing.frequency_hz
+    );
+    assert!(
+        (crossing.velocity / v_nastran - 1.0).abs() < 0.01
+            && (crossing.frequency_hz / f_nastran - 1.0).abs() < 0.01,
+        "asefin {} at {} Hz, Nastran {v_nastran} at {f_nastran} Hz",
+        crossing.velocity,
+        crossing.frequency_hz
+    );
+    // Subcase 1: Nastran's POINT 4 is unstable over the whole list (g = 0.068 to 0.060,
+    // 2.32 to 2.28 Hz); at its last velocity asefin has an unstable root within 2 % of
+    // that frequency (measured 2.300 Hz, g = 0.12: the quasi-steady k ≈ 0.005 lies in the
+    // table's widest interval, 0.001-0.05, where the two interpolations of Q(k) part).
+    let last = subcases[0].results[0]
+        .analysis
+        .branches
+        .iter()
+        .filter_map(|b| b.points.last())
+        .find(|p| {
+            let f = p.eigenvalue_imag.abs() / std::f64::consts::TAU;
+            (f / 2.276 - 1.0).abs() < 0.02
+        })
+        .expect("a root near 2.28 Hz at the last velocity");
+    assert!(last.eigenvalue_real > 0.0, "{last:?}");
+}
+
+#[test]
+fn rigid_plate_on_springs_diverges_at_the_closed_form_speed() {
+    let deck = GeneralDeck::read(&plate_deck()).unwrap();
+    let subcases = deck.flutter().unwrap();
+    let run = &subcases[0];
+    assert_eq!(run.modes.subcase.id, 1, "no SUBCASE line: subcase 1");
+    assert_eq!(run.modes.modes.eigenvalues.len(), 2, "plunge and pitch only");
+    let report = &run.results[0].analysis.report;
+    assert_eq!(report.divergence.len(), 1, "{report:?}");
+    // The closed form on the same panel: C_Mθ about x = 0.2 m at k = 0, Mach 0.3.
+    let aero = asefin_nastran::aeroelastic::DeckAerodynamics::from_bulk(
+        &run.modes.bulk,
+        &deck.deck,
+        &run.modes.structure,
+    )
+    .unwrap();
+    let b = aero.reference_semichord;
+    let table = asefin_aero::dlm::rigid_coefficients(&aero.model, 0.3, b, 0.2, &[0.0]).unwrap();
+    let cm = table.points[0].cm_pitch.re;
+    let q_divergence = 3.0e3 / (table.area * 2.0 * b * cm);
+    let v_divergence = (2.0 * q_divergence / 1.225).sqrt();
+    let got = report.divergence[0].velocity;
+    eprintln!("divergence: p-k {got} m/s, closed form {v_divergence} m/s");
+    // Measured 1.3e-4 (the p-k refinement's velocity tolerance and Q at k = 0.001 for k = 0).
+    assert!(
+        (got / v_divergence - 1.0).abs() < 1e-3,
+        "p-k divergence {got} m/s, closed form {v_divergence} m/s (C_Mθ = {cm})"
+    );
+}
+
+#[test]
+fn a_deck_flutter_prints_one_schema_and_lists_ignored_cards_once() {
+    let out = Command::new(env!("CARGO_BIN_EXE_asefin"))
+        .args(["flutter", "--json"])
+        .arg(plate_deck())
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    for key in ["method", "damping_convention", "flutter", "divergence", "conditions"] {
+        assert!(v.get(key).is_some(), "{key} missing: {v}");
+    }
+    assert_eq!(v["conditions"][0]["nastran_method"], "PK");
+    assert_eq!(v["conditions"][0]["mach"], 0.3);
+    assert_eq!(v["reference_density"], 1.225);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(stderr.matches("PARAM,POST").count(), 1, "{stderr}");
+    // The FLUTTER SUMMARY of the deck: one POINT per mode.
+    let out = Command::new(env!("CARGO_BIN_EXE_asefin"))
+        .args(["flutter", "--format", "nastran"])
+        .arg(plate_deck())
+        .output()
+        .unwrap();
+    let f06 = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(f06.matches("FLUTTER  SUMMARY").count(), 2, "{f06}");
+}
