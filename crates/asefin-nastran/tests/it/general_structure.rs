@@ -503,7 +503,6 @@ fn ignored_cards_change_nothing_and_are_listed_once() {
         // The deck has its own PARAM,POST: two in all.
         [
             "MDLPRM",
-            "PARAM,LMODES",
             "PARAM,OPPHIPA",
             "PARAM,POST (2 cards)",
             "PLOTEL (2 cards)"
