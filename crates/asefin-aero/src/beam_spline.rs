@@ -131,7 +131,9 @@ impl BeamSpline {
             }
         }
         if attachment.twist.is_some() && attachment.torsion_ratio == 0.0 {
-            return Err(bad("DTOR = 0 with the twist attached: expected DTOR > 0".into()));
+            return Err(bad(
+                "DTOR = 0 with the twist attached: expected DTOR > 0".into()
+            ));
         }
         if attachment.slope.is_none() && n < 2 {
             return Err(bad(
@@ -151,7 +153,9 @@ impl BeamSpline {
             )));
         }
         let center = stations.iter().sum::<f64>() / n as f64;
-        let spread = stations.iter().fold(0.0f64, |m, y| m.max((y - center).abs()));
+        let spread = stations
+            .iter()
+            .fold(0.0f64, |m, y| m.max((y - center).abs()));
         let scale = if spread > 0.0 { spread } else { 1.0 };
         let scaled: Vec<f64> = stations.iter().map(|y| (y - center) / scale).collect();
         let attachment = BeamAttachment {
@@ -228,7 +232,7 @@ impl BeamSpline {
                 0.0
             }
         };
-        let deflection = Mat::from_fn(m, 3 * n, |p, d| bending_weight(p, d));
+        let deflection = Mat::from_fn(m, 3 * n, &bending_weight);
         let deflection_slope = Mat::from_fn(m, 3 * n, |p, d| bending_weight(m + p, d) / l);
         let (twist, twist_rate) = match &self.torsion {
             Some(lu) => {
@@ -251,7 +255,7 @@ impl BeamSpline {
                     }
                 };
                 (
-                    Mat::from_fn(m, 3 * n, |p, d| at(p, d)),
+                    Mat::from_fn(m, 3 * n, &at),
                     Mat::from_fn(m, 3 * n, |p, d| at(m + p, d) / l),
                 )
             }
@@ -305,7 +309,8 @@ fn torsion_system(stations: &[f64], dthy: f64, torsion_ratio: f64) -> Mat<f64> {
         (0, _) | (_, 0) => 1.0,
         _ => {
             let (a, b) = (i - 1, j - 1);
-            -torsion_ratio / 2.0 * (stations[a] - stations[b]).abs() + if a == b { dthy } else { 0.0 }
+            -torsion_ratio / 2.0 * (stations[a] - stations[b]).abs()
+                + if a == b { dthy } else { 0.0 }
         }
     })
 }
@@ -360,7 +365,10 @@ mod tests {
                     t[i] + (t[i + 1] - t[i]) * (x - y[i]) / (y[i + 1] - y[i])
                 }
             };
-            assert!((twist - want_twist).abs() < 1e-12, "θ({x}) = {twist}, linear {want_twist}");
+            assert!(
+                (twist - want_twist).abs() < 1e-12,
+                "θ({x}) = {twist}, linear {want_twist}"
+            );
         }
         // The slope at a grid is the grid's slope.
         let at = spline.weights(&[2.5]);
@@ -414,7 +422,10 @@ mod tests {
         };
         assert!((at_bump(0.0) - 1.0).abs() < 1e-12);
         let (a, b) = (at_bump(0.1), at_bump(10.0));
-        assert!(a < 1.0 && b < a && b > 0.0, "w(2): DZ 0.1 → {a}, DZ 10 → {b}");
+        assert!(
+            a < 1.0 && b < a && b > 0.0,
+            "w(2): DZ 0.1 → {a}, DZ 10 → {b}"
+        );
     }
 
     #[test]

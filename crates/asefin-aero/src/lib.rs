@@ -73,10 +73,10 @@ pub mod spline;
 pub mod supersonic;
 pub mod table;
 
+pub use beam_spline::{BeamAttachment, BeamSpline};
 pub use error::{AeroError, Result};
 pub use geometry::{AeroBox, AeroModel, Divisions, LiftingSurface};
 pub use method::AeroMethod;
 pub use shapes::{BoxShapes, generalized_forces};
-pub use beam_spline::{BeamAttachment, BeamSpline};
 pub use spline::SurfaceSpline;
 pub use table::GafTable;

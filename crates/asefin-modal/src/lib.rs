@@ -93,7 +93,7 @@ pub mod section;
 pub mod structure;
 
 pub use error::{ModalError, Result};
-pub use grid_model::{GridModel, GridModes, RodSection, ShellSection};
+pub use grid_model::{GridModel, GridModes, ModeSolver, RodSection, ShellSection};
 pub use interpolate::PointShapes;
 pub use laminate::{Lamina, Laminate, PlateLaw, Ply};
 pub use material::{Material, PlateMaterial, Thickness};

@@ -120,7 +120,10 @@ impl Grids<'_> {
     /// Grid `id`'s index, basic position and displacement axes (rows in basic).
     fn grid(&self, id: i64, card: &Card) -> Result<(usize, [f64; 3], [[f64; 3]; 3])> {
         let &g = self.index.get(&id).ok_or_else(|| {
-            card_error(card, format!("grid {id} of its SET1 is not a GRID of the deck"))
+            card_error(
+                card,
+                format!("grid {id} of its SET1 is not a GRID of the deck"),
+            )
         })?;
         let position = self
             .structure
@@ -139,9 +142,10 @@ impl Grids<'_> {
 
     /// The SET1 `setg` of `card`'s spline.
     fn set(&self, setg: i64, card: &Card) -> Result<Vec<i64>> {
-        let set = self.bulk.set1s.get(&setg).ok_or_else(|| {
-            card_error(card, format!("SETG {setg} is not a SET1 of the deck"))
-        })?;
+        let set =
+            self.bulk.set1s.get(&setg).ok_or_else(|| {
+                card_error(card, format!("SETG {setg} is not a SET1 of the deck"))
+            })?;
         if set.ids.is_empty() {
             return Err(card_error(card, format!("SET1 {setg} lists no grid")));
         }
@@ -181,7 +185,9 @@ impl DeckAerodynamics {
         if symxz == -1 || symxy != 0 {
             return Err(card_error(
                 card,
-                format!("SYMXZ = {symxz}, SYMXY = {symxy}: asefin mirrors symmetric motion in the x-z plane only (SYMXZ = 0 or 1, SYMXY = 0)"),
+                format!(
+                    "SYMXZ = {symxz}, SYMXY = {symxy}: asefin mirrors symmetric motion in the x-z plane only (SYMXZ = 0 or 1, SYMXY = 0)"
+                ),
             ));
         }
         let frame = if aero_card.acsid == 0 {
@@ -190,7 +196,7 @@ impl DeckAerodynamics {
                 axes: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
             }
         } else {
-            let (origin, axes) = bulk.basic_axes(aero_card.acsid, &card)?;
+            let (origin, axes) = bulk.basic_axes(aero_card.acsid, card)?;
             Frame { origin, axes }
         };
         if bulk.caero1s.is_empty() {
@@ -310,13 +316,19 @@ impl DeckAerodynamics {
             if s.dz != 0.0 {
                 return Err(card_error(
                     &s.card,
-                    format!("DZ = {}: asefin's surface spline passes through the grids (DZ = 0)", s.dz),
+                    format!(
+                        "DZ = {}: asefin's surface spline passes through the grids (DZ = 0)",
+                        s.dz
+                    ),
                 ));
             }
             if !matches!(s.method.as_str(), "IPS" | "TPS") {
                 return Err(card_error(
                     &s.card,
-                    format!("METH {}: asefin splines IPS and TPS (the same kernel) only", s.method),
+                    format!(
+                        "METH {}: asefin splines IPS and TPS (the same kernel) only",
+                        s.method
+                    ),
                 ));
             }
             let boxes = boxes_of(s.caero, &ids, &s.card)?;
@@ -340,9 +352,8 @@ impl DeckAerodynamics {
                 twist: s.rotation_flexibility[1],
                 torsion_ratio: s.dtor,
             };
-            out.splines.push(out.beam_spline(
-                &frame, &grids, boxes, &set, axis, attachment, &s.card,
-            )?);
+            out.splines
+                .push(out.beam_spline(&frame, &grids, boxes, &set, axis, attachment, &s.card)?);
         }
         out.check_coverage(bulk)?;
         Ok(out)
@@ -517,8 +528,8 @@ impl DeckAerodynamics {
             // Per local component: its share of w (translations), θx and θy (rotations).
             directions.push([n, x_s, y_s].map(|v| axes.map(|e| dot(e, v))));
         }
-        let spline = BeamSpline::new(&stations, attachment)
-            .map_err(|e| card_error(card, e.to_string()))?;
+        let spline =
+            BeamSpline::new(&stations, attachment).map_err(|e| card_error(card, e.to_string()))?;
         let ng = set.len();
         let mut points = Vec::new();
         let mut arms = Vec::new();

@@ -65,8 +65,17 @@ impl CaseControl {
     /// As [`CaseControl::read`].
     pub fn parse(text: &str, file: &Path) -> Result<Self> {
         let lines: Vec<&str> = text.lines().collect();
-        let upper = |l: &str| l.split('$').next().unwrap_or("").trim().to_ascii_uppercase();
-        let Some(bulk) = lines.iter().position(|l| upper(l).starts_with("BEGIN BULK")) else {
+        let upper = |l: &str| {
+            l.split('$')
+                .next()
+                .unwrap_or("")
+                .trim()
+                .to_ascii_uppercase()
+        };
+        let Some(bulk) = lines
+            .iter()
+            .position(|l| upper(l).starts_with("BEGIN BULK"))
+        else {
             return Ok(Self {
                 file: file.to_path_buf(),
                 ..Self::default()
@@ -91,7 +100,10 @@ impl CaseControl {
             };
             if let Some(rest) = line.strip_prefix("SUBCASE") {
                 let id = rest.trim().parse::<u32>().map_err(|_| {
-                    bad(format!("SUBCASE {:?}: expected a subcase number", rest.trim()))
+                    bad(format!(
+                        "SUBCASE {:?}: expected a subcase number",
+                        rest.trim()
+                    ))
                 })?;
                 out.blocks.push(Subcase {
                     id,
@@ -118,7 +130,9 @@ impl CaseControl {
             };
             let value = value.trim();
             *slot = Some(value.parse::<i64>().map_err(|_| {
-                bad(format!("{key} = {value}: expected a set id of the bulk data"))
+                bad(format!(
+                    "{key} = {value}: expected a set id of the bulk data"
+                ))
             })?);
         }
         Ok(out)
@@ -178,6 +192,9 @@ mod tests {
         let e = CaseControl::parse("CEND\nSPC = ALL\nBEGIN BULK\n", "a.bdf".as_ref())
             .unwrap_err()
             .to_string();
-        assert!(e.contains("a.bdf") && e.contains(":2") && e.contains("SPC = ALL"), "{e}");
+        assert!(
+            e.contains("a.bdf") && e.contains(":2") && e.contains("SPC = ALL"),
+            "{e}"
+        );
     }
 }

@@ -15,6 +15,7 @@
 //! | K φ = ω² M φ (symmetric, M > 0) | [`symmetric_generalized_eigen`] | [`eigen`](mod@eigen) |
 //! | largest q pairs of A φ = μ B φ (Lanczos, inertia-checked) | [`symmetric_generalized_largest`] | [`eigen`](mod@eigen) |
 //! | lowest modes of K φ = ω² M φ (subspace iteration) | [`subspace_iteration`] | [`eigen`](mod@eigen) |
+//! | lowest modes of a sparse K φ = ω² M φ (shift-invert Lanczos, sparse Cholesky) | [`sparse_lowest_modes`], [`SparseSymmetric`] | [`eigen`](mod@eigen) |
 //! | symmetric A = V Λ Vᵀ | [`symmetric_eigen`] | [`eigen`](mod@eigen) |
 //! | general real A v = λ v | [`eigen()`], [`eigenvalues`] (own QR up to [`SMALL_EIGENVALUE_LIMIT`]) | [`eigen`](mod@eigen) |
 //! | power-of-2 balancing T⁻¹AT | [`balance`], [`balance_in_place`] | [`eigen`](mod@eigen) |
@@ -41,9 +42,10 @@ pub(crate) mod test_util;
 pub use checks::{ensure_finite, ensure_finite_complex, ensure_square};
 pub use cholesky::Cholesky;
 pub use eigen::{
-    Eigen, SMALL_EIGENVALUE_LIMIT, SquareEntries, SubspaceOptions, SymmetricEigen, balance,
-    balance_in_place, eigen, eigenvalues, subspace_iteration, symmetric_eigen,
-    symmetric_generalized_eigen, symmetric_generalized_largest,
+    Eigen, SMALL_EIGENVALUE_LIMIT, SparseModes, SparseSymmetric, SquareEntries, SubspaceOptions,
+    SymmetricEigen, balance, balance_in_place, eigen, eigenvalues, sparse_lowest_modes,
+    subspace_iteration, symmetric_eigen, symmetric_generalized_eigen,
+    symmetric_generalized_largest,
 };
 pub use expm::{expm, hold_exponential};
 pub use hessenberg::Hessenberg;

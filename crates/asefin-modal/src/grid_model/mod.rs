@@ -66,7 +66,7 @@ mod constraints;
 mod modes;
 mod shell;
 
-pub use modes::GridModes;
+pub use modes::{GridModes, SPARSE_MIN_FREE};
 pub use shell::ShellSection;
 
 /// Components per grid.
@@ -132,6 +132,20 @@ pub struct GridModel {
     /// Whether [`GridModel::modes`] holds free components their grid's stiffness does not hold
     /// (Nastran's PARAM,AUTOSPC,YES) instead of refusing them.
     auto_hold: bool,
+    /// How [`GridModel::modes`] solves the eigenproblem.
+    solver: ModeSolver,
+}
+
+/// How [`GridModel::modes`] solves K φ = ω² M φ.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum ModeSolver {
+    /// Dense up to [`SPARSE_MIN_FREE`] free components, sparse above.
+    #[default]
+    Auto,
+    /// The dense decompositions (certified by an inertia count), whatever the size.
+    Dense,
+    /// The sparse shift-invert Lanczos, whatever the size.
+    Sparse,
 }
 
 impl GridModel {
@@ -161,6 +175,7 @@ impl GridModel {
             dependent: BTreeMap::new(),
             fixed: Default::default(),
             auto_hold: true,
+            solver: ModeSolver::Auto,
         })
     }
 
@@ -607,6 +622,11 @@ impl GridModel {
     /// [`GridModes::auto_held`]) or refuses them (false).
     pub fn set_auto_hold(&mut self, hold: bool) {
         self.auto_hold = hold;
+    }
+
+    /// The eigensolver of [`GridModel::modes`] ([`ModeSolver::Auto`] by default).
+    pub fn set_mode_solver(&mut self, solver: ModeSolver) {
+        self.solver = solver;
     }
 
     /// The stiffness K and mass M on the free components, and those components in order

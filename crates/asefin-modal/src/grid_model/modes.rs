@@ -5,7 +5,8 @@ use super::constraints::Relations;
 use super::{COMPONENTS, GridModel};
 use crate::error::{ModalError, Result};
 use crate::structure::{EigenSolver, lowest_modes};
-use asefin_core::{Mat, MatRef};
+use asefin_core::linalg::{SparseSymmetric, sparse_lowest_modes};
+use asefin_core::{CoreError, Mat, MatRef};
 
 /// The lowest modes of a [`GridModel`].
 #[derive(Debug, Clone, PartialEq)]
@@ -51,14 +52,28 @@ const SINGULAR_RATIO: f64 = 1e-8;
 /// them: for each grid, the 3 × 3 blocks of K on its free translations and on its free
 /// rotations; each eigenvector of an eigenvalue below [`SINGULAR_RATIO`] times the block's
 /// largest (every direction of a zero block) holds the component it points along most.
-fn singular_components(relations: &Relations, k: MatRef<'_, f64>) -> Result<Vec<super::Component>> {
+fn singular_components(relations: &Relations, k: &[Entry]) -> Result<Vec<super::Component>> {
     let mut by_grid: std::collections::BTreeMap<(usize, bool), Vec<usize>> = Default::default();
     for (i, &(g, c)) in relations.free.iter().enumerate() {
         by_grid.entry((g, c > 3)).or_default().push(i);
     }
+    // Each free component's block and its place in it; the blocks summed from the entries.
+    let mut place = vec![(0usize, 0usize); relations.free.len()];
+    let mut blocks: Vec<Mat<f64>> = Vec::with_capacity(by_grid.len());
+    for (b, idx) in by_grid.values().enumerate() {
+        for (a, &i) in idx.iter().enumerate() {
+            place[i] = (b, a);
+        }
+        blocks.push(Mat::zeros(idx.len(), idx.len()));
+    }
+    for &(i, j, v) in k {
+        let ((bi, ai), (bj, aj)) = (place[i], place[j]);
+        if bi == bj {
+            blocks[bi][(ai, aj)] += v;
+        }
+    }
     let mut out = Vec::new();
-    for idx in by_grid.values() {
-        let block = Mat::from_fn(idx.len(), idx.len(), |a, b| k[(idx[a], idx[b])]);
+    for (idx, block) in by_grid.values().zip(&blocks) {
         let eig = asefin_core::linalg::symmetric_eigen(block.as_ref(), "grid stiffness block")?;
         let largest = eig.eigenvalues.iter().fold(0.0f64, |m, l| m.max(l.abs()));
         let mut held: Vec<usize> = Vec::new();
@@ -83,6 +98,22 @@ fn singular_components(relations: &Relations, k: MatRef<'_, f64>) -> Result<Vec<
     Ok(out)
 }
 
+/// A (row, column, value) entry of K or M on the free components.
+type Entry = (usize, usize, f64);
+
+/// Above this many free components the modes come from the sparse solver (the dense
+/// decompositions grow as n³ in time and n² in memory: 3000 components take about 2 s).
+pub const SPARSE_MIN_FREE: usize = 3000;
+
+/// The dense n × n matrix of `entries`, duplicates summed.
+fn dense(n: usize, entries: &[Entry]) -> Mat<f64> {
+    let mut a = Mat::<f64>::zeros(n, n);
+    for &(i, j, v) in entries {
+        a[(i, j)] += v;
+    }
+    a
+}
+
 /// Shift of the pencil for a singular K, relative to tr K / tr M.
 const RELATIVE_SHIFT: f64 = 1e-6;
 
@@ -97,8 +128,8 @@ impl GridModel {
     /// when K − σ M is still singular.
     pub fn modes(&self, count: usize) -> Result<GridModes> {
         let relations = Relations::new(self)?;
-        let (k, m) = self.assemble(&relations);
-        let singular = singular_components(&relations, k.as_ref())?;
+        let (k, m) = self.assemble_entries(&relations);
+        let singular = singular_components(&relations, &k)?;
         if let Some(&(g, c)) = singular.first()
             && !self.auto_hold
         {
@@ -127,8 +158,23 @@ impl GridModel {
                 expected: "at least one".into(),
             });
         }
-        let with_mass = (0..n).filter(|&i| m[(i, i)] > 0.0).count();
+        let mut mass_diagonal = vec![0.0; n];
+        for &(i, j, v) in &m {
+            if i == j {
+                mass_diagonal[i] += v;
+            }
+        }
+        let with_mass = mass_diagonal.iter().filter(|&&d| d > 0.0).count();
         let count = count.min(with_mass.max(1));
+        let sparse = match self.solver {
+            super::ModeSolver::Auto => n > SPARSE_MIN_FREE,
+            super::ModeSolver::Dense => false,
+            super::ModeSolver::Sparse => true,
+        };
+        if sparse {
+            return self.sparse_modes(&relations, &k, &m, count);
+        }
+        let (k, m) = (dense(n, &k), dense(n, &m));
         // Unshifted first; a singular K (a mechanism, or pivots lost to rounding) shifted.
         let singular_k = |e: &ModalError| {
             matches!(
@@ -174,11 +220,45 @@ impl GridModel {
         })
     }
 
-    /// K and M on the free components of `relations`.
+    /// The lowest `count` modes of the free components by the sparse shift-invert Lanczos of
+    /// asefin-core (above [`SPARSE_MIN_FREE`] free components).
+    fn sparse_modes(
+        &self,
+        relations: &Relations,
+        k: &[Entry],
+        m: &[Entry],
+        count: usize,
+    ) -> Result<GridModes> {
+        let n = relations.free.len();
+        let k = SparseSymmetric::from_entries(n, k, "stiffness matrix")?;
+        let m = SparseSymmetric::from_entries(n, m, "mass matrix")?;
+        let modes = sparse_lowest_modes(&k, &m, count).map_err(|e| match e {
+            CoreError::NotPositiveDefinite { .. } => ModalError::Mechanism {
+                index: 1,
+                eigenvalue: 0.0,
+            },
+            other => ModalError::Core(other),
+        })?;
+        Ok(GridModes {
+            eigenvalues: modes.eigenvalues,
+            shapes: self.expand(relations, modes.vectors.as_ref()),
+            shift: modes.shift,
+            auto_held: Vec::new(),
+        })
+    }
+
+    /// K and M on the free components of `relations` (dense).
     pub(super) fn assemble(&self, relations: &Relations) -> (Mat<f64>, Mat<f64>) {
         let n = relations.free.len();
-        let mut k = Mat::<f64>::zeros(n, n);
-        let mut m = Mat::<f64>::zeros(n, n);
+        let (k, m) = self.assemble_entries(relations);
+        (dense(n, &k), dense(n, &m))
+    }
+
+    /// K and M on the free components of `relations` as (row, column, value) entries,
+    /// duplicates not summed.
+    fn assemble_entries(&self, relations: &Relations) -> (Vec<Entry>, Vec<Entry>) {
+        let mut k = Vec::new();
+        let mut m = Vec::new();
         for e in &self.elements {
             let rows: Vec<_> = e
                 .components
@@ -201,7 +281,7 @@ impl GridModel {
                     }
                     for &(p, a) in ri {
                         for &(q, b) in rj {
-                            target[(p, q)] += a * v * b;
+                            target.push((p, q, a * v * b));
                         }
                     }
                 }

@@ -429,3 +429,37 @@ fn a_rotation_depends_on_rotations_only() {
     let modes = model.modes(1).unwrap();
     assert!((modes.eigenvalues[0] - 250.0).abs() < 1e-9, "{modes:?}");
 }
+
+/// A free-free square plate of 12 × 12 shells (six rigid-body modes, a singular K) by the
+/// sparse shift-invert Lanczos against the dense decompositions: the same lowest ten
+/// eigenvalues, the rigid-body ones at ≈ 0.
+#[test]
+fn the_sparse_solver_gives_the_dense_modes_of_a_free_plate() {
+    let (n, side) = (12, 0.3);
+    let mut positions = Vec::new();
+    for j in 0..=n {
+        for i in 0..=n {
+            positions.push([side * i as f64 / n as f64, side * j as f64 / n as f64, 0.0]);
+        }
+    }
+    let id = |i: usize, j: usize| j * (n + 1) + i;
+    let mut model = GridModel::new(positions).unwrap();
+    for j in 0..n {
+        for i in 0..n {
+            let corners = [id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)];
+            model
+                .add_shell(corners, &aluminium_shell(), MassMatrix::Consistent)
+                .unwrap();
+        }
+    }
+    model.set_mode_solver(super::ModeSolver::Dense);
+    let dense = model.modes(10).unwrap();
+    model.set_mode_solver(super::ModeSolver::Sparse);
+    let sparse = model.modes(10).unwrap();
+    assert_eq!(dense.rigid_body_count(1e-9), 6);
+    assert_eq!(sparse.rigid_body_count(1e-9), 6, "{:?}", sparse.eigenvalues);
+    let top = dense.eigenvalues[9];
+    for (s, d) in sparse.eigenvalues.iter().zip(&dense.eigenvalues) {
+        assert!((s - d).abs() < 1e-9 * top, "{s} against {d}");
+    }
+}

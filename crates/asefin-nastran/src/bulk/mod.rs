@@ -260,12 +260,27 @@ impl BulkData {
         };
         let (spc_sets, mpc_sets) = (sets(spc, &self.spcadds), sets(mpc, &self.mpcadds));
         for (kind, id, wanted, present) in [
-            ("SPC", spc, &spc_sets, self.spcs.iter().map(|s| s.sid).collect::<Vec<_>>()),
-            ("MPC", mpc, &mpc_sets, self.mpcs.iter().map(|m| m.sid).collect()),
+            (
+                "SPC",
+                spc,
+                &spc_sets,
+                self.spcs.iter().map(|s| s.sid).collect::<Vec<_>>(),
+            ),
+            (
+                "MPC",
+                mpc,
+                &mpc_sets,
+                self.mpcs.iter().map(|m| m.sid).collect(),
+            ),
         ] {
             if let Some(missing) = wanted.iter().find(|w| !present.contains(w)) {
                 return Err(NastranError::Card {
-                    file: self.grids.values().next().map(|g| g.card.file.clone()).unwrap_or_default(),
+                    file: self
+                        .grids
+                        .values()
+                        .next()
+                        .map(|g| g.card.file.clone())
+                        .unwrap_or_default(),
                     line: 0,
                     card: format!("case control {kind} = {}", id.unwrap_or(0)),
                     message: format!("no {kind} card of set {missing} in the bulk data"),
@@ -377,9 +392,9 @@ impl BulkData {
 pub const MODEL_CARDS: &[&str] = &[
     "GRID", "CORD2R", "CORD2C", "CORD2S", "CQUAD4", "CTRIA3", "PSHELL", "PCOMP", "MAT1", "MAT8",
     "CONM2", "CMASS2", "CELAS1", "CELAS2", "PELAS", "CBUSH", "PBUSH", "CBAR", "PBAR", "CROD",
-    "CONROD", "PROD", "RBE2", "RBAR", "RBE3", "MPC", "MPCADD", "SPC1", "SPC", "SPCADD", "EIGRL", "EIGR", "CAERO1",
-    "PAERO1", "AEFACT", "SPLINE1", "SPLINE2", "SPLINE4", "SET1", "AELIST", "AERO", "AEROS",
-    "MKAERO1", "MKAERO2", "FLFACT", "FLUTTER", "TABDMP1", "PARAM",
+    "CONROD", "PROD", "RBE2", "RBAR", "RBE3", "MPC", "MPCADD", "SPC1", "SPC", "SPCADD", "EIGRL",
+    "EIGR", "CAERO1", "PAERO1", "AEFACT", "SPLINE1", "SPLINE2", "SPLINE4", "SET1", "AELIST",
+    "AERO", "AEROS", "MKAERO1", "MKAERO2", "FLFACT", "FLUTTER", "TABDMP1", "PARAM",
 ];
 
 /// Whether an MDLPRM card sets only HDF5 output switches (`HDF5`, `H5…` names), which change

@@ -37,7 +37,11 @@ fn bah_wing_gaf_from_its_deck_is_nastrans_qhh() {
     let modes = structure.model.modes(8).unwrap();
     let aero = DeckAerodynamics::from_bulk(&bulk, &deck, &structure).unwrap();
     assert_eq!(aero.box_ids.len(), 200 + 28);
-    assert!(aero.notes.is_empty(), "every box is splined: {:?}", aero.notes);
+    assert!(
+        aero.notes.is_empty(),
+        "every box is splined: {:?}",
+        aero.notes
+    );
     let shapes = aero.box_shapes(modes.shapes.as_ref()).unwrap();
     let names: Vec<String> = (1..=8).map(|i| format!("mode {i}")).collect();
     let pairs = mkaero_pairs(&deck).unwrap();
@@ -50,7 +54,11 @@ fn bah_wing_gaf_from_its_deck_is_nastrans_qhh() {
     // Above it (k > 1.14 here, the tail's boxes being the longest, 0.875; two wing boxes per
     // wavelength at k = 10) neither lattice is
     // converged and the two kernel approximations part (6 % at k = 3, 30 % at k = 10).
-    let widest = aero.model.boxes().iter().fold(0.0f64, |m, b| m.max(b.chord));
+    let widest = aero
+        .model
+        .boxes()
+        .iter()
+        .fold(0.0f64, |m, b| m.max(b.chord));
     let k_max = 0.5 * aero.reference_semichord / widest;
     let mut compared = 0;
     for (&(mach, k), nastran) in pairs.iter().zip(&qhh) {
@@ -89,7 +97,9 @@ fn bah_wing_gaf_from_its_deck_is_nastrans_qhh() {
             .max(relative(det(q), det(nastran)));
     }
     assert_eq!(compared, 10, "k = 0.05-1 at Mach 0 and 0.2");
-    eprintln!("BAH Q against Nastran's QHH (k = 0.05-1): diagonal {diagonal:.2e}, products {products:.2e}, rigid block {rigid:.2e}");
+    eprintln!(
+        "BAH Q against Nastran's QHH (k = 0.05-1): diagonal {diagonal:.2e}, products {products:.2e}, rigid block {rigid:.2e}"
+    );
     // Measured: diagonal 1.1e-2, products 4.9e-2, rigid block 3.4e-2: two doublet-lattice
     // codes (their kernel approximations) on one lattice; a spline's sign, axis or arm wrong
     // moves them by O(1).

@@ -336,9 +336,10 @@ fn run_general_deck(
             xz_symmetric: s.xz_symmetric,
         })
         .collect();
-    let title = path
-        .file_name()
-        .map_or_else(|| path.display().to_string(), |n| n.to_string_lossy().into());
+    let title = path.file_name().map_or_else(
+        || path.display().to_string(),
+        |n| n.to_string_lossy().into(),
+    );
     present_schedules(&runs, &title, &header, "", nastran, output)
 }
 

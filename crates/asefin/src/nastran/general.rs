@@ -132,9 +132,10 @@ impl GeneralDeck {
             .and_then(|n| usize::try_from(n).ok())
             .unwrap_or(DEFAULT_MODE_COUNT);
         let requested = count.unwrap_or(nd);
-        let modes = structure.model.modes(requested).map_err(|e| {
-            PipelineError::Inconsistent(format!("{}: {e}", self.path.display()))
-        })?;
+        let modes = structure
+            .model
+            .modes(requested)
+            .map_err(|e| PipelineError::Inconsistent(format!("{}: {e}", self.path.display())))?;
         notes.extend(structure.notes.iter().cloned());
         Ok(SubcaseModes {
             subcase: subcase.clone(),
@@ -218,8 +219,8 @@ impl GeneralDeck {
             let aero = DeckAerodynamics::from_bulk(&modes.bulk, &self.deck, &modes.structure)
                 .map_err(input)?;
             modes.notes.extend(aero.notes.iter().cloned());
-            let schedule = super::schedule_from_deck(&self.deck, fmethod(&subcase))
-                .map_err(input)?;
+            let schedule =
+                super::schedule_from_deck(&self.deck, fmethod(&subcase)).map_err(input)?;
             let problem = DeckFlutterProblem::new(&modes.modes, &aero)?;
             let results = pk_schedule::<_, PipelineError>(
                 |mach| problem.at_mach(mach),
@@ -298,9 +299,7 @@ impl<'a> DeckFlutterProblem<'a> {
         Ok(PkProblem {
             mass: Mat::identity(n, n),
             damping: Mat::zeros(n, n),
-            stiffness: Mat::from_fn(n, n, |i, j| {
-                if i == j { self.eigenvalues[i] } else { 0.0 }
-            }),
+            stiffness: Mat::from_fn(n, n, |i, j| if i == j { self.eigenvalues[i] } else { 0.0 }),
             semichord: self.aero.reference_semichord,
             gaf: GafInterpolant::new(&table.reduced_frequencies, &table.matrices)?,
             labels: ModeLabels {

@@ -9,6 +9,8 @@
 //!   spring, K_θ = q_D S 2b C_Mθ(k = 0), C_Mθ from asefin's rigid-surface coefficients of
 //!   the same panel (the steady doublet lattice, not the deck's modes, splines or p-k).
 
+#![allow(clippy::unwrap_used)]
+
 use asefin::nastran::general::GeneralDeck;
 use asefin_nastran::F06;
 use std::path::PathBuf;
@@ -96,7 +98,11 @@ fn rigid_plate_on_springs_diverges_at_the_closed_form_speed() {
     let subcases = deck.flutter().unwrap();
     let run = &subcases[0];
     assert_eq!(run.modes.subcase.id, 1, "no SUBCASE line: subcase 1");
-    assert_eq!(run.modes.modes.eigenvalues.len(), 2, "plunge and pitch only");
+    assert_eq!(
+        run.modes.modes.eigenvalues.len(),
+        2,
+        "plunge and pitch only"
+    );
     let report = &run.results[0].analysis.report;
     assert_eq!(report.divergence.len(), 1, "{report:?}");
     // The closed form on the same panel: C_Mθ about x = 0.2 m at k = 0, Mach 0.3.
@@ -127,9 +133,19 @@ fn a_deck_flutter_prints_one_schema_and_lists_ignored_cards_once() {
         .arg(plate_deck())
         .output()
         .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    for key in ["method", "damping_convention", "flutter", "divergence", "conditions"] {
+    for key in [
+        "method",
+        "damping_convention",
+        "flutter",
+        "divergence",
+        "conditions",
+    ] {
         assert!(v.get(key).is_some(), "{key} missing: {v}");
     }
     assert_eq!(v["conditions"][0]["nastran_method"], "PK");

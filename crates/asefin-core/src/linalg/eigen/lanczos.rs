@@ -83,7 +83,12 @@ pub fn symmetric_generalized_largest(
         return Ok(None);
     }
     let chol = Cholesky::factor(b, "stiffness matrix")?;
-    let Some((theta, y)) = lanczos(&chol, a, count + 1) else {
+    let pencil = DensePencil {
+        chol: &chol,
+        a,
+        scratch: std::cell::RefCell::new(Mat::zeros(n, 1)),
+    };
+    let Some((theta, y)) = lanczos(&pencil, count + 1, 3 * (count + 1) + 40) else {
         return Ok(None);
     };
     if !certified(a, b, &theta, count) {
@@ -118,40 +123,128 @@ fn certified(a: MatRef<'_, f64>, b: MatRef<'_, f64>, theta: &[f64], count: usize
     gap && positive_count(a, b, 0.5 * (q + next)) == count
 }
 
-/// The `wanted` largest Ritz pairs of C = L⁻¹ A L⁻ᵀ (values descending, unit vectors as the
+/// A symmetric operator C whose largest eigenpairs [`lanczos`] finds: self-adjoint in the
+/// inner product ⟨x, y⟩ = xᵀ B y (B = I unless [`KrylovOperator::weight`] says otherwise).
+pub(crate) trait KrylovOperator {
+    /// Order n of C.
+    fn order(&self) -> usize;
+    /// w ← C x (x and w n × 1).
+    fn apply(&self, x: MatRef<'_, f64>, w: faer::MatMut<'_, f64>);
+    /// z ← B x and `true`, or `false` (z untouched) when B = I.
+    fn weight(&self, _x: MatRef<'_, f64>, _z: faer::MatMut<'_, f64>) -> bool {
+        false
+    }
+}
+
+/// C = L⁻¹ A L⁻ᵀ of the dense pencil A φ = μ B φ, B = L Lᵀ (Euclidean inner product).
+struct DensePencil<'a> {
+    chol: &'a Cholesky,
+    a: MatRef<'a, f64>,
+    /// Scratch for L⁻ᵀ x (no allocation per step).
+    scratch: std::cell::RefCell<Mat<f64>>,
+}
+
+impl KrylovOperator for DensePencil<'_> {
+    fn order(&self) -> usize {
+        self.a.nrows()
+    }
+    fn apply(&self, x: MatRef<'_, f64>, mut w: faer::MatMut<'_, f64>) {
+        let mut y = self.scratch.borrow_mut();
+        y.copy_from(x);
+        self.chol.solve_lt_in_place(y.as_mut());
+        faer::linalg::matmul::matmul(
+            w.as_mut(),
+            faer::Accum::Replace,
+            self.a,
+            y.as_ref(),
+            1.0,
+            faer::Par::Seq,
+        );
+        self.chol.solve_l_in_place(w);
+    }
+}
+
+/// The Lanczos basis: the vectors Q (B-orthonormal columns) and, for B ≠ I, Z = B Q.
+struct Basis {
+    q: Mat<f64>,
+    z: Option<Mat<f64>>,
+}
+
+impl Basis {
+    /// ⟨x, y⟩ of column vectors, with `bx` = B x when B ≠ I.
+    fn dot(&self, bx: Option<MatRef<'_, f64>>, x: MatRef<'_, f64>, y: MatRef<'_, f64>) -> f64 {
+        let left = bx.unwrap_or(x);
+        (0..y.nrows()).map(|i| left[(i, 0)] * y[(i, 0)]).sum()
+    }
+
+    /// Removes from `w` its components along columns 0 … j − 1: classical Gram–Schmidt in
+    /// the B inner product applied twice (w ← w − Q (Zᵀ w)).
+    fn orthogonalize(&self, j: usize, mut w: faer::MatMut<'_, f64>) {
+        let q = self.q.as_ref().subcols(0, j);
+        let z = self.z.as_ref().map_or(q, |z| z.as_ref().subcols(0, j));
+        for _ in 0..2 {
+            let h = z.transpose() * w.as_ref();
+            w -= q * h;
+        }
+    }
+
+    /// Stores `w` / ‖w‖ as column j (and B w / ‖w‖ in Z), `bw` = B w; returns ‖w‖.
+    fn push(&mut self, j: usize, w: MatRef<'_, f64>, bw: Option<MatRef<'_, f64>>) -> f64 {
+        let norm = match bw {
+            None => w.norm_l2(),
+            Some(b) => self.dot(Some(b), w, w).max(0.0).sqrt(),
+        };
+        for i in 0..w.nrows() {
+            self.q[(i, j)] = w[(i, 0)] / norm;
+        }
+        if let (Some(z), Some(b)) = (self.z.as_mut(), bw) {
+            for i in 0..w.nrows() {
+                z[(i, j)] = b[(i, 0)] / norm;
+            }
+        }
+        norm
+    }
+}
+
+/// The `wanted` largest Ritz pairs of `op` (values descending, B-orthonormal vectors as the
 /// columns of the returned matrix), converged to [`RESIDUAL_TOLERANCE`]; `None` if the
-/// iteration reaches its step limit (3 · `wanted` + 40, at most the order of C) first.
-fn lanczos(chol: &Cholesky, a: MatRef<'_, f64>, wanted: usize) -> Option<(Vec<f64>, Mat<f64>)> {
-    let n = a.nrows();
-    let max_steps = n.min(3 * wanted + 40);
-    let mut q = Mat::<f64>::zeros(n, max_steps);
+/// iteration reaches `max_steps` (at most the order) first.
+pub(crate) fn lanczos(
+    op: &dyn KrylovOperator,
+    wanted: usize,
+    max_steps: usize,
+) -> Option<(Vec<f64>, Mat<f64>)> {
+    let n = op.order();
+    let max_steps = n.min(max_steps);
+    let mut probe = Mat::<f64>::zeros(n, 1);
+    let weighted = op.weight(Mat::<f64>::zeros(n, 1).as_ref(), probe.as_mut());
+    let mut basis = Basis {
+        q: Mat::<f64>::zeros(n, max_steps),
+        z: weighted.then(|| Mat::<f64>::zeros(n, max_steps)),
+    };
     let mut alpha: Vec<f64> = Vec::with_capacity(n);
     let mut beta: Vec<f64> = Vec::with_capacity(n);
     let mut rng = Xorshift(0x9E37_79B9_7F4A_7C15);
     let mut w = Mat::<f64>::zeros(n, 1);
-    let mut x = Mat::<f64>::zeros(n, 1);
-    start_vector(&mut q, 0, &mut rng)?;
+    let mut bw = Mat::<f64>::zeros(n, 1);
+    start_vector(op, &mut basis, 0, &mut rng)?;
     for j in 0..max_steps {
-        // w = C q_j = L⁻¹ A L⁻ᵀ q_j.
-        for i in 0..n {
-            x[(i, 0)] = q[(i, j)];
-        }
-        chol.solve_lt_in_place(x.as_mut());
-        faer::linalg::matmul::matmul(
-            w.as_mut(),
-            faer::Accum::Replace,
-            a,
-            x.as_ref(),
-            1.0,
-            faer::Par::Seq,
-        );
-        chol.solve_l_in_place(w.as_mut());
-        let aj: f64 = (0..n).map(|i| q[(i, j)] * w[(i, 0)]).sum();
+        op.apply(basis.q.as_ref().subcols(j, 1), w.as_mut());
+        let zj = basis.z.as_ref().map(|z| z.as_ref().subcols(j, 1));
+        let aj = basis.dot(zj, basis.q.as_ref().subcols(j, 1), w.as_ref());
         alpha.push(aj);
         // Full reorthogonalization against q_0 … q_j (it also removes α_j q_j and β_{j−1}
         // q_{j−1}, the three-term recurrence's own terms).
-        orthogonalize(q.as_ref().subcols(0, j + 1), w.as_mut());
-        let bj = w.norm_l2();
+        basis.orthogonalize(j + 1, w.as_mut());
+        let bj = if weighted {
+            op.weight(w.as_ref(), bw.as_mut());
+            basis
+                .dot(Some(bw.as_ref()), w.as_ref(), w.as_ref())
+                .max(0.0)
+                .sqrt()
+        } else {
+            w.norm_l2()
+        };
         let steps = j + 1;
         let scale = alpha
             .iter()
@@ -160,7 +253,7 @@ fn lanczos(chol: &Cholesky, a: MatRef<'_, f64>, wanted: usize) -> Option<(Vec<f6
         let breakdown = bj <= f64::EPSILON * scale;
         let last = steps == max_steps;
         let check = steps >= wanted && (steps % CHECK_EVERY == 0 || breakdown || last);
-        if check && let Some(found) = converged(&alpha, &beta, bj, &q, wanted) {
+        if check && let Some(found) = converged(&alpha, &beta, bj, &basis.q, wanted) {
             return Some(found);
         }
         if last {
@@ -169,12 +262,10 @@ fn lanczos(chol: &Cholesky, a: MatRef<'_, f64>, wanted: usize) -> Option<(Vec<f6
         if breakdown {
             // An invariant subspace: go on from a fresh direction (β_j = 0 splits T).
             beta.push(0.0);
-            start_vector(&mut q, j + 1, &mut rng)?;
+            start_vector(op, &mut basis, j + 1, &mut rng)?;
         } else {
             beta.push(bj);
-            for i in 0..n {
-                q[(i, j + 1)] = w[(i, 0)] / bj;
-            }
+            basis.push(j + 1, w.as_ref(), weighted.then_some(bw.as_ref()));
         }
     }
     None
@@ -211,28 +302,30 @@ fn converged(
     Some((values, q.as_ref().subcols(0, m) * s))
 }
 
-/// Removes from `w` its components along the orthonormal columns of `q`: classical
-/// Gram–Schmidt applied twice (w ← w − Q (Qᵀ w), two matrix–vector products per pass; the
-/// second pass restores orthogonality to working precision, Giraud et al. 2005).
-fn orthogonalize(q: MatRef<'_, f64>, mut w: faer::MatMut<'_, f64>) {
-    for _ in 0..2 {
-        let h = q.transpose() * w.as_ref();
-        w -= q * h;
-    }
-}
-
-/// Writes into column `j` of `q` a unit pseudo-random vector orthogonal to its columns
+/// Writes into column `j` of the basis a pseudo-random unit vector orthogonal to its columns
 /// 0 … j − 1; `None` if none is found (the columns already span the space).
-fn start_vector(q: &mut Mat<f64>, j: usize, rng: &mut Xorshift) -> Option<()> {
-    let n = q.nrows();
+fn start_vector(
+    op: &dyn KrylovOperator,
+    basis: &mut Basis,
+    j: usize,
+    rng: &mut Xorshift,
+) -> Option<()> {
+    let n = basis.q.nrows();
+    let mut bv = Mat::<f64>::zeros(n, 1);
     for _attempt in 0..3 {
         let mut v = Mat::from_fn(n, 1, |_, _| rng.uniform() - 0.5);
-        orthogonalize(q.as_ref().subcols(0, j), v.as_mut());
-        let norm = v.norm_l2();
+        basis.orthogonalize(j, v.as_mut());
+        let weighted = op.weight(v.as_ref(), bv.as_mut());
+        let norm = if weighted {
+            basis
+                .dot(Some(bv.as_ref()), v.as_ref(), v.as_ref())
+                .max(0.0)
+                .sqrt()
+        } else {
+            v.norm_l2()
+        };
         if norm > 1e-8 {
-            for i in 0..n {
-                q[(i, j)] = v[(i, 0)] / norm;
-            }
+            basis.push(j, v.as_ref(), weighted.then_some(bv.as_ref()));
             return Some(());
         }
     }

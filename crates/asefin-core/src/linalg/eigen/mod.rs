@@ -18,6 +18,7 @@ mod balance;
 mod general;
 mod lanczos;
 mod small;
+mod sparse;
 mod subspace;
 mod symmetric;
 
@@ -25,5 +26,6 @@ pub use balance::{SquareEntries, balance, balance_in_place};
 pub use general::{Eigen, eigen, eigenvalues};
 pub use lanczos::symmetric_generalized_largest;
 pub use small::SMALL_EIGENVALUE_LIMIT;
+pub use sparse::{SparseModes, SparseSymmetric, sparse_lowest_modes};
 pub use subspace::{SubspaceOptions, subspace_iteration};
 pub use symmetric::{SymmetricEigen, symmetric_eigen, symmetric_generalized_eigen};
