@@ -22,12 +22,17 @@
 //! - [`structure`]: [`structure::DeckStructure`] — the general structure of a deck (stick
 //!   models, rigid bodies on springs, any support) in its own six-component grids, on
 //!   asefin-modal's `GridModel`, and its normal modes.
+//! - [`case_control`]: [`case_control::CaseControl`] — what each SUBCASE selects (METHOD,
+//!   FMETHOD, SPC, MPC, SDAMP).
+//! - [`aeroelastic`]: [`aeroelastic::DeckAerodynamics`] — every CAERO1 panel in the aerodynamic
+//!   system and the SPLINE1/SPLINE4/SPLINE2 splines from the general structure's g-set to the
+//!   boxes, on asefin-aero's lifting surfaces and splines.
 //! - [`fin`]: [`fin::FinDeck`] — asefin's own fin model from a deck (the general mesh, plate law,
 //!   masses, hinge spring and root tie, boxes, Mach/k lists, flutter conditions), on asefin-modal.
 //!
 //! The readers return plain matrices and structs; building an asefin GAF table or a p-k problem
-//! from Nastran's matrices is the caller's (see the BAH wing test). The fin builder is the only
-//! part on asefin-modal.
+//! from them is the caller's (the facade's `nastran::general`, the BAH wing test). The structure
+//! builders are on asefin-modal, the panels and splines on asefin-aero.
 //!
 //! ```
 //! use asefin_nastran::{Deck, flfact};
