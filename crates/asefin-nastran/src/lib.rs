@@ -51,6 +51,7 @@ pub mod error;
 pub mod f06;
 pub mod f06_write;
 pub mod fin;
+pub mod modes_file;
 pub mod op4;
 mod op4_binary;
 pub mod op4_write;

@@ -197,6 +197,10 @@ enum Command {
         /// f06; damping g = 2 Re λ / Im λ).
         #[arg(long, value_enum, default_value = "table", conflicts_with = "json")]
         format: FlutterFormat,
+        /// With a Nastran deck: Nastran's own normal modes from its SOL 103 punch (.pch) or
+        /// f06 file, in place of asefin's assembly of the deck's structure.
+        #[arg(long)]
+        modes: Option<PathBuf>,
         #[command(flatten)]
         output: Output,
     },
@@ -381,6 +385,7 @@ fn run(cli: Cli) -> cli::CliResult {
             damping,
             matched,
             format,
+            modes,
             output,
         } => cli::flutter::run(
             &model,
@@ -393,6 +398,7 @@ fn run(cli: Cli) -> cli::CliResult {
                 FlutterFormat::Nastran => Some(true),
                 FlutterFormat::NastranShort => Some(false),
             },
+            modes.as_deref(),
             &output,
         ),
         Command::Actuator {

@@ -34,12 +34,20 @@ pub fn run(
     damping: DampingConvention,
     matched: bool,
     nastran: Option<bool>,
+    modes: Option<&Path>,
     output: &Output,
 ) -> CliResult {
     let (v_min, v_max, points) = grid;
     VelocityGrid::check_options(v_min, v_max, points)?;
     if super::is_nastran_deck(model) {
-        return run_general_deck(model, method, grid, matched, nastran, output);
+        return run_general_deck(model, method, grid, matched, nastran, modes, output);
+    }
+    if let Some(m) = modes {
+        return Err(super::bad_option(
+            "--modes",
+            m.display(),
+            "a Nastran deck as the model (asefin flutter DECK.bdf --modes FILE.pch)",
+        ));
     }
     let pipeline = super::load(model)?;
     if pipeline.model().flutter.is_some() {
@@ -277,6 +285,7 @@ fn run_general_deck(
     grid: (Option<f64>, Option<f64>, Option<usize>),
     matched: bool,
     nastran: Option<bool>,
+    modes: Option<&Path>,
     output: &Output,
 ) -> CliResult {
     if method == Some(FlutterMethod::StateSpace) {
@@ -300,7 +309,10 @@ fn run_general_deck(
             ));
         }
     }
-    let deck = asefin::nastran::general::GeneralDeck::read(path)?;
+    let deck = match modes {
+        Some(file) => asefin::nastran::general::GeneralDeck::read_with_modes(path, file)?,
+        None => asefin::nastran::general::GeneralDeck::read(path)?,
+    };
     if !deck.bulk.ignored.is_empty() {
         eprintln!(
             "{}: ignored (no change to the answer): {}",

@@ -27,6 +27,7 @@ use asefin_modal::GridModes;
 use asefin_nastran::aeroelastic::DeckAerodynamics;
 use asefin_nastran::bulk::BulkData;
 use asefin_nastran::case_control::{CaseControl, Subcase};
+use asefin_nastran::modes_file::NastranModes;
 use asefin_nastran::structure::DeckStructure;
 use asefin_nastran::{Deck, NastranError};
 use std::path::{Path, PathBuf};
@@ -45,7 +46,28 @@ pub struct GeneralDeck {
     pub bulk: BulkData,
     /// The case control.
     pub case_control: CaseControl,
+    /// Nastran's own modes (`--modes FILE`), which replace the assembly of the structure.
+    pub external: Option<ExternalModes>,
 }
+
+/// Nastran's normal modes read from a punch or f06 file, in place of the deck's assembly.
+#[derive(Debug, Clone)]
+pub struct ExternalModes {
+    /// The file.
+    pub path: PathBuf,
+    /// Its eigenvalues, generalized masses and eigenvectors.
+    pub modes: NastranModes,
+    /// The structural cards not assembled (they are the file's business).
+    pub not_assembled: Vec<String>,
+}
+
+/// The cards a deck's flutter needs when its modes come from a file: geometry, aerodynamics,
+/// the flutter request; the structural elements, properties and constraints are Nastran's.
+const CARDS_WITH_EXTERNAL_MODES: &[&str] = &[
+    "GRID", "CORD2R", "CORD2C", "CORD2S", "CAERO1", "PAERO1", "AEFACT", "SPLINE1", "SPLINE2",
+    "SPLINE4", "SET1", "AELIST", "AERO", "AEROS", "MKAERO1", "MKAERO2", "FLFACT", "FLUTTER",
+    "PARAM", "EIGRL", "EIGR", "MDLPRM", "PLOTEL",
+];
 
 /// The normal modes one subcase selects.
 #[derive(Debug, Clone)]
@@ -99,6 +121,87 @@ impl GeneralDeck {
             deck,
             bulk,
             case_control,
+            external: None,
+        })
+    }
+
+    /// Reads the deck `path` with Nastran's own modes from `modes` (a SOL 103 punch or f06
+    /// file): only the deck's grids, panels, splines and flutter cards are read, so a structure
+    /// asefin does not assemble (solid elements) flutters with asefin's aerodynamics.
+    ///
+    /// # Errors
+    /// As [`GeneralDeck::read`], and the modes file's reader.
+    pub fn read_with_modes(path: &Path, modes: &Path) -> Result<Self> {
+        let mut deck = Deck::read(path).map_err(input)?;
+        let mut not_assembled: Vec<String> = Vec::new();
+        deck.cards.retain(|c| {
+            let keep = CARDS_WITH_EXTERNAL_MODES.contains(&c.name.as_str());
+            if !keep && !not_assembled.contains(&c.name) {
+                not_assembled.push(c.name.clone());
+            }
+            keep
+        });
+        let bulk = BulkData::from_deck(&deck).map_err(input)?;
+        let case_control = CaseControl::read(path).map_err(input)?;
+        let file = NastranModes::read(modes).map_err(input)?;
+        Ok(Self {
+            path: path.to_path_buf(),
+            deck,
+            bulk,
+            case_control,
+            external: Some(ExternalModes {
+                path: modes.to_path_buf(),
+                modes: file,
+                not_assembled,
+            }),
+        })
+    }
+
+    /// The modes of the file, on the grids of `structure`: the first `count` (all without),
+    /// mass-normalized by the generalized masses when the file gives them.
+    fn external_modes(
+        &self,
+        external: &ExternalModes,
+        structure: &DeckStructure,
+        count: Option<usize>,
+    ) -> Result<GridModes> {
+        let file = &external.modes;
+        let n = count.map_or(file.eigenvalues.len(), |c| c.min(file.eigenvalues.len()));
+        // Every grid a spline carries must have its vector in the file.
+        for set in self
+            .bulk
+            .splines
+            .values()
+            .map(|s| s.setg)
+            .chain(self.bulk.spline2s.values().map(|s| s.setg))
+        {
+            if let Some(missing) = self
+                .bulk
+                .set1s
+                .get(&set)
+                .and_then(|s| s.ids.iter().find(|id| !file.shapes.contains_key(id)))
+            {
+                return Err(PipelineError::Inconsistent(format!(
+                    "{}: grid {missing} of SET1 {set} has no eigenvector in the modes file",
+                    external.path.display()
+                )));
+            }
+        }
+        let shapes = Mat::from_fn(6 * structure.grid_ids.len(), n, |row, m| {
+            let (g, c) = (row / 6, row % 6);
+            let scale = file
+                .generalized_masses
+                .as_ref()
+                .map_or(1.0, |gm| 1.0 / gm[m].sqrt());
+            file.shapes
+                .get(&structure.grid_ids[g])
+                .map_or(0.0, |v| v[m][c] * scale)
+        });
+        Ok(GridModes {
+            eigenvalues: file.eigenvalues[..n].to_vec(),
+            shapes,
+            shift: 0.0,
+            auto_held: Vec::new(),
         })
     }
 
@@ -109,7 +212,9 @@ impl GeneralDeck {
     pub fn modes(&self, subcase: &Subcase, count: Option<usize>) -> Result<SubcaseModes> {
         let mut bulk = self.bulk.clone();
         let mut notes = Vec::new();
-        if self.case_control.present {
+        if self.external.is_some() {
+            // The constraints are in the modes already.
+        } else if self.case_control.present {
             bulk.select_constraint_sets(subcase.spc, subcase.mpc)
                 .map_err(input)?;
         } else if !bulk.spcs.is_empty() || !bulk.mpcs.is_empty() {
@@ -118,6 +223,27 @@ impl GeneralDeck {
             );
         }
         let structure = DeckStructure::from_bulk(&bulk, &self.path).map_err(input)?;
+        if let Some(external) = &self.external {
+            let modes = self.external_modes(external, &structure, count)?;
+            notes.push(format!(
+                "the modes are Nastran's, from {} ({} of them); not assembled: {}",
+                external.path.display(),
+                modes.eigenvalues.len(),
+                if external.not_assembled.is_empty() {
+                    "no card".to_string()
+                } else {
+                    external.not_assembled.join(", ")
+                }
+            ));
+            return Ok(SubcaseModes {
+                subcase: subcase.clone(),
+                requested: modes.eigenvalues.len(),
+                structure,
+                bulk,
+                modes,
+                notes,
+            });
+        }
         let eigen = match subcase.method {
             Some(id) => Some(bulk.eigens.get(&id).ok_or_else(|| {
                 PipelineError::Inconsistent(format!(

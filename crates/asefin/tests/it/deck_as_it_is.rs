@@ -162,3 +162,82 @@ fn a_deck_flutter_prints_one_schema_and_lists_ignored_cards_once() {
     let f06 = String::from_utf8_lossy(&out.stdout);
     assert_eq!(f06.matches("FLUTTER  SUMMARY").count(), 2, "{f06}");
 }
+
+/// The ZAERO way: the BAH wing's modes written as a SOL 103 punch file and as f06 pages
+/// (asefin's own modes of its bulk data, ten digits), read back in place of the assembly,
+/// flutter where the assembled deck does; a solid element the assembly refuses (CHEXA) is
+/// then only listed as not assembled.
+#[test]
+fn nastrans_own_modes_from_a_punch_or_f06_file_fly_the_same_flutter() {
+    use asefin_nastran::modes_file::{NastranModes, write_f06, write_punch};
+    let deck = GeneralDeck::read(&bah("bah_plane_qhh.bdf")).unwrap();
+    let direct = deck.flutter().unwrap();
+    let solved = &direct[1].modes;
+    let ids = &solved.structure.grid_ids;
+    let n = solved.modes.eigenvalues.len();
+    let shapes = ids
+        .iter()
+        .enumerate()
+        .map(|(g, &id)| {
+            let per_mode = (0..n)
+                .map(|m| std::array::from_fn(|c| solved.modes.shapes[(6 * g + c, m)]))
+                .collect();
+            (id, per_mode)
+        })
+        .collect();
+    // Generalized masses of 2 in the f06 (its vectors then √2 larger): read back mass-normalized.
+    let modes = NastranModes {
+        eigenvalues: solved.modes.eigenvalues.clone(),
+        generalized_masses: None,
+        shapes,
+    };
+    let dir = std::env::temp_dir().join(format!("asefin-deck-modes-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let punch = dir.join("bah_sol103.pch");
+    std::fs::write(&punch, write_punch(&modes, "BAH WING")).unwrap();
+    let mut doubled = modes.clone();
+    doubled.generalized_masses = Some(vec![2.0; n]);
+    for v in doubled.shapes.values_mut() {
+        for mode in v.iter_mut() {
+            for c in mode.iter_mut() {
+                *c *= 2f64.sqrt();
+            }
+        }
+    }
+    let f06 = dir.join("bah_sol103.f06");
+    std::fs::write(&f06, write_f06(&doubled, "BAH WING")).unwrap();
+    // The deck with a solid element the assembly does not read, subcase 2 alone (subcase 1's
+    // p-k iteration at 4774 is on the edge of converging: a change of 1e-10 in the shapes
+    // tips it, docs/validation.md §14.0b).
+    let text = std::fs::read_to_string(bah("bah_plane_qhh.bdf"))
+        .unwrap()
+        .replace("SUBCASE 1\n  FMETHOD = 501\n", "");
+    let solid = dir.join("bah_with_a_solid.bdf");
+    let include = bah("").display().to_string();
+    std::fs::write(
+        &solid,
+        text.replace("INCLUDE '", &format!("INCLUDE '{include}/"))
+            .replace("ENDDATA", "CHEXA,9001,1,1,2,3,4,5,6,+\n+,7,8\nENDDATA"),
+    )
+    .unwrap();
+    assert!(GeneralDeck::read(&solid).is_err(), "CHEXA is not assembled");
+    let want = direct[1].results[0].analysis.report.flutter[0].velocity;
+    for file in [&punch, &f06] {
+        let deck = GeneralDeck::read_with_modes(&solid, file).unwrap();
+        let runs = deck.flutter().unwrap();
+        assert_eq!(runs.len(), 1, "subcase 2 alone");
+        let got = runs[0].results[0].analysis.report.flutter[0].velocity;
+        // Ten printed digits of the shapes and eigenvalues: measured below 1e-9.
+        assert!(
+            (got / want - 1.0).abs() < 1e-8,
+            "{}: {got} against {want}",
+            file.display()
+        );
+        assert!(
+            runs[0].modes.notes.iter().any(|n| n.contains("CHEXA")),
+            "{:?}",
+            runs[0].modes.notes
+        );
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}
