@@ -133,45 +133,65 @@ impl Solver<'_> {
         })
     }
 
-    /// Iterates k to consistency for the branch described by `from` (its prediction at U).
-    fn root(&self, point: &FlightCondition, from: &BranchState, k_start: f64) -> Result<PkRoot> {
+    /// The root of the p-k system at reduced frequency `k` that continues the branch `from`
+    /// (nearest its prediction at U), and the reduced frequency it implies.
+    fn root_at(
+        &self,
+        point: &FlightCondition,
+        from: &BranchState,
+        k: f64,
+        q_buf: &mut Mat<c64>,
+    ) -> Result<(PkRoot, f64)> {
         let n = self.n();
-        let b = self.problem.semichord;
         let u = point.velocity;
         let predicted = from.predict(u);
         let scale = from.lambda.norm() + self.omega_ref;
-        let mut q_buf = Mat::zeros(n, n);
+        let a = self.system(point, k, q_buf);
+        let (cands, _) = candidates(a.as_ref(), 0..n, "p-k system matrix")?;
+        let best = cands
+            .iter()
+            .min_by(|x, y| {
+                cost(&from.shape, predicted, scale, x).total_cmp(&cost(
+                    &from.shape,
+                    predicted,
+                    scale,
+                    y,
+                ))
+            })
+            .ok_or_else(|| AnalysisError::Empty {
+                what: format!("p-k roots at U = {u} m/s"),
+                minimum: 1,
+            })?;
+        let reduced_frequency = best.lambda.im.max(0.0) * self.problem.semichord / u;
+        Ok((
+            PkRoot {
+                lambda: best.lambda,
+                shape: best.shape.clone(),
+                reduced_frequency,
+            },
+            reduced_frequency.max(self.k_floor),
+        ))
+    }
+
+    /// Iterates k to consistency for the branch described by `from` (its prediction at U):
+    /// fixed-point steps, then secant steps on r(k) = k_root(k) − k; when those wander (the
+    /// branch's nearest root switching between two candidates from step to step), a scan of
+    /// r over k_start/8 … 8 k_start and bisection of a sign change where r is continuous.
+    fn root(&self, point: &FlightCondition, from: &BranchState, k_start: f64) -> Result<PkRoot> {
+        let u = point.velocity;
+        let mut q_buf = Mat::zeros(self.n(), self.n());
+        let tolerance = |k: f64| self.options.reduced_frequency_tolerance * (1.0 + k);
         let mut k = k_start.max(self.k_floor);
         let mut change = f64::INFINITY;
         // Residual r(k) = k_root(k) − k: plain fixed-point steps first, then secant steps on r
         // (the fixed-point map can have slope near or beyond ±1 above the flutter speed).
         let mut last: Option<(f64, f64)> = None;
         for it in 0..self.options.max_iterations {
-            let a = self.system(point, k, &mut q_buf);
-            let (cands, _) = candidates(a.as_ref(), 0..n, "p-k system matrix")?;
-            let best = cands
-                .iter()
-                .min_by(|x, y| {
-                    cost(&from.shape, predicted, scale, x).total_cmp(&cost(
-                        &from.shape,
-                        predicted,
-                        scale,
-                        y,
-                    ))
-                })
-                .ok_or_else(|| AnalysisError::Empty {
-                    what: format!("p-k roots at U = {u} m/s"),
-                    minimum: 1,
-                })?;
-            let k_new = (best.lambda.im.max(0.0) * b / u).max(self.k_floor);
+            let (root, k_new) = self.root_at(point, from, k, &mut q_buf)?;
             let r = k_new - k;
             change = r.abs();
-            if change <= self.options.reduced_frequency_tolerance * (1.0 + k) {
-                return Ok(PkRoot {
-                    lambda: best.lambda,
-                    shape: best.shape.clone(),
-                    reduced_frequency: best.lambda.im.max(0.0) * b / u,
-                });
+            if change <= tolerance(k) {
+                return Ok(root);
             }
             let next = match last {
                 Some((k0, r0)) if it >= 8 && r != r0 => {
@@ -188,11 +208,61 @@ impl Solver<'_> {
             last = Some((k, r));
             k = next.max(self.k_floor);
         }
+        if let Some(root) = self.bracketed_root(point, from, k_start, &mut q_buf)? {
+            return Ok(root);
+        }
         Err(AnalysisError::NoConvergence {
             what: format!("p-k reduced-frequency iteration at U = {u} m/s"),
             iterations: self.options.max_iterations,
             last_change: change,
         })
+    }
+
+    /// The fallback of [`Self::root`]: r(k) on 33 reduced frequencies log-spaced over
+    /// k_start/8 … 8 k_start (from the floor), bisection of the first sign change nearest
+    /// k_start whose ends are continuous (r converges, not a jump between candidates).
+    fn bracketed_root(
+        &self,
+        point: &FlightCondition,
+        from: &BranchState,
+        k_start: f64,
+        q_buf: &mut Mat<c64>,
+    ) -> Result<Option<PkRoot>> {
+        const SAMPLES: usize = 33;
+        let centre = k_start.max(self.k_floor).max(1e-4);
+        let ks: Vec<f64> = (0..SAMPLES)
+            .map(|i| {
+                (centre * 8f64.powf(2.0 * i as f64 / (SAMPLES - 1) as f64 - 1.0)).max(self.k_floor)
+            })
+            .collect();
+        let mut r = Vec::with_capacity(SAMPLES);
+        for &k in &ks {
+            r.push(self.root_at(point, from, k, q_buf)?.1 - k);
+        }
+        let mut brackets: Vec<usize> = (0..SAMPLES - 1)
+            .filter(|&i| r[i] == 0.0 || r[i].signum() != r[i + 1].signum())
+            .collect();
+        brackets.sort_by(|&a, &b| (ks[a] - centre).abs().total_cmp(&(ks[b] - centre).abs()));
+        for i in brackets {
+            let (mut lo, mut hi, mut r_lo) = (ks[i], ks[i + 1], r[i]);
+            for _ in 0..60 {
+                let mid = 0.5 * (lo + hi);
+                let (root, k_new) = self.root_at(point, from, mid, q_buf)?;
+                let rm = k_new - mid;
+                if rm.abs() <= self.options.reduced_frequency_tolerance * (1.0 + mid) {
+                    return Ok(Some(root));
+                }
+                if rm.signum() == r_lo.signum() {
+                    (lo, r_lo) = (mid, rm);
+                } else {
+                    hi = mid;
+                }
+                if hi - lo <= 1e-14 * hi {
+                    break;
+                }
+            }
+        }
+        Ok(None)
     }
 
     /// Sign of det(K − q Q_R(0)).

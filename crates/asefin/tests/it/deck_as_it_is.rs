@@ -206,12 +206,11 @@ fn nastrans_own_modes_from_a_punch_or_f06_file_fly_the_same_flutter() {
     }
     let f06 = dir.join("bah_sol103.f06");
     std::fs::write(&f06, write_f06(&doubled, "BAH WING")).unwrap();
-    // The deck with a solid element the assembly does not read, subcase 2 alone (subcase 1's
-    // p-k iteration at 4774 is on the edge of converging: a change of 1e-10 in the shapes
-    // tips it, docs/validation.md §14.0b).
-    let text = std::fs::read_to_string(bah("bah_plane_qhh.bdf"))
-        .unwrap()
-        .replace("SUBCASE 1\n  FMETHOD = 501\n", "");
+    // The deck with a solid element the assembly does not read. Its subcase 1 also runs:
+    // there the p-k iteration at 4774 wanders between two roots from the file's shapes
+    // (1e-10 from the assembled ones) until the bracketing fallback of the p-k solver finds
+    // the consistent k (without it: no convergence).
+    let text = std::fs::read_to_string(bah("bah_plane_qhh.bdf")).unwrap();
     let solid = dir.join("bah_with_a_solid.bdf");
     let include = bah("").display().to_string();
     std::fs::write(
@@ -225,8 +224,8 @@ fn nastrans_own_modes_from_a_punch_or_f06_file_fly_the_same_flutter() {
     for file in [&punch, &f06] {
         let deck = GeneralDeck::read_with_modes(&solid, file).unwrap();
         let runs = deck.flutter().unwrap();
-        assert_eq!(runs.len(), 1, "subcase 2 alone");
-        let got = runs[0].results[0].analysis.report.flutter[0].velocity;
+        assert_eq!(runs.len(), 2);
+        let got = runs[1].results[0].analysis.report.flutter[0].velocity;
         // Ten printed digits of the shapes and eigenvalues: measured below 1e-9.
         assert!(
             (got / want - 1.0).abs() < 1e-8,
