@@ -331,7 +331,11 @@ fn run_general_deck(
             "subcase {}: FLUTTER {} ({}), {} modes ({} rigid-body), the doublet lattice on {} boxes; no structural damping",
             m.subcase.id,
             m.subcase.fmethod.unwrap_or(0),
-            s.schedule.method.nastran_name(),
+            if s.card_method == s.schedule.method.nastran_name() {
+                s.card_method.clone()
+            } else {
+                format!("{}, answered by p-k", s.card_method)
+            },
             m.modes.eigenvalues.len(),
             m.modes.rigid_body_count(1e-9),
             s.box_count,

@@ -32,6 +32,9 @@ use asefin_nastran::structure::DeckStructure;
 use asefin_nastran::{Deck, NastranError};
 use std::path::{Path, PathBuf};
 
+/// Velocities of the p-k sweep that answers a K or KE method FLUTTER card.
+pub const K_METHOD_VELOCITIES: usize = 100;
+
 /// Mode count without EIGRL/EIGR.
 pub const DEFAULT_MODE_COUNT: usize = 10;
 
@@ -101,6 +104,9 @@ pub struct SubcaseFlutter {
     pub xz_symmetric: bool,
     /// Number of aerodynamic boxes (the mirror image not counted).
     pub box_count: usize,
+    /// The FLUTTER card's METHOD as written (`PK`, `PKNL`, `K`, `KE`; the last two answered by
+    /// p-k).
+    pub card_method: String,
 }
 
 fn input(e: NastranError) -> PipelineError {
@@ -154,6 +160,62 @@ impl GeneralDeck {
                 modes: file,
                 not_assembled,
             }),
+        })
+    }
+
+    /// The p-k schedule of FLUTTER card `id`: PK and PKNL as written; K and KE (whose third
+    /// FLFACT lists reduced frequencies) answered by p-k over [`K_METHOD_VELOCITIES`]
+    /// velocities spanning U = ω b / k for the elastic modes kept and the listed k (noted).
+    fn schedule(
+        &self,
+        id: i64,
+        modes: &mut SubcaseModes,
+        aero: &DeckAerodynamics,
+    ) -> Result<FlutterSchedule> {
+        let card = asefin_nastran::flutter(&self.deck, id).map_err(input)?;
+        if !matches!(card.method.as_str(), "K" | "KE") {
+            return super::schedule_from_deck(&self.deck, id).map_err(input);
+        }
+        let ks: Vec<f64> = asefin_nastran::flfact(&self.deck, card.velocity)
+            .map_err(input)?
+            .iter()
+            .map(|k| k.abs())
+            .filter(|k| *k > 0.0)
+            .collect();
+        let rigid = modes.modes.rigid_body_count(1e-9);
+        let omegas: Vec<f64> = modes.modes.eigenvalues[rigid.min(modes.modes.eigenvalues.len())..]
+            .iter()
+            .map(|l| l.max(0.0).sqrt())
+            .filter(|w| *w > 0.0)
+            .collect();
+        let (Some(k_lo), Some(k_hi), Some(w_lo), Some(w_hi)) = (
+            ks.iter().copied().reduce(f64::min),
+            ks.iter().copied().reduce(f64::max),
+            omegas.iter().copied().reduce(f64::min),
+            omegas.iter().copied().reduce(f64::max),
+        ) else {
+            return Err(PipelineError::Inconsistent(format!(
+                "{}: FLUTTER {id} ({}): no positive reduced frequency in FLFACT {} or no elastic mode",
+                self.path.display(),
+                card.method,
+                card.velocity
+            )));
+        };
+        let b = aero.reference_semichord;
+        let (v_lo, v_hi) = (w_lo * b / k_hi, w_hi * b / k_lo);
+        let n = K_METHOD_VELOCITIES;
+        modes.notes.push(format!(
+            "FLUTTER {id} is a {} method card: answered by p-k over {n} velocities {v_lo:.4} to {v_hi:.4} (U = omega b / k for the elastic modes kept and k = {k_lo} to {k_hi} of FLFACT {})",
+            card.method, card.velocity
+        ));
+        Ok(FlutterSchedule {
+            method: asefin_analysis::ScheduleMethod::Pk,
+            reference_density: asefin_nastran::aero(&self.deck).map_err(input)?.rhoref,
+            density_ratios: asefin_nastran::flfact(&self.deck, card.density).map_err(input)?,
+            machs: asefin_nastran::flfact(&self.deck, card.mach).map_err(input)?,
+            velocities: (0..n)
+                .map(|i| v_lo + (v_hi - v_lo) * i as f64 / (n - 1) as f64)
+                .collect(),
         })
     }
 
@@ -345,8 +407,10 @@ impl GeneralDeck {
             let aero = DeckAerodynamics::from_bulk(&modes.bulk, &self.deck, &modes.structure)
                 .map_err(input)?;
             modes.notes.extend(aero.notes.iter().cloned());
-            let schedule =
-                super::schedule_from_deck(&self.deck, fmethod(&subcase)).map_err(input)?;
+            let schedule = self.schedule(fmethod(&subcase), &mut modes, &aero)?;
+            let card_method = asefin_nastran::flutter(&self.deck, fmethod(&subcase))
+                .map_err(input)?
+                .method;
             let problem = DeckFlutterProblem::new(&modes.modes, &aero)?;
             let results = pk_schedule::<_, PipelineError>(
                 |mach| problem.at_mach(mach),
@@ -357,6 +421,7 @@ impl GeneralDeck {
                 semichord: aero.reference_semichord,
                 xz_symmetric: aero.model.root_reflection(),
                 box_count: aero.model.box_count(),
+                card_method,
                 modes,
                 schedule,
                 results,

@@ -240,3 +240,47 @@ fn nastrans_own_modes_from_a_punch_or_f06_file_fly_the_same_flutter() {
     }
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// A K-method FLUTTER card (its third FLFACT lists reduced frequencies) is answered by p-k over
+/// velocities ω b / k spanning the list: the same refined crossings as the PK card.
+#[test]
+fn a_k_method_card_is_answered_by_p_k_with_the_same_crossings() {
+    let text = std::fs::read_to_string(plate_deck()).unwrap().replace(
+        "FLUTTER 30      PK      1       2       3",
+        "FLUTTER 30      K       1       2       4\nFLFACT  4       0.05    0.1     0.2     0.5     1.0",
+    );
+    assert!(text.contains("FLFACT  4"));
+    let dir = std::env::temp_dir().join(format!("asefin-k-method-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("plate_k.bdf");
+    std::fs::write(&path, text).unwrap();
+    let k = GeneralDeck::read(&path).unwrap().flutter().unwrap();
+    let pk = GeneralDeck::read(&plate_deck()).unwrap().flutter().unwrap();
+    assert_eq!(k[0].card_method, "K");
+    assert!(
+        k[0].modes
+            .notes
+            .iter()
+            .any(|n| n.contains("answered by p-k"))
+    );
+    let (a, b) = (
+        &k[0].results[0].analysis.report,
+        &pk[0].results[0].analysis.report,
+    );
+    for (x, y) in a
+        .flutter
+        .iter()
+        .chain(&a.divergence)
+        .zip(b.flutter.iter().chain(&b.divergence))
+    {
+        // The crossings are refined to the p-k velocity tolerance whatever the grid.
+        assert!(
+            (x.velocity / y.velocity - 1.0).abs() < 1e-4,
+            "{} against {}",
+            x.velocity,
+            y.velocity
+        );
+    }
+    assert_eq!(a.flutter.len() + a.divergence.len(), 2);
+    std::fs::remove_dir_all(&dir).ok();
+}
