@@ -107,3 +107,42 @@ fn bah_wing_gaf_from_its_deck_is_nastrans_qhh() {
     assert!(products < 0.07, "products {products}");
     assert!(rigid < 0.05, "rigid block {rigid}");
 }
+
+/// One-line errors of bad aerodynamic cards, each naming the card, its file and line.
+#[test]
+fn bad_aerodynamic_cards_name_card_file_and_line() {
+    let base = "GRID,1,,0.,0.,0.\nGRID,2,,1.,0.,0.\nGRID,3,,0.,1.,0.\nGRID,4,,1.,1.,0.\n\
+                AERO,0,1.,1.,1.225\nCAERO1,100,1,,2,2,,,1\n,0.,0.,0.,1.,0.,1.,0.,1.\n\
+                PAERO1,1\nSET1,7,1,2,3,4\n";
+    let error = |extra: &str| {
+        let deck = Deck::parse(&format!("{base}{extra}"), "user.bdf").unwrap();
+        let result = BulkData::from_deck(&deck).and_then(|bulk| {
+            let structure = DeckStructure::from_bulk(&bulk, "user.bdf".as_ref())?;
+            DeckAerodynamics::from_bulk(&bulk, &deck, &structure).map(|_| ())
+        });
+        result.unwrap_err().to_string()
+    };
+    for (extra, card, words) in [
+        ("SPLINE1,8,100,100,103,9\n", "SPLINE1 8", "SET1"),
+        ("SPLINE1,8,100,100,107,7\n", "SPLINE1 8", "box 104"),
+        (
+            "SPLINE1,8,100,100,103,7\nSPLINE1,9,100,103,103,7\n",
+            "SPLINE1 9",
+            "already",
+        ),
+        ("SPLINE1,8,200,200,203,7\n", "SPLINE1 8", "CAERO 200"),
+        ("SPLINE1,8,100,100,103,7,0.5\n", "SPLINE1 8", "DZ"),
+        (
+            "SPLINE2,8,100,100,103,7,,,,,\n,,,BOTH\nSET1,9,1,3\n",
+            "SPLINE2 8",
+            "station",
+        ),
+        ("CAERO2,300,1,,2\n", "CAERO2", "CAERO2"),
+    ] {
+        let e = error(extra);
+        assert!(
+            e.contains("user.bdf:") && e.contains(card) && e.contains(words),
+            "{extra:?}: {e}"
+        );
+    }
+}
