@@ -403,21 +403,7 @@ impl DeckAerodynamics {
     /// The reduced frequencies of the MKAERO Mach number nearest `mach`, increasing, and
     /// that Mach number [-].
     pub fn reduced_frequencies_at(&self, mach: f64) -> (f64, Vec<f64>) {
-        let nearest = self
-            .mkaero
-            .iter()
-            .map(|p| p.0)
-            .min_by(|a, b| (a - mach).abs().total_cmp(&(b - mach).abs()))
-            .unwrap_or(f64::NAN);
-        let mut k: Vec<f64> = self
-            .mkaero
-            .iter()
-            .filter(|p| p.0 == nearest)
-            .map(|p| p.1)
-            .collect();
-        k.sort_by(f64::total_cmp);
-        k.dedup();
-        (nearest, k)
+        crate::bulk::mkaero_frequencies_near(&self.mkaero, mach)
     }
 
     /// A box's normal and the flow direction, in the basic system.

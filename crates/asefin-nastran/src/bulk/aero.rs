@@ -287,9 +287,32 @@ pub fn mkaero_deck_pairs(deck: &crate::cards::Deck) -> Result<Vec<(f64, f64)>> {
     Ok(pairs)
 }
 
+/// The reduced frequencies of the MKAERO `pairs` at the Mach number nearest `mach`,
+/// increasing and once each, with that Mach number (NaN and none without pairs) [-].
+///
+/// ```
+/// use asefin_nastran::bulk::mkaero_frequencies_near;
+/// let pairs = [(0.0, 0.5), (0.0, 0.1), (0.8, 0.2), (0.0, 0.1)];
+/// assert_eq!(mkaero_frequencies_near(&pairs, 0.3), (0.0, vec![0.1, 0.5]));
+/// ```
+pub fn mkaero_frequencies_near(pairs: &[(f64, f64)], mach: f64) -> (f64, Vec<f64>) {
+    let nearest = pairs
+        .iter()
+        .map(|p| p.0)
+        .min_by(|a, b| (a - mach).abs().total_cmp(&(b - mach).abs()))
+        .unwrap_or(f64::NAN);
+    let mut k: Vec<f64> = pairs
+        .iter()
+        .filter(|p| p.0 == nearest)
+        .map(|p| p.1)
+        .collect();
+    k.sort_by(f64::total_cmp);
+    k.dedup();
+    (nearest, k)
+}
+
 /// SPLINE2: a beam spline from the grids of SET1 `setg` to boxes `boxes` of CAERO `caero`,
-/// along the y axis of system `cid` (read and listed; the general structure's aerodynamics
-/// do not use it yet).
+/// along the y axis of system `cid` (`crate::aeroelastic`).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Spline2 {
     /// Element id.

@@ -28,6 +28,7 @@ mod structural;
 
 pub use aero::{
     Aefact, Aeros, Caero1, Mkaero, Paero1, SetList, Spline, Spline2, mkaero_deck_pairs,
+    mkaero_frequencies_near,
 };
 pub use coords::{CoordKind, Cord2r};
 pub use line::{Mpc, Prod, Rbar, Rbe3, Rod, RodProperty};

@@ -35,23 +35,7 @@ pub struct DeckAero {
 impl DeckAero {
     /// The reduced frequencies of the MKAERO Mach number nearest `mach`, increasing [-].
     pub fn reduced_frequencies_at(&self, mach: f64) -> Vec<f64> {
-        let Some(nearest) = self
-            .mkaero
-            .iter()
-            .map(|p| p.0)
-            .min_by(|a, b| (a - mach).abs().total_cmp(&(b - mach).abs()))
-        else {
-            return Vec::new();
-        };
-        let mut k: Vec<f64> = self
-            .mkaero
-            .iter()
-            .filter(|p| p.0 == nearest)
-            .map(|p| p.1)
-            .collect();
-        k.sort_by(f64::total_cmp);
-        k.dedup();
-        k
+        crate::bulk::mkaero_frequencies_near(&self.mkaero, mach).1
     }
 }
 

@@ -227,27 +227,13 @@ fn run_schedule(
     nastran: Option<bool>,
     output: &Output,
 ) -> CliResult {
-    if method == Some(FlutterMethod::StateSpace) {
-        return Err(super::bad_option(
-            "--method",
-            "state-space",
-            "p-k (the [flutter] schedule is a p-k analysis; remove the section for the root locus)",
-        ));
-    }
-    for (option, given) in [
-        ("--v-min", grid.0.is_some()),
-        ("--v-max", grid.1.is_some()),
-        ("--points", grid.2.is_some()),
-        ("--matched", matched),
-    ] {
-        if given {
-            return Err(super::bad_option(
-                option,
-                "(given)",
-                "no velocity-grid option: the [flutter] section gives the velocities",
-            ));
-        }
-    }
+    refuse_sweep_options(
+        method,
+        grid,
+        matched,
+        "the [flutter] schedule is a p-k analysis; remove the section for the root locus",
+        "the [flutter] section",
+    )?;
     let Some(schedule) = pipeline.model().flutter_schedule() else {
         return Err(pipeline
             .model()
@@ -288,27 +274,13 @@ fn run_general_deck(
     modes: Option<&Path>,
     output: &Output,
 ) -> CliResult {
-    if method == Some(FlutterMethod::StateSpace) {
-        return Err(super::bad_option(
-            "--method",
-            "state-space",
-            "p-k (a deck's FLUTTER card is a p-k analysis)",
-        ));
-    }
-    for (option, given) in [
-        ("--v-min", grid.0.is_some()),
-        ("--v-max", grid.1.is_some()),
-        ("--points", grid.2.is_some()),
-        ("--matched", matched),
-    ] {
-        if given {
-            return Err(super::bad_option(
-                option,
-                "(given)",
-                "no velocity-grid option: the deck's FLFACT gives the velocities",
-            ));
-        }
-    }
+    refuse_sweep_options(
+        method,
+        grid,
+        matched,
+        "a deck's FLUTTER card is a p-k analysis",
+        "the deck's FLFACT",
+    )?;
     let deck = match modes {
         Some(file) => asefin::nastran::general::GeneralDeck::read_with_modes(path, file)?,
         None => asefin::nastran::general::GeneralDeck::read(path)?,
@@ -357,6 +329,40 @@ fn run_general_deck(
         |n| n.to_string_lossy().into(),
     );
     present_schedules(&runs, &title, &header, "", nastran, output)
+}
+
+/// A schedule (a `[flutter]` section, a deck's FLUTTER card) is a p-k analysis over its own
+/// velocities: the root locus and the velocity-grid options are refused, saying `why` and
+/// what gives the velocities (`source`).
+fn refuse_sweep_options(
+    method: Option<FlutterMethod>,
+    grid: (Option<f64>, Option<f64>, Option<usize>),
+    matched: bool,
+    why: &str,
+    source: &str,
+) -> Result<(), super::CliError> {
+    if method == Some(FlutterMethod::StateSpace) {
+        return Err(super::bad_option(
+            "--method",
+            "state-space",
+            &format!("p-k ({why})"),
+        ));
+    }
+    for (option, given) in [
+        ("--v-min", grid.0.is_some()),
+        ("--v-max", grid.1.is_some()),
+        ("--points", grid.2.is_some()),
+        ("--matched", matched),
+    ] {
+        if given {
+            return Err(super::bad_option(
+                option,
+                "(given)",
+                &format!("no velocity-grid option: {source} gives the velocities"),
+            ));
+        }
+    }
+    Ok(())
 }
 
 /// One schedule's p-k results, as a subcase of a FLUTTER SUMMARY.
