@@ -30,8 +30,8 @@ use crate::flutter::{
 use crate::gaf_interp::GafInterpolant;
 use crate::roots::{bisect_switch, brent};
 use crate::tracking::{
-    BranchState, ModeLabels, candidates, cost, damping_g, determinant_sign, modal_assurance,
-    onset_brackets, reference_scale,
+    BranchState, Candidate, ModeLabels, candidates, cost, damping_g, determinant_sign,
+    modal_assurance, onset_brackets, reference_scale,
 };
 use asefin_core::flight::FlightCondition;
 use asefin_core::linalg::{self, Lu};
@@ -218,9 +218,32 @@ impl Solver<'_> {
         })
     }
 
-    /// The fallback of [`Self::root`]: r(k) on 33 reduced frequencies log-spaced over
-    /// k_start/8 … 8 k_start (from the floor), bisection of the first sign change nearest
-    /// k_start whose ends are continuous (r converges, not a jump between candidates).
+    /// The roots of the p-k system at reduced frequency `k` with positive frequency, by
+    /// increasing frequency (Nastran's order), and the reduced frequency each implies.
+    fn roots_by_frequency(
+        &self,
+        point: &FlightCondition,
+        k: f64,
+        q_buf: &mut Mat<c64>,
+    ) -> Result<Vec<(Candidate, f64)>> {
+        let n = self.n();
+        let a = self.system(point, k, q_buf);
+        let (mut cands, _) = candidates(a.as_ref(), 0..n, "p-k system matrix")?;
+        cands.sort_by(|x, y| x.lambda.im.total_cmp(&y.lambda.im));
+        let b = self.problem.semichord / point.velocity;
+        Ok(cands
+            .into_iter()
+            .map(|c| {
+                let k_root = (c.lambda.im.max(0.0) * b).max(self.k_floor);
+                (c, k_root)
+            })
+            .collect())
+    }
+
+    /// The fallback of [`Self::root`]: each root of the system, in frequency order j, is
+    /// followed over 33 reduced frequencies log-spaced over k_start/8 … 8 k_start (from the
+    /// floor); a sign change of its r_j(k) = k_j(k) − k is bisected to a consistent root; of
+    /// the consistent roots found, the one nearest the branch's prediction is taken.
     fn bracketed_root(
         &self,
         point: &FlightCondition,
@@ -235,34 +258,65 @@ impl Solver<'_> {
                 (centre * 8f64.powf(2.0 * i as f64 / (SAMPLES - 1) as f64 - 1.0)).max(self.k_floor)
             })
             .collect();
-        let mut r = Vec::with_capacity(SAMPLES);
+        let mut r: Vec<Vec<f64>> = Vec::with_capacity(SAMPLES);
         for &k in &ks {
-            r.push(self.root_at(point, from, k, q_buf)?.1 - k);
+            let roots = self.roots_by_frequency(point, k, q_buf)?;
+            r.push(roots.iter().map(|(_, kr)| kr - k).collect());
         }
-        let mut brackets: Vec<usize> = (0..SAMPLES - 1)
-            .filter(|&i| r[i] == 0.0 || r[i].signum() != r[i + 1].signum())
-            .collect();
-        brackets.sort_by(|&a, &b| (ks[a] - centre).abs().total_cmp(&(ks[b] - centre).abs()));
-        for i in brackets {
-            let (mut lo, mut hi, mut r_lo) = (ks[i], ks[i + 1], r[i]);
-            for _ in 0..60 {
-                let mid = 0.5 * (lo + hi);
-                let (root, k_new) = self.root_at(point, from, mid, q_buf)?;
-                let rm = k_new - mid;
-                if rm.abs() <= self.options.reduced_frequency_tolerance * (1.0 + mid) {
-                    return Ok(Some(root));
+        let tolerance = |k: f64| self.options.reduced_frequency_tolerance * (1.0 + k);
+        let mut found: Vec<PkRoot> = Vec::new();
+        let order = r.iter().map(Vec::len).min().unwrap_or(0);
+        for j in 0..order {
+            for i in 0..SAMPLES - 1 {
+                let (r0, r1) = (r[i][j], r[i + 1][j]);
+                if r0.signum() == r1.signum() && r0 != 0.0 {
+                    continue;
                 }
-                if rm.signum() == r_lo.signum() {
-                    (lo, r_lo) = (mid, rm);
-                } else {
-                    hi = mid;
-                }
-                if hi - lo <= 1e-14 * hi {
-                    break;
+                let (mut lo, mut hi, mut r_lo) = (ks[i], ks[i + 1], r0);
+                for _ in 0..80 {
+                    let mid = 0.5 * (lo + hi);
+                    let roots = self.roots_by_frequency(point, mid, q_buf)?;
+                    let Some((cand, k_root)) = roots.get(j) else {
+                        break;
+                    };
+                    let rm = k_root - mid;
+                    if rm.abs() <= tolerance(mid) {
+                        found.push(PkRoot {
+                            lambda: cand.lambda,
+                            shape: cand.shape.clone(),
+                            reduced_frequency: cand.lambda.im.max(0.0) * self.problem.semichord
+                                / point.velocity,
+                        });
+                        break;
+                    }
+                    if rm.signum() == r_lo.signum() {
+                        (lo, r_lo) = (mid, rm);
+                    } else {
+                        hi = mid;
+                    }
+                    if hi - lo <= 1e-15 * hi {
+                        break;
+                    }
                 }
             }
         }
-        Ok(None)
+        let predicted = from.predict(point.velocity);
+        let scale = from.lambda.norm() + self.omega_ref;
+        let cost_of = |root: &PkRoot| {
+            cost(
+                &from.shape,
+                predicted,
+                scale,
+                &Candidate {
+                    lambda: root.lambda,
+                    shape: root.shape.clone(),
+                    structural_fraction: 1.0,
+                },
+            )
+        };
+        Ok(found
+            .into_iter()
+            .min_by(|x, y| cost_of(x).total_cmp(&cost_of(y))))
     }
 
     /// Sign of det(K − q Q_R(0)).

@@ -284,3 +284,78 @@ fn a_k_method_card_is_answered_by_p_k_with_the_same_crossings() {
     assert_eq!(a.flutter.len() + a.divergence.len(), 2);
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// The deck of a rigid rectangular wing of chord 2b and half span `span` (SYMXZ mirrors it)
+/// carrying the Hodges & Pierce typical section per unit span: the elastic axis at
+/// x = b(1 + a), a CONM2 of m·span at x_θ b behind it with its pitch inertia, plunge and pitch
+/// springs to ground at the axis grid (section constants of `typical_section_deck`'s caller),
+/// the panel's grids tied to it by an RBE2 and splined by SPLINE1.
+fn typical_section_deck(span: f64, spanwise_boxes: usize) -> String {
+    let (b, a, x_theta, mu, r2, sigma, omega, rho) =
+        (0.5, -0.2, 0.1, 20.0, 0.24, 0.4_f64, 50.0_f64, 1.225);
+    let m = mu * std::f64::consts::PI * rho * b * b;
+    let (x_ea, x_cg) = (b * (1.0 + a), b * (1.0 + a) + x_theta * b);
+    let i_ea = r2 * m * b * b;
+    let i_cg = i_ea - m * (x_theta * b).powi(2);
+    let (k_h, k_theta) = (
+        (sigma * omega).powi(2) * m * span,
+        omega * omega * i_ea * span,
+    );
+    let mut s = format!(
+        "SOL 145\nCEND\nSPC = 1\nFMETHOD = 30\nBEGIN BULK\nGRID,1,,{x_ea},0.,0.\n\
+         CONM2,2,1,,{},{},0.,0.\n,{},,{}\nCELAS2,3,{k_h},1,3\nCELAS2,4,{k_theta},1,5\nSPC1,1,1246,1\n",
+        m * span,
+        x_cg - x_ea,
+        i_cg * span,
+        i_cg * span,
+    );
+    for (g, (x, y)) in [(0.0, 0.0), (2.0 * b, 0.0), (0.0, span), (2.0 * b, span)]
+        .iter()
+        .enumerate()
+    {
+        s += &format!("GRID,{},,{x},{y},0.\n", 11 + g);
+    }
+    s += "RBE2,20,1,123456,11,12,13,14\nSET1,40,11,12,13,14\n";
+    let n = 8 * spanwise_boxes;
+    s += &format!(
+        "AERO,0,1.,{},{rho},1\nCAERO1,1000,1000,0,{spanwise_boxes},8,,,1\n,0.,0.,0.,{},0.,{span},0.,{}\n\
+         PAERO1,1000\nSPLINE1,50,1000,1000,{},40\n",
+        2.0 * b,
+        2.0 * b,
+        2.0 * b,
+        1000 + n - 1
+    );
+    s += "MKAERO1,0.,,,,,,,,+MK\n+MK,0.001,0.05,0.1,0.2,0.3,0.5,0.8,1.2\n";
+    s +=
+        "FLUTTER,30,PK,31,32,33\nFLFACT,31,1.\nFLFACT,32,0.\nFLFACT,33,20.,THRU,100.,81\nENDDATA\n";
+    s
+}
+
+/// Flutter of the Hodges & Pierce typical section (Introduction to Structural Dynamics and
+/// Aeroelasticity, 2nd ed., §5.5: a = −1/5, x_θ = 1/10, μ = 20, r² = 6/25, σ = 2/5; published
+/// U_f/(bω_θ) ≈ 2.18) as a deck: a rigid wing on springs whose aerodynamics are the doublet
+/// lattice of a finite wing. As its aspect ratio grows the flutter speed tends to the 2-D one:
+/// the 3-D lift loss of a finite wing raises it by a few per cent at aspect ratio 20.
+#[test]
+fn a_rigid_wing_on_springs_flutters_as_the_typical_section_when_long() {
+    let dir = std::env::temp_dir().join(format!("asefin-typical-deck-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let flutter = |span: f64, boxes: usize| {
+        let path = dir.join(format!("section_{span}.bdf"));
+        std::fs::write(&path, typical_section_deck(span, boxes)).unwrap();
+        let runs = GeneralDeck::read(&path).unwrap().flutter().unwrap();
+        let report = &runs[0].results[0].analysis.report;
+        // The first onset (past it the two branches trade places and both cross).
+        let onset = report.flutter.iter().map(|c| c.velocity).reduce(f64::min);
+        onset.unwrap() / (0.5 * 50.0)
+    };
+    let (short, long) = (flutter(2.5, 10), flutter(10.0, 40));
+    eprintln!(
+        "typical section deck: U_f/(b omega) = {short:.4} at half span 2.5 m, {long:.4} at 10 m; published 2.18"
+    );
+    // Measured 2.3029 (aspect ratio 5 with the mirror) and 2.2021 (aspect ratio 20): 1.0 %
+    // above the 2-D value, the finite wing's lift loss.
+    assert!(short > long && long > 2.18, "{short}, {long}");
+    assert!(long / 2.18 - 1.0 < 0.02, "{long}");
+    std::fs::remove_dir_all(&dir).ok();
+}
