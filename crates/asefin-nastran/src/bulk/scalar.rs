@@ -110,6 +110,48 @@ impl Tabdmp1 {
         })
     }
 
+    /// The structural damping g of a mode of frequency `f_hz` [Hz], as Nastran reads the table:
+    /// linear interpolation between its points, linear extrapolation from the two end points
+    /// outside them, the mean of the two values at a discontinuity; CRIT tables converted by
+    /// g = 2ζ, Q tables by g = 1/Q [-].
+    ///
+    /// ```
+    /// use asefin_nastran::{Deck, bulk::BulkData};
+    /// let deck = Deck::parse("TABDMP1,5,CRIT\n,10.,.01,20.,.03,ENDT\n", "d.bdf").unwrap();
+    /// let t = &BulkData::from_deck(&deck).unwrap().tabdmp1s[&5];
+    /// assert!((t.damping_g_at(15.0) - 0.04).abs() < 1e-15); // ζ = 0.02
+    /// assert!((t.damping_g_at(30.0) - 0.10).abs() < 1e-15); // extrapolated: ζ = 0.05
+    /// ```
+    pub fn damping_g_at(&self, f_hz: f64) -> f64 {
+        let p = &self.points;
+        let value = if p.len() == 1 {
+            p[0].1
+        } else {
+            // Ascending or descending: the segment holding f, else the end segment beyond it.
+            let ascending = p[p.len() - 1].0 >= p[0].0;
+            let at = |i: usize| if ascending { p[i] } else { p[p.len() - 1 - i] };
+            let n = p.len();
+            let repeated: Vec<f64> = p.iter().filter(|q| q.0 == f_hz).map(|q| q.1).collect();
+            if repeated.len() > 1 {
+                repeated.iter().sum::<f64>() / repeated.len() as f64
+            } else {
+                let segment = (0..n - 1).find(|&i| f_hz <= at(i + 1).0).unwrap_or(n - 2);
+                let ((f0, g0), (f1, g1)) = (at(segment), at(segment + 1));
+                if f1 == f0 {
+                    0.5 * (g0 + g1)
+                } else {
+                    g0 + (g1 - g0) * (f_hz - f0) / (f1 - f0)
+                }
+            }
+        };
+        match self.kind.as_str() {
+            "CRIT" => 2.0 * value,
+            "Q" if value != 0.0 => 1.0 / value,
+            "Q" => 0.0,
+            _ => value,
+        }
+    }
+
     /// The modal damping ratio ζ this table gives every mode: a `CRIT` table whose damping is
     /// the same at every frequency (asefin's modal damping is one ratio); `G` tables give
     /// ζ = g/2. `None` for a table that varies with frequency or of kind `Q`.

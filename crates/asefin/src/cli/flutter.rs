@@ -300,7 +300,7 @@ fn run_general_deck(
     for s in &subcases {
         let m = &s.modes;
         header.push(format!(
-            "subcase {}: FLUTTER {} ({}), {} modes ({} rigid-body), the doublet lattice on {} boxes; no structural damping",
+            "subcase {}: FLUTTER {} ({}), {} modes ({} rigid-body), the doublet lattice on {} boxes",
             m.subcase.id,
             m.subcase.fmethod.unwrap_or(0),
             if s.card_method == s.schedule.method.nastran_name() {

@@ -11,9 +11,12 @@
 //! The modes are mass-normalized (M = I, K = diag ω²), the GAF the doublet lattice's at each
 //! Mach number of the FLUTTER card, at the reduced frequencies of the nearest MKAERO Mach.
 //!
+//! SDAMP selects a TABDMP1 whose g(f) (G, CRIT or Q) is flown as viscous modal damping
+//! c_i = g(f_i) ω_i (Nastran's PK with KDAMP = 1); without SDAMP the modes fly undamped.
+//!
 //! Deviations from Nastran, said in the notes: Nastran augments the ND modes with residual
-//! vectors before keeping LMODES; asefin computes LMODES eigenmodes instead. Modal damping
-//! (SDAMP, PARAM,G) is refused rather than approximated; the modes are flown undamped.
+//! vectors before keeping LMODES; asefin computes LMODES eigenmodes instead. PARAM,G and
+//! PARAM,KDAMP = −1 are refused rather than approximated.
 
 use crate::pipeline::{PipelineError, Result};
 use asefin_aero::GafTable;
@@ -69,7 +72,7 @@ pub struct ExternalModes {
 const CARDS_WITH_EXTERNAL_MODES: &[&str] = &[
     "GRID", "CORD2R", "CORD2C", "CORD2S", "CAERO1", "PAERO1", "AEFACT", "SPLINE1", "SPLINE2",
     "SPLINE4", "SET1", "AELIST", "AERO", "AEROS", "MKAERO1", "MKAERO2", "FLFACT", "FLUTTER",
-    "PARAM", "EIGRL", "EIGR", "MDLPRM", "PLOTEL",
+    "PARAM", "EIGRL", "EIGR", "TABDMP1", "MDLPRM", "PLOTEL",
 ];
 
 /// The normal modes one subcase selects.
@@ -161,6 +164,59 @@ impl GeneralDeck {
                 not_assembled,
             }),
         })
+    }
+
+    /// The viscous modal damping c_i = g(f_i) ω_i (M = I) of the subcase's SDAMP table
+    /// (Nastran's PK with KDAMP = 1), none without SDAMP (noted either way).
+    ///
+    /// # Errors
+    /// An SDAMP naming no TABDMP1, PARAM,KDAMP = −1 (the complex-stiffness form, not applied).
+    fn modal_damping(&self, subcase: &Subcase, modes: &mut SubcaseModes) -> Result<Vec<f64>> {
+        let n = modes.modes.eigenvalues.len();
+        let Some(id) = subcase.sdamp else {
+            modes.notes.push("no SDAMP: the modes fly undamped".into());
+            return Ok(vec![0.0; n]);
+        };
+        let table = self.bulk.tabdmp1s.get(&id).ok_or_else(|| {
+            PipelineError::Inconsistent(format!(
+                "{}: subcase {}: SDAMP = {id}: no TABDMP1 {id} in the bulk data",
+                self.path.display(),
+                subcase.id
+            ))
+        })?;
+        if self
+            .bulk
+            .params
+            .get("KDAMP")
+            .is_some_and(|v| v.trim().starts_with('-'))
+        {
+            return Err(PipelineError::Inconsistent(format!(
+                "{}: PARAM,KDAMP = -1 (modal damping as complex stiffness): asefin's p-k takes the viscous form (KDAMP = 1): remove it",
+                self.path.display()
+            )));
+        }
+        let g: Vec<f64> = modes
+            .modes
+            .frequencies_hz()
+            .iter()
+            .map(|&f| table.damping_g_at(f))
+            .collect();
+        let (lo, hi) = g
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
+                (a.min(x), b.max(x))
+            });
+        modes.notes.push(format!(
+            "SDAMP = {id}: TABDMP1 {id} ({}) gives g = {lo:.4} to {hi:.4} over the modes, flown as viscous damping g omega (KDAMP = 1)",
+            table.kind
+        ));
+        Ok(modes
+            .modes
+            .eigenvalues
+            .iter()
+            .zip(&g)
+            .map(|(l, g)| g * l.max(0.0).sqrt())
+            .collect())
     }
 
     /// The p-k schedule of FLUTTER card `id`: PK and PKNL as written; K and KE (whose third
@@ -343,7 +399,7 @@ impl GeneralDeck {
     pub fn flutter(&self) -> Result<Vec<SubcaseFlutter>> {
         if self.bulk.params.contains_key("G") {
             return Err(PipelineError::Inconsistent(format!(
-                "{}: PARAM,G: asefin's flutter of a deck as it is flies the modes undamped and takes no structural damping from it yet: remove it",
+                "{}: PARAM,G: asefin's flutter of a deck as it is takes modal damping from SDAMP and TABDMP1 only: remove it (or give the table)",
                 self.path.display()
             )));
         }
@@ -391,14 +447,8 @@ impl GeneralDeck {
             .filter(|&n| n > 0);
         let mut out = Vec::new();
         for subcase in subcases {
-            if let Some(table) = subcase.sdamp {
-                return Err(PipelineError::Inconsistent(format!(
-                    "{}: subcase {}: SDAMP = {table}: asefin's flutter of a deck as it is flies the modes undamped (no TABDMP1 yet): remove SDAMP",
-                    self.path.display(),
-                    subcase.id
-                )));
-            }
             let mut modes = self.modes(&subcase, lmodes)?;
+            let damping = self.modal_damping(&subcase, &mut modes)?;
             if let Some(n) = lmodes {
                 modes.notes.push(format!(
                     "PARAM,LMODES = {n}: the {n} lowest eigenmodes (Nastran keeps LMODES of the ND modes augmented with residual vectors)"
@@ -411,7 +461,8 @@ impl GeneralDeck {
             let card_method = asefin_nastran::flutter(&self.deck, fmethod(&subcase))
                 .map_err(input)?
                 .method;
-            let problem = DeckFlutterProblem::new(&modes.modes, &aero)?;
+            let mut problem = DeckFlutterProblem::new(&modes.modes, &aero)?;
+            problem.damping = damping;
             let results = pk_schedule::<_, PipelineError>(
                 |mach| problem.at_mach(mach),
                 &schedule,
@@ -437,6 +488,8 @@ pub struct DeckFlutterProblem<'a> {
     shapes: asefin_aero::BoxShapes,
     eigenvalues: Vec<f64>,
     names: Vec<String>,
+    /// The modal viscous damping c_i (C = diag c, M = I) [1/s in the deck's time unit].
+    pub damping: Vec<f64>,
 }
 
 impl<'a> DeckFlutterProblem<'a> {
@@ -454,6 +507,7 @@ impl<'a> DeckFlutterProblem<'a> {
             shapes,
             eigenvalues: modes.eigenvalues.clone(),
             names,
+            damping: vec![0.0; modes.eigenvalues.len()],
         })
     }
 
@@ -480,7 +534,7 @@ impl<'a> DeckFlutterProblem<'a> {
         )?)
     }
 
-    /// The p-k problem at `mach`: M = I, K = diag ω², no damping, Q(k) of [`Self::gaf_at`].
+    /// The p-k problem at `mach`: M = I, K = diag ω², C = diag c, Q(k) of [`Self::gaf_at`].
     ///
     /// # Errors
     /// As [`Self::gaf_at`], and the interpolant's.
@@ -489,7 +543,7 @@ impl<'a> DeckFlutterProblem<'a> {
         let n = self.eigenvalues.len();
         Ok(PkProblem {
             mass: Mat::identity(n, n),
-            damping: Mat::zeros(n, n),
+            damping: Mat::from_fn(n, n, |i, j| if i == j { self.damping[i] } else { 0.0 }),
             stiffness: Mat::from_fn(n, n, |i, j| if i == j { self.eigenvalues[i] } else { 0.0 }),
             semichord: self.aero.reference_semichord,
             gaf: GafInterpolant::new(&table.reduced_frequencies, &table.matrices)?,

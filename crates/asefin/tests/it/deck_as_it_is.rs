@@ -359,3 +359,44 @@ fn a_rigid_wing_on_springs_flutters_as_the_typical_section_when_long() {
     assert!(long / 2.18 - 1.0 < 0.02, "{long}");
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// SDAMP's TABDMP1 (G, varying with frequency) flown as viscous modal damping: at a speed
+/// where the air does nothing (0.01 m/s) each root decays at ζ_i = g(f_i)/2, g read off the
+/// table by linear interpolation at the mode's own frequency.
+#[test]
+fn sdamp_flies_each_mode_with_the_damping_of_its_frequency() {
+    let text = std::fs::read_to_string(plate_deck())
+        .unwrap()
+        .replace("FMETHOD = 30", "FMETHOD = 30\nSDAMP = 5")
+        .replace(
+            "FLFACT  3       20.     THRU    300.    57",
+            "FLFACT  3       0.01    0.02\nTABDMP1 5       G\n        0.0     0.0     50.0    0.10    ENDT",
+        );
+    assert!(text.contains("TABDMP1") && text.contains("SDAMP"));
+    let dir = std::env::temp_dir().join(format!("asefin-sdamp-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("plate_sdamp.bdf");
+    std::fs::write(&path, text).unwrap();
+    let runs = GeneralDeck::read(&path).unwrap().flutter().unwrap();
+    let modes = runs[0].modes.modes.frequencies_hz();
+    assert!(runs[0].modes.notes.iter().any(|n| n.contains("TABDMP1 5")));
+    for branch in &runs[0].results[0].analysis.branches {
+        let p = branch.points.first().unwrap();
+        let lambda = asefin_core::c64::new(p.eigenvalue_real, p.eigenvalue_imag);
+        let f = lambda.norm() / std::f64::consts::TAU;
+        // The in-vacuo mode nearest this root's natural frequency, and its table value.
+        let f0 = modes
+            .iter()
+            .copied()
+            .min_by(|a, b| (a - f).abs().total_cmp(&(b - f).abs()))
+            .unwrap();
+        let zeta = -p.eigenvalue_real / lambda.norm();
+        let want = 0.5 * 0.10 * f0 / 50.0;
+        assert!(
+            (zeta / want - 1.0).abs() < 1e-3,
+            "{}: zeta {zeta} against {want}",
+            branch.mode
+        );
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}
