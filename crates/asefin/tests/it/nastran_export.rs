@@ -458,6 +458,34 @@ fn profiled_fin_deck_reads_back_as_a_general_structure() {
     assert!(e.contains("12I/T^3") && e.contains("asefin modes"), "{e}");
 }
 
+#[test]
+fn laminate_fin_deck_reads_back_as_a_general_structure() {
+    // A composite fin written as a user would (the journeys' composite tail fin: PCOMP of MAT8
+    // plies): its exported SOL 103 deck read back by the general structure (shells whose
+    // bending, shear and membrane come from the same PCOMP reader) has the model file's
+    // elastic modes.
+    let p = Pipeline::from_path(
+        &PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+            .join("tests/data/journeys/composite-tail-fin.toml"),
+    )
+    .unwrap();
+    let decks = export_decks(&p, FieldFormat::Large).unwrap();
+    let deck = Deck::parse(&decks.sol103, "sol103.bdf").unwrap();
+    assert!(deck.cards_named("PCOMP").count() > 0);
+    let bulk = asefin_nastran::bulk::BulkData::from_deck(&deck).unwrap();
+    let structure =
+        asefin_nastran::structure::DeckStructure::from_bulk(&bulk, "sol103.bdf".as_ref()).unwrap();
+    let model = p.modal().unwrap().elastic_frequencies_hz();
+    let general = structure.model.modes(model.len()).unwrap().frequencies_hz();
+    let worst = general
+        .iter()
+        .zip(model.iter())
+        .map(|(g, m)| (g / m - 1.0).abs())
+        .fold(0.0f64, f64::max);
+    // Measured 2.1e-12 (the deck's 16-character fields).
+    assert!(worst < 1e-10, "{general:?} against {model:?}");
+}
+
 /// The command line: `asefin export nastran MODEL --out DIR` writes both decks and the
 /// manifest; `asefin flutter --format nastran` on a `[flutter]` schedule prints a summary the
 /// f06 reader reads, one POINT per elastic mode and group, the schedule's velocities as rows.
