@@ -110,7 +110,7 @@ impl Tabdmp1 {
         })
     }
 
-    /// The structural damping g of a mode of frequency `f_hz` [Hz], as Nastran reads the table:
+    /// The structural damping g of a mode of frequency `f_hz` \[Hz\], as Nastran reads the table:
     /// linear interpolation between its points, linear extrapolation from the two end points
     /// outside them, the mean of the two values at a discontinuity; CRIT tables converted by
     /// g = 2ζ, Q tables by g = 1/Q [-].
