@@ -428,6 +428,69 @@ mod tests {
         );
     }
 
+    /// The same spline drawn c times larger (stations c y, DZ c³, DTHX c, DTHY c) interpolates
+    /// the same deflection and twist at c y, its slope weights c times larger: what the
+    /// internal scaling to η = (y − c₀)/L must leave unchanged.
+    #[test]
+    fn a_spline_scaled_in_length_interpolates_the_same() {
+        let y = [0.0, 0.7, 1.5, 2.6];
+        let flexible = BeamAttachment {
+            deflection: 0.02,
+            slope: Some(0.3),
+            twist: Some(0.1),
+            torsion_ratio: 2.5,
+        };
+        let c = 7.0_f64;
+        let scaled = BeamAttachment {
+            deflection: 0.02 * c.powi(3),
+            slope: Some(0.3 * c),
+            twist: Some(0.1 * c),
+            torsion_ratio: 2.5,
+        };
+        let a = BeamSpline::new(&y, flexible).unwrap();
+        let yc: Vec<f64> = y.iter().map(|v| v * c).collect();
+        let b = BeamSpline::new(&yc, scaled).unwrap();
+        let points = [0.2, 1.1, 3.0];
+        let pc: Vec<f64> = points.iter().map(|v| v * c).collect();
+        let (wa, wb) = (a.weights(&points), b.weights(&pc));
+        for p in 0..points.len() {
+            for d in 0..12 {
+                let slope_datum = (4..8).contains(&d);
+                let want = wa.deflection[(p, d)] * if slope_datum { c } else { 1.0 };
+                assert!(
+                    (wb.deflection[(p, d)] - want).abs() < 1e-9,
+                    "w weight ({p}, {d})"
+                );
+                assert!(
+                    (wb.twist[(p, d)] - wa.twist[(p, d)]).abs() < 1e-12,
+                    "θ weight ({p}, {d})"
+                );
+            }
+        }
+    }
+
+    /// Two stations L apart twisted θ₁, θ₂ through springs of flexibility DTHY on a torsion
+    /// bar of flexibility DTOR (GJ = 1/DTOR): the torque T = (θ₁ − θ₂)/(2 DTHY + DTOR L) and
+    /// θ(y₁) = θ₁ − DTHY T, linear between (a closed form).
+    #[test]
+    fn a_flexible_torsion_attachment_is_two_springs_and_a_bar() {
+        let (l, dthy, dtor) = (2.0, 0.3, 1.7);
+        let attachment = BeamAttachment {
+            twist: Some(dthy),
+            torsion_ratio: dtor,
+            ..BeamAttachment::default()
+        };
+        let s = BeamSpline::new(&[0.0, l], attachment).unwrap();
+        let (t1, t2) = (0.05, -0.02);
+        let data = [0.0, 0.0, 0.0, 0.0, t1, t2];
+        let torque = (t1 - t2) / (2.0 * dthy + dtor * l);
+        let at = s.weights(&[0.0, 0.5 * l]);
+        let end = apply(&at.twist, 0, &data);
+        let mid = apply(&at.twist, 1, &data);
+        assert!((end - (t1 - dthy * torque)).abs() < 1e-12, "{end}");
+        assert!((mid - 0.5 * (t1 + t2)).abs() < 1e-12, "{mid}");
+    }
+
     #[test]
     fn bad_splines_are_refused() {
         let rigid = BeamAttachment::default();

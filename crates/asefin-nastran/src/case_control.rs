@@ -114,18 +114,22 @@ impl CaseControl {
             let Some((key, value)) = line.split_once('=') else {
                 continue;
             };
-            // `METHOD(STRUCTURE) = 10` names the same request.
+            // `METHOD(STRUCTURE) = 10` names the same request; `METHOD(FLUID)` another one.
+            if key.contains("FLUID") {
+                continue;
+            }
             let key = key.split('(').next().unwrap_or("").trim();
             let target = match out.blocks.last_mut() {
                 Some(b) => b,
                 None => &mut out.global,
             };
             let slot = match key {
-                "METHOD" | "METH" => &mut target.method,
-                "FMETHOD" | "FMETH" => &mut target.fmethod,
+                // Nastran reads a request by its first four letters.
+                k if k.len() >= 4 && "METHOD".starts_with(k) => &mut target.method,
+                k if k.len() >= 4 && "FMETHOD".starts_with(k) => &mut target.fmethod,
                 "SPC" => &mut target.spc,
                 "MPC" => &mut target.mpc,
-                "SDAMP" | "SDAMPING" => &mut target.sdamp,
+                k if k.len() >= 4 && "SDAMPING".starts_with(k) => &mut target.sdamp,
                 _ => continue,
             };
             let value = value.trim();
@@ -181,10 +185,14 @@ mod tests {
 
     #[test]
     fn requests_are_read_with_comments_abbreviations_and_qualifiers() {
-        let text = "ID X\nSOL 103\nCEND\n$ SPC = 9\nspc=3 $ the support\nMETH(STRUCTURE) = 10\nBEGIN BULK\nSPC = 4\n";
+        let text = "ID X\nSOL 103\nCEND\n$ SPC = 9\nspc=3 $ the support\nMETH(STRUCTURE) = 10\n\
+                    METHOD(FLUID) = 11\nFMET = 5\nSDAM = 6\nBEGIN BULK\nSPC = 4\n";
         let cc = CaseControl::parse(text, "a.bdf".as_ref()).unwrap();
-        assert_eq!(cc.subcases()[0].spc, Some(3));
-        assert_eq!(cc.subcases()[0].method, Some(10));
+        let s = &cc.subcases()[0];
+        assert_eq!(
+            (s.spc, s.method, s.fmethod, s.sdamp),
+            (Some(3), Some(10), Some(5), Some(6))
+        );
     }
 
     #[test]

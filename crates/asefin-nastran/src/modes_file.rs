@@ -93,24 +93,56 @@ impl NastranModes {
     }
 
     fn parse_punch(text: &str, file: &Path) -> Result<Self> {
+        // Only the eigenvector blocks of the first subcase count: a header of another output
+        // ($SPCF, $ELEMENT STRESSES, …) ends the block, a second subcase ends the reading.
+        const BLOCK_LINES: &[&str] = &[
+            "$TITLE",
+            "$SUBTITLE",
+            "$LABEL",
+            "$REAL",
+            "$EIGENVALUE",
+            "$EIGENVECTOR",
+            "$DISPLACEMENTS",
+        ];
         let mut eigenvalues = Vec::new();
         let mut shapes: BTreeMap<i64, Vec<[f64; 6]>> = BTreeMap::new();
         let mut last: Option<i64> = None;
+        let mut in_vectors = false;
+        let mut subcase: Option<String> = None;
         for (i, raw) in text.lines().enumerate() {
             let line = raw.get(..72).unwrap_or(raw);
             let words: Vec<&str> = line.split_whitespace().collect();
             let Some(first) = words.first() else { continue };
-            if first.starts_with("$EIGENVALUE") {
-                let value = line
-                    .split('=')
-                    .nth(1)
-                    .and_then(|v| v.split_whitespace().next())
-                    .ok_or_else(|| bad(file, i + 1, "$EIGENVALUE without a value"))?;
-                eigenvalues.push(number(value, file, i + 1)?);
-                last = None;
-            } else if first.starts_with('$') {
+            if first.starts_with("$SUBCASE") {
+                let id = line.split('=').nth(1).unwrap_or("").trim().to_string();
+                match &subcase {
+                    Some(s) if *s != id => break,
+                    _ => subcase = Some(id),
+                }
                 continue;
-            } else if *first == "-CONT-" {
+            }
+            if first.starts_with('$') {
+                let header = first.to_ascii_uppercase();
+                if header.starts_with("$EIGENVECTOR") || header.starts_with("$DISPLACEMENTS") {
+                    in_vectors = true;
+                } else if !BLOCK_LINES.iter().any(|b| header.starts_with(b)) {
+                    in_vectors = false;
+                }
+                if in_vectors && header.starts_with("$EIGENVALUE") {
+                    let value = line
+                        .split('=')
+                        .nth(1)
+                        .and_then(|v| v.split_whitespace().next())
+                        .ok_or_else(|| bad(file, i + 1, "$EIGENVALUE without a value"))?;
+                    eigenvalues.push(number(value, file, i + 1)?);
+                    last = None;
+                }
+                continue;
+            }
+            if !in_vectors {
+                continue;
+            }
+            if *first == "-CONT-" {
                 let id = last.ok_or_else(|| bad(file, i + 1, "-CONT- without its grid line"))?;
                 let r = three(&words[1..], file, i + 1)?;
                 if let Some(v) = shapes.get_mut(&id).and_then(|v| v.last_mut()) {
@@ -380,6 +412,20 @@ mod tests {
         let back = NastranModes::parse(&write_f06(&modes, "round trip"), "a.f06".as_ref()).unwrap();
         assert_eq!(back.generalized_masses, modes.generalized_masses);
         assert!(close(&back, &modes), "{back:?}");
+    }
+
+    /// A punch file as Nastran writes several outputs: the SPCF block and a second subcase
+    /// after the eigenvectors are not read as modes.
+    #[test]
+    fn only_the_first_subcases_eigenvectors_are_read() {
+        let vectors = write_punch(&sample(), "blocks");
+        let spcf = "$SPCF\n$EIGENVALUE = 1.0  MODE = 1\n         3       G      1.0  2.0  3.0\n";
+        let text = format!(
+            "$SUBCASE ID = 1\n{vectors}{spcf}$SUBCASE ID = 2\n$EIGENVECTOR\n$EIGENVALUE = 9.0 MODE = 1\n"
+        );
+        let back = NastranModes::parse(&text, "a.pch".as_ref()).unwrap();
+        assert_eq!(back.eigenvalues.len(), 2, "{:?}", back.eigenvalues);
+        assert!(close(&back, &sample()));
     }
 
     #[test]

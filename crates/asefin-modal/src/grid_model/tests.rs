@@ -462,4 +462,67 @@ fn the_sparse_solver_gives_the_dense_modes_of_a_free_plate() {
     for (s, d) in sparse.eigenvalues.iter().zip(&dense.eigenvalues) {
         assert!((s - d).abs() < 1e-9 * top, "{s} against {d}");
     }
+    // The elastic shapes are the dense ones up to sign, where the eigenvalue is simple (the
+    // square plate has double ones: their shapes are any basis of the pair).
+    let l = &dense.eigenvalues;
+    let simple = |c: usize| {
+        (c == 0 || l[c] - l[c - 1] > 1e-6 * l[c])
+            && (c + 1 >= l.len() || l[c + 1] - l[c] > 1e-6 * l[c])
+    };
+    let checked: Vec<usize> = (6..9).filter(|&c| simple(c)).collect();
+    assert!(!checked.is_empty(), "{l:?}");
+    for c in checked {
+        let dot: f64 = (0..sparse.shapes.nrows())
+            .map(|i| sparse.shapes[(i, c)] * dense.shapes[(i, c)])
+            .sum();
+        let norms: f64 = (0..sparse.shapes.nrows())
+            .map(|i| sparse.shapes[(i, c)].powi(2))
+            .sum::<f64>()
+            .sqrt()
+            * (0..dense.shapes.nrows())
+                .map(|i| dense.shapes[(i, c)].powi(2))
+                .sum::<f64>()
+                .sqrt();
+        assert!(
+            (dot.abs() / norms - 1.0).abs() < 1e-6,
+            "mode {}: {}",
+            c + 1,
+            dot / norms
+        );
+    }
+}
+
+/// The same clamped plate with lumped mass (the rotations massless, M singular) by both
+/// solvers: the same lowest modes.
+#[test]
+fn the_sparse_solver_gives_the_dense_modes_with_a_singular_mass() {
+    let (n, side) = (10, 0.3);
+    let mut positions = Vec::new();
+    for j in 0..=n {
+        for i in 0..=n {
+            positions.push([side * i as f64 / n as f64, side * j as f64 / n as f64, 0.0]);
+        }
+    }
+    let id = |i: usize, j: usize| j * (n + 1) + i;
+    let mut model = GridModel::new(positions).unwrap();
+    for j in 0..n {
+        for i in 0..n {
+            let corners = [id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)];
+            model
+                .add_shell(corners, &aluminium_shell(), MassMatrix::Lumped)
+                .unwrap();
+        }
+    }
+    for i in 0..=n {
+        for c in 1..=6 {
+            model.fix(id(i, 0), c).unwrap();
+        }
+    }
+    model.set_mode_solver(super::ModeSolver::Dense);
+    let dense = model.modes(6).unwrap();
+    model.set_mode_solver(super::ModeSolver::Sparse);
+    let sparse = model.modes(6).unwrap();
+    for (s, d) in sparse.eigenvalues.iter().zip(&dense.eigenvalues) {
+        assert!((s / d - 1.0).abs() < 1e-9, "{s} against {d}");
+    }
 }

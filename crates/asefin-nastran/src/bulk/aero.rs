@@ -329,7 +329,8 @@ pub struct Spline2 {
     pub dtor: f64,
     /// Coordinate system whose y axis is the spline axis (0 = basic).
     pub cid: i64,
-    /// Rotational attachment flexibilities DTHX, DTHY (`None` = blank: no attachment).
+    /// Rotational attachment flexibilities DTHX, DTHY (`None` = blank or negative: not
+    /// attached).
     pub rotation_flexibility: [Option<f64>; 2],
     /// USAGE (`BOTH` default, `FORCE`, `DISP`).
     pub usage: String,
@@ -354,7 +355,8 @@ impl Spline2 {
             dz: c.real_or(5, 0.0)?,
             dtor: c.real_or(6, 1.0)?,
             cid: c.int_or(7, 0)?,
-            rotation_flexibility: [c.real(8)?, c.real(9)?],
+            // Blank or negative: the rotation is not attached.
+            rotation_flexibility: [c.real(8)?, c.real(9)?].map(|f| f.filter(|v| *v >= 0.0)),
             usage: if usage.is_empty() {
                 "BOTH".into()
             } else {

@@ -284,6 +284,21 @@ impl GeneralDeck {
         count: Option<usize>,
     ) -> Result<GridModes> {
         let file = &external.modes;
+        // A punch file carries no generalized masses: its vectors must be mass-normalized.
+        if file.generalized_masses.is_none()
+            && let Some(e) = self
+                .bulk
+                .eigens
+                .values()
+                .find(|e| !e.norm.is_empty() && !e.norm.eq_ignore_ascii_case("MASS"))
+        {
+            return Err(PipelineError::Inconsistent(format!(
+                "{}: EIGRL/EIGR {} normalizes the modes by {}: a punch file's vectors must be mass-normalized (NORM = MASS), or give the f06 with its generalized masses",
+                external.path.display(),
+                e.id,
+                e.norm
+            )));
+        }
         let n = count.map_or(file.eigenvalues.len(), |c| c.min(file.eigenvalues.len()));
         // Every grid a spline carries must have its vector in the file.
         for set in self
@@ -375,6 +390,14 @@ impl GeneralDeck {
             .and_then(|e| e.count)
             .and_then(|n| usize::try_from(n).ok())
             .unwrap_or(DEFAULT_MODE_COUNT);
+        if let Some(e) =
+            eigen.filter(|e| e.count.is_none() && e.range_hz.iter().any(Option::is_some))
+        {
+            notes.push(format!(
+                "EIGRL/EIGR {} gives a frequency range and no ND: asefin takes the {nd} lowest modes, not every mode in the range",
+                e.id
+            ));
+        }
         let requested = count.unwrap_or(nd);
         let modes = structure
             .model
@@ -397,7 +420,12 @@ impl GeneralDeck {
     /// No subcase with FMETHOD, SDAMP or PARAM,G (refused), the readers', the doublet
     /// lattice's and the p-k analysis' errors.
     pub fn flutter(&self) -> Result<Vec<SubcaseFlutter>> {
-        if self.bulk.params.contains_key("G") {
+        if self
+            .bulk
+            .param_real("G")
+            .map_err(input)?
+            .is_some_and(|g| g != 0.0)
+        {
             return Err(PipelineError::Inconsistent(format!(
                 "{}: PARAM,G: asefin's flutter of a deck as it is takes modal damping from SDAMP and TABDMP1 only: remove it (or give the table)",
                 self.path.display()

@@ -18,7 +18,10 @@
 //! dense path's inertia count (which needs a sparse LDLᵀ of the indefinite K − τ M), the
 //! iteration is repeated on the operator deflated by the pairs found, C − Σ θ_i x_i x_iᵀ M,
 //! from a fresh start: a pair it finds above the lowest kept θ was missed and joins them;
-//! the search stops when a deflated run finds none (at most [`MAX_ROUNDS`] runs).
+//! the search stops when a deflated run finds none (at most [`MAX_ROUNDS`] runs). Every pair
+//! returned has a residual ‖K x − λ M x‖ within 10⁻⁶ of ‖K x‖ + (|λ| + |σ|) ‖M x‖; an
+//! unshifted factorization whose pairs fail it (a semi-definite K that factored on rounding)
+//! gives way to the shifted one.
 
 use super::lanczos::{KrylovOperator, lanczos};
 use crate::{CoreError, Result};
@@ -220,21 +223,40 @@ pub fn sparse_lowest_modes(
             found: format!("K {n}, M {}, count {count}", mass.order()),
         });
     }
-    let (factor, shift) = match stiffness.matrix.sp_cholesky(Side::Lower) {
-        Ok(f) => (f, 0.0),
-        Err(_) => {
-            let trace_k: f64 = stiffness.diagonal().iter().sum();
-            let trace_m: f64 = mass.diagonal().iter().sum();
-            let shift = -1e-6 * trace_k / trace_m;
-            let shifted = stiffness.plus(-shift, mass, "K - sigma M")?;
-            let f = shifted.matrix.sp_cholesky(Side::Lower).map_err(|_| {
-                CoreError::NotPositiveDefinite {
-                    what: "K - sigma M (a mechanism without mass)".into(),
-                }
+    // A semi-definite K may factor with pivots left by rounding: its rigid-body θ then swamps
+    // the convergence test, which the residual check catches; the shifted pencil follows.
+    if let Ok(factor) = stiffness.matrix.sp_cholesky(Side::Lower)
+        && let Ok(modes) = shift_invert_modes(factor, 0.0, stiffness, mass, count)
+    {
+        return Ok(modes);
+    }
+    let trace_k: f64 = stiffness.diagonal().iter().sum();
+    let trace_m: f64 = mass.diagonal().iter().sum();
+    let shift = -1e-6 * trace_k / trace_m;
+    let shifted = stiffness.plus(-shift, mass, "K - sigma M")?;
+    let factor =
+        shifted
+            .matrix
+            .sp_cholesky(Side::Lower)
+            .map_err(|_| CoreError::NotPositiveDefinite {
+                what: "K - sigma M (a mechanism without mass)".into(),
             })?;
-            (f, shift)
-        }
-    };
+    shift_invert_modes(factor, shift, stiffness, mass, count)
+}
+
+/// Relative residual ‖K x − λ M x‖ / (‖K x‖ + (|λ| + |σ|) ‖M x‖) above which a pair is refused.
+const PAIR_RESIDUAL: f64 = 1e-6;
+
+/// The lowest `count` pairs from the factor of K − `shift` M (module docs), each checked by
+/// its residual in K φ = λ M φ.
+fn shift_invert_modes(
+    factor: faer::sparse::linalg::solvers::Llt<usize, f64>,
+    shift: f64,
+    stiffness: &SparseSymmetric,
+    mass: &SparseSymmetric,
+    count: usize,
+) -> Result<SparseModes> {
+    let n = stiffness.order();
     let op = ShiftInvert { factor, mass };
     // The pairs kept, θ descending, and their vectors.
     let mut theta: Vec<f64> = Vec::new();
@@ -257,10 +279,15 @@ pub fn sparse_lowest_modes(
         if want == 0 {
             break;
         }
-        let (found, x) =
-            lanczos(&deflated, want, 4 * want + 60).ok_or_else(|| CoreError::NoConvergence {
+        let Some((found, x)) = lanczos(&deflated, want, 4 * want + 60) else {
+            // A check run that does not converge leaves the pairs of the runs before.
+            if theta.len() >= count {
+                break;
+            }
+            return Err(CoreError::NoConvergence {
                 what: format!("shift-invert Lanczos for {count} modes of order {n}"),
-            })?;
+            });
+        };
         // A pair above the lowest kept one (beyond rounding) was missed: keep it.
         let floor = if theta.len() >= count {
             theta[count - 1] * (1.0 + 1e-8)
@@ -284,7 +311,28 @@ pub fn sparse_lowest_modes(
         vectors = Mat::from_fn(n, pairs.len(), |i, c| pairs[c].1[(i, 0)]);
     }
     // θ descending ↔ λ = σ + 1/θ ascending.
-    let eigenvalues = theta.iter().map(|t| shift + 1.0 / t).collect();
+    let eigenvalues: Vec<f64> = theta.iter().map(|t| shift + 1.0 / t).collect();
+    let (mut kx, mut mx) = (Mat::<f64>::zeros(n, 1), Mat::<f64>::zeros(n, 1));
+    for (c, &l) in eigenvalues.iter().enumerate() {
+        let x = vectors.as_ref().subcols(c, 1);
+        stiffness.multiply(x, kx.as_mut());
+        mass.multiply(x, mx.as_mut());
+        let residual = (0..n)
+            .map(|i| (kx[(i, 0)] - l * mx[(i, 0)]).powi(2))
+            .sum::<f64>()
+            .sqrt();
+        // |σ| ‖M x‖ keeps a rigid-body pair (λ ≈ 0, K x ≈ 0) of the shifted pencil measurable.
+        let scale = kx.norm_l2() + (l.abs() + shift.abs()) * mx.norm_l2();
+        if residual.is_nan() || residual > PAIR_RESIDUAL * scale {
+            return Err(CoreError::NoConvergence {
+                what: format!(
+                    "shift-invert Lanczos: mode {} of order {n} has a residual of {:.1e}",
+                    c + 1,
+                    residual / scale
+                ),
+            });
+        }
+    }
     Ok(SparseModes {
         eigenvalues,
         vectors,
