@@ -430,12 +430,10 @@ fn a_rotation_depends_on_rotations_only() {
     assert!((modes.eigenvalues[0] - 250.0).abs() < 1e-9, "{modes:?}");
 }
 
-/// A free-free square plate of 12 × 12 shells (six rigid-body modes, a singular K) by the
-/// sparse shift-invert Lanczos against the dense decompositions: the same lowest ten
-/// eigenvalues, the rigid-body ones at ≈ 0.
-#[test]
-fn the_sparse_solver_gives_the_dense_modes_of_a_free_plate() {
-    let (n, side) = (12, 0.3);
+/// A free square aluminium plate of side 0.3 m, n × n shells in the xy plane, grid
+/// j (n + 1) + i at (i, j) · 0.3/n.
+fn square_plate(n: usize, mass: MassMatrix) -> GridModel {
+    let side = 0.3;
     let mut positions = Vec::new();
     for j in 0..=n {
         for i in 0..=n {
@@ -447,11 +445,18 @@ fn the_sparse_solver_gives_the_dense_modes_of_a_free_plate() {
     for j in 0..n {
         for i in 0..n {
             let corners = [id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)];
-            model
-                .add_shell(corners, &aluminium_shell(), MassMatrix::Consistent)
-                .unwrap();
+            model.add_shell(corners, &aluminium_shell(), mass).unwrap();
         }
     }
+    model
+}
+
+/// A free-free square plate of 12 × 12 shells (six rigid-body modes, a singular K) by the
+/// sparse shift-invert Lanczos against the dense decompositions: the same lowest ten
+/// eigenvalues, the rigid-body ones at ≈ 0.
+#[test]
+fn the_sparse_solver_gives_the_dense_modes_of_a_free_plate() {
+    let mut model = square_plate(12, MassMatrix::Consistent);
     model.set_mode_solver(super::ModeSolver::Dense);
     let dense = model.modes(10).unwrap();
     model.set_mode_solver(super::ModeSolver::Sparse);
@@ -496,26 +501,12 @@ fn the_sparse_solver_gives_the_dense_modes_of_a_free_plate() {
 /// solvers: the same lowest modes.
 #[test]
 fn the_sparse_solver_gives_the_dense_modes_with_a_singular_mass() {
-    let (n, side) = (10, 0.3);
-    let mut positions = Vec::new();
-    for j in 0..=n {
-        for i in 0..=n {
-            positions.push([side * i as f64 / n as f64, side * j as f64 / n as f64, 0.0]);
-        }
-    }
-    let id = |i: usize, j: usize| j * (n + 1) + i;
-    let mut model = GridModel::new(positions).unwrap();
-    for j in 0..n {
-        for i in 0..n {
-            let corners = [id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)];
-            model
-                .add_shell(corners, &aluminium_shell(), MassMatrix::Lumped)
-                .unwrap();
-        }
-    }
-    for i in 0..=n {
+    let n = 10;
+    let mut model = square_plate(n, MassMatrix::Lumped);
+    // The edge y = 0 (grids 0 … n) clamped.
+    for g in 0..=n {
         for c in 1..=6 {
-            model.fix(id(i, 0), c).unwrap();
+            model.fix(g, c).unwrap();
         }
     }
     model.set_mode_solver(super::ModeSolver::Dense);
