@@ -281,7 +281,8 @@ fn a_k_method_card_is_answered_by_p_k_with_the_same_crossings() {
             y.velocity
         );
     }
-    assert_eq!(a.flutter.len() + a.divergence.len(), 2);
+    assert_eq!((a.flutter.len(), a.divergence.len()), (1, 1));
+    assert_eq!((b.flutter.len(), b.divergence.len()), (1, 1));
     std::fs::remove_dir_all(&dir).ok();
 }
 
