@@ -219,7 +219,7 @@ impl GeneralDeck {
             .collect())
     }
 
-    /// The p-k schedule of FLUTTER card `id`: PK and PKNL as written; K and KE (whose third
+    /// The p-k schedule of FLUTTER card `id` and the card's METHOD: PK and PKNL as written; K and KE (whose third
     /// FLFACT lists reduced frequencies) answered by p-k over [`K_METHOD_VELOCITIES`]
     /// velocities spanning U = ω b / k for the elastic modes kept and the listed k (noted).
     fn schedule(
@@ -227,10 +227,11 @@ impl GeneralDeck {
         id: i64,
         modes: &mut SubcaseModes,
         aero: &DeckAerodynamics,
-    ) -> Result<FlutterSchedule> {
+    ) -> Result<(FlutterSchedule, String)> {
         let card = asefin_nastran::flutter(&self.deck, id).map_err(input)?;
         if !matches!(card.method.as_str(), "K" | "KE") {
-            return super::schedule_from_deck(&self.deck, id).map_err(input);
+            let schedule = super::schedule_from_deck(&self.deck, id).map_err(input)?;
+            return Ok((schedule, card.method));
         }
         let ks: Vec<f64> = asefin_nastran::flfact(&self.deck, card.velocity)
             .map_err(input)?
@@ -264,7 +265,7 @@ impl GeneralDeck {
             "FLUTTER {id} is a {} method card: answered by p-k over {n} velocities {v_lo:.4} to {v_hi:.4} (U = omega b / k for the elastic modes kept and k = {k_lo} to {k_hi} of FLFACT {})",
             card.method, card.velocity
         ));
-        Ok(FlutterSchedule {
+        let schedule = FlutterSchedule {
             method: asefin_analysis::ScheduleMethod::Pk,
             reference_density: asefin_nastran::aero(&self.deck).map_err(input)?.rhoref,
             density_ratios: asefin_nastran::flfact(&self.deck, card.density).map_err(input)?,
@@ -272,7 +273,8 @@ impl GeneralDeck {
             velocities: (0..n)
                 .map(|i| v_lo + (v_hi - v_lo) * i as f64 / (n - 1) as f64)
                 .collect(),
-        })
+        };
+        Ok((schedule, card.method))
     }
 
     /// The modes of the file, on the grids of `structure`: the first `count` (all without),
@@ -474,21 +476,38 @@ impl GeneralDeck {
             .and_then(|v| v.trim().parse::<usize>().ok())
             .filter(|&n| n > 0);
         let mut out = Vec::new();
+        // Subcases that select the same constraints and METHOD share their modes and splines
+        // (the BAH wing's two subcases differ in FMETHOD only).
+        let mut built: Vec<(SubcaseModes, DeckAerodynamics)> = Vec::new();
         for subcase in subcases {
-            let mut modes = self.modes(&subcase, lmodes)?;
+            let same = |m: &SubcaseModes| {
+                (m.subcase.spc, m.subcase.mpc, m.subcase.method)
+                    == (subcase.spc, subcase.mpc, subcase.method)
+            };
+            let (mut modes, aero) = match built.iter().find(|(m, _)| same(m)) {
+                Some((m, a)) => (
+                    SubcaseModes {
+                        subcase: subcase.clone(),
+                        ..m.clone()
+                    },
+                    a.clone(),
+                ),
+                None => {
+                    let mut m = self.modes(&subcase, lmodes)?;
+                    let a = DeckAerodynamics::from_bulk(&m.bulk, &self.deck, &m.structure)
+                        .map_err(input)?;
+                    m.notes.extend(a.notes.iter().cloned());
+                    if let Some(n) = lmodes {
+                        m.notes.push(format!(
+                            "PARAM,LMODES = {n}: the {n} lowest eigenmodes (Nastran keeps LMODES of the ND modes augmented with residual vectors)"
+                        ));
+                    }
+                    built.push((m.clone(), a.clone()));
+                    (m, a)
+                }
+            };
             let damping = self.modal_damping(&subcase, &mut modes)?;
-            if let Some(n) = lmodes {
-                modes.notes.push(format!(
-                    "PARAM,LMODES = {n}: the {n} lowest eigenmodes (Nastran keeps LMODES of the ND modes augmented with residual vectors)"
-                ));
-            }
-            let aero = DeckAerodynamics::from_bulk(&modes.bulk, &self.deck, &modes.structure)
-                .map_err(input)?;
-            modes.notes.extend(aero.notes.iter().cloned());
-            let schedule = self.schedule(fmethod(&subcase), &mut modes, &aero)?;
-            let card_method = asefin_nastran::flutter(&self.deck, fmethod(&subcase))
-                .map_err(input)?
-                .method;
+            let (schedule, card_method) = self.schedule(fmethod(&subcase), &mut modes, &aero)?;
             let mut problem = DeckFlutterProblem::new(&modes.modes, &aero)?;
             problem.damping = damping;
             let results = pk_schedule::<_, PipelineError>(

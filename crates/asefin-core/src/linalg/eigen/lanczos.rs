@@ -130,9 +130,13 @@ pub(crate) trait KrylovOperator {
     fn order(&self) -> usize;
     /// w ← C x (x and w n × 1).
     fn apply(&self, x: MatRef<'_, f64>, w: faer::MatMut<'_, f64>);
-    /// z ← B x and `true`, or `false` (z untouched) when B = I.
-    fn weight(&self, _x: MatRef<'_, f64>, _z: faer::MatMut<'_, f64>) -> bool {
+    /// Whether the inner product has a weight B ≠ I.
+    fn weighted(&self) -> bool {
         false
+    }
+    /// z ← B x (called only when [`KrylovOperator::weighted`]).
+    fn weight(&self, x: MatRef<'_, f64>, mut z: faer::MatMut<'_, f64>) {
+        z.copy_from(x);
     }
 }
 
@@ -216,8 +220,7 @@ pub(crate) fn lanczos(
 ) -> Option<(Vec<f64>, Mat<f64>)> {
     let n = op.order();
     let max_steps = n.min(max_steps);
-    let mut probe = Mat::<f64>::zeros(n, 1);
-    let weighted = op.weight(Mat::<f64>::zeros(n, 1).as_ref(), probe.as_mut());
+    let weighted = op.weighted();
     let mut basis = Basis {
         q: Mat::<f64>::zeros(n, max_steps),
         z: weighted.then(|| Mat::<f64>::zeros(n, max_steps)),
@@ -315,7 +318,10 @@ fn start_vector(
     for _attempt in 0..3 {
         let mut v = Mat::from_fn(n, 1, |_, _| rng.uniform() - 0.5);
         basis.orthogonalize(j, v.as_mut());
-        let weighted = op.weight(v.as_ref(), bv.as_mut());
+        let weighted = op.weighted();
+        if weighted {
+            op.weight(v.as_ref(), bv.as_mut());
+        }
         let norm = if weighted {
             basis
                 .dot(Some(bv.as_ref()), v.as_ref(), v.as_ref())

@@ -159,8 +159,11 @@ impl KrylovOperator for Deflated<'_> {
         }
         w -= self.x * h;
     }
-    fn weight(&self, v: MatRef<'_, f64>, z: MatMut<'_, f64>) -> bool {
-        self.base.weight(v, z)
+    fn weighted(&self) -> bool {
+        true
+    }
+    fn weight(&self, v: MatRef<'_, f64>, z: MatMut<'_, f64>) {
+        self.base.weight(v, z);
     }
 }
 
@@ -178,9 +181,11 @@ impl KrylovOperator for ShiftInvert<'_> {
         self.mass.multiply(x, w.as_mut());
         self.factor.solve_in_place(w);
     }
-    fn weight(&self, x: MatRef<'_, f64>, z: MatMut<'_, f64>) -> bool {
-        self.mass.multiply(x, z);
+    fn weighted(&self) -> bool {
         true
+    }
+    fn weight(&self, x: MatRef<'_, f64>, z: MatMut<'_, f64>) {
+        self.mass.multiply(x, z);
     }
 }
 
