@@ -409,6 +409,31 @@ pub fn closed_loop_poles(
     topology: Topology,
     fin: FinModel<'_>,
 ) -> Result<Vec<c64>> {
+    Ok(asefin_statespace::poles(&closed_loop_only(
+        params, topology, fin,
+    )?)?)
+}
+
+/// The state matrix of [`build_topology`]'s closed loop (the same states in the same order),
+/// built as [`closed_loop_poles`] builds it: what a flutter scan of the closed loop solves at
+/// each velocity.
+///
+/// # Errors
+/// As [`build_topology`].
+pub fn closed_loop_matrix(
+    params: &ActuatorParameters,
+    topology: Topology,
+    fin: FinModel<'_>,
+) -> Result<Mat<f64>> {
+    Ok(closed_loop_only(params, topology, fin)?.a)
+}
+
+/// The closed loop without the forward path, the fed-back angle its only output.
+fn closed_loop_only(
+    params: &ActuatorParameters,
+    topology: Topology,
+    fin: FinModel<'_>,
+) -> Result<StateSpace> {
     let (fin_ss, inertia) = fin_and_inertia(params, topology, fin)?;
     let drive = params.drive_state_space(inertia)?;
     let fed_back = [topology.fed_back_signal()];
@@ -420,8 +445,7 @@ pub fn closed_loop_poles(
         &fed_back,
         &topology_what(topology),
     )?;
-    let closed = position_loop(&open_loop, topology, &[], &fed_back)?;
-    Ok(asefin_statespace::poles(&closed)?)
+    position_loop(&open_loop, topology, &[], &fed_back)
 }
 
 fn topology_what(topology: Topology) -> String {

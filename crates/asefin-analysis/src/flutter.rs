@@ -235,10 +235,17 @@ pub struct StateSpaceFlutterOptions {
     pub max_relative_jump: f64,
     /// Damping |g| below which a sign change is treated as round-off [-].
     pub damping_tolerance: f64,
+    /// Stop the sweep at the first grid velocity at or above this one \[m/s\] by which some
+    /// branch has a flutter onset (`None`: sweep the whole grid). Tracking is causal, so the
+    /// lowest flutter crossing and every branch point up to the stop are those of the whole
+    /// sweep; the grid beyond is not solved, and later crossings are not listed. For a caller
+    /// that reads only the first crossing and the damping up to a flight speed (the envelope).
+    pub stop_after_first_onset: Option<f64>,
 }
 
 impl StateSpaceFlutterOptions {
-    /// Defaults: 10⁻³ m/s, 6 subdivisions, MAC ≥ 0.8, jump ≤ 0.2, |g| tolerance 10⁻⁹.
+    /// Defaults: 10⁻³ m/s, 6 subdivisions, MAC ≥ 0.8, jump ≤ 0.2, |g| tolerance 10⁻⁹, the
+    /// whole grid swept.
     pub fn new(displacement_states: Range<usize>, labels: ModeLabels) -> Self {
         Self {
             displacement_states,
@@ -248,6 +255,7 @@ impl StateSpaceFlutterOptions {
             min_mac: 0.8,
             max_relative_jump: 0.2,
             damping_tolerance: 1e-9,
+            stop_after_first_onset: None,
         }
     }
 }
@@ -367,6 +375,13 @@ where
         })
         .collect();
     let omega_ref = reference_scale(&branches.iter().map(|b| b.lambda).collect::<Vec<_>>());
+    let osc_tol = 1e-9 * omega_ref;
+    // The onset brackets of branch i along the accepted points.
+    let branch_onsets = |history: &[(FlightCondition, f64, Vec<BranchState>)], i: usize| {
+        let g: Vec<f64> = history.iter().map(|h| damping_g(h.2[i].lambda)).collect();
+        let osc: Vec<bool> = history.iter().map(|h| h.2[i].lambda.im > osc_tol).collect();
+        onset_brackets(&g, &osc, options.damping_tolerance)
+    };
 
     // Accepted points: (flight point, det sign, branch states).
     let mut history: Vec<(FlightCondition, f64, Vec<BranchState>)> =
@@ -397,15 +412,19 @@ where
                 targets.push(0.5 * (current + u));
             }
         }
+        if options
+            .stop_after_first_onset
+            .is_some_and(|stop| w[1] >= stop)
+            && (0..labels.names.len()).any(|i| !branch_onsets(&history, i).is_empty())
+        {
+            break;
+        }
     }
 
     let mut flutter = Vec::new();
     let mut divergence = Vec::new();
-    let osc_tol = 1e-9 * omega_ref;
     for (i, name) in labels.names.iter().enumerate() {
-        let g: Vec<f64> = history.iter().map(|h| damping_g(h.2[i].lambda)).collect();
-        let osc: Vec<bool> = history.iter().map(|h| h.2[i].lambda.im > osc_tol).collect();
-        for (ia, ib) in onset_brackets(&g, &osc, options.damping_tolerance) {
+        for (ia, ib) in branch_onsets(&history, i) {
             let (pa, _, ba) = &history[ia];
             let (pb, _, bb) = &history[ib];
             let (x, y) = (&ba[i], &bb[i]);

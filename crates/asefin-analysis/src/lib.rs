@@ -89,8 +89,8 @@ pub use flutter::{
 };
 pub use gaf_interp::GafInterpolant;
 pub use margins::{
-    GainCrossover, LoopStability, MarginOptions, Margins, PhaseCrossover, loop_stability,
-    margins_from_response,
+    GainCrossover, LoopMargins, LoopStability, MarginOptions, Margins, PhaseCrossover,
+    loop_margins, loop_stability, margins_from_response,
 };
 pub use pk::{PkOptions, PkProblem, pk_flutter};
 pub use schedule::{FlutterSchedule, ScheduleGroup, ScheduleMethod, ScheduledFlutter, pk_schedule};

@@ -313,12 +313,50 @@ fn phase_walk<F: Fn(f64) -> Result<c64>>(
     Ok(phase_walk(z, wa, za, wm, zm, depth - 1)? + phase_walk(z, wm, zm, wb, zb, depth - 1)?)
 }
 
-/// Margins, Nyquist count and closed-loop eigenvalue verdict of the SISO open loop
-/// `open_loop` (1 input, 1 output) under negative unity feedback.
+/// Gain and phase margins of a SISO open loop under negative unity feedback, with the
+/// closed-loop eigenvalue verdict: [`loop_stability`] without its Nyquist cross-check, what a
+/// sweep that reads only the margins and the verdict needs (the envelope's loop margins).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct LoopMargins {
+    /// Gain and phase margins.
+    pub margins: Margins,
+    /// Closed-loop poles, eigenvalues of A − B(1 + D)⁻¹C [1/s].
+    pub closed_loop_poles: Vec<c64>,
+    /// The verdict: all closed-loop eigenvalues have Re < 0.
+    pub stable: bool,
+}
+
+/// [`LoopMargins`] of the SISO open loop `open_loop` (1 input, 1 output): the margins on the
+/// imaginary axis exactly as [`loop_stability`] finds them, and the closed-loop eigenvalues.
 ///
 /// # Errors
-/// A non-SISO system, an ill-posed loop (1 + D = 0), or a linear-algebra failure.
-pub fn loop_stability(open_loop: &StateSpace, options: &MarginOptions) -> Result<LoopStability> {
+/// As [`loop_stability`].
+pub fn loop_margins(open_loop: &StateSpace, options: &MarginOptions) -> Result<LoopMargins> {
+    let core = margins_and_poles(open_loop, options)?;
+    let stable = core.closed_loop_poles.iter().all(|p| p.re < 0.0);
+    Ok(LoopMargins {
+        margins: core.margins,
+        closed_loop_poles: core.closed_loop_poles,
+        stable,
+    })
+}
+
+/// What the margins and the eigenvalue verdict are computed from, and what the Nyquist
+/// cross-check of [`loop_stability`] reuses.
+struct MarginsAndPoles {
+    margins: Margins,
+    poles: Vec<c64>,
+    closed_loop_poles: Vec<c64>,
+    response: SisoResponse,
+    /// max(1, largest open-loop pole magnitude) [1/s].
+    scale: f64,
+    /// The open-loop resonances ±0.1 % \[rad/s\], inserted in every grid.
+    resonances: Vec<f64>,
+    /// 1 + D.
+    one_plus_d: f64,
+}
+
+fn margins_and_poles(open_loop: &StateSpace, options: &MarginOptions) -> Result<MarginsAndPoles> {
     if open_loop.ninputs() != 1 || open_loop.noutputs() != 1 {
         return Err(AnalysisError::DimensionMismatch {
             what: "open loop for margins".into(),
@@ -350,8 +388,6 @@ pub fn loop_stability(open_loop: &StateSpace, options: &MarginOptions) -> Result
         Vec::new()
     };
     let scale = poles.iter().map(|p| p.norm()).fold(1.0, f64::max);
-    let sigma0 = 1e-8 * scale;
-    let p_rhp = poles.iter().filter(|p| p.re > sigma0).count();
     let response = SisoResponse::new(open_loop)?;
 
     // Margins on the imaginary axis.
@@ -373,6 +409,35 @@ pub fn loop_stability(open_loop: &StateSpace, options: &MarginOptions) -> Result
         .collect();
     let on_axis = |w: f64| response.eval(c64::new(0.0, w));
     let margins = margins_from_response(on_axis, omega_min, omega_max, &resonances, options)?;
+
+    Ok(MarginsAndPoles {
+        margins,
+        poles,
+        closed_loop_poles,
+        response,
+        scale,
+        resonances,
+        one_plus_d,
+    })
+}
+
+/// Margins, Nyquist count and closed-loop eigenvalue verdict of the SISO open loop
+/// `open_loop` (1 input, 1 output) under negative unity feedback.
+///
+/// # Errors
+/// A non-SISO system, an ill-posed loop (1 + D = 0), or a linear-algebra failure.
+pub fn loop_stability(open_loop: &StateSpace, options: &MarginOptions) -> Result<LoopStability> {
+    let MarginsAndPoles {
+        margins,
+        poles,
+        closed_loop_poles,
+        response,
+        scale,
+        resonances,
+        one_plus_d,
+    } = margins_and_poles(open_loop, options)?;
+    let sigma0 = 1e-8 * scale;
+    let p_rhp = poles.iter().filter(|p| p.re > sigma0).count();
 
     // Nyquist on s = σ₀ + iω.
     let one_plus_l = |w: f64| Ok(response.eval(c64::new(sigma0, w))? + 1.0);

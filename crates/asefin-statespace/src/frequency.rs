@@ -32,7 +32,7 @@ pub struct FrequencyResponse {
 /// Scratch buffers of one frequency evaluation (see [`FrequencyResponse::workspace`]).
 #[derive(Debug, Clone)]
 pub struct FrequencyResponseWorkspace {
-    work: Mat<c64>,
+    work: Vec<c64>,
     rhs: Mat<c64>,
 }
 
@@ -86,7 +86,7 @@ impl FrequencyResponse {
     pub fn workspace(&self) -> FrequencyResponseWorkspace {
         let n = self.hessenberg.dim();
         FrequencyResponseWorkspace {
-            work: Mat::zeros(n, n),
+            work: Vec::with_capacity(n * n + n),
             rhs: Mat::zeros(n, self.ninputs()),
         }
     }

@@ -612,7 +612,9 @@ fn actuator_report_json() {
 
 /// The power-limited plant (loop opened at the drive voltage) closed with V = V_d (no limit)
 /// is the closed loop of the topology: G_θ(iω) + iω G_θ̇(iω) for the ideal PD, G_θ(iω) for
-/// the filtered PD, for AEM2 with one elastic mode and for the rigid model.
+/// the filtered PD, for AEM2 with one elastic mode and for the rigid model. The poles-only
+/// builder's state matrix (`closed_loop_matrix`, what flutter scans of the loop solve) is the
+/// closed loop's A, entry for entry.
 #[test]
 fn power_limited_plant_closes_to_the_topology() {
     use asefin_actuator::topology::{FinModel, Topology, power_limited_plant};
@@ -663,6 +665,10 @@ fn power_limited_plant_closes_to_the_topology() {
             assert_eq!(plant.output_names[0], "voltage_demand");
             assert!(plant.state_index("current").is_some());
             let reference = topology::build_topology(&p, topo, fin).unwrap().closed_loop;
+            assert_eq!(
+                topology::closed_loop_matrix(&p, topo, fin).unwrap(),
+                reference.a
+            );
             let ext: Vec<&str> = if tau.is_none() {
                 vec!["theta_com", "theta_com_rate"]
             } else {

@@ -1,12 +1,13 @@
 //! Loop stability of the actuator's forward paths (FWTF1, rigid fin in vacuum; FWTF2/FWTF3 on
 //! an aeroelastic fin model): the closed-loop poles this crate forms from the forward path,
 //! A − B(1 + D)⁻¹C, must equal the poles of the closed loop asefin-actuator assembles by its own
-//! interconnection (independent construction), and Nyquist must agree with them.
+//! interconnection (independent construction), and Nyquist must agree with them; the margins
+//! without the Nyquist count (`loop_margins`) are those of `loop_stability`.
 #![allow(clippy::unwrap_used)]
 
 use asefin_actuator::ActuatorParameters;
 use asefin_actuator::topology::{FinModel, RigidFin, aem1, aem2, closed_loop_poles, rigid};
-use asefin_analysis::{MarginOptions, loop_stability};
+use asefin_analysis::{MarginOptions, loop_margins, loop_stability};
 use asefin_core::{Mat, c64};
 use asefin_rfa::RfaModel;
 use asefin_statespace::{FlightCondition, StructuralPartition, aeroelastic_state_space};
@@ -84,6 +85,13 @@ fn aeroelastic_fwtf2_fwtf3_match_actuator_closed_loops() {
         // The sweeps' poles-only loop (no forward path, one output) has the same poles.
         let fast = closed_loop_poles(&params, lp.topology, FinModel::Aeroelastic(&fin)).unwrap();
         same_spectrum(&fast, &s.closed_loop_poles);
+        // Without the Nyquist cross-check, the margins and the verdict are the same numbers.
+        let m = loop_margins(&lp.forward_path, &MarginOptions::default()).unwrap();
+        assert_eq!(m.margins, s.margins);
+        assert_eq!(
+            (m.stable, &m.closed_loop_poles),
+            (s.stable, &s.closed_loop_poles)
+        );
         eprintln!("{:?}: {:?}", lp.topology, s.margins);
     }
 }

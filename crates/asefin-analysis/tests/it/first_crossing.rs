@@ -93,6 +93,51 @@ fn hump_mode_first_crossing_matches_the_tracked_locus() {
     assert_eq!(tracked(&grid(150.0, 195.0, 5.0)), None);
 }
 
+/// Source: the whole sweep (second run of the same method) and the analytic onsets (mode 1 at
+/// 100 m/s, mode 2 at 200 m/s). A sweep stopped after the first onset beyond a velocity keeps
+/// the whole sweep's lowest crossing, bit for bit, and its branch points up to the stop, and
+/// solves nothing beyond: it ends at the first grid point at or above that velocity by which
+/// an onset exists (the bracket's end 110 m/s for a stop at 50 m/s, 150 m/s for a stop at
+/// 150 m/s); without an onset (grid 150–195 m/s) it sweeps to the end.
+#[test]
+fn a_sweep_stopped_after_the_first_onset_keeps_the_lowest_crossing() {
+    let run = |g: &[f64], stop: Option<f64>| {
+        let options = StateSpaceFlutterOptions {
+            stop_after_first_onset: stop,
+            ..StateSpaceFlutterOptions::new(0..2, ModeLabels::modal(["one", "two"]))
+        };
+        state_space_flutter(hump_system, &SCHEDULE, g, &options).unwrap()
+    };
+    let g = grid(10.0, 300.0, 10.0);
+    let whole = run(&g, None);
+    assert_eq!(
+        whole.report.flutter.len(),
+        2,
+        "the hump at 100 and mode 2 at 200 m/s"
+    );
+    for (stop, last) in [(50.0, 110.0), (150.0, 150.0)] {
+        let stopped = run(&g, Some(stop));
+        assert_eq!(stopped.report.first_flutter(), whole.report.first_flutter());
+        assert_eq!(
+            stopped.report.flutter.len(),
+            1,
+            "mode 2's onset at 200 m/s is beyond"
+        );
+        for (s, w) in stopped.branches.iter().zip(&whole.branches) {
+            let end = s.points.last().unwrap().velocity;
+            assert!(
+                (end - last).abs() < 1e-9,
+                "stop {stop}: ends at {end}, not {last}"
+            );
+            assert_eq!(s.points[..], w.points[..s.points.len()]);
+        }
+    }
+    let stable = grid(150.0, 195.0, 5.0);
+    let s = run(&stable, Some(150.0));
+    assert_eq!(s.branches[0].points.len(), stable.len());
+    assert!(s.report.flutter.is_empty());
+}
+
 /// Source: Hodges & Pierce §5.5 (U/(bω_θ) ≈ 2.18) and the exact flutter determinant; the
 /// tracked root locus on the same Roger state space (asefin-rfa, asefin-statespace) is the
 /// second method: the first crossing equals its flutter speed within 2 × 10⁻³ m/s and its

@@ -17,6 +17,8 @@ pub struct Hessenberg {
     pub h: Mat<f64>,
     /// Orthogonal Q with A = Q H Qᵀ.
     pub q: Mat<f64>,
+    /// max |h_ij|, the scale of the singularity test of the shifted solves.
+    h_max: f64,
 }
 
 impl Hessenberg {
@@ -71,7 +73,8 @@ impl Hessenberg {
                 h[(i, k)] = 0.0;
             }
         }
-        Ok(Self { h, q })
+        let h_max = max_abs(h.as_ref());
+        Ok(Self { h, q, h_max })
     }
 
     /// Order n.
@@ -80,11 +83,13 @@ impl Hessenberg {
     }
 
     /// Overwrites the columns of `rhs` (n × m, already in the Hessenberg basis, i.e. Qᵀ b)
-    /// with x = (s I − H)⁻¹ rhs. `work` is an n × n scratch matrix (resized if needed) so
-    /// a frequency sweep allocates nothing per frequency.
+    /// with x = (s I − H)⁻¹ rhs. `work` is scratch (resized if needed) so a frequency sweep
+    /// allocates nothing per frequency.
     ///
-    /// Gaussian elimination with partial pivoting restricted to the one sub-diagonal:
-    /// O(n²) per call plus O(n·m) per right-hand side.
+    /// Gaussian elimination with partial pivoting restricted to the one sub-diagonal (the
+    /// larger of |re| + |im|, as LAPACK's complex pivoting): O(n²) per call plus O(n·m) per
+    /// right-hand side. The matrix is held row by row in `work`, so each elimination step
+    /// runs over contiguous memory, and only its Hessenberg part is written.
     ///
     /// # Errors
     /// [`CoreError::Singular`] when s is an eigenvalue of H to working precision.
@@ -92,7 +97,7 @@ impl Hessenberg {
         &self,
         s: c64,
         mut rhs: MatMut<'_, c64>,
-        work: &mut Mat<c64>,
+        work: &mut Vec<c64>,
     ) -> Result<()> {
         let n = self.dim();
         if rhs.nrows() != n {
@@ -102,31 +107,32 @@ impl Hessenberg {
                 found: format!("{} rows", rhs.nrows()),
             });
         }
-        if work.nrows() != n || work.ncols() != n {
-            *work = Mat::zeros(n, n);
-        }
+        // Rows of s I − H (row-major, n × n), then one column of the right-hand side.
+        work.resize(n * n + n, c64::new(0.0, 0.0));
+        let (a, x) = work.split_at_mut(n * n);
         let m = rhs.ncols();
-        let scale = max_abs(self.h.as_ref()).max(s.norm()).max(1.0);
-        for j in 0..n {
-            for i in 0..n {
-                let hij = c64::new(-self.h[(i, j)], 0.0);
-                work[(i, j)] = if i == j { s + hij } else { hij };
+        let scale = self.h_max.max(s.norm()).max(1.0);
+        for i in 0..n {
+            // Row i of a Hessenberg matrix starts at column i − 1; the elimination never
+            // reads left of the sub-diagonal.
+            for j in i.saturating_sub(1)..n {
+                a[i * n + j] = c64::new(-self.h[(i, j)], 0.0);
             }
+            a[i * n + i] += s;
         }
+        let cabs1 = |z: c64| z.re.abs() + z.im.abs();
         for k in 0..n {
-            if k + 1 < n && work[(k + 1, k)].norm() > work[(k, k)].norm() {
-                for j in k..n {
-                    let t = work[(k, j)];
-                    work[(k, j)] = work[(k + 1, j)];
-                    work[(k + 1, j)] = t;
-                }
+            let (upper, lower) = a.split_at_mut((k + 1) * n);
+            let row_k = &mut upper[k * n..];
+            if k + 1 < n && cabs1(lower[k]) > cabs1(row_k[k]) {
+                row_k[k..].swap_with_slice(&mut lower[k..n]);
                 for c in 0..m {
                     let t = rhs[(k, c)];
                     rhs[(k, c)] = rhs[(k + 1, c)];
                     rhs[(k + 1, c)] = t;
                 }
             }
-            let pivot = work[(k, k)];
+            let pivot = row_k[k];
             if pivot.norm() <= f64::EPSILON * scale {
                 return Err(CoreError::Singular {
                     what: format!("sI − A at s = {s}"),
@@ -134,11 +140,10 @@ impl Hessenberg {
                 });
             }
             if k + 1 < n {
-                let f = work[(k + 1, k)] / pivot;
+                let f = lower[k] / pivot;
                 if f != c64::new(0.0, 0.0) {
-                    for j in k..n {
-                        let t = work[(k, j)];
-                        work[(k + 1, j)] -= f * t;
+                    for (l, &u) in lower[k..n].iter_mut().zip(&row_k[k..]) {
+                        *l -= f * u;
                     }
                     for c in 0..m {
                         let t = rhs[(k, c)];
@@ -148,12 +153,19 @@ impl Hessenberg {
             }
         }
         for c in 0..m {
+            for (i, xi) in x.iter_mut().enumerate() {
+                *xi = rhs[(i, c)];
+            }
             for k in (0..n).rev() {
-                let mut acc = rhs[(k, c)];
-                for j in k + 1..n {
-                    acc -= work[(k, j)] * rhs[(j, c)];
+                let row = &a[k * n..(k + 1) * n];
+                let mut acc = x[k];
+                for (r, xj) in row[k + 1..].iter().zip(&x[k + 1..]) {
+                    acc -= *r * *xj;
                 }
-                rhs[(k, c)] = acc / work[(k, k)];
+                x[k] = acc / row[k];
+            }
+            for (i, xi) in x.iter().enumerate() {
+                rhs[(i, c)] = *xi;
             }
         }
         Ok(())
@@ -169,7 +181,8 @@ mod tests {
 
     proptest! {
         #![proptest_config(ProptestConfig::with_cases(32))]
-        /// Q H Qᵀ reproduces A, H is Hessenberg, and the shifted solve equals a dense LU solve.
+        /// Q H Qᵀ reproduces A, H is Hessenberg, and the shifted solve (its scratch reused from a
+        /// solve at another shift) equals a dense LU solve.
         #[test]
         fn hessenberg_reduction_and_shifted_solve(n in 1usize..12, seed in 0u64..1000, w in 0.1f64..50.0) {
             let a = random_matrix(n, n, seed);
@@ -185,7 +198,10 @@ mod tests {
             let direct = solve_complex(shifted.as_ref(), b.as_ref(), "sI-A").unwrap();
             let qt = to_complex(hess.q.transpose());
             let mut rhs = &qt * &b;
-            let mut work = Mat::zeros(0, 0);
+            // The scratch of an earlier solve at another shift, stale entries and all.
+            let mut work = Vec::new();
+            let mut other = rhs.clone();
+            hess.solve_shifted(c64::new(-1.7, 2.0 * w), other.as_mut(), &mut work).unwrap();
             hess.solve_shifted(s, rhs.as_mut(), &mut work).unwrap();
             let x = to_complex(hess.q.as_ref()) * &rhs;
             for c in 0..2 { for i in 0..n {

@@ -256,6 +256,38 @@ pub fn flutter_on_schedule(
     schedule: &FlightSchedule,
     velocities: &[f64],
 ) -> Result<FlutterAnalysis> {
+    sweep_on_schedule(pipeline, method, schedule, velocities, None)
+}
+
+/// [`flutter_at_altitude`] for a caller that reads only the lowest flutter crossing and the
+/// branches up to `read_up_to` \[m/s\] (an envelope point: its flutter margin and the damping
+/// up to its flight speed): the state-space sweep stops at the first grid velocity at or above
+/// `read_up_to` by which some branch has a flutter onset
+/// ([`StateSpaceFlutterOptions::stop_after_first_onset`]), with the same lowest crossing and
+/// the same branch points up to there; p-k sweeps the whole grid.
+///
+/// # Errors
+/// As [`flutter_at_altitude`].
+pub fn lowest_flutter_at_altitude(
+    pipeline: &Pipeline,
+    method: FlutterMethod,
+    altitude: f64,
+    velocities: &[f64],
+    read_up_to: f64,
+) -> Result<FlutterAnalysis> {
+    let schedule = FlightSchedule::fixed_at_altitude(altitude, pipeline.mach()?)?;
+    sweep_on_schedule(pipeline, method, &schedule, velocities, Some(read_up_to))
+}
+
+/// The sweep of [`flutter_on_schedule`], stopped after the first onset beyond `stop` \[m/s\]
+/// (state space only).
+fn sweep_on_schedule(
+    pipeline: &Pipeline,
+    method: FlutterMethod,
+    schedule: &FlightSchedule,
+    velocities: &[f64],
+    stop: Option<f64>,
+) -> Result<FlutterAnalysis> {
     let schedule = *schedule;
     let structure = pipeline.structural_partition()?;
     let labels = elastic_mode_labels(&structure, &[])?;
@@ -266,7 +298,10 @@ pub fn flutter_on_schedule(
             let fin = pipeline.aeroelastic_model()?;
             let system =
                 |flight: &FlightCondition| -> Result<Mat<f64>> { Ok(fin.state_space(flight)?.a) };
-            let options = StateSpaceFlutterOptions::new(0..ns, labels);
+            let options = StateSpaceFlutterOptions {
+                stop_after_first_onset: stop,
+                ..StateSpaceFlutterOptions::new(0..ns, labels)
+            };
             state_space_flutter(system, &schedule, velocities, &options)?
         }
         FlutterMethod::Pk => {

@@ -15,7 +15,7 @@ use asefin_actuator::requirements::{ActuatorDemand, Requirements, actuator_deman
 use asefin_actuator::topology::Topology;
 use asefin_analysis::{
     FirstCrossingOptions, FlightSchedule, FlutterMethod, MarginOptions, first_crossing_scan,
-    loop_stability,
+    loop_margins,
 };
 use asefin_core::flight::FlightCondition;
 use serde::Serialize;
@@ -304,15 +304,12 @@ fn loop_margin(
         points_per_decade: 60,
         ..MarginOptions::default()
     };
-    let s = loop_stability(&lp.forward_path, &options)?;
+    let s = loop_margins(&lp.forward_path, &options)?;
     let (gm, pm) = (s.margins.gain_margin_db, s.margins.phase_margin_deg);
     let r = section.requirements;
     let (schedule, velocities) = sweep;
     let closed = |f: &FlightCondition| -> Result<asefin_core::Mat<f64>> {
-        Ok(pipeline
-            .topology_flown_with(params, topology, f, None)?
-            .closed_loop
-            .a)
+        pipeline.closed_loop_matrix_flown_with(params, topology, f)
     };
     let scan = first_crossing_scan(
         closed,
@@ -501,8 +498,15 @@ pub(super) fn analyse_point(
     let t0 = Instant::now();
     let velocities = sweep_velocities(request.section, velocity);
     let sweep_end = velocities.last().copied().unwrap_or(velocity);
-    let analysis =
-        crate::analyses::flutter_at_altitude(pipeline, request.method, altitude, &velocities)?;
+    // Only the lowest crossing and the damping up to the flight speed are read here: the sweep
+    // stops after the first onset beyond the flight speed (the worst point's plots sweep again).
+    let analysis = crate::analyses::lowest_flutter_at_altitude(
+        pipeline,
+        request.method,
+        altitude,
+        &velocities,
+        velocity,
+    )?;
     let first = analysis
         .report
         .flutter

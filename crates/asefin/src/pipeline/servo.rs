@@ -7,7 +7,10 @@
 use super::{Pipeline, Result};
 use asefin_actuator::{
     ActuatorParameters,
-    topology::{ActuatorLoop, FinModel, RigidFin, Topology, build_topology, closed_loop_poles},
+    topology::{
+        ActuatorLoop, FinModel, RigidFin, Topology, build_topology, closed_loop_matrix,
+        closed_loop_poles,
+    },
 };
 use asefin_core::StateSpace;
 use asefin_statespace::FlightCondition;
@@ -175,6 +178,20 @@ impl Pipeline {
         let params = self.actuator_parameters()?;
         self.with_fin_model(topology, flight, aero, |fin| {
             Ok(closed_loop_poles(&params, topology, fin)?)
+        })
+    }
+
+    /// The state matrix of `topology`'s closed loop flown with `params` at `flight` (that of
+    /// [`Pipeline::topology_flown_with`], built without the forward path): what a flutter scan
+    /// of the loop solves at each velocity.
+    pub fn closed_loop_matrix_flown_with(
+        &self,
+        params: &ActuatorParameters,
+        topology: Topology,
+        flight: &FlightCondition,
+    ) -> Result<asefin_core::Mat<f64>> {
+        self.with_fin_model(topology, flight, None, |fin| {
+            Ok(closed_loop_matrix(params, topology, fin)?)
         })
     }
 
