@@ -202,6 +202,7 @@ impl DeckAerodynamics {
         if bulk.caero1s.is_empty() {
             return Err(card_error(card, "the deck has no CAERO1 panel"));
         }
+        let body_notes = bulk.body_notes()?;
         let mut surfaces = Vec::new();
         let mut panels = Vec::new();
         let mut box_ids = Vec::new();
@@ -275,7 +276,7 @@ impl DeckAerodynamics {
                 .iter()
                 .flat_map(|m| m.pairs.iter().copied())
                 .collect(),
-            notes: Vec::new(),
+            notes: body_notes,
             splines: Vec::new(),
             dof_count: structure.model.grid_count() * 6,
         };

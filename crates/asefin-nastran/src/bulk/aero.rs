@@ -1,5 +1,6 @@
 //! Aerodynamic cards of a fin deck: doublet-lattice panels (CAERO1 with PAERO1 and AEFACT
-//! divisions), splines (SPLINE1, SPLINE4) with their grid and box lists (SET1, AELIST),
+//! divisions), slender bodies (CAERO2, read to be named: see [`BulkData::body_notes`]), splines
+//! (SPLINE1, SPLINE4, SPLINE2) with their grid and box lists (SET1, AELIST),
 //! AEROS, and the (Mach, k) lists MKAERO1 / MKAERO2 (MKAERO1's order: per card, per Mach,
 //! every k of the card, as [`crate::mkaero_pairs`]). AERO, FLFACT and FLUTTER are read by
 //! [`crate::cards`].
@@ -11,7 +12,7 @@ use crate::error::Result;
 macro_rules! has_id {
     ($($t:ty),*) => { $(impl HasId for $t { fn id(&self) -> i64 { self.id } })* };
 }
-has_id!(Caero1, Paero1, Aefact, Spline, SetList);
+has_id!(Caero1, Caero2, Paero1, Aefact, Spline, SetList);
 
 /// CAERO1: a trapezoidal doublet-lattice panel, leading-edge points P1 (root) and P4 (tip)
 /// with the chords X12 and X43 along x.
@@ -77,6 +78,77 @@ impl Caero1 {
         } else {
             None
         }
+    }
+}
+
+/// CAERO2: a slender body (NSB slender-body and NINT interference elements along x from
+/// its nose P1, length X12). asefin models lifting surfaces only: a body is read to be named,
+/// never modelled ([`BulkData::body_notes`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Caero2 {
+    /// Element id (the first element id).
+    pub id: i64,
+    /// PAERO2 id.
+    pub pid: i64,
+    /// Slender-body elements NSB (0 when LSB gives the divisions).
+    pub nsb: i64,
+    /// Interference elements NINT (0 when LINT gives them).
+    pub nint: i64,
+    /// Body length X12 [deck length].
+    pub length: f64,
+    /// Where the card is.
+    pub card: Card,
+}
+
+impl Caero2 {
+    pub(super) fn parse(c: &Card) -> Result<Self> {
+        Ok(Self {
+            id: c.req_int(0, "EID")?,
+            pid: c.req_int(1, "PID")?,
+            nsb: c.int_or(3, 0)?,
+            nint: c.int_or(4, 0)?,
+            length: c.real_or(11, 0.0)?,
+            card: c.clone(),
+        })
+    }
+}
+
+impl super::BulkData {
+    /// What the deck's slender bodies mean for asefin's aerodynamics, one note per CAERO2: a
+    /// body no spline attaches has no motion of its own, and asefin leaves it out (its
+    /// interference with the panels, which Nastran's doublet lattice with bodies includes, is
+    /// not in the GAF; the note says so).
+    ///
+    /// # Errors
+    /// A SPLINE1, SPLINE2 or SPLINE4 attaching a CAERO2: a body that carries the structure's
+    /// motion (and load) cannot be left out.
+    pub fn body_notes(&self) -> Result<Vec<String>> {
+        let attached = self
+            .splines
+            .values()
+            .map(|s| (s.caero, &s.card))
+            .chain(self.spline2s.values().map(|s| (s.caero, &s.card)));
+        for (caero, card) in attached {
+            if let Some(b) = self.caero2s.get(&caero) {
+                return Err(card_error(
+                    card,
+                    format!(
+                        "it attaches CAERO2 {} (a slender body, line {}): asefin models lifting surfaces (CAERO1) only, and a body that carries the structure's motion cannot be left out: remove the body's spline, or the body",
+                        b.id, b.card.line
+                    ),
+                ));
+            }
+        }
+        Ok(self
+            .caero2s
+            .values()
+            .map(|b| {
+                format!(
+                    "CAERO2 {} (a slender body {} long in deck units, line {}) is not modelled: no spline attaches it, so it carries no load of its own, but its interference with the panels (PAERO1 B1-B6) is left out of the GAF: the panels lift as if isolated, without the body's carry-over and upwash (asefin's doublet lattice has no bodies)",
+                    b.id, b.length, b.card.line
+                )
+            })
+            .collect())
     }
 }
 

@@ -27,7 +27,7 @@ mod scalar;
 mod structural;
 
 pub use aero::{
-    Aefact, Aeros, Caero1, Mkaero, Paero1, SetList, Spline, Spline2, mkaero_deck_pairs,
+    Aefact, Aeros, Caero1, Caero2, Mkaero, Paero1, SetList, Spline, Spline2, mkaero_deck_pairs,
     mkaero_frequencies_near,
 };
 pub use coords::{CoordKind, Cord2r};
@@ -103,6 +103,8 @@ pub struct BulkData {
     pub eigens: BTreeMap<i64, Eigen>,
     /// CAERO1 by element id.
     pub caero1s: BTreeMap<i64, Caero1>,
+    /// CAERO2 slender bodies by element id (read to be named, not modelled).
+    pub caero2s: BTreeMap<i64, Caero2>,
     /// PAERO1 by property id.
     pub paero1s: BTreeMap<i64, Paero1>,
     /// AEFACT by set id.
@@ -188,6 +190,7 @@ impl BulkData {
                 }
                 "EIGRL" | "EIGR" => insert(&mut b.eigens, c, Eigen::parse(c)?)?,
                 "CAERO1" => insert(&mut b.caero1s, c, Caero1::parse(c)?)?,
+                "CAERO2" => insert(&mut b.caero2s, c, Caero2::parse(c)?)?,
                 "PAERO1" => insert(&mut b.paero1s, c, Paero1::parse(c)?)?,
                 "AEFACT" => insert(&mut b.aefacts, c, Aefact::parse(c)?)?,
                 "SPLINE1" | "SPLINE4" => insert(&mut b.splines, c, Spline::parse(c)?)?,
@@ -394,8 +397,8 @@ pub const MODEL_CARDS: &[&str] = &[
     "GRID", "CORD2R", "CORD2C", "CORD2S", "CQUAD4", "CTRIA3", "PSHELL", "PCOMP", "MAT1", "MAT8",
     "CONM2", "CMASS2", "CELAS1", "CELAS2", "PELAS", "CBUSH", "PBUSH", "CBAR", "PBAR", "CROD",
     "CONROD", "PROD", "RBE2", "RBAR", "RBE3", "MPC", "MPCADD", "SPC1", "SPC", "SPCADD", "EIGRL",
-    "EIGR", "CAERO1", "PAERO1", "AEFACT", "SPLINE1", "SPLINE2", "SPLINE4", "SET1", "AELIST",
-    "AERO", "AEROS", "MKAERO1", "MKAERO2", "FLFACT", "FLUTTER", "TABDMP1", "PARAM",
+    "EIGR", "CAERO1", "CAERO2", "PAERO1", "AEFACT", "SPLINE1", "SPLINE2", "SPLINE4", "SET1",
+    "AELIST", "AERO", "AEROS", "MKAERO1", "MKAERO2", "FLFACT", "FLUTTER", "TABDMP1", "PARAM",
 ];
 
 /// Whether an MDLPRM card sets only HDF5 output switches (`HDF5`, `H5…` names), which change

@@ -127,14 +127,6 @@ pub(super) fn deck_aero(
             "the tip P4 must lie outboard of the root P1 (y4 > y1) in its plane z4 = z1",
         ));
     }
-    if let Some(p) = b.paero1s.get(&c.pid)
-        && !p.bodies.is_empty()
-    {
-        return Err(ctx.absent(
-            &format!("PAERO1 {}", p.id),
-            "bodies (B1-B6) are not supported",
-        ));
-    }
     let chordwise = divisions(ctx, c, c.nchord, c.lchord, "CHORD")?;
     let spanwise = divisions(ctx, c, c.nspan, c.lspan, "SPAN")?;
     // The doublet lattice's boxes are a dense problem: beyond this count the deck is a typo,

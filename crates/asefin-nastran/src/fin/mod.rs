@@ -193,7 +193,8 @@ impl FinDeck {
             file,
             options,
         };
-        let mut notes = Vec::new();
+        // A slender body is named (or, splined, refused) before the panel is read.
+        let mut notes = bulk.body_notes()?;
         let basic = ctx.basic_coordinates()?;
         let aero_cards = aero::caero(&ctx)?;
         let plate = plate::plate(&ctx, &mut notes)?;

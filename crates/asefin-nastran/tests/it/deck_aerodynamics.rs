@@ -108,6 +108,42 @@ fn bah_wing_gaf_from_its_deck_is_nastrans_qhh() {
     assert!(rigid < 0.05, "rigid block {rigid}");
 }
 
+/// A slender body (CAERO2, PAERO2) in a deck as engineers have them, the BAH wing with a
+/// fuselage added to it: unsplined, it is read and named, and the wing's boxes and their shapes
+/// are those of the deck without it (the second run; asefin's lattice has no bodies, and the
+/// note says its interference is left out); a spline attaching it is refused, naming the
+/// spline and the body.
+#[test]
+fn a_slender_body_is_named_and_refused_when_splined() {
+    let path = data("bah_plane/bah_plane_qhh.bdf");
+    let plain = Deck::read(&path).unwrap();
+    let with = |extra: &str| {
+        let mut deck = plain.clone();
+        deck.cards
+            .extend(Deck::parse(extra, "fuselage.bdf").unwrap().cards);
+        let bulk = BulkData::from_deck(&deck)?;
+        let structure = DeckStructure::from_bulk(&bulk, &path)?;
+        DeckAerodynamics::from_bulk(&bulk, &deck, &structure).map(|a| (a, structure))
+    };
+    let body = "CAERO2,5001,5000,0,8,4,,,1\n,-100.,0.,0.,800.\nPAERO2,5000,ZY,40.,1.\n";
+    let (without, structure) = with("").unwrap();
+    let (aero, _) = with(body).unwrap();
+    let modes = structure.model.modes(4).unwrap();
+    assert_eq!(aero.box_ids, without.box_ids);
+    assert_eq!(
+        aero.box_shapes(modes.shapes.as_ref()).unwrap(),
+        without.box_shapes(modes.shapes.as_ref()).unwrap()
+    );
+    assert_eq!(aero.notes.len(), 1, "{:?}", aero.notes);
+    assert!(aero.notes[0].contains("CAERO2 5001") && aero.notes[0].contains("left out"));
+    let splined = format!("{body}SPLINE2,5100,5001,5001,5008,1001,0.,1.,1\n,,,BOTH\n");
+    let e = with(&splined).err().unwrap().to_string();
+    assert!(
+        e.contains("fuselage.bdf:") && e.contains("SPLINE2 5100") && e.contains("CAERO2 5001"),
+        "{e}"
+    );
+}
+
 /// One-line errors of bad aerodynamic cards, each naming the card, its file and line.
 #[test]
 fn bad_aerodynamic_cards_name_card_file_and_line() {
@@ -137,7 +173,11 @@ fn bad_aerodynamic_cards_name_card_file_and_line() {
             "SPLINE2 8",
             "station",
         ),
-        ("CAERO2,300,1,,2\n", "CAERO2", "CAERO2"),
+        (
+            "CAERO2,300,1,,2\nSPLINE1,9,300,300,301,7\n",
+            "SPLINE1 9",
+            "CAERO2 300",
+        ),
     ] {
         let e = error(extra);
         assert!(

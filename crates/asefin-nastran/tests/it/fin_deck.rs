@@ -229,6 +229,38 @@ fn deck_without_coupmass_takes_the_lumped_mass() {
     assert!(e.contains("PARAM COUPMASS"), "{e}");
 }
 
+/// The fin deck with a missile body (CAERO2 and PAERO2, the panel's PAERO1 listing it as an
+/// interfering body): the same fin and panel as the deck without it (the second read), the
+/// body named in the notes; a SPLINE1 attaching the body is refused, naming spline and body.
+#[test]
+fn a_missile_body_is_named_and_a_splined_one_refused() {
+    let text = std::fs::read_to_string(deck_path()).unwrap();
+    let body = "CAERO2,3001,3000,0,6,3,,,1\n,-0.5,0.,0.,1.5\nPAERO2,3000,ZY,0.05,1.\n";
+    let with = |extra: &str| {
+        text.replace("PAERO1         1", "PAERO1,1,3001")
+            .replace("ENDDATA", &format!("{extra}ENDDATA"))
+    };
+    let plain = FinDeck::parse(&text, "fin.bdf", &options()).unwrap();
+    let fin = FinDeck::parse(&with(body), "fin.bdf", &options()).unwrap();
+    assert_eq!(fin.mesh, plain.mesh);
+    assert_eq!(fin.aero, plain.aero);
+    let named: Vec<&String> = fin
+        .notes
+        .iter()
+        .filter(|n| n.contains("CAERO2 3001"))
+        .collect();
+    assert_eq!(named.len(), 1, "{:?}", fin.notes);
+    assert!(named[0].contains("left out of the GAF"), "{}", named[0]);
+    let splined = format!("{body}SPLINE1,3100,3001,3001,3006,10\n");
+    let e = FinDeck::parse(&with(&splined), "fin.bdf", &options())
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("SPLINE1 3100") && e.contains("CAERO2 3001"),
+        "{e}"
+    );
+}
+
 #[test]
 fn unsupported_cards_name_card_file_and_line() {
     let text = std::fs::read_to_string(deck_path()).unwrap();

@@ -70,9 +70,9 @@ pub struct ExternalModes {
 /// The cards a deck's flutter needs when its modes come from a file: geometry, aerodynamics,
 /// the flutter request; the structural elements, properties and constraints are Nastran's.
 const CARDS_WITH_EXTERNAL_MODES: &[&str] = &[
-    "GRID", "CORD2R", "CORD2C", "CORD2S", "CAERO1", "PAERO1", "AEFACT", "SPLINE1", "SPLINE2",
-    "SPLINE4", "SET1", "AELIST", "AERO", "AEROS", "MKAERO1", "MKAERO2", "FLFACT", "FLUTTER",
-    "PARAM", "EIGRL", "EIGR", "TABDMP1", "MDLPRM", "PLOTEL",
+    "GRID", "CORD2R", "CORD2C", "CORD2S", "CAERO1", "CAERO2", "PAERO1", "AEFACT", "SPLINE1",
+    "SPLINE2", "SPLINE4", "SET1", "AELIST", "AERO", "AEROS", "MKAERO1", "MKAERO2", "FLFACT",
+    "FLUTTER", "PARAM", "EIGRL", "EIGR", "TABDMP1", "MDLPRM", "PLOTEL",
 ];
 
 /// The normal modes one subcase selects.
