@@ -22,7 +22,7 @@
 //! | `mass`, `stiffness`, `damping` | `[[number; n]; n]` | modal M, K, C, row-major; M symmetric positive definite; the hinge row and column of K and C must be zero, their diagonals ≥ 0 |
 //! | `shapes` | `[{grid, w: [n], dw_dx: [n], dw_dy: [n]}]` | one entry per grid, in `grids` order: displacement w [m per modal unit] and slopes [1/modal unit] for every mode column |
 //! | `root_rotation` | `[number; n−1]` | fin-root (shaft-top) rotation per elastic mode [rad per modal unit] |
-//! | `total_mass` | number | structural mass \[kg\] |
+//! | `total_mass` | number | structural mass \[kg\]; 0 when the modes do not say it (Nastran's modes of a hinge-free run) |
 //!
 //! The hinge mode is w = −(x − x_h) per radian; a point's displacement is Σ_j w_j ζ_j.
 //!
@@ -111,7 +111,7 @@ pub struct ModalModelFile {
     pub shapes: Vec<GridShape>,
     /// Fin-root rotation per elastic mode [rad per modal unit].
     pub root_rotation: Vec<f64>,
-    /// Structural mass \[kg\].
+    /// Structural mass \[kg\] (0: not known, e.g. Nastran's modes of a hinge-free run).
     pub total_mass: f64,
 }
 
@@ -228,10 +228,13 @@ impl TryFrom<ModalModelFile> for ModalModel {
         if !file.hinge_x.is_finite() {
             return Err(invalid("hinge_x", "not finite"));
         }
-        if !(file.total_mass.is_finite() && file.total_mass > 0.0) {
+        if !(file.total_mass.is_finite() && file.total_mass >= 0.0) {
             return Err(invalid(
                 "total_mass",
-                format!("expected a finite mass > 0 kg, found {}", file.total_mass),
+                format!(
+                    "expected a finite mass >= 0 kg (0: not known), found {}",
+                    file.total_mass
+                ),
             ));
         }
         let ns = n - 1;
@@ -493,7 +496,7 @@ impl ModalModel {
         self.file.hinge_x
     }
 
-    /// Structural mass \[kg\].
+    /// Structural mass \[kg\] (0: not known, e.g. Nastran's modes of a hinge-free run).
     pub fn total_mass(&self) -> f64 {
         self.file.total_mass
     }

@@ -186,7 +186,7 @@ fn inconsistent_modal_data_names_the_field() {
         ),
         (
             "total_mass",
-            Box::new(|v| v["total_mass"] = Value::from(0.0)),
+            Box::new(|v| v["total_mass"] = Value::from(-1.0)),
         ),
         (
             "elements[0].grids",

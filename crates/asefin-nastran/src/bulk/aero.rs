@@ -83,7 +83,7 @@ impl Caero1 {
 
 /// CAERO2: a slender body (NSB slender-body and NINT interference elements along x from
 /// its nose P1, length X12). asefin models lifting surfaces only: a body is read to be named,
-/// never modelled ([`BulkData::body_notes`]).
+/// never modelled ([`super::BulkData::body_notes`]).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Caero2 {
     /// Element id (the first element id).

@@ -61,11 +61,15 @@ use asefin_modal::{
 use std::path::{Path, PathBuf};
 
 mod aero;
+mod external;
 mod hinge;
 mod plate;
 mod spindle;
 
 pub use aero::{DeckAero, FlutterCondition};
+pub use external::{
+    CARDS_WITH_EXTERNAL_MODES, ExternalModesFin, HingeDof, keep_cards_with_external_modes,
+};
 
 /// Where the actuator acts and how the deck's mass is taken (module docs).
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -228,49 +232,8 @@ impl FinDeck {
             .map(|c| aero::deck_aero(&ctx, deck, &c, &plate.grid_ids))
             .transpose()?;
         let flutter = aero::flutter_conditions(&ctx, deck)?;
-        let mut damping_source = None;
-        let damping_ratio = match bulk.tabdmp1s.values().next() {
-            Some(t) => {
-                damping_source = Some(format!("TABDMP1 {}", t.id));
-                let zeta = t.uniform_damping_ratio().ok_or_else(|| {
-                    ctx.at(
-                        &t.card,
-                        "asefin's modal damping is one ratio: a CRIT or G table constant in frequency",
-                    )
-                })?;
-                notes.push(format!(
-                    "TABDMP1 {}: modal damping ratio {zeta} for every mode (the case control's SDAMP is not read{})",
-                    t.id,
-                    if bulk.params.contains_key("G") { "; PARAM,G is not used" } else { "" }
-                ));
-                if plate.structural_damping.is_some_and(|ge| ge != 0.0) {
-                    notes.push(
-                        "MAT1 GE of the plate is not used: the TABDMP1 gives the modal damping"
-                            .into(),
-                    );
-                }
-                Some(zeta)
-            }
-            None => match (bulk.param_real("G")?, plate.structural_damping) {
-                (Some(g), ge) => {
-                    damping_source = Some(format!("PARAM,G = {g}"));
-                    if let Some(ge) = ge.filter(|&ge| ge != 0.0) {
-                        notes.push(format!(
-                            "MAT1 GE = {ge} of the plate is not added to PARAM,G = {g}: asefin's modal damping is one ratio, ζ = G/2"
-                        ));
-                    }
-                    Some(0.5 * g)
-                }
-                (None, Some(ge)) if ge != 0.0 => {
-                    damping_source = Some(format!("MAT1 GE = {ge}"));
-                    notes.push(format!(
-                        "MAT1 GE = {ge} of the plate: modal damping ratio ζ = GE/2 for every elastic mode (the plate's element damping K4 = GE·K at resonance; the springs' share is not separated)"
-                    ));
-                    Some(0.5 * ge)
-                }
-                _ => None,
-            },
-        };
+        let (damping_ratio, damping_source) =
+            deck_damping(&ctx, plate.structural_damping, &mut notes)?;
         if let Some(kdamp) = bulk.params.get("KDAMP") {
             notes.push(format!(
                 "PARAM,KDAMP,{kdamp}: asefin's modal damping is viscous (ζ = G/2) either way"
@@ -370,6 +333,60 @@ impl FinDeck {
 
 /// The cards of a stick or general model that the plate-fin builder does not take (it ties
 /// the root by one RBE2 and splines every plate grid to the boxes): an error naming the first.
+/// The deck's modal damping ratio and the card it came from: a TABDMP1 constant in frequency
+/// (CRIT or G), else PARAM,G (ζ = G/2), else the plate's MAT1 GE (`plate_ge`; ζ = GE/2); what
+/// asefin takes differently from Nastran is noted.
+fn deck_damping(
+    ctx: &Context<'_>,
+    plate_ge: Option<f64>,
+    notes: &mut Vec<String>,
+) -> Result<(Option<f64>, Option<String>)> {
+    let bulk = ctx.bulk;
+    let mut damping_source = None;
+    let damping_ratio = match bulk.tabdmp1s.values().next() {
+        Some(t) => {
+            damping_source = Some(format!("TABDMP1 {}", t.id));
+            let zeta = t.uniform_damping_ratio().ok_or_else(|| {
+                ctx.at(
+                    &t.card,
+                    "asefin's modal damping is one ratio: a CRIT or G table constant in frequency",
+                )
+            })?;
+            notes.push(format!(
+                "TABDMP1 {}: modal damping ratio {zeta} for every mode (the case control's SDAMP is not read{})",
+                t.id,
+                if bulk.params.contains_key("G") { "; PARAM,G is not used" } else { "" }
+            ));
+            if plate_ge.is_some_and(|ge| ge != 0.0) {
+                notes.push(
+                    "MAT1 GE of the plate is not used: the TABDMP1 gives the modal damping".into(),
+                );
+            }
+            Some(zeta)
+        }
+        None => match (bulk.param_real("G")?, plate_ge) {
+            (Some(g), ge) => {
+                damping_source = Some(format!("PARAM,G = {g}"));
+                if let Some(ge) = ge.filter(|&ge| ge != 0.0) {
+                    notes.push(format!(
+                        "MAT1 GE = {ge} of the plate is not added to PARAM,G = {g}: asefin's modal damping is one ratio, ζ = G/2"
+                    ));
+                }
+                Some(0.5 * g)
+            }
+            (None, Some(ge)) if ge != 0.0 => {
+                damping_source = Some(format!("MAT1 GE = {ge}"));
+                notes.push(format!(
+                    "MAT1 GE = {ge} of the plate: modal damping ratio ζ = GE/2 for every elastic mode (the plate's element damping K4 = GE·K at resonance; the springs' share is not separated)"
+                ));
+                Some(0.5 * ge)
+            }
+            _ => None,
+        },
+    };
+    Ok((damping_ratio, damping_source))
+}
+
 fn refuse_stick_cards(bulk: &BulkData) -> Result<()> {
     let first = [
         bulk.rbars.values().next().map(|r| &r.card),

@@ -35,12 +35,14 @@ impl ModelFile {
             column: None,
         };
         let top = key.split(['.', '[']).next().unwrap_or(key);
-        if self.deck.is_some() && super::DECK_SECTIONS.contains(&top) {
+        if (self.deck.is_some() || self.external_modes.is_some())
+            && super::DECK_SECTIONS.contains(&top)
+        {
             return Err(not_a_key(
                 "the structure comes from the [structure] deck: change the deck instead",
             ));
         }
-        if self.deck.is_some() && top == "structure" {
+        if (self.deck.is_some() || self.external_modes.is_some()) && top == "structure" {
             // The deck was read with these keys (shaft inertia, hinge element, mass option):
             // an edit here would leave the fin built from the old values.
             return Err(not_a_key(
@@ -77,11 +79,10 @@ impl ModelFile {
         model.base_dir = self.base_dir.clone();
         model.source = self.source.clone();
         model.deck = self.deck.clone();
+        model.external_modes = self.external_modes.clone();
         model.validate()?;
         model.warnings = model.plausibility_warnings();
-        if let Some(deck) = &model.deck {
-            model.warnings.extend(super::structure::deck_warnings(deck));
-        }
+        model.warnings.extend(model.deck_warnings());
         Ok(model)
     }
 

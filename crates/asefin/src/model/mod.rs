@@ -417,6 +417,10 @@ pub struct ModelFile {
     /// trapezoid of `[fin]` and `[mesh]`).
     #[serde(skip)]
     pub deck: Option<std::sync::Arc<asefin_nastran::fin::FinDeck>>,
+    /// The fin on Nastran's own modes (`[structure] modes`): its modal model replaces
+    /// asefin's assembly.
+    #[serde(skip)]
+    pub external_modes: Option<std::sync::Arc<asefin_nastran::fin::ExternalModesFin>>,
     /// The FLFACT-style p-k flutter schedule of `asefin flutter` and `asefin export nastran`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub flutter: Option<FlutterSection>,

@@ -54,7 +54,11 @@ impl ModelFile {
                 .try_into()
                 .map_err(|e| source.syntax(&e))?,
         };
-        model.deck = deck.map(std::sync::Arc::new);
+        match deck {
+            Some(structure::MergedDeck::Plate(d)) => model.deck = Some(d),
+            Some(structure::MergedDeck::Modes(m)) => model.external_modes = Some(m),
+            None => {}
+        }
         model.base_dir = base_dir.to_path_buf();
         model.file_name = file_name.into();
         model.source = source;
@@ -71,9 +75,7 @@ impl ModelFile {
         }
         model.validate()?;
         model.warnings = model.plausibility_warnings();
-        if let Some(deck) = &model.deck {
-            model.warnings.extend(structure::deck_warnings(deck));
-        }
+        model.warnings.extend(model.deck_warnings());
         Ok(model)
     }
 }

@@ -19,7 +19,9 @@
 //! clamped, and the hinge coordinate, held by every flutter analysis, is a placeholder.
 
 use super::{ModelError, TomlSource};
-use asefin_nastran::fin::{DeckOptions, FinDeck};
+use asefin_nastran::fin::{
+    DeckAero, DeckOptions, ExternalModesFin, FinDeck, FlutterCondition, HingeDof,
+};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
@@ -53,6 +55,30 @@ pub struct StructureSection {
     /// Shaft inertia J_s about the hinge axis [kg·m²] (a deck's shaft is massless).
     #[serde(default)]
     pub shaft_inertia: f64,
+    /// Nastran's own normal modes (a SOL 103 punch or f06 file, relative to the model file) of
+    /// the structure with its hinge free, in place of asefin's assembly: the deck is then read
+    /// for its grids, panel, spline and flutter cards only, and `hinge_grid` with
+    /// `hinge_component` name the hinge.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub modes: Option<PathBuf>,
+    /// With `modes`: the component (4, 5 or 6: rotation about x, y or z) of `hinge_grid`
+    /// that is the hinge rotation.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub hinge_component: Option<u8>,
+    /// With `modes`: the grid at the fin root (the shaft top), whose rotation of the same
+    /// component is the fin-root angle (default: the hinge grid's, a rigid shaft).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fin_root_grid: Option<i64>,
+}
+
+/// What a `[structure]` deck gives: asefin's own assembly of the plate fin, or a fin on
+/// Nastran's modes.
+#[derive(Debug, Clone)]
+pub(super) enum MergedDeck {
+    /// The plate fin assembled by asefin.
+    Plate(std::sync::Arc<FinDeck>),
+    /// The fin on Nastran's modes (`[structure] modes`).
+    Modes(std::sync::Arc<ExternalModesFin>),
 }
 
 /// The sections a deck gives and a model file with `[structure]` must not.
@@ -72,7 +98,7 @@ pub(super) fn merge_deck(
     table: &mut toml::Table,
     source: &TomlSource,
     base_dir: &Path,
-) -> Result<FinDeck, ModelError> {
+) -> Result<MergedDeck, ModelError> {
     let section: StructureSection = table
         .get("structure")
         .cloned()
@@ -103,6 +129,10 @@ pub(super) fn merge_deck(
     } else {
         base_dir.join(&section.bdf)
     };
+    if let Some(modes) = &section.modes {
+        return merge_modes(table, source, base_dir, &section, &path, modes)
+            .map(|m| MergedDeck::Modes(std::sync::Arc::new(m)));
+    }
     let options = DeckOptions {
         hinge_spring: section.hinge_spring,
         hinge_grid: section.hinge_grid,
@@ -130,7 +160,13 @@ pub(super) fn merge_deck(
         };
         source.invalid("structure", key, value, &format!("the deck: {e}"))
     })?;
-    for (name, value) in deck_sections(&deck) {
+    merge_sections(table, deck_sections(&deck));
+    Ok(MergedDeck::Plate(std::sync::Arc::new(deck)))
+}
+
+/// Completes `table` with `sections` (a key the model file gives overrides the deck's).
+fn merge_sections(table: &mut toml::Table, sections: Vec<(String, toml::Value)>) {
+    for (name, value) in sections {
         match (table.get_mut(&name), value) {
             (Some(toml::Value::Table(user)), toml::Value::Table(from_deck)) => {
                 for (k, v) in from_deck {
@@ -143,17 +179,111 @@ pub(super) fn merge_deck(
             }
         }
     }
-    Ok(deck)
+}
+
+/// The `[structure] modes` branch of [`merge_deck`]: the deck's panel and flutter cards, the
+/// file's modes with the hinge of `hinge_grid` and `hinge_component`; `[modes]` becomes an
+/// imported modal model (`source = "file"`, its path the modes file).
+fn merge_modes(
+    table: &mut toml::Table,
+    source: &TomlSource,
+    base_dir: &Path,
+    section: &StructureSection,
+    bdf: &Path,
+    modes: &Path,
+) -> Result<ExternalModesFin, ModelError> {
+    let (Some(grid), Some(component)) = (section.hinge_grid, section.hinge_component) else {
+        return Err(source.invalid(
+            "structure",
+            if section.hinge_grid.is_none() { "hinge_grid" } else { "hinge_component" },
+            "(absent)",
+            "with [structure] modes, expected hinge_grid and hinge_component: the grid and rotation component (4-6) that turn with the transmission output",
+        ));
+    };
+    if section.shaft_inertia != 0.0 || section.consistent_mass {
+        return Err(source.invalid(
+            "structure",
+            if section.consistent_mass {
+                "consistent_mass"
+            } else {
+                "shaft_inertia"
+            },
+            if section.consistent_mass {
+                "true".to_string()
+            } else {
+                section.shaft_inertia.to_string()
+            },
+            "with [structure] modes the masses are in Nastran's modes: remove the key",
+        ));
+    }
+    if section.hinge_spring.is_some() {
+        return Err(source.invalid(
+            "structure",
+            "hinge_spring",
+            section.hinge_spring.unwrap_or_default(),
+            "with [structure] modes the spring is in Nastran's modes: name the hinge by hinge_grid and hinge_component",
+        ));
+    }
+    let path = if modes.is_absolute() {
+        modes.to_path_buf()
+    } else {
+        base_dir.join(modes)
+    };
+    let zeta = table
+        .get("modes")
+        .and_then(|m| m.get("damping_ratio"))
+        .and_then(toml::Value::as_float);
+    let hinge = HingeDof { grid, component };
+    let root = section
+        .fin_root_grid
+        .map(|grid| HingeDof { grid, component });
+    let fin = ExternalModesFin::read(
+        bdf,
+        &path,
+        hinge,
+        root,
+        zeta,
+        super::default_damping_ratio(),
+    )
+    .map_err(|e| {
+        let key = match &e {
+            asefin_nastran::NastranError::F06 { .. } => ("modes", modes.display().to_string()),
+            _ => ("bdf", section.bdf.display().to_string()),
+        };
+        source.invalid("structure", key.0, key.1, &format!("{e}"))
+    })?;
+    use toml::Value::{Boolean, Float, String as Text};
+    let a = &fin.aero;
+    let mut sections = vec![(
+        "fin".to_string(),
+        t(vec![
+            ("root_chord", Float(a.root_chord)),
+            ("tip_chord", Float(a.tip_chord)),
+            ("span", Float(a.span)),
+            ("le_sweep_deg", Float(a.le_sweep_deg)),
+            ("hinge_x", Float(fin.modal.hinge_x)),
+            ("allow_hinge_outside_root_chord", Boolean(true)),
+        ]),
+    )];
+    let mut modes_keys = vec![
+        ("source", Text("file".into())),
+        ("path", Text(modes.display().to_string())),
+    ];
+    modes_keys.push(("damping_ratio", Float(fin.damping_flown)));
+    sections.push(("modes".into(), t(modes_keys)));
+    sections.push(("aero".into(), aero_section(a, &fin.flutter)));
+    merge_sections(table, sections);
+    Ok(fin)
 }
 
 /// The deck's ignored cards and PARAMs and what asefin takes differently from Nastran, one
 /// line each (`fin.bdf: ignored: PARAM,POST`), for the model's warnings.
-pub(super) fn deck_warnings(deck: &FinDeck) -> Vec<String> {
-    let file = deck.file.display();
-    deck.ignored
+pub(super) fn deck_warnings(file: &Path, ignored: &[String], notes: &[String]) -> Vec<String> {
+    let file = file.display();
+    ignored
         .iter()
         .map(|i| format!("{file}: ignored: {i}"))
-        .chain(deck.notes.iter().map(|n| format!("{file}: {n}")))
+        .chain(notes.iter().map(|n| format!("{file}: {n}")))
         .collect()
 }
 
@@ -238,38 +368,45 @@ fn deck_sections(deck: &FinDeck) -> Vec<(String, toml::Value)> {
     }
     out.push(("modes".into(), t(modes)));
     if let Some(a) = &deck.aero {
-        let mach = deck
-            .flutter
-            .first()
-            .map(|c| c.mach)
-            .or(a.mkaero.first().map(|p| p.0));
-        let mut aero = vec![
-            ("chordwise_panels", Integer(a.chordwise as i64)),
-            ("spanwise_panels", Integer(a.spanwise as i64)),
-            ("root_reflection", Boolean(a.root_reflection)),
-        ];
-        if let Some(m) = mach {
-            aero.push(("mach", Float(m)));
-            let mut k = a.reduced_frequencies_at(m);
-            // Nastran decks tabulate k > 0 only (MKAERO1 lists start at 0.001 or so); asefin
-            // computes the GAF itself, so it adds the steady case k = 0, which the RFA's
-            // default exact_at_zero fits exactly (the static hinge moment is exact).
-            if k.first().is_some_and(|&k0| k0 > 0.0) {
-                k.insert(0, 0.0);
-            }
-            if !k.is_empty() {
-                aero.push((
-                    "reduced_frequencies",
-                    toml::Value::Array(k.into_iter().map(Float).collect()),
-                ));
-            }
-        }
-        if let Some(b) = a.reference_semichord {
-            aero.push(("reference_semichord", Float(b)));
-        }
-        out.push(("aero".into(), t(aero)));
+        out.push(("aero".into(), aero_section(a, &deck.flutter)));
     }
     out
+}
+
+/// The `[aero]` keys a deck's panel gives: box counts, mirror, Mach (the first FLUTTER
+/// condition's, else the first MKAERO's), its reduced frequencies (with k = 0) and the reference
+/// semichord.
+fn aero_section(a: &DeckAero, flutter: &[FlutterCondition]) -> toml::Value {
+    use toml::Value::{Boolean, Float, Integer};
+    let mach = flutter
+        .first()
+        .map(|c| c.mach)
+        .or(a.mkaero.first().map(|p| p.0));
+    let mut aero = vec![
+        ("chordwise_panels", Integer(a.chordwise as i64)),
+        ("spanwise_panels", Integer(a.spanwise as i64)),
+        ("root_reflection", Boolean(a.root_reflection)),
+    ];
+    if let Some(m) = mach {
+        aero.push(("mach", Float(m)));
+        let mut k = a.reduced_frequencies_at(m);
+        // Nastran decks tabulate k > 0 only (MKAERO1 lists start at 0.001 or so); asefin
+        // computes the GAF itself, so it adds the steady case k = 0, which the RFA's
+        // default exact_at_zero fits exactly (the static hinge moment is exact).
+        if k.first().is_some_and(|&k0| k0 > 0.0) {
+            k.insert(0, 0.0);
+        }
+        if !k.is_empty() {
+            aero.push((
+                "reduced_frequencies",
+                toml::Value::Array(k.into_iter().map(Float).collect()),
+            ));
+        }
+    }
+    if let Some(b) = a.reference_semichord {
+        aero.push(("reference_semichord", Float(b)));
+    }
+    t(aero)
 }
 
 /// ([root chord, tip chord, span], leading-edge sweep in degrees) of a mesh without
@@ -291,4 +428,15 @@ fn outline(grids: &[[f64; 3]], root: &[usize]) -> ([f64; 3], f64) {
     let span = y1 - y0;
     let sweep = ((t0 - r0) / span).atan().to_degrees();
     ([r1 - r0, t1 - t0, span], sweep)
+}
+
+impl super::ModelFile {
+    /// The `[structure]` deck's ignored cards and notes, one line each, for the warnings.
+    pub(super) fn deck_warnings(&self) -> Vec<String> {
+        match (&self.deck, &self.external_modes) {
+            (Some(d), _) => deck_warnings(&d.file, &d.ignored, &d.notes),
+            (None, Some(m)) => deck_warnings(&m.file, &m.ignored, &m.notes),
+            (None, None) => Vec::new(),
+        }
+    }
 }

@@ -67,14 +67,6 @@ pub struct ExternalModes {
     pub not_assembled: Vec<String>,
 }
 
-/// The cards a deck's flutter needs when its modes come from a file: geometry, aerodynamics,
-/// the flutter request; the structural elements, properties and constraints are Nastran's.
-const CARDS_WITH_EXTERNAL_MODES: &[&str] = &[
-    "GRID", "CORD2R", "CORD2C", "CORD2S", "CAERO1", "CAERO2", "PAERO1", "AEFACT", "SPLINE1",
-    "SPLINE2", "SPLINE4", "SET1", "AELIST", "AERO", "AEROS", "MKAERO1", "MKAERO2", "FLFACT",
-    "FLUTTER", "PARAM", "EIGRL", "EIGR", "TABDMP1", "MDLPRM", "PLOTEL",
-];
-
 /// The normal modes one subcase selects.
 #[derive(Debug, Clone)]
 pub struct SubcaseModes {
@@ -142,14 +134,7 @@ impl GeneralDeck {
     /// As [`GeneralDeck::read`], and the modes file's reader.
     pub fn read_with_modes(path: &Path, modes: &Path) -> Result<Self> {
         let mut deck = Deck::read(path).map_err(input)?;
-        let mut not_assembled: Vec<String> = Vec::new();
-        deck.cards.retain(|c| {
-            let keep = CARDS_WITH_EXTERNAL_MODES.contains(&c.name.as_str());
-            if !keep && !not_assembled.contains(&c.name) {
-                not_assembled.push(c.name.clone());
-            }
-            keep
-        });
+        let not_assembled = asefin_nastran::fin::keep_cards_with_external_modes(&mut deck);
         let bulk = BulkData::from_deck(&deck).map_err(input)?;
         let case_control = CaseControl::read(path).map_err(input)?;
         let file = NastranModes::read(modes).map_err(input)?;

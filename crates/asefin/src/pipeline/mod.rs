@@ -232,6 +232,20 @@ impl Pipeline {
         tests::MODAL_BUILDS.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
         let modes = &self.model.modes;
         let modal = match modes.source {
+            // `[structure] modes`: Nastran's modes in asefin's partition, built with the model.
+            _ if self.model.external_modes.is_some() => {
+                let fin = self.model.external_modes.as_deref().ok_or_else(|| {
+                    PipelineError::Inconsistent("the fin on Nastran's modes is absent".into())
+                })?;
+                let modal = ModalModel::try_from(fin.modal.clone()).map_err(|e| {
+                    PipelineError::Inconsistent(format!(
+                        "{}: the modes in asefin's partition: {e}",
+                        fin.modes_file.display()
+                    ))
+                })?;
+                self.check_imported_mode_count(&modal)?;
+                modal
+            }
             Source::Compute => self.guard_allocation("structure/modes", || {
                 let structure = self.structure()?;
                 let _ = self.summary.set(structure.summary());

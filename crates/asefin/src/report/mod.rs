@@ -106,7 +106,11 @@ impl ModesReport {
     /// A terminal table.
     pub fn table(&self) -> String {
         let mut s = String::new();
-        let _ = writeln!(s, "total mass        {:.6} kg", self.mass);
+        if self.mass > 0.0 {
+            let _ = writeln!(s, "total mass        {:.6} kg", self.mass);
+        } else {
+            let _ = writeln!(s, "total mass        not known (the modes do not say it)");
+        }
         if let Some([x, y]) = self.centre_of_gravity {
             let _ = writeln!(
                 s,

@@ -20,6 +20,7 @@ mod nastran_deck;
 mod nastran_export;
 mod nastran_flutter;
 mod nastran_lumped;
+mod nastran_modes_hinged;
 mod panel_flutter;
 mod piston_theory;
 mod piston_typical_section;
