@@ -40,6 +40,14 @@ pub enum NastranError {
         /// What is wrong.
         message: String,
     },
+    /// A modal solution (punch or f06 file) that cannot serve as the modes asked of it.
+    #[error("{}: the modes: {message}", file.display())]
+    Modes {
+        /// The punch or f06 file.
+        file: PathBuf,
+        /// What is wrong.
+        message: String,
+    },
     /// A malformed bulk-data card, or one the reader needs but cannot find.
     #[error("{}:{line}: card {card}: {message}", file.display())]
     Card {

@@ -331,8 +331,6 @@ impl FinDeck {
     }
 }
 
-/// The cards of a stick or general model that the plate-fin builder does not take (it ties
-/// the root by one RBE2 and splines every plate grid to the boxes): an error naming the first.
 /// The deck's modal damping ratio and the card it came from: a TABDMP1 constant in frequency
 /// (CRIT or G), else PARAM,G (ζ = G/2), else the plate's MAT1 GE (`plate_ge`; ζ = GE/2); what
 /// asefin takes differently from Nastran is noted.
@@ -387,6 +385,8 @@ fn deck_damping(
     Ok((damping_ratio, damping_source))
 }
 
+/// The cards of a stick or general model that the plate-fin builder does not take (it ties
+/// the root by one RBE2 and splines every plate grid to the boxes): an error naming the first.
 fn refuse_stick_cards(bulk: &BulkData) -> Result<()> {
     let first = [
         bulk.rbars.values().next().map(|r| &r.card),

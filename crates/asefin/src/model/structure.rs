@@ -61,8 +61,8 @@ pub struct StructureSection {
     /// `hinge_component` name the hinge.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub modes: Option<PathBuf>,
-    /// With `modes`: the component (4, 5 or 6: rotation about x, y or z) of `hinge_grid`
-    /// that is the hinge rotation.
+    /// With `modes`: the component of `hinge_grid` that is the hinge rotation: 5, about y
+    /// (asefin's hinge axis).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub hinge_component: Option<u8>,
     /// With `modes`: the grid at the fin root (the shaft top), whose rotation of the same
@@ -197,7 +197,7 @@ fn merge_modes(
             "structure",
             if section.hinge_grid.is_none() { "hinge_grid" } else { "hinge_component" },
             "(absent)",
-            "with [structure] modes, expected hinge_grid and hinge_component: the grid and rotation component (4-6) that turn with the transmission output",
+            "with [structure] modes, expected hinge_grid and hinge_component: the transmission output grid and its rotation about y (component 5)",
         ));
     };
     if section.shaft_inertia != 0.0 || section.consistent_mass {
@@ -229,28 +229,37 @@ fn merge_modes(
     } else {
         base_dir.join(modes)
     };
-    let zeta = table
-        .get("modes")
-        .and_then(|m| m.get("damping_ratio"))
-        .and_then(toml::Value::as_float);
+    let user_modes = table.get("modes").and_then(toml::Value::as_table);
+    if let Some(key) = ["source", "path", "hinge_mode", "f06_table"]
+        .into_iter()
+        .find(|k| user_modes.is_some_and(|m| m.contains_key(*k)))
+    {
+        return Err(source.invalid(
+            "modes",
+            key,
+            user_modes
+                .and_then(|m| m.get(key))
+                .map_or(String::new(), ToString::to_string),
+            "with [structure] modes the modes are that file's: [modes] takes count and damping_ratio only",
+        ));
+    }
     let hinge = HingeDof { grid, component };
     let root = section
         .fin_root_grid
         .map(|grid| HingeDof { grid, component });
-    let fin = ExternalModesFin::read(
-        bdf,
-        &path,
-        hinge,
-        root,
-        zeta,
-        super::default_damping_ratio(),
-    )
-    .map_err(|e| {
-        let key = match &e {
-            asefin_nastran::NastranError::F06 { .. } => ("modes", modes.display().to_string()),
-            _ => ("bdf", section.bdf.display().to_string()),
+    let fin = ExternalModesFin::read(bdf, &path, hinge, root).map_err(|e| {
+        let about_modes = match &e {
+            asefin_nastran::NastranError::Modes { .. }
+            | asefin_nastran::NastranError::F06 { .. } => true,
+            asefin_nastran::NastranError::Io { path: p, .. } => p == &path,
+            _ => false,
         };
-        source.invalid("structure", key.0, key.1, &format!("{e}"))
+        let (key, value) = if about_modes {
+            ("modes", modes.display().to_string())
+        } else {
+            ("bdf", section.bdf.display().to_string())
+        };
+        source.invalid("structure", key, value, &format!("{e}"))
     })?;
     use toml::Value::{Boolean, Float, String as Text};
     let a = &fin.aero;
@@ -269,7 +278,10 @@ fn merge_modes(
         ("source", Text("file".into())),
         ("path", Text(modes.display().to_string())),
     ];
-    modes_keys.push(("damping_ratio", Float(fin.damping_flown)));
+    // The deck's damping ratio is the default; the model file's overrides it.
+    if let Some(z) = fin.damping_ratio {
+        modes_keys.push(("damping_ratio", Float(z)));
+    }
     sections.push(("modes".into(), t(modes_keys)));
     sections.push(("aero".into(), aero_section(a, &fin.flutter)));
     merge_sections(table, sections);

@@ -237,7 +237,8 @@ impl Pipeline {
                 let fin = self.model.external_modes.as_deref().ok_or_else(|| {
                     PipelineError::Inconsistent("the fin on Nastran's modes is absent".into())
                 })?;
-                let modal = ModalModel::try_from(fin.modal.clone()).map_err(|e| {
+                let file = fin.modal_model_file(modes.damping_ratio);
+                let modal = ModalModel::try_from(file).map_err(|e| {
                     PipelineError::Inconsistent(format!(
                         "{}: the modes in asefin's partition: {e}",
                         fin.modes_file.display()

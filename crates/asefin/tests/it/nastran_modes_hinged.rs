@@ -3,7 +3,8 @@
 //! free-hinge eigenvectors of the same span, written by this test as a punch file and as f06
 //! pages, with the deck `asefin export nastran` writes), read back through `modes = ...` with
 //! the hinge named by its grid and component. Independent truth: the model file's own
-//! pipeline. Undamped, flutter is invariant under the change of basis between the two, so the
+//! pipeline: the hinge column and the hinge-held elastic shapes are its own, and, undamped,
+//! flutter is invariant under the change of basis between the two, so the
 //! p-k and root-locus flutter speeds agree to the printed digits of the files, and so do the
 //! AEM1 and AEM2 closed-loop poles at `[flight]` (the hinge coordinate, its coupling and the
 //! fin-root rotation carried over). Modal damping is not invariant: 2 % on Nastran's hinge-free
@@ -130,8 +131,12 @@ fn one_damping(zeta: f64) {
     .unwrap();
     let modes = free_hinge_modes(&p);
     std::fs::write(dir.join("fin.pch"), write_punch(&modes, "REFERENCE FIN")).unwrap();
+    // The f06 with generalized masses of 2 (its vectors √2 larger): read back mass-normalized.
     let mut f06 = modes.clone();
-    f06.generalized_masses = Some(vec![1.0; modes.eigenvalues.len()]);
+    f06.generalized_masses = Some(vec![2.0; modes.eigenvalues.len()]);
+    for v in f06.shapes.values_mut().flatten() {
+        v.iter_mut().for_each(|c| *c *= 2f64.sqrt());
+    }
     std::fs::write(dir.join("fin.f06"), write_f06(&f06, "REFERENCE FIN")).unwrap();
     let grid = VelocityGrid {
         start: 20.0,
@@ -159,6 +164,33 @@ fn one_damping(zeta: f64) {
             assert!(relative(*a, *b) < 1e-8, "{a} Hz against {b} Hz");
         }
         assert!(relative(modal.hinge_inertia(), want.hinge_inertia()) < 1e-8);
+        // The hinge column is the model file's rigid rotation, sign and all (w = −(x − x_h),
+        // ∂w/∂x = −1: flutter and the loops would not see a flipped ζ_c), and the elastic
+        // columns are its hinge-held modes (each up to its sign), at the same grids.
+        assert_eq!(modal.grid_ids(), want.grid_ids());
+        let (w, w0) = (modal.shape_w(), want.shape_w());
+        let (dx, dx0) = (modal.shape_dw_dx(), want.shape_dw_dx());
+        for g in 0..w.nrows() {
+            assert!((w[(g, 0)] - w0[(g, 0)]).abs() < 1e-9, "hinge w at grid {g}");
+            assert!(
+                (dx[(g, 0)] - dx0[(g, 0)]).abs() < 1e-9,
+                "hinge slope at grid {g}"
+            );
+        }
+        for c in 1..w.ncols() {
+            let peak = (0..w.nrows()).map(|g| w0[(g, c)].abs()).fold(0.0, f64::max);
+            let sign = (0..w.nrows())
+                .map(|g| w[(g, c)] * w0[(g, c)])
+                .sum::<f64>()
+                .signum();
+            let off = (0..w.nrows())
+                .map(|g| (sign * w[(g, c)] - w0[(g, c)]).abs())
+                .fold(0.0, f64::max);
+            assert!(
+                off < 1e-7 * peak,
+                "elastic {c}: off by {off:.3e} of {peak:.3e}"
+            );
+        }
         for method in [FlutterMethod::Pk, FlutterMethod::StateSpace] {
             let a = analyses::flutter(&q, method, &grid).unwrap();
             let b = analyses::flutter(&p, method, &grid).unwrap();
@@ -184,5 +216,124 @@ fn one_damping(zeta: f64) {
             eprintln!("{name} {t:?}: closed-loop poles within {worst:.2e}");
             assert!(worst < 1e-6, "{name} {t:?}: {worst}");
         }
+    }
+}
+
+/// A solid fin's two skins in the spline's SET1 (every plate grid doubled 1 mm above, with the
+/// same motion): one spline point per (x, y), the shapes averaged, so the same flutter as the
+/// single skin (the second run), and a note naming the merged grids. And the refusals, each
+/// naming the key: a run with the hinge held (no 0 Hz mode), one with a second rigid motion
+/// free, a hinge about x, a fin-root grid the modes do not have, a `[modes] source` key.
+#[test]
+fn solid_skins_merge_and_bad_modal_solutions_are_refused() {
+    let (text, p) = reference(0.0);
+    let dir = std::env::temp_dir().join(format!("asefin-hinged-bad-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let deck = export_decks(&p, FieldFormat::Large).unwrap().sol145;
+    let modes = free_hinge_modes(&p);
+    let modal = p.modal().unwrap();
+    let twin = |id: usize| 100_000 + id as i64;
+    let mut skins = String::from("SET1,2");
+    let mut grids = String::new();
+    for (id, x) in modal.grid_ids().into_iter().zip(modal.grid_positions()) {
+        grids.push_str(&format!(
+            "GRID,{},,{:.12},{:.12},0.001\n",
+            twin(id),
+            x[0],
+            x[1]
+        ));
+        skins.push_str(&format!(",{id},{}", twin(id)));
+    }
+    // The card name and eight fields, then continuation lines of eight fields.
+    let fields: Vec<&str> = skins.split(',').collect();
+    let mut set = fields[..9].join(",");
+    for chunk in fields[9..].chunks(8) {
+        set.push_str("\n,");
+        set.push_str(&chunk.join(","));
+    }
+    let solid = deck
+        .replace(
+            "SPLINE1 200001  100001  100001  100216  1",
+            "SPLINE1 200001  100001  100001  100216  2",
+        )
+        .replace("ENDDATA", &format!("{grids}{set}\nENDDATA"));
+    let mut doubled = modes.clone();
+    for id in modal.grid_ids() {
+        let v = doubled.shapes[&(id as i64)].clone();
+        doubled.shapes.insert(twin(id), v);
+    }
+    let grid = VelocityGrid {
+        start: 20.0,
+        stop: 600.0,
+        count: 59,
+    };
+    let write = |bdf: &str, m: &NastranModes| {
+        std::fs::write(dir.join("fin.bdf"), bdf).unwrap();
+        std::fs::write(dir.join("fin.pch"), write_punch(m, "FIN")).unwrap();
+    };
+    write(&deck, &modes);
+    let single = analyses::flutter(
+        &hinged_model(&text, &dir, "fin.pch"),
+        FlutterMethod::Pk,
+        &grid,
+    )
+    .unwrap()
+    .report
+    .flutter[0]
+        .velocity;
+    write(&solid, &doubled);
+    let q = hinged_model(&text, &dir, "fin.pch");
+    let merged = q.model().warnings().iter().find(|w| w.contains("averaged"));
+    assert!(
+        merged.is_some_and(|w| w.contains("56 spline points")),
+        "{:?}",
+        q.model().warnings()
+    );
+    let both = analyses::flutter(&q, FlutterMethod::Pk, &grid)
+        .unwrap()
+        .report
+        .flutter[0]
+        .velocity;
+    assert!(relative(both, single) < 1e-9, "{both} against {single}");
+    // The refusals.
+    write(&deck, &modes);
+    let refused = |edit: &dyn Fn(&str) -> String, m: &NastranModes| {
+        std::fs::write(dir.join("fin.pch"), write_punch(m, "FIN")).unwrap();
+        let model = edit(&model_on_deck(&text, "fin.bdf").replace(
+            "hinge_spring = 800001\n",
+            &format!("modes = \"fin.pch\"\nhinge_grid = {TRANSMISSION_GRID}\nhinge_component = 5\nfin_root_grid = {SHAFT_TOP_GRID}\n"),
+        ));
+        std::fs::write(dir.join("bad.toml"), model).unwrap();
+        Pipeline::from_path(&dir.join("bad.toml"))
+            .err()
+            .unwrap()
+            .to_string()
+    };
+    let same = |t: &str| t.to_string();
+    let mut held = modes.clone();
+    held.eigenvalues.remove(0);
+    for v in held.shapes.values_mut() {
+        v.remove(0);
+    }
+    let mut free = modes.clone();
+    free.eigenvalues[1] = 0.0;
+    let component = |t: &str| t.replace("hinge_component = 5", "hinge_component = 4");
+    let ground = |t: &str| {
+        t.replace(
+            &format!("fin_root_grid = {SHAFT_TOP_GRID}"),
+            "fin_root_grid = 77",
+        )
+    };
+    let source = |t: &str| t.replace("[modes]\n", "[modes]\nsource = \"compute\"\n");
+    for (edit, m, words) in [
+        (&same as &dyn Fn(&str) -> String, &held, "structure.modes"),
+        (&same, &held, "no mode at 0 Hz"),
+        (&same, &free, "2 modes at 0 Hz"),
+        (&component, &modes, "component 5"),
+        (&ground, &modes, "fin-root grid 77"),
+        (&source, &modes, "modes.source"),
+    ] {
+        let e = refused(edit, m);
+        assert!(e.contains(words), "{words}: {e}");
     }
 }
