@@ -39,7 +39,7 @@ pub use structural::{
 };
 
 /// Plot and bookkeeping cards that do not change a model (listed once as ignored).
-pub const IGNORED_CARDS: &[&str] = &["PLOTEL", "DTI", "PAERO2", "PAERO3"];
+pub const IGNORED_CARDS: &[&str] = &["PLOTEL", "DTI", "PAERO3"];
 
 /// PARAMs that change asefin's answer and are honoured (the others are listed as ignored).
 pub const HONOURED_PARAMS: &[&str] = &["COUPMASS", "WTMASS", "G", "KDAMP", "AUTOSPC", "LMODES"];
@@ -191,6 +191,8 @@ impl BulkData {
                 "EIGRL" | "EIGR" => insert(&mut b.eigens, c, Eigen::parse(c)?)?,
                 "CAERO1" => insert(&mut b.caero1s, c, Caero1::parse(c)?)?,
                 "CAERO2" => insert(&mut b.caero2s, c, Caero2::parse(c)?)?,
+                // A body's property: the body is named, not modelled (`body_notes`).
+                "PAERO2" => {}
                 "PAERO1" => insert(&mut b.paero1s, c, Paero1::parse(c)?)?,
                 "AEFACT" => insert(&mut b.aefacts, c, Aefact::parse(c)?)?,
                 "SPLINE1" | "SPLINE4" => insert(&mut b.splines, c, Spline::parse(c)?)?,
@@ -397,8 +399,9 @@ pub const MODEL_CARDS: &[&str] = &[
     "GRID", "CORD2R", "CORD2C", "CORD2S", "CQUAD4", "CTRIA3", "PSHELL", "PCOMP", "MAT1", "MAT8",
     "CONM2", "CMASS2", "CELAS1", "CELAS2", "PELAS", "CBUSH", "PBUSH", "CBAR", "PBAR", "CROD",
     "CONROD", "PROD", "RBE2", "RBAR", "RBE3", "MPC", "MPCADD", "SPC1", "SPC", "SPCADD", "EIGRL",
-    "EIGR", "CAERO1", "CAERO2", "PAERO1", "AEFACT", "SPLINE1", "SPLINE2", "SPLINE4", "SET1",
-    "AELIST", "AERO", "AEROS", "MKAERO1", "MKAERO2", "FLFACT", "FLUTTER", "TABDMP1", "PARAM",
+    "EIGR", "CAERO1", "CAERO2", "PAERO1", "PAERO2", "AEFACT", "SPLINE1", "SPLINE2", "SPLINE4",
+    "SET1", "AELIST", "AERO", "AEROS", "MKAERO1", "MKAERO2", "FLFACT", "FLUTTER", "TABDMP1",
+    "PARAM",
 ];
 
 /// Whether an MDLPRM card sets only HDF5 output switches (`HDF5`, `H5…` names), which change

@@ -54,9 +54,9 @@ use std::path::{Path, PathBuf};
 /// flutter request and damping); the structural elements, properties and constraints are
 /// Nastran's and are listed as not assembled.
 pub const CARDS_WITH_EXTERNAL_MODES: &[&str] = &[
-    "GRID", "CORD2R", "CORD2C", "CORD2S", "CAERO1", "CAERO2", "PAERO1", "AEFACT", "SPLINE1",
-    "SPLINE2", "SPLINE4", "SET1", "AELIST", "AERO", "AEROS", "MKAERO1", "MKAERO2", "FLFACT",
-    "FLUTTER", "PARAM", "EIGRL", "EIGR", "TABDMP1", "MDLPRM", "PLOTEL",
+    "GRID", "CORD2R", "CORD2C", "CORD2S", "CAERO1", "CAERO2", "PAERO1", "PAERO2", "AEFACT",
+    "SPLINE1", "SPLINE2", "SPLINE4", "SET1", "AELIST", "AERO", "AEROS", "MKAERO1", "MKAERO2",
+    "FLFACT", "FLUTTER", "PARAM", "EIGRL", "EIGR", "TABDMP1", "MDLPRM", "PLOTEL",
 ];
 
 /// Keeps the [`CARDS_WITH_EXTERNAL_MODES`] of `deck`; returns the names of the others, once
@@ -116,7 +116,7 @@ impl ExternalModesFin {
     /// The deck's and the file's reading errors; a hinge other than component 5; a hinge or
     /// root grid missing from the modes; no rigid hinge mode, or several rigid modes, or a
     /// negative elastic eigenvalue ([`NastranError::Modes`]); a panel, spline or SET1 the plate
-    /// reader refuses; a grid with CD ≠ 0.
+    /// reader refuses; a spline, hinge or fin-root grid with CD ≠ 0 (the others may have any).
     pub fn read(bdf: &Path, modes: &Path, hinge: HingeDof, root: Option<HingeDof>) -> Result<Self> {
         let mut deck = Deck::read(bdf)?;
         let not_assembled = keep_cards_with_external_modes(&mut deck);
@@ -128,7 +128,9 @@ impl ExternalModesFin {
             options: &options,
         };
         let mut notes = bulk.body_notes()?;
-        let basic = ctx.basic_coordinates()?;
+        // Displacements in the basic system at the grids read (the spline's, the hinge and the
+        // fin root); the other grids' CD do not matter.
+        let basic = ctx.basic_positions()?;
         let caero = aero::caero(&ctx)?.ok_or_else(|| {
             ctx.absent(
                 "CAERO1",
@@ -150,6 +152,13 @@ impl ExternalModesFin {
         let mut grids = set.ids.clone();
         grids.sort_unstable();
         grids.dedup();
+        for id in grids
+            .iter()
+            .chain([&hinge.grid])
+            .chain(root.as_ref().map(|r| &r.grid))
+        {
+            ctx.displacements_in_basic(*id)?;
+        }
         let panel = aero::deck_aero(&ctx, &deck, &caero, &grids)?;
         let flutter = aero::flutter_conditions(&ctx, &deck)?;
         let (deck_damping, _) = deck_damping(&ctx, None, &mut notes)?;

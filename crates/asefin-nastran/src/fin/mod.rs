@@ -446,20 +446,34 @@ impl Context<'_> {
     /// Every GRID in the basic system (CORD2R chains resolved); a displacement system CD ≠ 0
     /// is refused.
     fn basic_coordinates(&self) -> Result<std::collections::BTreeMap<i64, [f64; 3]>> {
+        for id in self.bulk.grids.keys() {
+            self.displacements_in_basic(*id)?;
+        }
+        self.basic_positions()
+    }
+
+    /// Every grid's position in the basic system, whatever its displacement system.
+    fn basic_positions(&self) -> Result<std::collections::BTreeMap<i64, [f64; 3]>> {
         let mut out = std::collections::BTreeMap::new();
         for (id, g) in &self.bulk.grids {
-            if g.cd != 0 {
-                return Err(self.at(
-                    &g.card,
-                    format!(
-                        "CD = {}: asefin takes displacements in the basic system only",
-                        g.cd
-                    ),
-                ));
-            }
             out.insert(*id, self.to_basic(g.x, g.cp, &g.card)?);
         }
         Ok(out)
+    }
+
+    /// An error unless grid `id` (when in the deck) gives its displacements in the basic
+    /// system (CD = 0).
+    fn displacements_in_basic(&self, id: i64) -> Result<()> {
+        match self.bulk.grids.get(&id) {
+            Some(g) if g.cd != 0 => Err(self.at(
+                &g.card,
+                format!(
+                    "CD = {}: asefin takes displacements in the basic system only",
+                    g.cd
+                ),
+            )),
+            _ => Ok(()),
+        }
     }
 
     /// Point `x` of system `cp` in the basic system.

@@ -251,6 +251,12 @@ fn a_missile_body_is_named_and_a_splined_one_refused() {
         .collect();
     assert_eq!(named.len(), 1, "{:?}", fin.notes);
     assert!(named[0].contains("left out of the GAF"), "{}", named[0]);
+    // The body's PAERO2 is read with it, not listed as a card that changes nothing.
+    assert!(
+        !fin.ignored.iter().any(|i| i.contains("PAERO2")),
+        "{:?}",
+        fin.ignored
+    );
     let splined = format!("{body}SPLINE1,3100,3001,3001,3006,10\n");
     let e = FinDeck::parse(&with(&splined), "fin.bdf", &options())
         .unwrap_err()

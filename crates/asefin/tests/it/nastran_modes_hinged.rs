@@ -219,9 +219,14 @@ fn one_damping(zeta: f64) {
     }
 }
 
+/// A grid of the structure that no spline, hinge or root uses, its displacements in a rotated
+/// system (CD = 1): Nastran's business, not asefin's.
+const FITTING: &str = "CORD2R,1,,0.,0.,0.,0.,0.,1.\n,0.,1.,0.\nGRID,999999,,0.5,0.5,0.,1\n";
+
 /// A solid fin's two skins in the spline's SET1 (every plate grid doubled 1 mm above, with the
 /// same motion): one spline point per (x, y), the shapes averaged, so the same flutter as the
-/// single skin (the second run), and a note naming the merged grids. And the refusals, each
+/// single skin (the second run), and a note naming the merged grids (a fitting grid with CD ≠ 0
+/// elsewhere in the deck read past). And the refusals, each
 /// naming the key: a run with the hinge held (no 0 Hz mode), one with a second rigid motion
 /// free, a hinge about x, a fin-root grid the modes do not have, a `[modes] source` key.
 #[test]
@@ -256,7 +261,7 @@ fn solid_skins_merge_and_bad_modal_solutions_are_refused() {
             "SPLINE1 200001  100001  100001  100216  1",
             "SPLINE1 200001  100001  100001  100216  2",
         )
-        .replace("ENDDATA", &format!("{grids}{set}\nENDDATA"));
+        .replace("ENDDATA", &format!("{grids}{set}\n{FITTING}ENDDATA"));
     let mut doubled = modes.clone();
     for id in modal.grid_ids() {
         let v = doubled.shapes[&(id as i64)].clone();
