@@ -116,8 +116,9 @@ impl LoopArg {
 
 #[derive(Subcommand)]
 enum ExportTarget {
-    /// MSC Nastran: `sol103.bdf` (elastic modes, transmission output clamped) and `sol145.bdf`
-    /// (p-k flutter on the [flutter] schedule) in DIR.
+    /// MSC Nastran: `sol103.bdf` (elastic modes, transmission output clamped),
+    /// `sol103_hinge_free.bdf` (the modes with the hinge free, for `[structure] modes`) and
+    /// `sol145.bdf` (p-k flutter on the [flutter] schedule) in DIR.
     Nastran {
         /// The model file (TOML).
         model: PathBuf,

@@ -1,5 +1,6 @@
 //! `asefin export nastran MODEL --out DIR`: the fin as MSC Nastran decks, `sol103.bdf` (elastic
-//! modes) and `sol145.bdf` (p-k flutter), written atomically with the directory's manifest.
+//! modes), `sol103_hinge_free.bdf` (the modes with the hinge free, punched, for `[structure]
+//! modes`) and `sol145.bdf` (p-k flutter), written atomically with the directory's manifest.
 
 use super::{CliResult, Output, OutputDir, say};
 use asefin::nastran::export_decks;
@@ -22,12 +23,14 @@ pub fn run_nastran(model: &Path, out: &Path, small_field: bool) -> CliResult {
     };
     if let Some(mut dir) = OutputDir::open(&output, "export nastran")? {
         dir.write("sol103.bdf", &decks.sol103)?;
+        dir.write("sol103_hinge_free.bdf", &decks.sol103_hinge_free)?;
         dir.write("sol145.bdf", &decks.sol145)?;
         dir.finish()?;
     }
     say!(
-        "wrote {} and {}",
+        "wrote {}, {} and {}",
         out.join("sol103.bdf").display(),
+        out.join("sol103_hinge_free.bdf").display(),
         out.join("sol145.bdf").display()
     );
     Ok(())

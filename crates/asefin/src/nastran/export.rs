@@ -51,6 +51,10 @@ pub const CAERO_ID: i64 = 100_001;
 pub struct NastranDecks {
     /// SOL 103: the elastic modes with the transmission output clamped.
     pub sol103: String,
+    /// SOL 103 with the transmission output free (no SPC selected; twice the elastic modes and
+    /// the rigid rotation about the hinge at 0 Hz), its modes punched: what `[structure] modes`
+    /// reads back, the way ZAERO takes Nastran's modes.
+    pub sol103_hinge_free: String,
     /// SOL 145: p-k flutter on the schedule.
     pub sol145: String,
 }
@@ -120,11 +124,38 @@ pub fn export_decks(pipeline: &Pipeline, format: FieldFormat) -> Result<NastranD
     let sol103 = format!(
         "SOL 103\nCEND\nTITLE = {title}\nSUBTITLE = asefin export: elastic modes, transmission clamped\nECHO = NONE\nSPC = 1\nMETHOD = 1\nDISP = ALL\nBEGIN BULK\n{common}{structure}ENDDATA\n"
     );
+    // The same structure with the hinge free: the clamp on the transmission output is not
+    // selected (its SPC1 stays in the bulk data). Hinge-held modes built from hinge-free ones
+    // are Rayleigh-Ritz approximations: twice the elastic modes, and the rigid rotation.
+    let mut free_common = String::new();
+    card(
+        &mut free_common,
+        "PARAM",
+        vec!["COUPMASS".into(), coupled.into()],
+    );
+    card(&mut free_common, "PARAM", vec!["WTMASS".into(), 1.0.into()]);
+    card(
+        &mut free_common,
+        "EIGRL",
+        vec![
+            1i64.into(),
+            Field::Blank,
+            Field::Blank,
+            (2 * modes + 1).into(),
+        ],
+    );
+    let sol103_hinge_free = format!(
+        "SOL 103\nCEND\nTITLE = {title}\nSUBTITLE = asefin export: normal modes, hinge free (for [structure] modes)\nECHO = NONE\nMETHOD = 1\nDISP(PUNCH) = ALL\nBEGIN BULK\n{free_common}{structure}ENDDATA\n"
+    );
     let aero = aero_cards(pipeline, format)?;
     let sol145 = format!(
         "SOL 145\nCEND\nTITLE = {title}\nSUBTITLE = asefin export: p-k flutter\nECHO = NONE\nSPC = 1\nMETHOD = 1\nFMETHOD = 1\nSDAMP = 2\nBEGIN BULK\n{common}{structure}{aero}ENDDATA\n"
     );
-    Ok(NastranDecks { sol103, sol145 })
+    Ok(NastranDecks {
+        sol103,
+        sol103_hinge_free,
+        sol145,
+    })
 }
 
 /// A card with reals in small field (the format of integer-only cards and PARAMs).

@@ -342,3 +342,140 @@ fn solid_skins_merge_and_bad_modal_solutions_are_refused() {
         assert!(e.contains(words), "{words}: {e}");
     }
 }
+
+/// The whole ZAERO-style journey with asefin standing in for Nastran: `asefin export nastran`'s
+/// hinge-free SOL 103 deck solved by asefin's general structure (its bulk data as Nastran would
+/// read it), its modes punched and read back through `[structure] modes`. Truths:
+/// - the deck has exactly one 0 Hz mode, and the whole structure's hinge-free frequencies lie
+///   at or below those of the model file's 6-mode basis (Rayleigh–Ritz: a subspace's
+///   eigenvalues bound the whole structure's from above), the lowest three within 1e-3;
+/// - hinge-held modes built from hinge-free ones are Ritz approximations too: from the deck's
+///   six modes (EIGRL ND = 6) the first two are 12 % and 17 % above the model file's exact
+///   hinge-held frequencies (and the flutter speed 19 % high), from eleven (ND = 11) all three
+///   within 1e-3, and the flutter speed then the model file's within 1e-3. Ask Nastran for
+///   about twice the modes asefin keeps, as the export's deck does (ND = 11).
+#[test]
+fn the_exports_hinge_free_deck_solved_and_read_back_flies_as_the_model_file() {
+    let (text, p) = reference(0.0);
+    let dir = std::env::temp_dir().join(format!("asefin-hinged-export-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let decks = export_decks(&p, FieldFormat::Large).unwrap();
+    std::fs::write(dir.join("fin.bdf"), &decks.sol145).unwrap();
+    let free = dir.join("sol103_hinge_free.bdf");
+    let want = p.modal().unwrap();
+    let ritz = asefin_core::linalg::symmetric_generalized_eigen(
+        want.modal_stiffness().as_ref(),
+        want.modal_mass().as_ref(),
+    )
+    .unwrap()
+    .eigenvalues;
+    let grid = VelocityGrid {
+        start: 20.0,
+        stop: 600.0,
+        count: 59,
+    };
+    let b = analyses::flutter(&p, FlutterMethod::Pk, &grid)
+        .unwrap()
+        .report
+        .flutter[0]
+        .velocity;
+    for nd in [6, 11] {
+        // The export asks for 11 (twice the five elastic modes, and the rigid one).
+        assert!(
+            decks
+                .sol103_hinge_free
+                .contains("EIGRL   1                       11\n")
+        );
+        let deck_text = decks.sol103_hinge_free.replace(
+            "EIGRL   1                       11",
+            &format!("EIGRL   1                       {nd}"),
+        );
+        std::fs::write(&free, deck_text).unwrap();
+        let deck = asefin::nastran::general::GeneralDeck::read(&free).unwrap();
+        let subcase = deck.case_control.subcases().remove(0);
+        let solved = deck.modes(&subcase, None).unwrap();
+        let lambda = &solved.modes.eigenvalues;
+        assert_eq!(lambda.len(), nd);
+        assert!(
+            lambda[0].abs() < 1e-6 * lambda[1],
+            "one 0 Hz mode: {lambda:?}"
+        );
+        if nd == 6 {
+            for k in 1..6 {
+                let (full, basis) = (lambda[k].sqrt(), ritz[k].sqrt());
+                eprintln!("free mode {k}: {full:.4} rad/s, the 6-mode basis {basis:.4} rad/s");
+                assert!(
+                    full <= basis * (1.0 + 1e-9),
+                    "Rayleigh-Ritz bound, mode {k}"
+                );
+                if k <= 3 {
+                    assert!(
+                        full >= (1.0 - 1e-3) * basis,
+                        "mode {k}: {full} against {basis}"
+                    );
+                }
+            }
+        }
+        let ids = &solved.structure.grid_ids;
+        let shapes = ids
+            .iter()
+            .enumerate()
+            .map(|(g, &id)| {
+                let per_mode = (0..nd)
+                    .map(|m| std::array::from_fn(|c| solved.modes.shapes[(6 * g + c, m)]))
+                    .collect();
+                (id, per_mode)
+            })
+            .collect();
+        let punched = NastranModes {
+            eigenvalues: lambda.clone(),
+            generalized_masses: None,
+            shapes,
+        };
+        std::fs::write(dir.join("fin.pch"), write_punch(&punched, "HINGE FREE")).unwrap();
+        // The model file's five modes are its count; the file's are the deck's.
+        let q = hinged_model(
+            &text.replace("\ncount = 5 ", "\n# count = 5 "),
+            &dir,
+            "fin.pch",
+        );
+        let held = q.modal().unwrap().elastic_frequencies_hz().to_vec();
+        let a = analyses::flutter(&q, FlutterMethod::Pk, &grid)
+            .unwrap()
+            .report
+            .flutter[0]
+            .velocity;
+        eprintln!(
+            "ND {nd}: hinge-held {:?} Hz, flutter {a} m/s (model file {b} m/s)",
+            &held[..3]
+        );
+        for (k, (f, f0)) in held
+            .iter()
+            .zip(want.elastic_frequencies_hz())
+            .take(3)
+            .enumerate()
+        {
+            assert!(
+                *f >= f0 * (1.0 - 1e-9),
+                "Ritz bound, hinge-held mode {}",
+                k + 1
+            );
+            if nd == 11 {
+                assert!(
+                    relative(*f, *f0) < 1e-3,
+                    "ND 11, mode {}: {f} against {f0}",
+                    k + 1
+                );
+            } else if k < 2 {
+                assert!(
+                    relative(*f, *f0) > 0.1,
+                    "ND 6 is coarse, mode {}: {f}",
+                    k + 1
+                );
+            }
+        }
+        if nd == 11 {
+            assert!(relative(a, b) < 1e-3, "{a} against {b}");
+        }
+    }
+}
