@@ -59,6 +59,28 @@ fn number(text: &str, file: &Path, line: usize) -> Result<f64> {
 }
 
 impl NastranModes {
+    /// The modes of asefin's general structure (`asefin_modal::GridModes`: g-set columns, six
+    /// components per grid in `grid_ids` order, mass-normalized), as a SOL 103 run would punch
+    /// them: what a user comparing with Nastran, or a round trip through the readers, writes.
+    pub fn from_grid_modes(grid_ids: &[i64], modes: &asefin_modal::GridModes) -> Self {
+        let n = modes.eigenvalues.len();
+        let shapes = grid_ids
+            .iter()
+            .enumerate()
+            .map(|(g, &id)| {
+                let per_mode = (0..n)
+                    .map(|m| std::array::from_fn(|c| modes.shapes[(6 * g + c, m)]))
+                    .collect();
+                (id, per_mode)
+            })
+            .collect();
+        Self {
+            eigenvalues: modes.eigenvalues.clone(),
+            generalized_masses: None,
+            shapes,
+        }
+    }
+
     /// Reads a punch (`.pch`, `.punch`) or f06 file, told apart by its content.
     ///
     /// # Errors

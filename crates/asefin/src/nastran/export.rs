@@ -99,51 +99,37 @@ pub fn export_decks(pipeline: &Pipeline, format: FieldFormat) -> Result<NastranD
     let title = m.file_name.clone();
     let structure = structural_cards(pipeline, format)?;
     let modes = m.modes.computed_count();
-    let mut common = String::new();
     // A deck read with Nastran's lumped plate mass is written back lumped.
     let coupled = match pipeline.structure()?.plate_mass() {
         asefin_modal::MassMatrix::Consistent => 1i64,
         asefin_modal::MassMatrix::Lumped => -1i64,
     };
-    card(
-        &mut common,
-        "PARAM",
-        vec!["COUPMASS".into(), coupled.into()],
-    );
-    card(&mut common, "PARAM", vec!["WTMASS".into(), 1.0.into()]);
-    card(
-        &mut common,
-        "EIGRL",
-        vec![1i64.into(), Field::Blank, Field::Blank, modes.into()],
-    );
-    card(
-        &mut common,
-        "SPC1",
-        vec![1i64.into(), 5i64.into(), TRANSMISSION_GRID.into()],
-    );
+    // The mass PARAMs, the EIGRL asking for `count` modes and the transmission output's clamp
+    // (selected by SPC = 1 in the case control, or not).
+    let common_cards = |count: usize| {
+        let mut out = String::new();
+        card(&mut out, "PARAM", vec!["COUPMASS".into(), coupled.into()]);
+        card(&mut out, "PARAM", vec!["WTMASS".into(), 1.0.into()]);
+        card(
+            &mut out,
+            "EIGRL",
+            vec![1i64.into(), Field::Blank, Field::Blank, count.into()],
+        );
+        card(
+            &mut out,
+            "SPC1",
+            vec![1i64.into(), 5i64.into(), TRANSMISSION_GRID.into()],
+        );
+        out
+    };
+    let common = common_cards(modes);
     let sol103 = format!(
         "SOL 103\nCEND\nTITLE = {title}\nSUBTITLE = asefin export: elastic modes, transmission clamped\nECHO = NONE\nSPC = 1\nMETHOD = 1\nDISP = ALL\nBEGIN BULK\n{common}{structure}ENDDATA\n"
     );
     // The same structure with the hinge free: the clamp on the transmission output is not
     // selected (its SPC1 stays in the bulk data). Hinge-held modes built from hinge-free ones
     // are Rayleigh-Ritz approximations: twice the elastic modes, and the rigid rotation.
-    let mut free_common = String::new();
-    card(
-        &mut free_common,
-        "PARAM",
-        vec!["COUPMASS".into(), coupled.into()],
-    );
-    card(&mut free_common, "PARAM", vec!["WTMASS".into(), 1.0.into()]);
-    card(
-        &mut free_common,
-        "EIGRL",
-        vec![
-            1i64.into(),
-            Field::Blank,
-            Field::Blank,
-            (2 * modes + 1).into(),
-        ],
-    );
+    let free_common = common_cards(2 * modes + 1);
     let sol103_hinge_free = format!(
         "SOL 103\nCEND\nTITLE = {title}\nSUBTITLE = asefin export: normal modes, hinge free (for [structure] modes)\nECHO = NONE\nMETHOD = 1\nDISP(PUNCH) = ALL\nBEGIN BULK\n{free_common}{structure}ENDDATA\n"
     );

@@ -231,12 +231,9 @@ impl Pipeline {
         #[cfg(test)]
         tests::MODAL_BUILDS.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
         let modes = &self.model.modes;
-        let modal = match modes.source {
+        let modal = match (&self.model.external_modes, modes.source) {
             // `[structure] modes`: Nastran's modes in asefin's partition, built with the model.
-            _ if self.model.external_modes.is_some() => {
-                let fin = self.model.external_modes.as_deref().ok_or_else(|| {
-                    PipelineError::Inconsistent("the fin on Nastran's modes is absent".into())
-                })?;
+            (Some(fin), _) => {
                 let file = fin.modal_model_file(modes.damping_ratio);
                 let modal = ModalModel::try_from(file).map_err(|e| {
                     PipelineError::Inconsistent(format!(
@@ -247,21 +244,21 @@ impl Pipeline {
                 self.check_imported_mode_count(&modal)?;
                 modal
             }
-            Source::Compute => self.guard_allocation("structure/modes", || {
+            (None, Source::Compute) => self.guard_allocation("structure/modes", || {
                 let structure = self.structure()?;
                 let _ = self.summary.set(structure.summary());
                 structure
                     .modal_model(modes.computed_count(), modes.damping_ratio)
                     .map_err(|e| self.modal_input_error(e))
             })?,
-            Source::File => {
+            (None, Source::File) => {
                 let path = self.file_of("modes", modes.path.as_deref())?;
                 let text = read_imported_json(&path)?;
                 let modal = ModalModel::from_json_str(&text).map_err(|e| import_error(&path, e))?;
                 self.check_imported_mode_count(&modal)?;
                 modal
             }
-            Source::Op4 | Source::F06 => {
+            (None, Source::Op4 | Source::F06) => {
                 let modal = self.generalized_modal()?;
                 self.check_imported_mode_count(&modal)?;
                 modal

@@ -173,24 +173,9 @@ fn nastrans_own_modes_from_a_punch_or_f06_file_fly_the_same_flutter() {
     let deck = GeneralDeck::read(&bah("bah_plane_qhh.bdf")).unwrap();
     let direct = deck.flutter().unwrap();
     let solved = &direct[1].modes;
-    let ids = &solved.structure.grid_ids;
     let n = solved.modes.eigenvalues.len();
-    let shapes = ids
-        .iter()
-        .enumerate()
-        .map(|(g, &id)| {
-            let per_mode = (0..n)
-                .map(|m| std::array::from_fn(|c| solved.modes.shapes[(6 * g + c, m)]))
-                .collect();
-            (id, per_mode)
-        })
-        .collect();
     // Generalized masses of 2 in the f06 (its vectors then √2 larger): read back mass-normalized.
-    let modes = NastranModes {
-        eigenvalues: solved.modes.eigenvalues.clone(),
-        generalized_masses: None,
-        shapes,
-    };
+    let modes = NastranModes::from_grid_modes(&solved.structure.grid_ids, &solved.modes);
     let dir = std::env::temp_dir().join(format!("asefin-deck-modes-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let punch = dir.join("bah_sol103.pch");

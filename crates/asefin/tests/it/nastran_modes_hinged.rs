@@ -416,22 +416,7 @@ fn the_exports_hinge_free_deck_solved_and_read_back_flies_as_the_model_file() {
                 }
             }
         }
-        let ids = &solved.structure.grid_ids;
-        let shapes = ids
-            .iter()
-            .enumerate()
-            .map(|(g, &id)| {
-                let per_mode = (0..nd)
-                    .map(|m| std::array::from_fn(|c| solved.modes.shapes[(6 * g + c, m)]))
-                    .collect();
-                (id, per_mode)
-            })
-            .collect();
-        let punched = NastranModes {
-            eigenvalues: lambda.clone(),
-            generalized_masses: None,
-            shapes,
-        };
+        let punched = NastranModes::from_grid_modes(&solved.structure.grid_ids, &solved.modes);
         std::fs::write(dir.join("fin.pch"), write_punch(&punched, "HINGE FREE")).unwrap();
         // The model file's five modes are its count; the file's are the deck's.
         let q = hinged_model(
