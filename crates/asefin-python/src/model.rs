@@ -225,7 +225,7 @@ impl NativeModel {
     fn model_json(&self, py: Python<'_>) -> PyResult<String> {
         let mut value = serde_json::to_value(self.pipeline.model())
             .map_err(|e| errors::analysis_error(py, e))?;
-        asefin::model::strip_nulls(&mut value);
+        strip_nulls(&mut value);
         json(py, &value)
     }
 
@@ -459,5 +459,18 @@ impl NativeModel {
         arrays.set_item("signals", names)?;
         arrays.set_item("fed_back", topology.fed_back_signal())?;
         Ok((json(py, &response.summary)?, arrays))
+    }
+}
+
+/// Removes `null` members (absent optional keys) of a serialized model, so that the model's
+/// JSON is itself a valid model.
+fn strip_nulls(v: &mut serde_json::Value) {
+    match v {
+        serde_json::Value::Object(map) => {
+            map.retain(|_, x| !x.is_null());
+            map.values_mut().for_each(strip_nulls);
+        }
+        serde_json::Value::Array(a) => a.iter_mut().for_each(strip_nulls),
+        _ => {}
     }
 }

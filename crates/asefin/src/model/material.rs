@@ -16,9 +16,8 @@ use asefin_modal::{Lamina, Laminate, ModalError, PlateLaw};
 use serde::{Deserialize, Serialize};
 
 /// `[material]`: an isotropic material (`youngs_modulus`, `poisson`) or an orthotropic lamina
-/// (`e1`, `e2`, `g12`, `nu12`, `angle_deg`, `g13`, `g23`), with `density` and `rigid`. Absent
-/// keys serialize as `null`, so that a study can set one ([`ModelFile::with_value`], e.g.
-/// `material.angle_deg`).
+/// (`e1`, `e2`, `g12`, `nu12`, `angle_deg`, `g13`, `g23`), with `density` and `rigid`. A study
+/// can set an absent key ([`ModelFile::with_value`], e.g. `material.angle_deg`).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct MaterialSection {

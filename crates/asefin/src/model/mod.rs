@@ -36,6 +36,7 @@ mod envelope_methods;
 mod flight;
 mod flutter;
 mod generalized;
+mod keys;
 mod limits;
 mod material;
 mod nonlinear;
@@ -46,7 +47,6 @@ mod validate;
 
 pub use aero::{AeroSection, default_reduced_frequencies};
 pub use controller::{ControllerSection, GainSource};
-pub use edit::strip_nulls;
 pub use envelope::{
     EnvelopeFlutterMethod, EnvelopeSection, EnvelopeTopology, GainSchedule, GridRange,
     MachAerodynamics, MethodRange, RequirementsSection, TRANSONIC_GAP_END, TrajectorySection,
@@ -58,7 +58,7 @@ pub use material::MaterialSection;
 pub use nonlinear::NonlinearitiesSection;
 pub use source::TomlSource;
 pub use structure::{DECK_SECTIONS, StructureSection, StructureSource};
-pub(crate) use validate::first_extreme_number;
+pub(crate) use validate::MAX_MAGNITUDE;
 
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};

@@ -1,6 +1,7 @@
 //! The physical-range checks of a parsed model file: every value outside its range is an
 //! error naming `[section] key = value`, the file and the key's line, before any computation.
 
+use super::keys::NumericKeys;
 use super::{ModelError, ModelFile, RfaMethod, Source};
 
 /// Shortest and longest planform dimension accepted \[m\]: outside, a value is a unit error.
@@ -10,7 +11,7 @@ const MAX_LENGTH: f64 = 1e3;
 
 /// Largest magnitude of any number of a model file (and smallest non-zero one): no SI quantity
 /// of a fin model comes near these, and the arithmetic of the chain overflows beyond them.
-const MAX_MAGNITUDE: f64 = 1e30;
+pub(crate) const MAX_MAGNITUDE: f64 = 1e30;
 
 /// Flight and aerodynamic Mach numbers further apart than this are warned about when the flight
 /// is given by its Mach number [-].
@@ -439,66 +440,19 @@ impl ModelFile {
     }
 }
 
-/// The first number of `value` (depth first, with its dotted path such as
-/// `matrices[1][0][1]`) whose magnitude exceeds [`MAX_MAGNITUDE`], or, with `lower`, is
-/// non-zero below its inverse. One walk for the model file and the imported JSON tables.
-pub(crate) fn first_extreme_number(
-    value: &serde_json::Value,
-    lower: bool,
-) -> Option<(String, f64)> {
-    fn walk(
-        value: &serde_json::Value,
-        path: &mut Vec<String>,
-        lower: bool,
-        bad: &mut Option<(String, f64)>,
-    ) {
-        if bad.is_some() {
-            return;
-        }
-        match value {
-            serde_json::Value::Number(n) => {
-                if let Some(x) = n.as_f64()
-                    && (x.abs() > MAX_MAGNITUDE
-                        || (lower && x != 0.0 && x.abs() < 1.0 / MAX_MAGNITUDE))
-                {
-                    *bad = Some((path.join("."), x));
-                }
-            }
-            serde_json::Value::Object(map) => {
-                for (k, v) in map {
-                    path.push(k.clone());
-                    walk(v, path, lower, bad);
-                    path.pop();
-                }
-            }
-            serde_json::Value::Array(items) => {
-                for (i, v) in items.iter().enumerate() {
-                    if let Some(last) = path.last_mut() {
-                        let base = last.clone();
-                        *last = format!("{base}[{i}]");
-                        walk(v, path, lower, bad);
-                        if let Some(last) = path.last_mut() {
-                            *last = base;
-                        }
-                    }
-                }
-            }
-            _ => {}
-        }
-    }
-    let mut bad = None;
-    walk(value, &mut Vec::new(), lower, &mut bad);
-    bad
-}
-
 impl ModelFile {
     /// Refuses any number of the model whose magnitude is beyond [`MAX_MAGNITUDE`] (or non-zero
     /// below its inverse), naming its key: one check for every key, present and future.
     fn check_magnitudes(&self) -> Result<(), ModelError> {
-        let Ok(json) = serde_json::to_value(self) else {
-            return Ok(());
-        };
-        match first_extreme_number(&json, true) {
+        let mut first = None;
+        self.each_real(&mut String::new(), &mut |key, x| {
+            if first.is_none()
+                && (x.abs() > MAX_MAGNITUDE || (x != 0.0 && x.abs() < 1.0 / MAX_MAGNITUDE))
+            {
+                first = Some((key.to_string(), x));
+            }
+        });
+        match first {
             Some((path, x)) => {
                 let (section, key) = path.rsplit_once('.').unwrap_or(("", &path));
                 Err(self.invalid(

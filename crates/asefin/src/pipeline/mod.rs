@@ -599,7 +599,7 @@ impl Pipeline {
 fn read_imported_json(path: &std::path::Path) -> Result<String> {
     let text = read_text(path)?;
     if let Ok(value) = serde_json::from_str::<serde_json::Value>(&text)
-        && let Some((field, x)) = crate::model::first_extreme_number(&value, false)
+        && let Some((field, x)) = first_extreme_number(&value)
     {
         return Err(import_error(
             path,
@@ -607,6 +607,49 @@ fn read_imported_json(path: &std::path::Path) -> Result<String> {
         ));
     }
     Ok(text)
+}
+
+/// The first number of the imported JSON `value` (depth first, with its dotted path such as
+/// `matrices[1][0][1]`) whose magnitude exceeds the model file's largest
+/// ([`crate::model::MAX_MAGNITUDE`]).
+fn first_extreme_number(value: &serde_json::Value) -> Option<(String, f64)> {
+    fn walk(value: &serde_json::Value, path: &mut Vec<String>, bad: &mut Option<(String, f64)>) {
+        if bad.is_some() {
+            return;
+        }
+        match value {
+            serde_json::Value::Number(n) => {
+                if let Some(x) = n.as_f64()
+                    && x.abs() > crate::model::MAX_MAGNITUDE
+                {
+                    *bad = Some((path.join("."), x));
+                }
+            }
+            serde_json::Value::Object(map) => {
+                for (k, v) in map {
+                    path.push(k.clone());
+                    walk(v, path, bad);
+                    path.pop();
+                }
+            }
+            serde_json::Value::Array(items) => {
+                for (i, v) in items.iter().enumerate() {
+                    if let Some(last) = path.last_mut() {
+                        let base = last.clone();
+                        *last = format!("{base}[{i}]");
+                        walk(v, path, bad);
+                        if let Some(last) = path.last_mut() {
+                            *last = base;
+                        }
+                    }
+                }
+            }
+            _ => {}
+        }
+    }
+    let mut bad = None;
+    walk(value, &mut Vec::new(), &mut bad);
+    bad
 }
 
 /// Reads a text file, naming it in the error.
