@@ -9,6 +9,9 @@
 //!   at the top of the module file a `pub mod` declares);
 //! - result files are written atomically: no file is created or written in place outside
 //!   `asefin_core::io` (in the non-test code of `crates/*/src` and `xtask/src`);
+//! - values stay typed inside the process: no JSON or TOML serialization away from a format
+//!   boundary (the command line, reports, plots, `output` modules, the model file's parser,
+//!   the Python package);
 //! - one integration-test binary per crate: no `.rs` file directly in `crates/*/tests/`
 //!   (each test file is a module of `tests/it/main.rs`, so `cargo test` links one binary per
 //!   crate, not one per file).
@@ -269,15 +272,18 @@ fn module_file_has_docs(declaring: &Path, line: &str) -> bool {
     .any(|t| t.trim_start().starts_with("//!"))
 }
 
-/// Non-test lines of `src/` folders below `root` that create or write a file in place instead
-/// of through `asefin_core::io::write_atomic` (a cut-short write would leave a torn file).
-pub fn check_outputs(root: &Path) -> Vec<Finding> {
-    let needles = [["fs::", "write("].concat(), ["File::", "create("].concat()];
+/// Findings with `message` for the non-test lines of the `src/` folders below `root` that
+/// contain one of `needles`, outside the files `allowed` says own the mechanism.
+fn non_test_lines_with(
+    root: &Path,
+    needles: &[String],
+    allowed: &dyn Fn(&Path) -> bool,
+    message: &str,
+) -> Vec<Finding> {
     let mut findings = Vec::new();
     for path in rust_files(root) {
         let in_src = path.components().any(|c| c.as_os_str() == "src");
-        let owner = path.ends_with("asefin-core/src/io.rs") || path.ends_with("xtask/src/tidy.rs");
-        if !in_src || owner {
+        if !in_src || allowed(&path) || path.ends_with("xtask/src/tidy.rs") {
             continue;
         }
         let Ok(text) = std::fs::read_to_string(&path) else {
@@ -291,12 +297,57 @@ pub fn check_outputs(root: &Path) -> Vec<Finding> {
                 findings.push(Finding {
                     path: path.clone(),
                     line: i + 1,
-                    message: "writes a file in place: use asefin_core::io::write_atomic".into(),
+                    message: message.into(),
                 });
             }
         }
     }
     findings
+}
+
+/// Non-test lines of `src/` folders below `root` that create or write a file in place instead
+/// of through `asefin_core::io::write_atomic` (a cut-short write would leave a torn file).
+pub fn check_outputs(root: &Path) -> Vec<Finding> {
+    let needles = [["fs::", "write("].concat(), ["File::", "create("].concat()];
+    non_test_lines_with(
+        root,
+        &needles,
+        &|p| p.ends_with("asefin-core/src/io.rs"),
+        "writes a file in place: use asefin_core::io::write_atomic",
+    )
+}
+
+/// Whether `path` is at a format boundary, where values become text or come from it: the
+/// command line, reports and plots, `output` modules, the model file's parser and the Python
+/// package.
+fn at_format_boundary(path: &Path) -> bool {
+    let in_dir = |d: &str| path.components().any(|c| c.as_os_str() == d);
+    let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("");
+    in_dir("cli")
+        || in_dir("report")
+        || in_dir("plot")
+        || in_dir("asefin-python")
+        || name.ends_with("output.rs")
+        || path.ends_with("asefin/src/model/read.rs")
+}
+
+/// Non-test lines of `src/` folders below `root` that serialize a value to JSON or TOML (or
+/// build one from such a value) away from a format boundary ([`at_format_boundary`]): inside
+/// the process values stay typed (a study edits the model by key path, a deck gives typed
+/// sections).
+pub fn check_round_trips(root: &Path) -> Vec<Finding> {
+    let needles = [
+        ["serde_json::", "to_value("].concat(),
+        ["serde_json::", "from_value("].concat(),
+        ["toml::", "to_string("].concat(),
+        ["toml::Value::", "try_from("].concat(),
+    ];
+    non_test_lines_with(
+        root,
+        &needles,
+        &at_format_boundary,
+        "a JSON or TOML round trip inside the process: keep the value typed (or move this to a format boundary)",
+    )
 }
 
 /// Text that cites a file outside the repository: the workspace's shared folder, its design
@@ -418,6 +469,8 @@ pub fn check(root: &Path) -> Vec<Finding> {
     findings.extend(check_documents(root));
     findings.extend(check_outputs(&root.join("crates")));
     findings.extend(check_outputs(&root.join("xtask")));
+    findings.extend(check_round_trips(&root.join("crates")));
+    findings.extend(check_round_trips(&root.join("xtask")));
     let known = |f: &Finding, (path, what): &(&str, &str)| {
         f.path.ends_with(path) && f.message.contains(what)
     };
@@ -563,8 +616,28 @@ mod tests {
         assert_eq!(findings[0].line, 4);
     }
 
-    /// A planted undocumented public function and an undocumented public field are found; a
-    /// documented function, a documented field and a `pub(crate)` function are not.
+    /// A planted JSON round trip in the study code is found; the same line at the command line
+    /// and in test code is not.
+    #[test]
+    fn planted_round_trip_is_found_away_from_a_format_boundary() {
+        let d = scratch("round-trip");
+        let call = ["serde_json::", "to_value(&model)"].concat();
+        for dir in ["crates/asefin/src/study", "crates/asefin/src/cli"] {
+            std::fs::create_dir_all(d.join(dir)).unwrap();
+            std::fs::write(
+                d.join(dir).join("edit.rs"),
+                format!("//! Edit.\nfn f() {{ {call}; }}\n#[cfg(test)]\nmod tests {{ fn g() {{ {call}; }} }}\n"),
+            )
+            .unwrap();
+        }
+        let found = check_round_trips(&d.join("crates"));
+        assert_eq!(found.len(), 1, "{found:?}");
+        assert!(
+            found[0].path.ends_with("study/edit.rs") && found[0].line == 2,
+            "{found:?}"
+        );
+    }
+
     #[test]
     fn planted_in_place_write_is_found() {
         let d = scratch("write");
@@ -580,6 +653,8 @@ mod tests {
         assert_eq!(found[0].line, 2);
     }
 
+    /// A planted undocumented public function and an undocumented public field are found; a
+    /// documented function, a documented field and a `pub(crate)` function are not.
     #[test]
     fn planted_undocumented_item_is_found() {
         let d = scratch("docs");

@@ -14,7 +14,9 @@ pub struct AeroSection {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub method: Option<asefin_aero::AeroMethod>,
     /// Mach number of the GAF table, within the method's range (0 ≤ M < 1 for the doublet
-    /// lattice); an imported table must have this Mach number.
+    /// lattice); an imported table must have this Mach number. Required (a deck's FLUTTER or
+    /// MKAERO card may give it: the parse leaves it NaN until then).
+    #[serde(default = "unset_mach")]
     pub mach: f64,
     /// Reference semichord b \[m\] of the reduced frequency k = ωb/U; absent = half the mean
     /// aerodynamic chord of the planform.
@@ -113,6 +115,10 @@ impl AeroSection {
             ..asefin_aero::piston::PistonTheory::default()
         }
     }
+}
+
+fn unset_mach() -> f64 {
+    f64::NAN
 }
 
 fn default_chordwise_panels() -> usize {

@@ -40,21 +40,42 @@ impl ModelFile {
         let source = TomlSource::new(file_name, text);
         let mut table: toml::Table = toml::from_str(text).map_err(|e| source.syntax(&e))?;
         let deck = if table.contains_key("structure") {
-            Some(structure::merge_deck(&mut table, &source, base_dir)?)
+            Some(structure::read_deck(&table, &source, base_dir)?)
         } else {
             None
         };
         let placeholder = generalized_without_fin(&table);
-        if placeholder {
-            table.insert("fin".into(), placeholder_fin());
-        }
-        let mut model: ModelFile = match deck {
+        let mut model: ModelFile = match &deck {
             None if !placeholder => toml::from_str(text).map_err(|e| source.syntax(&e))?,
-            _ => toml::Value::Table(table)
-                .try_into()
-                .map_err(|e| source.syntax(&e))?,
+            _ => {
+                // The sections a deck gives (or a generalized model does without) are typed
+                // below; the parse needs a table for each required one.
+                let user = table.clone();
+                table.entry("fin").or_insert_with(placeholder_fin);
+                if let Some((_, sections)) = &deck {
+                    table.entry("modes").or_insert_with(empty_table);
+                    if sections.has_aero() {
+                        table.entry("aero").or_insert_with(empty_table);
+                    }
+                }
+                let mut model: ModelFile = toml::Value::Table(table)
+                    .try_into()
+                    .map_err(|e| source.syntax(&e))?;
+                if let Some((_, sections)) = &deck {
+                    sections.clone().apply(&mut model, &user);
+                }
+                model
+            }
         };
-        match deck {
+        if model.aero.as_ref().is_some_and(|a| a.mach.is_nan()) {
+            return Err(source.invalid(
+                "aero",
+                "mach",
+                "(absent)",
+                "expected this required key (the Mach number of the GAF table)",
+            ));
+        }
+        match deck.map(|d| d.0) {
             Some(structure::MergedDeck::Plate(d)) => model.deck = Some(d),
             Some(structure::MergedDeck::Modes(m)) => model.external_modes = Some(m),
             None => {}
@@ -90,7 +111,12 @@ fn generalized_without_fin(table: &toml::Table) -> bool {
     matches!(source, Some("op4" | "f06")) && !table.contains_key("fin")
 }
 
-/// The placeholder `[fin]` of a generalized-matrix model: a 1 m square with its hinge on the
+fn empty_table() -> toml::Value {
+    toml::Value::Table(toml::Table::new())
+}
+
+/// The placeholder `[fin]` of a generalized-matrix model (and of a deck's model, whose fin
+/// the deck gives): a 1 m square with its hinge on the
 /// leading edge (no check of a generalized-matrix model compares anything with it).
 fn placeholder_fin() -> toml::Value {
     let mut fin = toml::Table::new();

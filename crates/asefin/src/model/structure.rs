@@ -92,13 +92,43 @@ pub const DECK_SECTIONS: &[&str] = &[
     "point_masses",
 ];
 
-/// Reads the deck of `table`'s `[structure]` (relative to `base_dir`) and completes `table`
-/// with the sections it gives (module docs).
-pub(super) fn merge_deck(
-    table: &mut toml::Table,
+/// The sections a deck gives, typed: the fin's in full, the `[modes]` and `[aero]` keys as
+/// defaults of the model file's (module docs).
+#[derive(Debug, Clone)]
+pub(super) struct DeckSections {
+    fin: super::FinSection,
+    material: Option<super::MaterialSection>,
+    laminae: std::collections::BTreeMap<String, asefin_modal::Lamina>,
+    plies: Vec<asefin_modal::Ply>,
+    shaft: Option<super::ShaftSection>,
+    mesh: super::MeshSection,
+    /// EIGRL/EIGR's count.
+    mode_count: Option<usize>,
+    /// PARAM,G or TABDMP1's ratio.
+    damping_ratio: Option<f64>,
+    /// The modes file of `[structure] modes`: `[modes]` imports it.
+    modes_file: Option<PathBuf>,
+    aero: Option<DeckAeroKeys>,
+}
+
+/// The `[aero]` keys a deck's panel gives (see [`aero_keys`]).
+#[derive(Debug, Clone)]
+struct DeckAeroKeys {
+    chordwise_panels: usize,
+    spanwise_panels: usize,
+    root_reflection: bool,
+    mach: Option<f64>,
+    reduced_frequencies: Option<Vec<f64>>,
+    reference_semichord: Option<f64>,
+}
+
+/// Reads the deck of `table`'s `[structure]` (relative to `base_dir`): what asefin models of
+/// it, and the sections it gives (module docs).
+pub(super) fn read_deck(
+    table: &toml::Table,
     source: &TomlSource,
     base_dir: &Path,
-) -> Result<MergedDeck, ModelError> {
+) -> Result<(MergedDeck, DeckSections), ModelError> {
     let section: StructureSection = table
         .get("structure")
         .cloned()
@@ -130,8 +160,8 @@ pub(super) fn merge_deck(
         base_dir.join(&section.bdf)
     };
     if let Some(modes) = &section.modes {
-        return merge_modes(table, source, base_dir, &section, &path, modes)
-            .map(|m| MergedDeck::Modes(std::sync::Arc::new(m)));
+        return read_modes(table, source, base_dir, &section, &path, modes)
+            .map(|(m, sections)| (MergedDeck::Modes(std::sync::Arc::new(m)), sections));
     }
     let options = DeckOptions {
         hinge_spring: section.hinge_spring,
@@ -160,38 +190,83 @@ pub(super) fn merge_deck(
         };
         source.invalid("structure", key, value, &format!("the deck: {e}"))
     })?;
-    merge_sections(table, deck_sections(&deck));
-    Ok(MergedDeck::Plate(std::sync::Arc::new(deck)))
+    let sections = deck_sections(&deck);
+    Ok((MergedDeck::Plate(std::sync::Arc::new(deck)), sections))
 }
 
-/// Completes `table` with `sections` (a key the model file gives overrides the deck's).
-fn merge_sections(table: &mut toml::Table, sections: Vec<(String, toml::Value)>) {
-    for (name, value) in sections {
-        match (table.get_mut(&name), value) {
-            (Some(toml::Value::Table(user)), toml::Value::Table(from_deck)) => {
-                for (k, v) in from_deck {
-                    user.entry(k).or_insert(v);
-                }
-            }
-            (Some(_), _) => {}
-            (None, v) => {
-                table.insert(name, v);
-            }
+impl DeckSections {
+    /// Sets the model's sections to the deck's; a `[modes]` or `[aero]` key the model file
+    /// gives (in `table`, the file as parsed) overrides the deck's.
+    pub(super) fn apply(self, model: &mut super::ModelFile, table: &toml::Table) {
+        let given = |section: &str, key: &str| {
+            table
+                .get(section)
+                .and_then(toml::Value::as_table)
+                .is_some_and(|t| t.contains_key(key))
+        };
+        model.fin = self.fin;
+        model.material = self.material;
+        model.laminae = self.laminae;
+        model.plies = self.plies;
+        model.shaft = self.shaft;
+        model.mesh = self.mesh;
+        let modes = &mut model.modes;
+        if !given("modes", "count") && self.mode_count.is_some() {
+            modes.count = self.mode_count;
         }
+        if let (false, Some(z)) = (given("modes", "damping_ratio"), self.damping_ratio) {
+            modes.damping_ratio = z;
+        }
+        if let Some(path) = self.modes_file {
+            modes.source = super::Source::File;
+            modes.path = Some(path);
+        }
+        let (Some(keys), Some(aero)) = (self.aero, model.aero.as_mut()) else {
+            return;
+        };
+        if !given("aero", "chordwise_panels") {
+            aero.chordwise_panels = keys.chordwise_panels;
+        }
+        if !given("aero", "spanwise_panels") {
+            aero.spanwise_panels = keys.spanwise_panels;
+        }
+        if !given("aero", "root_reflection") {
+            aero.root_reflection = keys.root_reflection;
+        }
+        if let (false, Some(m)) = (given("aero", "mach"), keys.mach) {
+            aero.mach = m;
+        }
+        if let (false, Some(k)) = (
+            given("aero", "reduced_frequencies"),
+            keys.reduced_frequencies,
+        ) {
+            aero.reduced_frequencies = k;
+        }
+        if let (false, Some(b)) = (
+            given("aero", "reference_semichord"),
+            keys.reference_semichord,
+        ) {
+            aero.reference_semichord = Some(b);
+        }
+    }
+
+    /// Whether the deck gives `[aero]` keys (a panel): the model then has an `[aero]`.
+    pub(super) fn has_aero(&self) -> bool {
+        self.aero.is_some()
     }
 }
 
-/// The `[structure] modes` branch of [`merge_deck`]: the deck's panel and flutter cards, the
+/// The `[structure] modes` branch of [`read_deck`]: the deck's panel and flutter cards, the
 /// file's modes with the hinge of `hinge_grid` and `hinge_component`; `[modes]` becomes an
 /// imported modal model (`source = "file"`, its path the modes file).
-fn merge_modes(
-    table: &mut toml::Table,
+fn read_modes(
+    table: &toml::Table,
     source: &TomlSource,
     base_dir: &Path,
     section: &StructureSection,
     bdf: &Path,
     modes: &Path,
-) -> Result<ExternalModesFin, ModelError> {
+) -> Result<(ExternalModesFin, DeckSections), ModelError> {
     let (Some(grid), Some(component)) = (section.hinge_grid, section.hinge_component) else {
         return Err(source.invalid(
             "structure",
@@ -261,31 +336,25 @@ fn merge_modes(
         };
         source.invalid("structure", key, value, &format!("{e}"))
     })?;
-    use toml::Value::{Boolean, Float, String as Text};
     let a = &fin.aero;
-    let mut sections = vec![(
-        "fin".to_string(),
-        t(vec![
-            ("root_chord", Float(a.root_chord)),
-            ("tip_chord", Float(a.tip_chord)),
-            ("span", Float(a.span)),
-            ("le_sweep_deg", Float(a.le_sweep_deg)),
-            ("hinge_x", Float(fin.modal.hinge_x)),
-            ("allow_hinge_outside_root_chord", Boolean(true)),
-        ]),
-    )];
-    let mut modes_keys = vec![
-        ("source", Text("file".into())),
-        ("path", Text(modes.display().to_string())),
-    ];
-    // The deck's damping ratio is the default; the model file's overrides it.
-    if let Some(z) = fin.damping_ratio {
-        modes_keys.push(("damping_ratio", Float(z)));
-    }
-    sections.push(("modes".into(), t(modes_keys)));
-    sections.push(("aero".into(), aero_section(a, &fin.flutter)));
-    merge_sections(table, sections);
-    Ok(fin)
+    let sections = DeckSections {
+        fin: fin_section(
+            [a.root_chord, a.tip_chord, a.span],
+            a.le_sweep_deg,
+            fin.modal.hinge_x,
+        ),
+        material: None,
+        laminae: Default::default(),
+        plies: Vec::new(),
+        shaft: None,
+        mesh: super::MeshSection::default(),
+        mode_count: None,
+        // The deck's damping ratio is the default; the model file's overrides it.
+        damping_ratio: fin.damping_ratio,
+        modes_file: Some(modes.to_path_buf()),
+        aero: Some(aero_keys(a, &fin.flutter)),
+    };
+    Ok((fin, sections))
 }
 
 /// The deck's ignored cards and PARAMs and what asefin takes differently from Nastran, one
@@ -299,108 +368,90 @@ pub(super) fn deck_warnings(file: &Path, ignored: &[String], notes: &[String]) -
         .collect()
 }
 
-fn t(pairs: Vec<(&str, toml::Value)>) -> toml::Value {
-    toml::Value::Table(pairs.into_iter().map(|(k, v)| (k.to_string(), v)).collect())
+/// The `[fin]` of a deck's planform and hinge (any hinge position: the deck's).
+fn fin_section(planform: [f64; 3], le_sweep_deg: f64, hinge_x: f64) -> super::FinSection {
+    super::FinSection {
+        root_chord: planform[0],
+        tip_chord: planform[1],
+        span: planform[2],
+        le_sweep_deg,
+        thickness: None,
+        thickness_per_element: None,
+        profile: None,
+        hinge_x,
+        allow_hinge_outside_root_chord: true,
+    }
 }
 
-/// The sections the deck gives, as model-file tables.
-fn deck_sections(deck: &FinDeck) -> Vec<(String, toml::Value)> {
+/// The sections the deck of asefin's plate fin gives.
+fn deck_sections(deck: &FinDeck) -> DeckSections {
     use asefin_modal::{PlateLaw, Thickness};
-    use toml::Value::{Boolean, Float, Integer};
     let grids = deck.mesh.grids();
     let (planform, sweep) = match &deck.aero {
         Some(a) => ([a.root_chord, a.tip_chord, a.span], a.le_sweep_deg),
         None => outline(grids, deck.mesh.root_grids()),
     };
-    let mut fin = vec![
-        ("root_chord", Float(planform[0])),
-        ("tip_chord", Float(planform[1])),
-        ("span", Float(planform[2])),
-        ("le_sweep_deg", Float(sweep)),
-        ("hinge_x", Float(deck.hinge_x)),
-        ("allow_hinge_outside_root_chord", Boolean(true)),
-    ];
-    let elements = deck.mesh.element_count();
+    let mut fin = fin_section(planform, sweep, deck.hinge_x);
     match &deck.thickness {
-        Thickness::Uniform(h) => fin.push(("thickness", Float(*h))),
-        Thickness::PerElement(v) => fin.push((
-            "thickness_per_element",
-            toml::Value::Array(v.iter().map(|&h| Float(h)).collect()),
-        )),
+        Thickness::Uniform(h) => fin.thickness = Some(*h),
+        Thickness::PerElement(v) => fin.thickness_per_element = Some(v.clone()),
         Thickness::Profile(_) => {}
     }
-    let mut out = vec![("fin".to_string(), t(fin))];
-    match &deck.plate {
-        PlateLaw::Isotropic(m) => out.push((
-            "material".into(),
-            t(vec![
-                ("youngs_modulus", Float(m.youngs_modulus)),
-                ("poisson", Float(m.poisson)),
-                ("density", Float(m.density)),
-            ]),
-        )),
-        PlateLaw::Laminate(l) => {
-            if let (Ok(laminae), Ok(plies)) = (
-                toml::Value::try_from(l.laminae()),
-                toml::Value::try_from(l.plies()),
-            ) {
-                out.push(("laminae".into(), laminae));
-                out.push(("plies".into(), plies));
-            }
-        }
-        PlateLaw::Orthotropic { .. } => {}
+    let (material, laminae, plies) = match &deck.plate {
+        PlateLaw::Isotropic(m) => (
+            Some(super::MaterialSection {
+                youngs_modulus: Some(m.youngs_modulus),
+                poisson: Some(m.poisson),
+                density: m.density,
+                rigid: false,
+                e1: None,
+                e2: None,
+                g12: None,
+                nu12: None,
+                g13: None,
+                g23: None,
+                angle_deg: None,
+            }),
+            Default::default(),
+            Vec::new(),
+        ),
+        PlateLaw::Laminate(l) => (None, l.laminae().clone(), l.plies().to_vec()),
+        PlateLaw::Orthotropic { .. } => (None, Default::default(), Vec::new()),
+    };
+    let shaft = deck.shaft.as_ref().map(|s| super::ShaftSection {
+        torsional_stiffness: s.torsional_stiffness,
+        bending_stiffness: s.bending_stiffness,
+        translational_stiffness: s.translational_stiffness,
+        inertia: s.inertia,
+        attachment_length: None,
+    });
+    DeckSections {
+        fin,
+        material,
+        laminae,
+        plies,
+        shaft,
+        // The structured-mesh counts only size the cost estimate and the per-element list.
+        mesh: super::MeshSection {
+            chordwise: deck.mesh.element_count(),
+            spanwise: 1,
+        },
+        mode_count: deck.mode_count,
+        damping_ratio: deck.damping_ratio,
+        modes_file: None,
+        aero: deck.aero.as_ref().map(|a| aero_keys(a, &deck.flutter)),
     }
-    if let Some(s) = &deck.shaft {
-        let mut shaft = vec![
-            ("torsional_stiffness", Float(s.torsional_stiffness)),
-            ("inertia", Float(s.inertia)),
-        ];
-        if let Some(k) = s.bending_stiffness {
-            shaft.push(("bending_stiffness", Float(k)));
-        }
-        if let Some(k) = s.translational_stiffness {
-            shaft.push(("translational_stiffness", Float(k)));
-        }
-        out.push(("shaft".into(), t(shaft)));
-    }
-    // The structured-mesh counts only size the cost estimate and the per-element list.
-    out.push((
-        "mesh".into(),
-        t(vec![
-            ("chordwise", Integer(elements as i64)),
-            ("spanwise", Integer(1)),
-        ]),
-    ));
-    let mut modes = Vec::new();
-    if let Some(n) = deck.mode_count {
-        modes.push(("count", Integer(n as i64)));
-    }
-    if let Some(z) = deck.damping_ratio {
-        modes.push(("damping_ratio", Float(z)));
-    }
-    out.push(("modes".into(), t(modes)));
-    if let Some(a) = &deck.aero {
-        out.push(("aero".into(), aero_section(a, &deck.flutter)));
-    }
-    out
 }
 
 /// The `[aero]` keys a deck's panel gives: box counts, mirror, Mach (the first FLUTTER
 /// condition's, else the first MKAERO's), its reduced frequencies (with k = 0) and the reference
 /// semichord.
-fn aero_section(a: &DeckAero, flutter: &[FlutterCondition]) -> toml::Value {
-    use toml::Value::{Boolean, Float, Integer};
+fn aero_keys(a: &DeckAero, flutter: &[FlutterCondition]) -> DeckAeroKeys {
     let mach = flutter
         .first()
         .map(|c| c.mach)
         .or(a.mkaero.first().map(|p| p.0));
-    let mut aero = vec![
-        ("chordwise_panels", Integer(a.chordwise as i64)),
-        ("spanwise_panels", Integer(a.spanwise as i64)),
-        ("root_reflection", Boolean(a.root_reflection)),
-    ];
-    if let Some(m) = mach {
-        aero.push(("mach", Float(m)));
+    let reduced_frequencies = mach.map(|m| {
         let mut k = a.reduced_frequencies_at(m);
         // Nastran decks tabulate k > 0 only (MKAERO1 lists start at 0.001 or so); asefin
         // computes the GAF itself, so it adds the steady case k = 0, which the RFA's
@@ -408,17 +459,16 @@ fn aero_section(a: &DeckAero, flutter: &[FlutterCondition]) -> toml::Value {
         if k.first().is_some_and(|&k0| k0 > 0.0) {
             k.insert(0, 0.0);
         }
-        if !k.is_empty() {
-            aero.push((
-                "reduced_frequencies",
-                toml::Value::Array(k.into_iter().map(Float).collect()),
-            ));
-        }
+        k
+    });
+    DeckAeroKeys {
+        chordwise_panels: a.chordwise,
+        spanwise_panels: a.spanwise,
+        root_reflection: a.root_reflection,
+        mach,
+        reduced_frequencies: reduced_frequencies.filter(|k| !k.is_empty()),
+        reference_semichord: a.reference_semichord,
     }
-    if let Some(b) = a.reference_semichord {
-        aero.push(("reference_semichord", Float(b)));
-    }
-    t(aero)
 }
 
 /// ([root chord, tip chord, span], leading-edge sweep in degrees) of a mesh without
