@@ -53,6 +53,15 @@ pub(super) fn claim_01(pipeline: &Pipeline) -> Result<Claim, String> {
     })
 }
 
+/// Claim 2's tolerance on the flutter speed against Table 2's, relative.
+pub(super) const FLUTTER_SPEED_TOLERANCE: f64 = 0.03;
+/// Claim 2's tolerance on the flutter frequency against Table 2's, relative.
+pub(super) const FLUTTER_FREQUENCY_TOLERANCE: f64 = 0.10;
+/// The paper's matched Mach number M_eq (Table 2).
+pub(super) const PAPER_MATCHED_MACH: f64 = 0.74;
+/// Claim 2's tolerance on the matched Mach number, absolute.
+pub(super) const MATCHED_MACH_TOLERANCE: f64 = 0.02;
+
 /// Claim 2: flutter at sea level, Mach 0.75: the state-space root locus `ss` on `grid`, p-k alongside, and the matched point.
 pub(super) fn claim_02(
     pipeline: &Pipeline,
@@ -93,10 +102,11 @@ pub(super) fn claim_02(
                 .ok_or("the nominal flight condition has no speed of sound")?;
             let matched = mp.velocity / a;
             let ok = f.mode == crate::calibrate::TARGET_FLUTTER_MODE
-                && (f.velocity / crate::calibrate::TARGET_FLUTTER_SPEED - 1.0).abs() <= 0.03
+                && (f.velocity / crate::calibrate::TARGET_FLUTTER_SPEED - 1.0).abs()
+                    <= FLUTTER_SPEED_TOLERANCE
                 && (f.frequency_hz / crate::calibrate::TARGET_FLUTTER_FREQUENCY_HZ - 1.0).abs()
-                    <= 0.10
-                && (matched - 0.74).abs() <= 0.02
+                    <= FLUTTER_FREQUENCY_TOLERANCE
+                && (matched - PAPER_MATCHED_MACH).abs() <= MATCHED_MACH_TOLERANCE
                 && (matched - mp.mach).abs() <= 2e-3;
             (
                 format!(
@@ -223,7 +233,7 @@ pub(super) fn claim_05(pipeline: &Pipeline, steps: &Steps) -> Result<Claim, Stri
     }
     Ok(Claim {
         id: 5,
-        claim: "AEM1 limited: corners of el. 1/42 overshoot, static elastic deflection (sse not met)",
+        claim: "AEM1 limited: corners of el. 1/42 overshoot 20-40 %, static elastic deflection ~15 %",
         paper: "overshoot 20-40 %, static deflection ~15 %".into(),
         measured: format!(
             "rotational DOF: {} (static of -w/arm: {})",
@@ -231,7 +241,6 @@ pub(super) fn claim_05(pipeline: &Pipeline, steps: &Steps) -> Result<Claim, Stri
             equivalent_text.trim_end_matches(", ")
         ),
         kind: Kind::Qualitative,
-        // An excursion inside the 2 % settling band is not an overshoot.
         passed: verdicts::corners_overshoot_with_static_deflection(
             &overshoots
                 .iter()
@@ -331,7 +340,7 @@ pub(super) fn claim_07(steps: &Steps) -> Result<Claim, String> {
             100.0 * rel
         ),
         kind: Kind::Qualitative,
-        passed: sustained && rel > 0.01,
+        passed: sustained && rel > verdicts::STEADY_HINGE_DIFFERENCE,
     })
 }
 
@@ -379,7 +388,7 @@ pub(super) fn claim_09(steps: &Steps) -> Result<Claim, String> {
             env_late.to_degrees()
         ),
         kind: Kind::Qualitative,
-        passed: env_late > 10.0 * env_early.max(1e-15),
+        passed: env_late > verdicts::GROWTH_FACTOR * env_early.max(1e-15),
     })
 }
 
@@ -420,7 +429,7 @@ pub(super) fn claim_10(steps: &Steps) -> Result<Claim, String> {
     );
     Ok(Claim {
         id: 10,
-        claim: "AEM2 limited: sustained LCO; mode 1 more pronounced than in AEM1",
+        claim: "AEM2 limited: sustained LCO held by the voltage limit; mode 1 more pronounced than mode 2",
         paper: "sustained LCO (by the voltage limit), mode 1 dominant".into(),
         measured: match lco {
             Some(l) => format!(
@@ -437,8 +446,15 @@ pub(super) fn claim_10(steps: &Steps) -> Result<Claim, String> {
             }
         },
         kind: Kind::Qualitative,
-        // "Mode 1 dominant": its amplitude above mode 2's (ratio > 1), and more so than in AEM1.
-        passed: lco.is_some_and(|l| l.trend == Trend::Sustained) && r2 > 1.0 && r2 > r1,
+        // "Due to the voltage input limit", and "the first aeroelastic mode … more pronounced
+        // than the second": its amplitude above mode 2's (AEM1's ratio is shown, claim 6 reads
+        // AEM1's modes).
+        passed: lco.is_some_and(|l| l.trend == Trend::Sustained)
+            && verdicts::voltage_limit_holds(
+                m2.voltage_saturated_time / duration,
+                m2.current_limited_time / duration,
+            )
+            && r2 > 1.0,
     })
 }
 
@@ -453,7 +469,7 @@ pub(super) fn claim_11(pipeline: &Pipeline, steps: &Steps) -> Result<Claim, Stri
         .join("; ");
     Ok(Claim {
         id: 11,
-        claim: "Fig. 8: rigid fin (steady aero) and elastic fin differ (sse or overshoot > 2 %)",
+        claim: "Fig. 8: rigid fin (steady aero) and elastic fin differ in sse and in overshoot (damping)",
         paper: "elastic deviates from rigid in sse and damping".into(),
         measured: format!(
             "rigid: os {:.1} %, static {:+.1} %; elastic corners: {text}",

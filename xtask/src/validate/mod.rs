@@ -19,11 +19,13 @@
 //! Modules: `claims` (one function per claim), `verdicts` (each qualitative claim's decision as
 //! a pure function, with tests that feed it responses that must fail), `signals` (the measures
 //! on the histories),
-//! `table` (the row type, the printed table, `claims.json`), `figures` (`--out`).
+//! `table` (the row type, the printed table, `claims.json`), `figures` (`--out`), `readings`
+//! (how each claim reads the paper, from the code's thresholds: `--readings`).
 
 mod claims;
 mod figures;
 pub(crate) mod plausibility;
+mod readings;
 mod robustness;
 mod signals;
 pub(crate) mod table;
@@ -97,22 +99,25 @@ impl Steps {
     }
 }
 
-/// The command line: `--out DIR`, `--model FILE`, `--robustness`.
+/// The command line: `--out DIR`, `--model FILE`, `--robustness`, `--designed-gains`,
+/// `--readings` (print how each claim reads the paper, as docs/validation.md quotes it, and
+/// stop).
 struct Args {
     out: Option<PathBuf>,
     model: PathBuf,
     robustness: bool,
     designed_gains: bool,
+    readings: bool,
 }
 
 fn parse_args(args: &[String]) -> Result<Args, String> {
-    const USAGE: &str =
-        "usage: cargo xtask validate [--out DIR] [--model FILE] [--robustness] [--designed-gains]";
+    const USAGE: &str = "usage: cargo xtask validate [--out DIR] [--model FILE] [--robustness] [--designed-gains] [--readings]";
     let mut parsed = Args {
         out: None,
         model: crate::reference_fin_path(),
         robustness: false,
         designed_gains: false,
+        readings: false,
     };
     let mut it = args.iter();
     while let Some(a) = it.next() {
@@ -121,6 +126,7 @@ fn parse_args(args: &[String]) -> Result<Args, String> {
             "--model" => parsed.model = PathBuf::from(it.next().ok_or(USAGE)?),
             "--robustness" => parsed.robustness = true,
             "--designed-gains" => parsed.designed_gains = true,
+            "--readings" => parsed.readings = true,
             _ => return Err(USAGE.into()),
         }
     }
@@ -181,7 +187,12 @@ pub fn run(args: &[String]) -> Result<ExitCode, String> {
         model: path,
         robustness: robustness_table,
         designed_gains,
+        readings: print_readings,
     } = parse_args(args)?;
+    if print_readings {
+        print!("{}", readings::markdown());
+        return Ok(ExitCode::SUCCESS);
+    }
     if let Some(dir) = &out {
         std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     }

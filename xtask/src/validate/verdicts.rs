@@ -4,9 +4,9 @@
 //!
 //! - "unit step": a 1° command (the paper's Figures 7–14 are labelled "unit step"; asefin reads
 //!   the unit as one degree at the transmission output, [`UNIT_STEP_DEG`]).
-//! - overshoot: an excursion beyond the final value larger than Table 1's 2 % settling band;
-//!   static elastic deflection: a final value off the command by more than Table 1's 2 %
-//!   steady-state error budget.
+//! - claim 5's overshoot and static elastic deflection: the paper's numbers (20–40 %, about
+//!   15 %) within a factor [`READING_FACTOR`] (a different fin of the same design cannot be
+//!   asked for the paper's digits, but an order of agreement it can).
 //! - a dominant mode in a window: the largest peak-to-peak oscillation (about the linear trend)
 //!   among the elastic coordinates, decided only where the motion is significant: the window's
 //!   largest oscillation at least [`SIGNIFICANT_MOTION`] of the early window's.
@@ -16,8 +16,14 @@
 //!   after the settling time plus [`SETTLE_MARGIN`], at least [`SUSTAINED_FRACTION`] of the load
 //!   scale (the steady-aerodynamics hinge moment of the command): still there at the end, not a
 //!   settling transient.
-//! - rigid vs elastic (Fig. 8): the rigid fin's transmission output and the elastic fin's
-//!   corner rotations differ, in final value or in overshoot, by more than the 2 % budgets.
+//! - rigid vs elastic (Fig. 8, "in terms of steady state error and damping behaviour"): the
+//!   rigid fin's transmission output and the elastic fin's corner rotations differ in final
+//!   value by more than the 2 % steady-state budget and in overshoot (a step's damping) by more
+//!   than the 2 % band.
+//! - the limit that holds a cycle: saturated for at least [`HOLDING_FRACTION`] of the run.
+//!
+//! docs/validation.md quotes these readings from `super::readings`, written from the same
+//! constants.
 
 use super::signals::{oscillation, tail_mean};
 use super::{SETTLING_BAND_PERCENT, STEADY_STATE_ERROR_REQUIREMENT};
@@ -35,6 +41,18 @@ pub(super) const SETTLE_MARGIN: f64 = 0.02;
 pub(super) const SUSTAINED_FRACTION: f64 = 0.01;
 /// End of the paper's "first 50 ms" window \[s\].
 pub(super) const EARLY_WINDOW: f64 = 0.05;
+/// The paper's overshoot of the fin's corners (Fig. 8: "20% to 40% at different locations") \[%\].
+pub(super) const PAPER_CORNER_OVERSHOOT_PERCENT: (f64, f64) = (20.0, 40.0);
+/// The paper's static elastic deflection ("about 15% of the input") \[%\].
+pub(super) const PAPER_STATIC_DEFLECTION_PERCENT: f64 = 15.0;
+/// How far from the paper's numbers claim 5 still agrees: within this factor either way.
+pub(super) const READING_FACTOR: f64 = 2.0;
+/// Claim 7: the relative difference of the AEM1 steady hinge moment from the
+/// steady-aerodynamics estimate above which the two "are different".
+pub(super) const STEADY_HINGE_DIFFERENCE: f64 = 0.01;
+/// Claim 9: how many times the late oscillation must exceed the early one to be "unbounded
+/// growth" over the run.
+pub(super) const GROWTH_FACTOR: f64 = 10.0;
 
 /// Overshoot \[%\] of `y` (sampled at `time`) beyond its final value and its static deviation
 /// from `command` \[%\]: asefin-sim's step metrics (the one definition of overshoot; final
@@ -52,13 +70,15 @@ pub(super) fn overshoot_and_static(
     ))
 }
 
-/// Claim 5: some corner overshoots beyond the settling band and some corner's static value
-/// misses the command by more than the steady-state budget.
+/// Claim 5: some corner (overshoot, static deviation) \[%\] overshoots within the paper's
+/// 20–40 % and some corner's static value is off the command within its about 15 %, each within
+/// [`READING_FACTOR`].
 pub(super) fn corners_overshoot_with_static_deflection(corners: &[(f64, f64)]) -> bool {
-    corners.iter().any(|(o, _)| *o > SETTLING_BAND_PERCENT)
-        && corners
-            .iter()
-            .any(|(_, d)| d.abs() > STEADY_STATE_ERROR_REQUIREMENT)
+    let (lo, hi) = PAPER_CORNER_OVERSHOOT_PERCENT;
+    let f = READING_FACTOR;
+    let static_range = PAPER_STATIC_DEFLECTION_PERCENT / f..=PAPER_STATIC_DEFLECTION_PERCENT * f;
+    corners.iter().any(|(o, _)| (lo / f..=hi * f).contains(o))
+        && corners.iter().any(|(_, d)| static_range.contains(&d.abs()))
 }
 
 /// What claim 6 measures on the elastic coordinates.
@@ -141,7 +161,7 @@ pub(super) fn sustained_after_settling(
 /// Fraction of the run a supply limit must be saturated for to count as holding the cycle
 /// \[-\]: a few isolated saturated samples (the 0.2 ms of voltage saturation in a 600 ms run of
 /// the reference fin, 0.03 %) do not.
-const HOLDING_FRACTION: f64 = 0.01;
+pub(super) const HOLDING_FRACTION: f64 = 0.01;
 
 /// Claim 10: which supply limit holds the run, from the fractions of the whole run during which
 /// the voltage and the current are saturated (each counts from [`HOLDING_FRACTION`] of the run).
@@ -158,14 +178,23 @@ pub(super) fn sustaining_limit(voltage_fraction: f64, current_fraction: f64) -> 
     }
 }
 
+/// Claim 10: whether the voltage limit is the one that holds the cycle (the paper's "due to the
+/// voltage input limit"): saturated for at least [`HOLDING_FRACTION`] of the run, and at least
+/// as long as the current.
+pub(super) fn voltage_limit_holds(voltage_fraction: f64, current_fraction: f64) -> bool {
+    voltage_fraction >= HOLDING_FRACTION && voltage_fraction >= current_fraction
+}
+
 /// Claim 11 (Fig. 8): the rigid fin's (overshoot, static) against each elastic corner's;
-/// differ when some corner's final value or overshoot is off the rigid one by more than the
-/// 2 % budgets.
+/// differ when some corner's final value is off the rigid one by more than the steady-state
+/// budget and some corner's overshoot (the damping of the step) by more than the settling band.
 pub(super) fn rigid_and_elastic_differ(rigid: (f64, f64), corners: &[(f64, f64)]) -> bool {
-    corners.iter().any(|(o, d)| {
-        (d - rigid.1).abs() > STEADY_STATE_ERROR_REQUIREMENT
-            || (o - rigid.0).abs() > SETTLING_BAND_PERCENT
-    })
+    corners
+        .iter()
+        .any(|(_, d)| (d - rigid.1).abs() > STEADY_STATE_ERROR_REQUIREMENT)
+        && corners
+            .iter()
+            .any(|(o, _)| (o - rigid.0).abs() > SETTLING_BAND_PERCENT)
 }
 
 #[cfg(test)]
@@ -200,6 +229,17 @@ mod tests {
         let no_static: Vec<f64> = ringing.iter().map(|y| y / 1.15).collect();
         let n = overshoot_and_static(&t, &no_static, 1.0).unwrap();
         assert!(!corners_overshoot_with_static_deflection(&[n]));
+        // An overshoot far below the paper's 20-40 % (the 7.9 % and 9.3 % of the reference
+        // fin's corners) is not the paper's, nor a static deflection far above its 15 %.
+        assert!(!corners_overshoot_with_static_deflection(&[
+            (9.3, 22.8),
+            (7.9, 0.5)
+        ]));
+        assert!(!corners_overshoot_with_static_deflection(&[(25.0, 45.0)]));
+        assert!(corners_overshoot_with_static_deflection(&[
+            (25.0, 0.5),
+            (3.0, 12.0)
+        ]));
     }
 
     fn modes(t: &[f64], amplitude: [(f64, f64, f64, f64); 3]) -> Vec<Vec<f64>> {
@@ -296,14 +336,21 @@ mod tests {
         );
         assert_eq!(sustaining_limit(0.009, 0.0), "neither limit");
         assert_eq!(sustaining_limit(0.01, 0.0), "the voltage limit");
+        // The paper's cycle is "due to the voltage input limit": a current-held one fails.
+        assert!(!voltage_limit_holds(0.2 / 600.0, 424.1 / 600.0));
+        assert!(!voltage_limit_holds(0.2, 0.6));
+        assert!(voltage_limit_holds(0.6, 0.2));
+        assert!(!voltage_limit_holds(0.009, 0.0));
     }
 
-    /// Claim 11: identical rigid and elastic responses fail; a corner 15 % off passes.
+    /// Claim 11: identical rigid and elastic responses fail; a corner 15 % off in steady state
+    /// alone, or overshooting more alone, fails; both pass.
     #[test]
     fn claim_11_needs_rigid_and_elastic_to_differ() {
         let rigid = (0.5, 0.1);
         assert!(!rigid_and_elastic_differ(rigid, &[(0.6, 0.3), (1.0, -0.5)]));
-        assert!(rigid_and_elastic_differ(rigid, &[(0.6, 0.3), (1.0, 15.0)]));
-        assert!(rigid_and_elastic_differ(rigid, &[(25.0, 0.1)]));
+        assert!(!rigid_and_elastic_differ(rigid, &[(0.6, 0.3), (1.0, 15.0)]));
+        assert!(!rigid_and_elastic_differ(rigid, &[(25.0, 0.1)]));
+        assert!(rigid_and_elastic_differ(rigid, &[(25.0, 0.1), (1.0, 15.0)]));
     }
 }
