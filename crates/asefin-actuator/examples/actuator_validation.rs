@@ -19,7 +19,7 @@ const J_FIN: f64 = 2e-4;
 fn eq24_monic(p: &ActuatorParameters) -> (Vec<f64>, Vec<f64>) {
     let (m, n) = (&p.motor, p.transmission.gear_ratio);
     let j = p.total_inertia_at_motor(J_FIN);
-    let (kp, kd) = (p.controller.kp, p.controller.kd);
+    let (kp, kd) = (p.controller.kp(), p.controller.kd());
     let (r, l, kt, kb, c) = (
         m.resistance,
         m.inductance,
@@ -84,7 +84,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let d = design_pd(&p, &fin, &spec)?;
     println!(
         "K_P = {:.4} V/rad, K_D = {:.5} V·s/rad, ω_n = {:.3} rad/s, ζ = {}",
-        d.controller.kp, d.controller.kd, d.natural_frequency, d.damping_ratio
+        d.controller.kp(),
+        d.controller.kd(),
+        d.natural_frequency,
+        d.damping_ratio
     );
     println!(
         "\npoles [1/s]: {}",
@@ -114,8 +117,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let ds = design_pd(&p, &spring, &spec)?;
     println!(
         "\nwith a restoring steady hinge stiffness k_a = −30 N·m/rad: K_P = {:.4} V/rad, K_D = {:.5} V·s/rad, ω_n = {:.3} rad/s, settling {:.3} ms, steady-state error {:.3} %",
-        ds.controller.kp,
-        ds.controller.kd,
+        ds.controller.kp(),
+        ds.controller.kd(),
         ds.natural_frequency,
         ds.step_metrics[1].settling_time.unwrap_or(f64::INFINITY) * 1e3,
         ds.step_metrics[1].steady_state_error * 100.0
@@ -123,7 +126,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
 
     println!(
         "\n## Table 1 checks, catalogue actuator (K_P = {}, K_D = {})\n",
-        p.controller.kp, p.controller.kd
+        p.controller.kp(),
+        p.controller.kd()
     );
     let report = check_requirements(&p, &fin, &Requirements::table_1())?;
     println!("| check | measured | requirement | unit | pass |\n|---|---|---|---|---|");

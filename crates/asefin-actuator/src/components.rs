@@ -169,12 +169,16 @@ impl DcMotor {
     ///
     /// Inputs `position_error` \[rad\], `load_torque_at_motor` [N·m]; outputs as
     /// [`DcMotor::state_space`] (no `voltage` output: it contains K_D·ė, an impulse for a step
-    /// command). `kp` [V/rad], `kd` [V·s/rad].
-    pub fn state_space_with_ideal_pd(&self, inertia: f64, kp: f64, kd: f64) -> Result<StateSpace> {
+    /// command). The gains are `controller`'s (its derivative filter is not used: this is the
+    /// ideal PD).
+    pub fn state_space_with_ideal_pd(
+        &self,
+        inertia: f64,
+        controller: &PdController,
+    ) -> Result<StateSpace> {
         self.validate()?;
         positive("motor shaft inertia [kg.m2]", inertia)?;
-        finite("controller.kp [V/rad]", kp)?;
-        finite("controller.kd [V.s/rad]", kd)?;
+        let (kp, kd) = (controller.kp, controller.kd);
         let (r, l, kt) = (self.resistance, self.inductance, self.torque_constant);
         let (a, mut b, c, mut d) = self.matrices(inertia);
         // Column 0 of B/D now multiplies the error e instead of the voltage.
@@ -306,33 +310,114 @@ impl Transmission {
 /// PD controller G_PD = K_P + K_D s (eq 23), acting on the position error e = θ_com − θ_fb
 /// \[rad\] and commanding the motor voltage \[V\].
 ///
-/// Realization: with `derivative_filter_time_constant` τ = Some(τ), G = K_P + K_D s/(τ s + 1)
+/// Realization: with `derivative_time_constant` τ = Some(τ), G = K_P + K_D s/(τ s + 1)
 /// with one state x_f: ẋ_f = (e − x_f)/τ, V = K_P e + (K_D/τ)(e − x_f). With `None`, the
 /// ideal PD of the paper (improper alone) is realized exactly together with the armature
 /// ([`DcMotor::state_space_with_ideal_pd`]).
+///
+/// Checked once, when it is made ([`PdController::new`], and deserialization through it): a
+/// controller is valid by construction, and nothing downstream checks its gains again. Its
+/// fields are the model file's `[controller]` keys (`kp`, `kd`, `derivative_time_constant`).
+///
+/// ```
+/// use asefin_actuator::PdController;
+/// let pd = PdController::new(1300.0, 10.0, Some(1.3e-3)).unwrap();
+/// assert_eq!((pd.kp(), pd.kd(), pd.derivative_time_constant()), (1300.0, 10.0, Some(1.3e-3)));
+/// let e = PdController::new(f64::NAN, 10.0, None).unwrap_err();
+/// assert_eq!(asefin_actuator::file_key(&e), Some("kp"));
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(try_from = "PdGains", into = "PdGains")]
 pub struct PdController {
     /// Proportional gain K_P [V/rad].
-    pub kp: f64,
+    kp: f64,
     /// Derivative gain K_D [V·s/rad].
-    pub kd: f64,
+    kd: f64,
     /// Derivative filter time constant τ \[s\]; `None` = ideal PD (the paper's eq 23).
-    /// Serialized under the model file's key `derivative_time_constant`.
-    #[serde(default, rename = "derivative_time_constant")]
-    pub derivative_filter_time_constant: Option<f64>,
+    derivative_time_constant: Option<f64>,
+}
+
+/// The serialized form of [`PdController`] (the model file's `[controller]` keys), checked by
+/// [`PdController::new`] when read.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct PdGains {
+    kp: f64,
+    kd: f64,
+    #[serde(default)]
+    derivative_time_constant: Option<f64>,
+}
+
+impl TryFrom<PdGains> for PdController {
+    type Error = ActuatorError;
+    fn try_from(g: PdGains) -> Result<Self> {
+        Self::new(g.kp, g.kd, g.derivative_time_constant)
+    }
+}
+
+impl From<PdController> for PdGains {
+    fn from(c: PdController) -> Self {
+        Self {
+            kp: c.kp,
+            kd: c.kd,
+            derivative_time_constant: c.derivative_time_constant,
+        }
+    }
 }
 
 impl PdController {
-    /// Checks finite gains and τ > 0 when given. (Gains that destabilize a loop are
-    /// reported by the loop, not refused here.)
-    pub fn validate(&self) -> Result<()> {
-        finite("controller.kp [V/rad]", self.kp)?;
-        finite("controller.kd [V.s/rad]", self.kd)?;
-        if let Some(tau) = self.derivative_filter_time_constant {
-            positive("controller.derivative_filter_time_constant [s]", tau)?;
+    /// The PD of gains `kp` [V/rad], `kd` [V·s/rad] and derivative filter
+    /// `derivative_time_constant` \[s\] (`None` = ideal PD), checked: finite gains and τ > 0
+    /// when given. (Gains that destabilize a loop are reported by the loop, not refused here.)
+    ///
+    /// # Errors
+    /// [`ActuatorError::InvalidParameter`] naming `controller.kp`, `controller.kd` or
+    /// `controller.derivative_time_constant` ([`crate::file_key`] gives the key).
+    pub fn new(kp: f64, kd: f64, derivative_time_constant: Option<f64>) -> Result<Self> {
+        finite("controller.kp [V/rad]", kp)?;
+        finite("controller.kd [V.s/rad]", kd)?;
+        if let Some(tau) = derivative_time_constant {
+            positive("controller.derivative_time_constant [s]", tau)?;
         }
-        Ok(())
+        Ok(Self {
+            kp,
+            kd,
+            derivative_time_constant,
+        })
+    }
+
+    /// Proportional gain K_P [V/rad].
+    pub fn kp(&self) -> f64 {
+        self.kp
+    }
+
+    /// Derivative gain K_D [V·s/rad].
+    pub fn kd(&self) -> f64 {
+        self.kd
+    }
+
+    /// Derivative filter time constant τ \[s\]; `None` = ideal PD.
+    pub fn derivative_time_constant(&self) -> Option<f64> {
+        self.derivative_time_constant
+    }
+
+    /// The same derivative filter with gains `kp` [V/rad] and `kd` [V·s/rad], checked.
+    ///
+    /// # Errors
+    /// As [`PdController::new`].
+    pub fn with_gains(&self, kp: f64, kd: f64) -> Result<Self> {
+        Self::new(kp, kd, self.derivative_time_constant)
+    }
+
+    /// The same gains with the derivative filter `derivative_time_constant` \[s\], checked.
+    ///
+    /// # Errors
+    /// As [`PdController::new`].
+    pub fn with_derivative_time_constant(
+        &self,
+        derivative_time_constant: Option<f64>,
+    ) -> Result<Self> {
+        Self::new(self.kp, self.kd, derivative_time_constant)
     }
 
     /// The filtered PD as a state space: input `position_error` \[rad\], output `voltage` \[V\],
@@ -342,10 +427,9 @@ impl PdController {
     /// [`ActuatorError::Unsupported`] for the ideal PD (τ = None), which has no proper
     /// realization on its own.
     pub fn state_space(&self) -> Result<StateSpace> {
-        self.validate()?;
-        let Some(tau) = self.derivative_filter_time_constant else {
+        let Some(tau) = self.derivative_time_constant else {
             return Err(ActuatorError::Unsupported {
-                what: "a state space of the ideal PD alone (controller.derivative_filter_time_constant absent)".into(),
+                what: "a state space of the ideal PD alone (controller.derivative_time_constant absent)".into(),
                 expected: "a time constant > 0 (the ideal PD alone is improper; use DcMotor::state_space_with_ideal_pd)"
                     .into(),
             });
@@ -415,7 +499,7 @@ impl ActuatorParameters {
             controller: PdController {
                 kp: CATALOGUE_KP,
                 kd: CATALOGUE_KD,
-                derivative_filter_time_constant: None,
+                derivative_time_constant: None,
             },
             limits: PowerLimits {
                 voltage_limit: 24.0,
@@ -424,11 +508,10 @@ impl ActuatorParameters {
         }
     }
 
-    /// Validates every component.
+    /// Validates every component (the controller is valid by construction).
     pub fn validate(&self) -> Result<()> {
         self.motor.validate()?;
         self.transmission.validate()?;
-        self.controller.validate()?;
         check_limits(&self.limits)
     }
 
@@ -460,8 +543,8 @@ impl ActuatorParameters {
     pub(crate) fn controller_and_motor(&self, inertia: f64) -> Result<StateSpace> {
         self.validate()?;
         let c = &self.controller;
-        match c.derivative_filter_time_constant {
-            None => self.motor.state_space_with_ideal_pd(inertia, c.kp, c.kd),
+        match c.derivative_time_constant {
+            None => self.motor.state_space_with_ideal_pd(inertia, c),
             Some(_) => {
                 // The PD's `voltage` output drives the motor's `voltage` input by name.
                 let pd = c.state_space()?;
@@ -606,13 +689,11 @@ mod tests {
             e.contains("efficiency") && e.contains("1.2") && e.contains("(0, 1]"),
             "{e}"
         );
-        let mut q = p;
-        q.controller.derivative_filter_time_constant = Some(0.0);
+        let e = p.controller.with_derivative_time_constant(Some(0.0));
         assert!(
-            q.validate()
-                .unwrap_err()
+            e.unwrap_err()
                 .to_string()
-                .contains("derivative_filter")
+                .contains("derivative_time_constant")
         );
         let mut q = p;
         q.limits.current_limit = f64::NAN;
@@ -620,8 +701,8 @@ mod tests {
         assert!(p.motor.state_space(0.0).is_err());
     }
 
-    /// Parameters round-trip through JSON; the model file's `derivative_time_constant` key
-    /// is accepted for the filter time constant.
+    /// Parameters round-trip through JSON under the model file's keys; a controller read is
+    /// checked like one made.
     #[test]
     fn serde_round_trip_and_alias() {
         let p = ActuatorParameters::catalogue_example();
@@ -631,19 +712,23 @@ mod tests {
         let c: PdController =
             serde_json::from_str(r#"{"kp": 1.0, "kd": 2.0, "derivative_time_constant": 0.001}"#)
                 .unwrap();
-        assert_eq!(c.derivative_filter_time_constant, Some(0.001));
+        assert_eq!(c.derivative_time_constant(), Some(0.001));
         let c: PdController = serde_json::from_str(r#"{"kp": 1.0, "kd": 2.0}"#).unwrap();
-        assert_eq!(c.derivative_filter_time_constant, None);
+        assert_eq!(c.derivative_time_constant(), None);
+        let e = serde_json::from_str::<PdController>(
+            r#"{"kp": 1.0, "kd": 2.0, "derivative_time_constant": -1}"#,
+        );
+        assert!(
+            e.unwrap_err()
+                .to_string()
+                .contains("derivative_time_constant")
+        );
     }
 
     /// The filtered PD realization equals K_P + K_D iω/(iωτ + 1) (eq 23 with a filter).
     #[test]
     fn filtered_pd_realization() {
-        let pd = PdController {
-            kp: 300.0,
-            kd: 4.0,
-            derivative_filter_time_constant: Some(1e-3),
-        };
+        let pd = PdController::new(300.0, 4.0, Some(1e-3)).unwrap();
         let g = pd.state_space().unwrap();
         for w in [1.0, 300.0, 1e4] {
             let s = asefin_core::c64::new(0.0, w);
@@ -655,12 +740,10 @@ mod tests {
             assert!((got - exact).norm() < 1e-12 * exact.norm());
         }
         assert!(
-            PdController {
-                derivative_filter_time_constant: None,
-                ..pd
-            }
-            .state_space()
-            .is_err()
+            pd.with_derivative_time_constant(None)
+                .unwrap()
+                .state_space()
+                .is_err()
         );
     }
 }

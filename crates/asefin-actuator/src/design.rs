@@ -42,7 +42,7 @@ pub struct PdDesignSpec {
     /// Step amplitudes checked \[rad\] (Table 1: up to 15°; 1° and 15°).
     pub step_amplitudes: Vec<f64>,
     /// Derivative filter time constant of the designed controller \[s\] (None = ideal PD).
-    pub derivative_filter_time_constant: Option<f64>,
+    pub derivative_time_constant: Option<f64>,
     /// Natural-frequency scan range \[rad/s\] and number of grid points.
     pub natural_frequency_range: (f64, f64, usize),
 }
@@ -60,7 +60,7 @@ impl Default for PdDesignSpec {
                 .iter()
                 .map(|a| a.to_radians())
                 .collect(),
-            derivative_filter_time_constant: None,
+            derivative_time_constant: None,
             natural_frequency_range: (10.0, 5000.0, 400),
         }
     }
@@ -151,11 +151,7 @@ pub fn design_pd(
             reached.wrong_sign += 1;
             continue;
         }
-        let controller = PdController {
-            kp,
-            kd,
-            derivative_filter_time_constant: spec.derivative_filter_time_constant,
-        };
+        let controller = PdController::new(kp, kd, spec.derivative_time_constant)?;
         let trial = ActuatorParameters {
             controller,
             ..*params

@@ -1,7 +1,7 @@
 //! The `[actuator]` and `[controller]` sections of a model file, owned here with the
 //! parameters they describe, so the model file deserializes straight into this crate's types and
 //! each value is checked once, by this crate ([`ActuatorSection::validate`],
-//! [`PdController::validate`]), with errors naming the file's key ([`file_key`]).
+//! [`PdController::new`]), with errors naming the file's key ([`file_key`]).
 //!
 //! `[actuator]` is one flat table (motor, transmission and power limits, as a catalogue lists
 //! them); `[controller]` is [`PdController`] itself (`kp`, `kd`, `derivative_time_constant`).
@@ -15,7 +15,7 @@
 //! };
 //! let e = section.validate().unwrap_err();
 //! assert_eq!(asefin_actuator::file_key(&e), Some("efficiency"));
-//! let controller = PdController { kp: 100.0, kd: 1.0, derivative_filter_time_constant: None };
+//! let controller = PdController::new(100.0, 1.0, None).unwrap();
 //! assert!(ActuatorSection { efficiency: 0.9, ..section }.parameters(controller).is_ok());
 //! ```
 
@@ -123,9 +123,5 @@ pub fn file_key(error: &ActuatorError) -> Option<&str> {
     };
     // "motor.resistance [ohm]" → "resistance"; a name without a "section." prefix is no key.
     let (path, _) = name.split_once(' ').unwrap_or((name, ""));
-    let (_, key) = path.split_once('.')?;
-    Some(match key {
-        "derivative_filter_time_constant" => "derivative_time_constant",
-        other => other,
-    })
+    path.split_once('.').map(|(_, key)| key)
 }

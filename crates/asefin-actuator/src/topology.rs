@@ -520,7 +520,7 @@ pub fn power_limited_plant_with(
     let iy = lti::output_index(&plant, &what, fed_back)?;
     let mut ext_outputs: Vec<&str> = vec![VOLTAGE_DEMAND];
     ext_outputs.extend(outputs.iter().copied());
-    match c.derivative_filter_time_constant {
+    match c.derivative_time_constant() {
         None => {
             if plant.d[(iy, 0)] != 0.0 {
                 return Err(ActuatorError::InvalidParameter {
@@ -573,8 +573,10 @@ pub fn power_limited_plant_with(
                 out_names,
             )?;
             // V_d = K_P θ_com + K_D θ̇_com − K_P y_fb − K_D ẏ_fb
-            let gain = StateSpace::gain(Mat::from_fn(1, 4, |_, j| [c.kp, c.kd, -c.kp, -c.kd][j]))
-                .with_names(
+            let gain = StateSpace::gain(Mat::from_fn(1, 4, |_, j| {
+                [c.kp(), c.kd(), -c.kp(), -c.kd()][j]
+            }))
+            .with_names(
                 Vec::<String>::new(),
                 vec![
                     "pd_command".to_string(),

@@ -24,7 +24,7 @@ fn poly_eval(p: &[f64], s: c64) -> c64 {
 /// Eq (24) coefficients (ascending powers), normalized to a monic denominator.
 fn eq24(p: &ActuatorParameters, j_total: f64) -> (Vec<f64>, Vec<f64>) {
     let (m, n) = (&p.motor, p.transmission.gear_ratio);
-    let (kp, kd) = (p.controller.kp, p.controller.kd);
+    let (kp, kd) = (p.controller.kp(), p.controller.kd());
     let (r, l, kt, kb, c) = (
         m.resistance,
         m.inductance,
@@ -111,7 +111,7 @@ fn forward_path_and_motor_are_eq_22() {
             / (s * n
                 * ((s * j + m.viscous_damping) * (s * m.inductance + m.resistance)
                     + m.back_emf_constant * m.torque_constant));
-        let pd = s * p.controller.kd + p.controller.kp;
+        let pd = s * p.controller.kd() + p.controller.kp();
         assert!(
             (fw[k] - pd * eq22).norm() < 1e-11 * (pd * eq22).norm(),
             "FWTF1 at {w}"
@@ -196,7 +196,7 @@ fn coupled_topologies_match_direct_equations_of_motion() {
         .unwrap();
     for tau in [None, Some(2e-4)] {
         let mut p = ActuatorParameters::catalogue_example();
-        p.controller.derivative_filter_time_constant = tau;
+        p.controller = p.controller.with_derivative_time_constant(tau).unwrap();
         let (mo, tr) = (p.motor, p.transmission);
         let (n, eta) = (tr.gear_ratio, tr.efficiency);
         let jm = p.coupled_motor_inertia();
@@ -208,8 +208,8 @@ fn coupled_topologies_match_direct_equations_of_motion() {
             let iu = cl.input_index(THETA_COM).unwrap();
             for w in [5.0, 80.0, 300.0, 1600.0, 9000.0] {
                 let s = c64::new(0.0, w);
-                let pd = p.controller.kp
-                    + s * p.controller.kd / tau.map_or(c64::new(1.0, 0.0), |t| s * t + 1.0);
+                let pd = p.controller.kp()
+                    + s * p.controller.kd() / tau.map_or(c64::new(1.0, 0.0), |t| s * t + 1.0);
                 // unknowns [I, Θ_m, Z_s] for θ_com = 1
                 let fb = |col: usize| -> c64 {
                     match (col, aem2) {
@@ -325,8 +325,8 @@ fn designed_gains_meet_table_1() {
     let p = ActuatorParameters::catalogue_example();
     let fin = RigidFin::in_vacuum(J_FIN);
     let design = design_pd(&p, &fin, &PdDesignSpec::default()).unwrap();
-    assert!((design.controller.kp / p.controller.kp - 1.0).abs() < 1e-3);
-    assert!((design.controller.kd / p.controller.kd - 1.0).abs() < 1e-3);
+    assert!((design.controller.kp() / p.controller.kp() - 1.0).abs() < 1e-3);
+    assert!((design.controller.kd() / p.controller.kd() - 1.0).abs() < 1e-3);
     for sm in &design.step_metrics {
         assert!(
             sm.settling_time.unwrap() <= 0.050 && sm.steady_state_error <= 0.02,
@@ -360,7 +360,7 @@ fn steady_state_error_with_aerodynamic_spring() {
     };
     let (_, m) = rigid_step_metrics(&p, &fin, &[0.1], 0.02).unwrap();
     let kappa = -40.0 / (50.0 * 50.0 * 0.85);
-    let exact = 0.04 * p.controller.kp / (0.04 * p.controller.kp - 50.0 * 1.0 * kappa);
+    let exact = 0.04 * p.controller.kp() / (0.04 * p.controller.kp() - 50.0 * 1.0 * kappa);
     assert!(
         (m[0].final_value / 0.1 - exact).abs() < 1e-12,
         "{} vs {exact}",
@@ -376,7 +376,7 @@ fn unstable_gains_are_reported() {
     let fin = RigidFin::in_vacuum(J_FIN);
     for kp in [1e5, -10.0] {
         let mut p = ActuatorParameters::catalogue_example();
-        p.controller = PdController { kp, ..p.controller };
+        p.controller = p.controller.with_gains(kp, p.controller.kd()).unwrap();
         let report = check_requirements(&p, &fin, &Requirements::table_1()).unwrap();
         assert!(!report.all_passed);
         let st = report.check("rigid_loop_stable").unwrap();
@@ -482,7 +482,7 @@ fn bode_of_fwtf1_and_svg() {
     let (m, n, j) = (&p.motor, 50.0, p.total_inertia_at_motor(J_FIN));
     for (k, &w) in grid.iter().enumerate().step_by(37) {
         let s = c64::new(0.0, w);
-        let g = (s * p.controller.kd + p.controller.kp) * m.torque_constant
+        let g = (s * p.controller.kd() + p.controller.kp()) * m.torque_constant
             / (s * n
                 * ((s * j + m.viscous_damping) * (s * m.inductance + m.resistance)
                     + m.back_emf_constant * m.torque_constant));
@@ -514,7 +514,7 @@ fn design_never_returns_a_negative_derivative_gain() {
     );
     let design = design_pd(&p, &fin, &spec).unwrap();
     assert!(
-        design.controller.kp > 0.0 && design.controller.kd >= 0.0,
+        design.controller.kp() > 0.0 && design.controller.kd() >= 0.0,
         "{:?}",
         design.controller
     );
@@ -535,11 +535,7 @@ fn pole_placement_formula_is_exact() {
     };
     let (kp, kd) = place_dominant_pair(&p, &fin, 200.0, 0.7).unwrap();
     let q = ActuatorParameters {
-        controller: PdController {
-            kp,
-            kd,
-            derivative_filter_time_constant: None,
-        },
+        controller: PdController::new(kp, kd, None).unwrap(),
         ..p
     };
     let poles = topology::rigid(&q, &fin)
@@ -567,8 +563,7 @@ proptest! {
         p.motor.back_emf_constant = kt * 1.1;
         p.transmission.gear_ratio = n;
         p.transmission.efficiency = eta;
-        p.controller.kp = kp;
-        p.controller.kd = kd;
+        p.controller = p.controller.with_gains(kp, kd).unwrap();
         let lp = topology::rigid(&p, &RigidFin::in_vacuum(J_FIN)).unwrap();
         let j = p.total_inertia_at_motor(J_FIN);
         let s = c64::new(0.0, w);
@@ -588,7 +583,7 @@ fn actuator_report_json() {
     use asefin_actuator::report::actuator_report;
     let fin = RigidFin::in_vacuum(J_FIN);
     let mut p = ActuatorParameters::catalogue_example();
-    p.controller.kp = 1e5;
+    p.controller = p.controller.with_gains(1e5, p.controller.kd()).unwrap();
     let report = actuator_report(
         &p,
         &fin,
@@ -649,7 +644,7 @@ fn power_limited_plant_closes_to_the_topology() {
         .unwrap();
     for tau in [None, Some(2e-4)] {
         let mut p = ActuatorParameters::catalogue_example();
-        p.controller.derivative_filter_time_constant = tau;
+        p.controller = p.controller.with_derivative_time_constant(tau).unwrap();
         let cases = [
             (Topology::Aem2, FinModel::Aeroelastic(&aero)),
             (

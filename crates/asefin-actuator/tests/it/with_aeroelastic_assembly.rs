@@ -55,7 +55,7 @@ fn quasi_steady_rfa(ns: usize, a0_cc: f64) -> RfaModel {
 fn eq24(p: &ActuatorParameters, s: c64) -> c64 {
     let (m, n) = (&p.motor, p.transmission.gear_ratio);
     let j = p.total_inertia_at_motor(J_FIN);
-    let (kp, kd) = (p.controller.kp, p.controller.kd);
+    let (kp, kd) = (p.controller.kp(), p.controller.kd());
     let (r, l, kt, kb, c) = (
         m.resistance,
         m.inductance,

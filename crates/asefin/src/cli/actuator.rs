@@ -28,17 +28,16 @@ pub fn run(model: &Path, design: bool, output: &Output) -> CliResult {
     };
     say!(
         "PD gains ({source}): kp = {:.5} V/rad, kd = {:.6} V·s/rad, derivative filter {}\n",
-        pd.kp,
-        pd.kd,
-        pd.derivative_filter_time_constant
+        pd.kp(),
+        pd.kd(),
+        pd.derivative_time_constant()
             .map_or("none (ideal PD)".to_string(), |t| format!("{t:.3e} s"))
     );
     print_requirement_checks(&report.checks.checks)?;
     if let Some(d) = &report.design {
-        let same = d.design.controller.kp == pd.kp
-            && d.design.controller.kd == pd.kd
-            && d.design.controller.derivative_filter_time_constant
-                == pd.derivative_filter_time_constant;
+        let same = d.design.controller.kp() == pd.kp()
+            && d.design.controller.kd() == pd.kd()
+            && d.design.controller.derivative_time_constant() == pd.derivative_time_constant();
         if same {
             say!(
                 "\n--design: the designed gains are the ones above (the model's gains are designed)"
@@ -47,8 +46,8 @@ pub fn run(model: &Path, design: bool, output: &Output) -> CliResult {
         }
         say!(
             "\ndesigned gains: kp = {:.5} V/rad, kd = {:.6} V·s/rad",
-            d.design.controller.kp,
-            d.design.controller.kd
+            d.design.controller.kp(),
+            d.design.controller.kd()
         );
         print_requirement_checks(&d.checks.checks)?;
     }

@@ -83,11 +83,10 @@ impl ControllerSection {
     /// The controller of given gains; `None` for designed gains (the pipeline designs them).
     pub fn given_controller(&self) -> Option<PdController> {
         match (self.gains, self.kp, self.kd) {
-            (GainSource::Given, Some(kp), Some(kd)) => Some(PdController {
-                kp,
-                kd,
-                derivative_filter_time_constant: self.derivative_time_constant,
-            }),
+            // Checked when the file was (`check`, by the same constructor): `ok` drops nothing.
+            (GainSource::Given, Some(kp), Some(kd)) => {
+                PdController::new(kp, kd, self.derivative_time_constant).ok()
+            }
             _ => None,
         }
     }
@@ -99,31 +98,51 @@ impl ControllerSection {
         PdDesignSpec {
             damping_ratio: self.design_damping_ratio,
             settling_time_target: self.design_settling_time,
-            derivative_filter_time_constant: self.derivative_time_constant,
+            derivative_time_constant: self.derivative_time_constant,
             ..PdDesignSpec::default()
         }
     }
 
     /// Checks the section: (key, value, what is expected) of the first bad key.
     pub(crate) fn check(&self) -> Result<(), (&'static str, String, String)> {
+        // The gains and the filter are checked by the controller's own constructor, once: its
+        // error names the key.
+        let checked = |kp: f64, kd: f64| {
+            PdController::new(kp, kd, self.derivative_time_constant).map_err(|e| {
+                let key = match asefin_actuator::file_key(&e) {
+                    Some("kp") => "kp",
+                    Some("kd") => "kd",
+                    _ => "derivative_time_constant",
+                };
+                let value = match key {
+                    "kp" => kp.to_string(),
+                    "kd" => kd.to_string(),
+                    _ => self
+                        .derivative_time_constant
+                        .map_or(String::new(), |t| t.to_string()),
+                };
+                let expected = match key {
+                    "derivative_time_constant" => {
+                        "expected a finite time > 0 s (absent = ideal PD)"
+                    }
+                    _ => "expected a finite number",
+                };
+                (key, value, expected.to_string())
+            })
+        };
         match self.gains {
             GainSource::Given => {
                 for (key, v) in [("kp", self.kp), ("kd", self.kd)] {
-                    match v {
-                        None => {
-                            return Err((
-                                key,
-                                "missing".into(),
-                                "expected a number (required with gains = \"given\", the default; or set gains = \"designed\")"
-                                    .into(),
-                            ));
-                        }
-                        Some(x) if !x.is_finite() => {
-                            return Err((key, x.to_string(), "expected a finite number".into()));
-                        }
-                        Some(_) => {}
+                    if v.is_none() {
+                        return Err((
+                            key,
+                            "missing".into(),
+                            "expected a number (required with gains = \"given\", the default; or set gains = \"designed\")"
+                                .into(),
+                        ));
                     }
                 }
+                checked(self.kp.unwrap_or_default(), self.kd.unwrap_or_default())?;
             }
             GainSource::Designed => {
                 for (key, v) in [("kp", self.kp), ("kd", self.kd)] {
@@ -136,16 +155,9 @@ impl ControllerSection {
                         ));
                     }
                 }
+                // The filter of the designed PD (its gains are the design's).
+                checked(0.0, 0.0)?;
             }
-        }
-        if let Some(tau) = self.derivative_time_constant
-            && !(tau.is_finite() && tau > 0.0)
-        {
-            return Err((
-                "derivative_time_constant",
-                tau.to_string(),
-                "expected a finite time > 0 s (absent = ideal PD)".into(),
-            ));
         }
         let z = self.design_damping_ratio;
         if !(z.is_finite() && z > 0.0 && z < 1.0) {
@@ -180,8 +192,8 @@ mod tests {
         let c = parse("kp = 1300.0\nkd = 10.0\nderivative_time_constant = 1.3e-3\n");
         assert_eq!(c.gains, GainSource::Given);
         let pd = c.given_controller().unwrap_or_else(|| panic!("given"));
-        assert_eq!((pd.kp, pd.kd), (1300.0, 10.0));
-        assert_eq!(pd.derivative_filter_time_constant, Some(1.3e-3));
+        assert_eq!((pd.kp(), pd.kd()), (1300.0, 10.0));
+        assert_eq!(pd.derivative_time_constant(), Some(1.3e-3));
         assert!(c.check().is_ok());
 
         let d = parse("gains = \"designed\"\ndesign_settling_time = 0.02\n");
@@ -190,7 +202,7 @@ mod tests {
         let spec = d.design_spec();
         assert_eq!(spec.settling_time_target, 0.02);
         assert_eq!(spec.damping_ratio, 0.8);
-        assert_eq!(spec.derivative_filter_time_constant, None);
+        assert_eq!(spec.derivative_time_constant, None);
     }
 
     #[test]

@@ -101,8 +101,9 @@ pub(super) trait NumericKeys {
     fn each_real(&self, key: &mut String, visit: &mut dyn FnMut(&str, f64));
 }
 
-/// A section: a struct whose listed fields are its numeric keys (others are not numbers).
-pub(super) trait Section: NumericKeys {}
+/// A section or a list, not a number: absent (`None`), it has no keys to reach. A section's
+/// numeric keys are its listed fields (others are not numbers).
+pub(super) trait Composite: NumericKeys {}
 
 /// The error for a path that goes on inside a number.
 fn inside(name: &str) -> String {
@@ -142,7 +143,7 @@ leaf!(
 );
 leaf!(u8, Small, |_: &u8| None::<f64>);
 
-impl<T: Section> NumericKeys for Option<T> {
+impl<T: Composite> NumericKeys for Option<T> {
     fn member<'a>(&'a mut self, name: &str, path: &[Step<'_>]) -> Result<Member<'a>, String> {
         match self {
             Some(section) => section.member(name, path),
@@ -179,6 +180,8 @@ impl<T: NumericKeys> NumericKeys for [T] {
     }
 }
 
+impl<T: NumericKeys> Composite for Vec<T> {}
+
 impl<T: NumericKeys> NumericKeys for Vec<T> {
     fn member<'a>(&'a mut self, name: &str, path: &[Step<'_>]) -> Result<Member<'a>, String> {
         self.as_mut_slice().member(name, path)
@@ -197,37 +200,8 @@ impl<T: NumericKeys, const N: usize> NumericKeys for [T; N] {
     }
 }
 
-/// An optional list (`machs`, `lags`): absent, it has no entries.
-impl NumericKeys for Option<Vec<f64>> {
-    fn member<'a>(&'a mut self, name: &str, path: &[Step<'_>]) -> Result<Member<'a>, String> {
-        match self {
-            Some(list) => list.member(name, path),
-            None => Err(format!("`{name}` is absent from the model file")),
-        }
-    }
-    fn each_real(&self, key: &mut String, visit: &mut dyn FnMut(&str, f64)) {
-        if let Some(list) = self {
-            list.each_real(key, visit);
-        }
-    }
-}
-
-impl NumericKeys for Option<Vec<[f64; 2]>> {
-    fn member<'a>(&'a mut self, name: &str, path: &[Step<'_>]) -> Result<Member<'a>, String> {
-        match self {
-            Some(list) => list.member(name, path),
-            None => Err(format!("`{name}` is absent from the model file")),
-        }
-    }
-    fn each_real(&self, key: &mut String, visit: &mut dyn FnMut(&str, f64)) {
-        if let Some(list) = self {
-            list.each_real(key, visit);
-        }
-    }
-}
-
 /// Named tables (`[laminae.<name>]`): `laminae.t300.e1`.
-impl<T: Section> NumericKeys for BTreeMap<String, T> {
+impl<T: Composite> NumericKeys for BTreeMap<String, T> {
     fn member<'a>(&'a mut self, name: &str, path: &[Step<'_>]) -> Result<Member<'a>, String> {
         match path {
             [Step::Name(n), rest @ ..] => match self.get_mut(*n) {
@@ -248,10 +222,10 @@ impl<T: Section> NumericKeys for BTreeMap<String, T> {
     }
 }
 
-/// `impl Section` for a struct whose numeric keys are the listed fields.
+/// `impl Composite` for a struct whose numeric keys are the listed fields.
 macro_rules! numeric_keys {
     ($($ty:ty { $($field:ident),* $(,)? })*) => {$(
-        impl Section for $ty {}
+        impl Composite for $ty {}
         impl NumericKeys for $ty {
             fn member<'a>(
                 &'a mut self,

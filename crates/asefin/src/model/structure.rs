@@ -399,19 +399,7 @@ fn deck_sections(deck: &FinDeck) -> DeckSections {
     }
     let (material, laminae, plies) = match &deck.plate {
         PlateLaw::Isotropic(m) => (
-            Some(super::MaterialSection {
-                youngs_modulus: Some(m.youngs_modulus),
-                poisson: Some(m.poisson),
-                density: m.density,
-                rigid: false,
-                e1: None,
-                e2: None,
-                g12: None,
-                nu12: None,
-                g13: None,
-                g23: None,
-                angle_deg: None,
-            }),
+            Some(super::MaterialSection::from(*m)),
             Default::default(),
             Vec::new(),
         ),

@@ -65,11 +65,11 @@ impl Pipeline {
     /// A missing `[actuator]` or `[controller]`, invalid actuator parameters.
     pub fn actuator_with_trial_gains(&self) -> Result<ActuatorParameters> {
         let (a, c) = self.servo_sections()?;
-        Ok(a.parameters(asefin_actuator::PdController {
-            kp: 1.0,
-            kd: 0.0,
-            derivative_filter_time_constant: c.derivative_time_constant,
-        })?)
+        Ok(a.parameters(asefin_actuator::PdController::new(
+            1.0,
+            0.0,
+            c.derivative_time_constant,
+        )?)?)
     }
 
     /// The `[actuator]` and `[controller]` sections, or the error naming the missing one.

@@ -38,7 +38,7 @@ fn designed_gains_are_the_rigid_model_design_and_place_its_pair() {
     let report = analyses::actuator_report(&pipeline, true).unwrap();
     let design = report.design.unwrap().design;
     assert_eq!(params.controller, design.controller);
-    assert!(params.controller.kp > 0.0 && params.controller.kd >= 0.0);
+    assert!(params.controller.kp() > 0.0 && params.controller.kd() >= 0.0);
     assert_eq!(design.damping_ratio, 0.75);
     for m in &design.step_metrics {
         assert!(m.settling_time.unwrap() <= 0.025, "{m:?}");
@@ -77,7 +77,7 @@ fn a_faster_settling_target_designs_a_stiffer_loop() {
     // to the lowest frequency with K_D ≥ 0 that still settles in time.)
     assert!(fast.natural_frequency > slow.natural_frequency);
     assert!(
-        fast.controller.kp > slow.controller.kp && fast.controller.kd > slow.controller.kd,
+        fast.controller.kp() > slow.controller.kp() && fast.controller.kd() > slow.controller.kd(),
         "{:?} {:?}",
         slow.controller,
         fast.controller
@@ -130,7 +130,7 @@ fn the_actuator_command_names_the_flown_gains() {
         "{designed}"
     );
     let pipeline = Pipeline::from_path(&fixtures_dir().join("reference-fin.toml")).unwrap();
-    let kp = pipeline.actuator_parameters().unwrap().controller.kp;
+    let kp = pipeline.actuator_parameters().unwrap().controller.kp();
     assert!(
         (kp_of(&designed) / kp - 1.0).abs() < 1e-8,
         "{designed} vs {kp}"

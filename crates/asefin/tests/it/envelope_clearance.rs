@@ -52,7 +52,7 @@ fn small_clipped_delta(controller: Option<(f64, f64)>) -> ModelFile {
 fn designed_gains_fly_the_envelope_as_typed_gains_do() {
     let designed = Pipeline::new(small_clipped_delta(None));
     let pd = designed.actuator_parameters().unwrap().controller;
-    let typed = Pipeline::new(small_clipped_delta(Some((pd.kp, pd.kd))));
+    let typed = Pipeline::new(small_clipped_delta(Some((pd.kp(), pd.kd()))));
     let (a, b) = (
         run_envelope(&designed, 0).unwrap().result,
         run_envelope(&typed, 0).unwrap().result,
