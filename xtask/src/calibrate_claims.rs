@@ -13,6 +13,8 @@
 //! fraction, design targets, derivative filter, motor, gear; the search that placed the
 //! reference fin's design) or `wide` (planform, plate, shaft, motor, gear). Every other key
 //! keeps the `--base` model's value (default the reference fin, with its design targets).
+//! `recalibrated` recalibrates every candidate to Table 2 and reports the speed windows of
+//! each claim (`calibrate_windows`).
 
 use crate::validate::{all_claims, plausibility, with_designed_gains};
 use asefin::Pipeline;
@@ -93,7 +95,7 @@ const MAX_DEFLECTION_PER_THICKNESS: f64 = 0.5;
 const WIND_UP_BUDGET_DEG: f64 = 0.3;
 
 /// The i-th point (i ≥ 1) of the Halton sequence in base `base`, in [0, 1).
-fn halton(mut i: usize, base: usize) -> f64 {
+pub(crate) fn halton(mut i: usize, base: usize) -> f64 {
     let (mut f, mut r) = (1.0, 0.0);
     while i > 0 {
         f /= base as f64;
@@ -159,8 +161,8 @@ fn evaluate(base: &ModelFile, space: &[Dimension], values: &[f64]) -> Result<Can
                 "U_F {u:.1} m/s, flight {:.1} m/s; ",
                 model_velocity
             )),
-            gains.kp,
-            gains.kd,
+            gains.kp(),
+            gains.kd(),
             if p.deflection_per_thickness.is_finite() && p.deflection_per_thickness < 1e3 {
                 format!("{:.2} t", p.deflection_per_thickness)
             } else {
@@ -175,10 +177,10 @@ fn evaluate(base: &ModelFile, space: &[Dimension], values: &[f64]) -> Result<Can
 
 /// Runs the search: `--claims N` candidates, `--base FILE` the model (default the reference fin).
 pub fn run(args: &[String]) -> Result<ExitCode, String> {
-    const USAGE: &str =
-        "usage: cargo xtask calibrate --claims N [--space table-2|controller|wide] [--base FILE]";
+    const USAGE: &str = "usage: cargo xtask calibrate --claims N [--space table-2|controller|wide|recalibrated] [--base FILE]";
     let mut count = 0usize;
     let mut space: &[Dimension] = &TABLE_2;
+    let mut recalibrated = false;
     let mut base_path = crate::reference_fin_path();
     let mut it = args.iter();
     while let Some(a) = it.next() {
@@ -196,6 +198,10 @@ pub fn run(args: &[String]) -> Result<ExitCode, String> {
                     Some("table-2") => &TABLE_2,
                     Some("wide") => &WIDE,
                     Some("controller") => &CONTROLLER,
+                    Some("recalibrated") => {
+                        recalibrated = true;
+                        &TABLE_2
+                    }
                     _ => return Err(USAGE.into()),
                 }
             }
@@ -206,6 +212,10 @@ pub fn run(args: &[String]) -> Result<ExitCode, String> {
         return Err(USAGE.into());
     }
     let base = ModelFile::from_path(&base_path).map_err(|e| e.to_string())?;
+    if recalibrated {
+        crate::calibrate_windows::run(count, &base)?;
+        return Ok(ExitCode::SUCCESS);
+    }
     let start = std::time::Instant::now();
     let mut results: Vec<(usize, Result<Candidate, String>)> = (1..=count)
         .into_par_iter()

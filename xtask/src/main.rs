@@ -8,7 +8,7 @@
 //!   claim fails);
 //! - `cargo xtask calibrate` searches the free structural parameters of the reference fin
 //!   so that its flutter point matches the paper's Table 2 (see docs/validation.md);
-//!   `cargo xtask calibrate --claims N [--space table-2|controller|wide]` searches N candidates
+//!   `cargo xtask calibrate --claims N [--space table-2|controller|wide|recalibrated]` searches N candidates
 //!   for a plausible fin that reproduces every claim with the PD designed on the rigid model
 //!   (the trade-off table);
 //! - `cargo xtask tidy` checks the workspace's shape (no ignored test, no file past 800
@@ -16,6 +16,7 @@
 
 mod calibrate;
 mod calibrate_claims;
+mod calibrate_windows;
 mod tidy;
 mod validate;
 
@@ -43,7 +44,7 @@ fn main() -> ExitCode {
         Some("validate") => validate::run(&args[1..]),
         Some("fixtures") => fixtures(),
         Some("tidy") => tidy::run(),
-        _ => Err("usage: cargo xtask <fixtures | tidy | validate [--out DIR] [--model FILE] | calibrate [--claims N [--space table-2|controller|wide]] [--base FILE] [--mode LABEL] [--speed U] [--frequency-hz F] [--grid] [--min-bending-stiffness K] [PARAMETER ...]>".to_string()),
+        _ => Err("usage: cargo xtask <fixtures | tidy | validate [--out DIR] [--model FILE] | calibrate [--claims N [--space table-2|controller|wide|recalibrated]] [--base FILE] [--mode LABEL] [--speed U] [--frequency-hz F] [--grid] [--min-bending-stiffness K] [PARAMETER ...]>".to_string()),
     };
     match result {
         Ok(code) => code,

@@ -202,10 +202,10 @@ pub fn run(args: &[String]) -> Result<ExitCode, String> {
         let (designed, gains) = with_designed_gains(&pipeline)?;
         eprintln!(
             "designed gains (rigid model, Table 1): K_P = {:.4} V/rad, K_D = {:.5} V.s/rad, tau = {}",
-            gains.kp,
-            gains.kd,
+            gains.kp(),
+            gains.kd(),
             gains
-                .derivative_filter_time_constant
+                .derivative_time_constant()
                 .map_or("none".into(), |t| format!("{t:.3e} s"))
         );
         pipeline = designed;

@@ -1,0 +1,509 @@
+//! `cargo xtask calibrate --claims N --space recalibrated`: the search for the paper's fin in
+//! which every candidate is first recalibrated to Table 2, then flown over a range of speeds,
+//! so that the speed windows where each claim holds (and their overlaps) can be read.
+//!
+//! For each of N candidates of a Halton sample (structure: shaft torsional stiffness, hinge
+//! position, a point mass at the leading edge that moves the centre of gravity forward;
+//! motor: winding resistance and inductance, torque and back-EMF constants together, rotor
+//! inertia; gear ratio; the rigid-model PD's design damping and settling time):
+//!
+//! 1. **Recalibration to Table 2.** The plate thickness and the span are solved (Newton on
+//!    the logarithms, Broyden updates after a finite-difference Jacobian) so that elastic
+//!    mode 2's root-locus flutter is at 253.11 m/s and 144.1 Hz; the residuals are reported.
+//! 2. **Claims over speed.** At each fraction of [`SPEED_FRACTIONS`] of the candidate's own
+//!    first flutter speed: the PD designed on the rigid model (the paper's procedure), every
+//!    claim of `cargo xtask validate`, and the plausibility bounds ([`plausible`]): a speed where
+//!    the fin is not plausible does not count for any claim.
+//!
+//! The GAF Mach number stays the base model's (0.75); the matched option (U = M·a at each speed)
+//! is not searched. The supply's 10 A limit is the clip of the current signal that asefin's
+//! drive models; a current loop with its own bandwidth is not modelled (docs/theory.md §6).
+
+use crate::calibrate::{TARGET_FLUTTER_FREQUENCY_HZ, TARGET_FLUTTER_MODE, TARGET_FLUTTER_SPEED};
+use crate::calibrate_claims::halton;
+use crate::validate::{all_claims, plausibility};
+use asefin::Pipeline;
+use asefin::model::ModelFile;
+use rayon::prelude::*;
+use std::sync::Arc;
+
+/// Fractions of the candidate's first flutter speed at which its claims are decided.
+pub(crate) const SPEED_FRACTIONS: [f64; 8] = [0.5, 0.6, 0.7, 0.8, 0.85, 0.9, 0.95, 0.97];
+
+/// The pseudo key of the forward point mass: a mass at the leading edge, mid-span \[kg\].
+const FORWARD_MASS: &str = "forward point mass";
+
+/// One sampled dimension: model keys set to the same value, and its bounds (SI); `log` samples
+/// the logarithm uniformly.
+struct Dimension {
+    keys: &'static [&'static str],
+    lo: f64,
+    hi: f64,
+    log: bool,
+}
+
+const fn dim(keys: &'static [&'static str], lo: f64, hi: f64, log: bool) -> Dimension {
+    Dimension { keys, lo, hi, log }
+}
+
+/// The sampled dimensions (the thickness and span are then solved for Table 2).
+const SPACE: [Dimension; 10] = [
+    dim(&["shaft.torsional_stiffness"], 150.0, 5000.0, true),
+    dim(&["fin.hinge_x"], 0.06, 0.10, false),
+    dim(&[FORWARD_MASS], 0.0, 0.03, false),
+    dim(&["actuator.resistance"], 0.5, 3.0, true),
+    dim(&["actuator.inductance"], 1.0e-4, 1.0e-3, true),
+    dim(
+        &["actuator.torque_constant", "actuator.back_emf_constant"],
+        0.03,
+        0.09,
+        false,
+    ),
+    dim(&["actuator.rotor_inertia"], 0.5e-5, 3.0e-5, true),
+    dim(&["actuator.gear_ratio"], 30.0, 120.0, true),
+    dim(&["controller.design_damping_ratio"], 0.6, 0.9, false),
+    dim(&["controller.design_settling_time"], 0.010, 0.045, false),
+];
+
+const PRIMES: [usize; 10] = [2, 3, 5, 7, 11, 13, 17, 19, 23, 29];
+
+/// Largest elastic corner deflection at the 15° step, in plate thicknesses.
+const MAX_DEFLECTION_PER_THICKNESS: f64 = 0.5;
+/// Largest wind-up at Table 1's 6 N·m \[deg\]: the 2 % steady-state budget of 15°.
+const WIND_UP_BUDGET_DEG: f64 = 0.3;
+/// Largest distance of the centre of gravity from the hinge axis, in mean aerodynamic chords.
+const CG_OFFSET_BUDGET: f64 = 0.2;
+/// Lowest first elastic mode \[Hz\]: below it the fin's first mode would sit inside the servo
+/// loop's bandwidth, which the paper's rigid-fin design premise excludes.
+const MIN_FIRST_MODE_HZ: f64 = 50.0;
+/// Recalibration: largest |ln(U/U*)| and |ln(f/f*)| at which the Newton iteration stops.
+const RECALIBRATION_TOLERANCE: f64 = 2e-3;
+/// Largest relative miss of Table 2's speed and frequency for a candidate to count as
+/// recalibrated (a Table 2 fin).
+const RECALIBRATED_WITHIN: f64 = 0.01;
+
+/// The outcome at one flight speed.
+#[derive(Clone)]
+struct AtSpeed {
+    /// Whether each claim passed.
+    passed: Vec<bool>,
+    /// Whether the fin is plausible there (every bound of [`plausible`]).
+    plausible: bool,
+    /// Whether the corner deflection at the 15° step is within its bound.
+    deflection_ok: bool,
+    /// Whether Table 1 holds (claim 3).
+    table_1: bool,
+}
+
+/// One evaluated candidate.
+struct Candidate {
+    values: Vec<f64>,
+    /// Recalibrated (thickness \[m\], span \[m\]) and the residuals (ΔU/U, Δf/f).
+    calibrated: (f64, f64, f64, f64),
+    /// First flutter speed of any branch \[m/s\].
+    flutter_speed: f64,
+    /// Static plausibility numbers: CG offset over MAC, first mode \[Hz\], wind-up \[deg\].
+    cg_offset: f64,
+    first_mode_hz: f64,
+    wind_up_deg: f64,
+    speeds: Vec<AtSpeed>,
+}
+
+impl Candidate {
+    /// Whether the recalibration reached Table 2 within [`RECALIBRATED_WITHIN`].
+    fn recalibrated(&self) -> bool {
+        self.calibrated.2.abs() < RECALIBRATED_WITHIN
+            && self.calibrated.3.abs() < RECALIBRATED_WITHIN
+    }
+
+    /// The most claims passed at one plausible speed.
+    fn best(&self) -> usize {
+        self.speeds
+            .iter()
+            .filter(|s| s.plausible)
+            .map(|s| s.passed.iter().filter(|p| **p).count())
+            .max()
+            .unwrap_or(0)
+    }
+}
+
+/// The base model with the sampled `values` set (keys edited by path, checked).
+fn sampled_model(base: &ModelFile, values: &[f64]) -> Result<ModelFile, String> {
+    let mut model = base.clone();
+    for (d, v) in SPACE.iter().zip(values) {
+        for key in d.keys {
+            if *key == FORWARD_MASS {
+                // Below 0.1 g: no point mass (a zero mass is refused as doing nothing).
+                if *v > 1e-4 {
+                    let grid = 1 + (model.mesh.chordwise + 1) * (model.mesh.spanwise / 2);
+                    model.point_masses = vec![asefin_modal::PointMass {
+                        grid,
+                        mass: *v,
+                        ixx: 0.0,
+                        iyy: 0.0,
+                    }];
+                    // Checked like the file's own: the same edit path with the same value.
+                    model = model
+                        .with_value("point_masses[0].mass", *v)
+                        .map_err(|e| e.to_string())?;
+                }
+            } else {
+                model = model.with_value(key, *v).map_err(|e| e.to_string())?;
+            }
+        }
+    }
+    Ok(model)
+}
+
+/// (ln(U/U*), ln(f/f*)) of the Table 2 branch of `model`, and its first flutter speed of any
+/// branch \[m/s\].
+fn residual(model: &ModelFile) -> Result<([f64; 2], f64), String> {
+    let (target, other) = crate::calibrate::flutter_point(model, TARGET_FLUTTER_MODE)?;
+    let (u, f) = target.ok_or("the Table 2 branch does not flutter below 450 m/s")?;
+    let first = other.map_or(u, |o| o.min(u));
+    Ok((
+        [
+            (u / TARGET_FLUTTER_SPEED).ln(),
+            (f / TARGET_FLUTTER_FREQUENCY_HZ).ln(),
+        ],
+        first,
+    ))
+}
+
+/// `model` with its thickness and span solved for Table 2's flutter point: Newton on
+/// x = (ln t, ln s) with a finite-difference Jacobian, then Broyden updates.
+fn recalibrate(model: &ModelFile) -> Result<(ModelFile, [f64; 2], f64), String> {
+    let set = |x: [f64; 2]| -> Result<ModelFile, String> {
+        let (t, s) = (x[0].exp(), x[1].exp());
+        if !(1.0e-3..=8.0e-3).contains(&t) || !(0.05..=0.5).contains(&s) {
+            return Err(format!(
+                "recalibration left the plausible plate (thickness {:.2} mm, span {:.0} mm)",
+                1e3 * t,
+                1e3 * s
+            ));
+        }
+        model
+            .with_value("fin.thickness", t)
+            .and_then(|m| m.with_value("fin.span", s))
+            .map_err(|e| e.to_string())
+    };
+    let mut x = [
+        model
+            .fin
+            .thickness
+            .ok_or("the base fin needs fin.thickness")?
+            .ln(),
+        model.fin.span.ln(),
+    ];
+    let (mut r, mut first) = residual(&set(x)?)?;
+    let h = 0.02;
+    let mut jac = [[0.0; 2]; 2];
+    for j in 0..2 {
+        let mut xj = x;
+        xj[j] += h;
+        let (rj, _) = residual(&set(xj)?)?;
+        for i in 0..2 {
+            jac[i][j] = (rj[i] - r[i]) / h;
+        }
+    }
+    for _ in 0..10 {
+        if r[0].abs() < RECALIBRATION_TOLERANCE && r[1].abs() < RECALIBRATION_TOLERANCE {
+            break;
+        }
+        let det = jac[0][0] * jac[1][1] - jac[0][1] * jac[1][0];
+        if det.abs() < 1e-12 {
+            return Err(
+                "recalibration: thickness and span do not move the flutter point independently"
+                    .into(),
+            );
+        }
+        let mut dx = [
+            -(jac[1][1] * r[0] - jac[0][1] * r[1]) / det,
+            -(-jac[1][0] * r[0] + jac[0][0] * r[1]) / det,
+        ];
+        // A step of at most 30 % in either parameter.
+        let scale = (0.3 / dx[0].abs().max(dx[1].abs())).min(1.0);
+        dx = [dx[0] * scale, dx[1] * scale];
+        let x_new = [x[0] + dx[0], x[1] + dx[1]];
+        let (r_new, first_new) = residual(&set(x_new)?)?;
+        // Broyden's update: J += (Δr − J Δx) Δxᵀ / |Δx|².
+        let dr = [r_new[0] - r[0], r_new[1] - r[1]];
+        let jdx = [
+            jac[0][0] * dx[0] + jac[0][1] * dx[1],
+            jac[1][0] * dx[0] + jac[1][1] * dx[1],
+        ];
+        let norm = dx[0] * dx[0] + dx[1] * dx[1];
+        for i in 0..2 {
+            for j in 0..2 {
+                jac[i][j] += (dr[i] - jdx[i]) * dx[j] / norm;
+            }
+        }
+        (x, r, first) = (x_new, r_new, first_new);
+    }
+    Ok((set(x)?, r, first))
+}
+
+/// Whether a fin is plausible at one speed: its static bounds (`static_ok`: the CG offset from
+/// the hinge, the first elastic mode, the wind-up at 6 N·m), Table 1 there (`table_1`, claim 3)
+/// and the elastic corner deflection at the 15° step of `p`.
+fn plausible(p: &plausibility::Plausibility, static_ok: bool, table_1: bool) -> bool {
+    static_ok && table_1 && p.deflection_per_thickness <= MAX_DEFLECTION_PER_THICKNESS
+}
+
+fn evaluate(base: &ModelFile, values: &[f64]) -> Result<Candidate, String> {
+    let sampled = sampled_model(base, values)?;
+    let (model, r, flutter_speed) = recalibrate(&sampled)?;
+    let first = Pipeline::new(model.clone());
+    let factors = Arc::new(first.dlm_factors().map_err(|e| e.to_string())?);
+    let summary = first
+        .fin_summary()
+        .map_err(|e| e.to_string())?
+        .ok_or("the candidate has no finite-element fin")?
+        .clone();
+    let cg_offset =
+        (summary.centre_of_gravity[0] - model.fin.hinge_x).abs() / model.mean_aerodynamic_chord();
+    let first_mode_hz = first
+        .modal()
+        .map_err(|e| e.to_string())?
+        .elastic_frequencies_hz()
+        .first()
+        .copied()
+        .unwrap_or(f64::NAN);
+    let wind_up_deg = model.shaft.as_ref().map_or(0.0, |s| {
+        (asefin_actuator::requirements::TABLE_1_MAX_LOAD_TORQUE / s.torsional_stiffness)
+            .to_degrees()
+    });
+    let static_ok = cg_offset <= CG_OFFSET_BUDGET
+        && first_mode_hz >= MIN_FIRST_MODE_HZ
+        && wind_up_deg <= WIND_UP_BUDGET_DEG;
+    let mut speeds = Vec::new();
+    for fraction in SPEED_FRACTIONS {
+        let flown = model
+            .with_value("flight.velocity", fraction * flutter_speed)
+            .map_err(|e| e.to_string())?;
+        let pipeline = Pipeline::new(flown).with_dlm_factors(factors.clone());
+        let at = all_claims(&pipeline).and_then(|(claims, steps, _)| {
+            let p = plausibility::measure(&pipeline, &steps)?;
+            let passed: Vec<bool> = claims.iter().map(|c| c.passed).collect();
+            let table_1 = passed.get(2).copied().unwrap_or(false);
+            Ok(AtSpeed {
+                plausible: plausible(&p, static_ok, table_1),
+                deflection_ok: p.deflection_per_thickness <= MAX_DEFLECTION_PER_THICKNESS,
+                table_1,
+                passed,
+            })
+        });
+        speeds.push(at.unwrap_or(AtSpeed {
+            passed: vec![false; 11],
+            plausible: false,
+            deflection_ok: false,
+            table_1: false,
+        }));
+    }
+    Ok(Candidate {
+        values: values.to_vec(),
+        calibrated: (
+            model.fin.thickness.unwrap_or(f64::NAN),
+            model.fin.span,
+            r[0].exp() - 1.0,
+            r[1].exp() - 1.0,
+        ),
+        flutter_speed,
+        cg_offset,
+        first_mode_hz,
+        wind_up_deg,
+        speeds,
+    })
+}
+
+/// The claim windows of a candidate: for each claim, one character per speed of
+/// [`SPEED_FRACTIONS`]: `p` passes at a plausible speed, `x` passes where the fin is not
+/// plausible, `.` fails.
+fn windows(c: &Candidate) -> Vec<String> {
+    (0..11)
+        .map(|k| {
+            c.speeds
+                .iter()
+                .map(
+                    |s| match (s.passed.get(k).copied().unwrap_or(false), s.plausible) {
+                        (true, true) => 'p',
+                        (true, false) => 'x',
+                        (false, _) => '.',
+                    },
+                )
+                .collect()
+        })
+        .collect()
+}
+
+/// Runs `count` candidates on `base` and prints the table of docs/validation.md §1.2e.
+pub(crate) fn run(count: usize, base: &ModelFile) -> Result<(), String> {
+    let start = std::time::Instant::now();
+    let mut results: Vec<(usize, Result<Candidate, String>)> = (1..=count)
+        .into_par_iter()
+        .map(|i| {
+            let values: Vec<f64> = SPACE
+                .iter()
+                .zip(PRIMES)
+                .map(|(d, p)| {
+                    let u = halton(i, p);
+                    if d.log {
+                        (d.lo.ln() + (d.hi.ln() - d.lo.ln()) * u).exp()
+                    } else {
+                        d.lo + (d.hi - d.lo) * u
+                    }
+                })
+                .collect();
+            (i, evaluate(base, &values))
+        })
+        .collect();
+    let score = |c: &Candidate| {
+        (
+            c.recalibrated(),
+            c.best(),
+            c.speeds.iter().filter(|s| s.plausible).count(),
+        )
+    };
+    results.sort_by(|a, b| match (&a.1, &b.1) {
+        (Ok(x), Ok(y)) => score(y).cmp(&score(x)).then(a.0.cmp(&b.0)),
+        (Ok(_), Err(_)) => std::cmp::Ordering::Less,
+        (Err(_), Ok(_)) => std::cmp::Ordering::Greater,
+        (Err(_), Err(_)) => a.0.cmp(&b.0),
+    });
+    let ok: Vec<&Candidate> = results.iter().filter_map(|r| r.1.as_ref().ok()).collect();
+    let recalibrated: Vec<&Candidate> = ok.iter().copied().filter(|c| c.recalibrated()).collect();
+    let converged = recalibrated.len();
+    println!(
+        "{count} candidates, recalibrated to Table 2 (thickness and span), flown at {:?} of their own flutter speed, in {:.0} s: {} evaluated, {converged} within 1 % of Table 2, {} plausible at some speed",
+        SPEED_FRACTIONS,
+        start.elapsed().as_secs_f64(),
+        ok.len(),
+        ok.iter()
+            .filter(|c| c.speeds.iter().any(|s| s.plausible))
+            .count()
+    );
+    println!(
+        "plausible = CG within {CG_OFFSET_BUDGET} MAC of the hinge, first elastic mode >= {MIN_FIRST_MODE_HZ} Hz, wind-up <= {WIND_UP_BUDGET_DEG} deg at 6 N.m, corner deflection <= {MAX_DEFLECTION_PER_THICKNESS} t at the 15 deg step, Table 1 (claim 3)"
+    );
+    // Which bound rejects the Table 2 fins (each counted where it fails).
+    let at_speeds = |f: &dyn Fn(&AtSpeed) -> bool| {
+        recalibrated
+            .iter()
+            .filter(|c| c.speeds.iter().all(|s| !f(s)))
+            .count()
+    };
+    println!(
+        "of the {converged} Table 2 fins: CG beyond {CG_OFFSET_BUDGET} MAC {}, first mode below {MIN_FIRST_MODE_HZ} Hz {}, wind-up above {WIND_UP_BUDGET_DEG} deg {}, corner deflection above {MAX_DEFLECTION_PER_THICKNESS} t at every speed {}, Table 1 missed at every speed {}",
+        recalibrated
+            .iter()
+            .filter(|c| c.cg_offset > CG_OFFSET_BUDGET)
+            .count(),
+        recalibrated
+            .iter()
+            .filter(|c| c.first_mode_hz < MIN_FIRST_MODE_HZ)
+            .count(),
+        recalibrated
+            .iter()
+            .filter(|c| c.wind_up_deg > WIND_UP_BUDGET_DEG)
+            .count(),
+        at_speeds(&|s| s.deflection_ok),
+        at_speeds(&|s| s.table_1),
+    );
+    println!(
+        "windows: one character per speed fraction, p = passes where plausible, x = passes where not plausible, . = fails"
+    );
+    println!(
+        "| # | {} | t [mm], span [mm] (ΔU, Δf) | U_F [m/s] | CG/MAC, mode 1, wind-up | best at one speed | {} |",
+        SPACE
+            .iter()
+            .map(|d| d.keys[0])
+            .collect::<Vec<_>>()
+            .join(" | "),
+        (1..=11)
+            .map(|k| k.to_string())
+            .collect::<Vec<_>>()
+            .join(" | ")
+    );
+    println!("|---|{}", "---|".repeat(SPACE.len() + 4 + 11));
+    for (i, r) in results.iter().take(20) {
+        match r {
+            Ok(c) => println!(
+                "| {i} | {} | {:.2}, {:.1} ({:+.1e}, {:+.1e}) | {:.1} | {:.2}, {:.0} Hz, {:.2} deg | {} of 11 | {} |",
+                c.values
+                    .iter()
+                    .map(|v| format!("{v:.3e}"))
+                    .collect::<Vec<_>>()
+                    .join(" | "),
+                1e3 * c.calibrated.0,
+                1e3 * c.calibrated.1,
+                c.calibrated.2,
+                c.calibrated.3,
+                c.flutter_speed,
+                c.cg_offset,
+                c.first_mode_hz,
+                c.wind_up_deg,
+                c.best(),
+                windows(c).join(" | ")
+            ),
+            Err(e) => println!("| {i} | not evaluated: {e} |"),
+        }
+    }
+    let failed: Vec<String> = results
+        .iter()
+        .filter_map(|(i, r)| r.as_ref().err().map(|e| format!("  candidate {i}: {e}")))
+        .collect();
+    if !failed.is_empty() {
+        println!("{} candidates could not be evaluated:", failed.len());
+        for f in failed {
+            println!("{f}");
+        }
+    }
+    // Claims that never hold together at one speed of a Table 2 fin: among plausible speeds,
+    // and among all speeds (the claims' own conflict, whatever the fin's plausibility).
+    for (which, only_plausible) in [("a plausible speed", true), ("any speed", false)] {
+        let mut together = [[false; 11]; 11];
+        let mut best = 0;
+        for c in &recalibrated {
+            for s in c.speeds.iter().filter(|s| s.plausible || !only_plausible) {
+                best = best.max(s.passed.iter().filter(|p| **p).count());
+                for a in 0..11 {
+                    for b in 0..11 {
+                        together[a][b] |= s.passed[a] && s.passed[b];
+                    }
+                }
+            }
+        }
+        let exclusive: Vec<String> = (0..11)
+            .flat_map(|a| (a + 1..11).map(move |b| (a, b)))
+            .filter(|&(a, b)| together[a][a] && together[b][b] && !together[a][b])
+            .map(|(a, b)| format!("{}&{}", a + 1, b + 1))
+            .collect();
+        let never: Vec<String> = (0..11)
+            .filter(|&a| !together[a][a])
+            .map(|a| (a + 1).to_string())
+            .collect();
+        println!(
+            "Table 2 fins at {which}: at most {best} of 11 claims together; claims never passing: {}; pairs of the others never passing together: {}",
+            if never.is_empty() {
+                "none".into()
+            } else {
+                never.join(", ")
+            },
+            if exclusive.is_empty() {
+                "none".into()
+            } else {
+                exclusive.join(", ")
+            }
+        );
+    }
+    let all = recalibrated.iter().any(|c| c.best() == 11);
+    println!(
+        "{}",
+        if all {
+            "a plausible Table 2 fin passes all eleven claims at one speed (first row)"
+        } else {
+            "no Table 2 fin passes all eleven claims at one plausible speed"
+        }
+    );
+    Ok(())
+}
