@@ -116,6 +116,15 @@ impl Candidate {
             && self.calibrated.3.abs() < RECALIBRATED_WITHIN
     }
 
+    /// The most claims passed at one speed, plausible or not.
+    fn best_anywhere(&self) -> usize {
+        self.speeds
+            .iter()
+            .map(|s| s.passed.iter().filter(|p| **p).count())
+            .max()
+            .unwrap_or(0)
+    }
+
     /// The most claims passed at one plausible speed.
     fn best(&self) -> usize {
         self.speeds
@@ -361,6 +370,7 @@ pub(crate) fn run(count: usize, base: &ModelFile) -> Result<(), String> {
         (
             c.recalibrated(),
             c.best(),
+            c.best_anywhere(),
             c.speeds.iter().filter(|s| s.plausible).count(),
         )
     };
@@ -413,7 +423,7 @@ pub(crate) fn run(count: usize, base: &ModelFile) -> Result<(), String> {
         "windows: one character per speed fraction, p = passes where plausible, x = passes where not plausible, . = fails"
     );
     println!(
-        "| # | {} | t [mm], span [mm] (ΔU, Δf) | U_F [m/s] | CG/MAC, mode 1, wind-up | best at one speed | {} |",
+        "| # | {} | t [mm], span [mm] (ΔU, Δf) | U_F [m/s] | CG/MAC, mode 1, wind-up | most at one plausible speed (at any) | {} |",
         SPACE
             .iter()
             .map(|d| d.keys[0])
@@ -428,7 +438,7 @@ pub(crate) fn run(count: usize, base: &ModelFile) -> Result<(), String> {
     for (i, r) in results.iter().take(20) {
         match r {
             Ok(c) => println!(
-                "| {i} | {} | {:.2}, {:.1} ({:+.1e}, {:+.1e}) | {:.1} | {:.2}, {:.0} Hz, {:.2} deg | {} of 11 | {} |",
+                "| {i} | {} | {:.2}, {:.1} ({:+.1e}, {:+.1e}) | {:.1} | {:.2}, {:.0} Hz, {:.2} deg | {} ({}) of 11 | {} |",
                 c.values
                     .iter()
                     .map(|v| format!("{v:.3e}"))
@@ -443,6 +453,7 @@ pub(crate) fn run(count: usize, base: &ModelFile) -> Result<(), String> {
                 c.first_mode_hz,
                 c.wind_up_deg,
                 c.best(),
+                c.best_anywhere(),
                 windows(c).join(" | ")
             ),
             Err(e) => println!("| {i} | not evaluated: {e} |"),
