@@ -17,7 +17,7 @@
 //!
 //! The GAF Mach number stays the base model's (0.75); the matched option (U = M·a at each speed)
 //! is not searched. The supply's 10 A limit is the clip of the current signal that asefin's
-//! drive models; a current loop with its own bandwidth is not modelled (docs/theory.md §6).
+//! drive models; a current loop with its own bandwidth is not modelled (docs/theory.md §7.3.2).
 
 use crate::calibrate::{TARGET_FLUTTER_FREQUENCY_HZ, TARGET_FLUTTER_MODE, TARGET_FLUTTER_SPEED};
 use crate::calibrate_claims::halton;
