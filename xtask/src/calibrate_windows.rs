@@ -5,7 +5,8 @@
 //! For each of N candidates of a Halton sample (structure: shaft torsional stiffness, hinge
 //! position, a point mass at the leading edge that moves the centre of gravity forward;
 //! motor: winding resistance and inductance, torque and back-EMF constants together, rotor
-//! inertia; gear ratio; the rigid-model PD's design damping and settling time):
+//! inertia; gear ratio; the rigid-model PD's design damping and settling time; the PD is
+//! always designed, whatever the base model's gains):
 //!
 //! 1. **Recalibration to Table 2.** The plate thickness and the span are solved (Newton on
 //!    the logarithms, Broyden updates after a finite-difference Jacobian) so that elastic
@@ -30,7 +31,8 @@ use std::sync::Arc;
 /// Fractions of the candidate's first flutter speed at which its claims are decided.
 pub(crate) const SPEED_FRACTIONS: [f64; 8] = [0.5, 0.6, 0.7, 0.8, 0.85, 0.9, 0.95, 0.97];
 
-/// The pseudo key of the forward point mass: a mass at the leading edge, mid-span \[kg\].
+/// The pseudo key of the forward point mass: a mass at the leading edge, at the middle
+/// spanwise grid station (3/7 of the span on the 6 × 7 mesh) \[kg\].
 const FORWARD_MASS: &str = "forward point mass";
 
 /// One sampled dimension: model keys set to the same value, and its bounds (SI); `log` samples
@@ -93,6 +95,8 @@ struct AtSpeed {
     deflection_ok: bool,
     /// Whether Table 1 holds (claim 3).
     table_1: bool,
+    /// Whether the claims could not be decided at this speed (an error of the chain).
+    failed: bool,
 }
 
 /// One evaluated candidate.
@@ -139,6 +143,13 @@ impl Candidate {
 /// The base model with the sampled `values` set (keys edited by path, checked).
 fn sampled_model(base: &ModelFile, values: &[f64]) -> Result<ModelFile, String> {
     let mut model = base.clone();
+    // The paper's procedure: the PD designed on the rigid model, whatever the base's gains.
+    let controller = model
+        .controller
+        .get_or_insert_with(|| asefin::model::ControllerSection::given(0.0, 0.0, None));
+    controller.gains = asefin::model::GainSource::Designed;
+    controller.kp = None;
+    controller.kd = None;
     for (d, v) in SPACE.iter().zip(values) {
         for key in d.keys {
             if *key == FORWARD_MASS {
@@ -230,7 +241,7 @@ fn recalibrate(model: &ModelFile) -> Result<(ModelFile, [f64; 2], f64), String> 
             -(jac[1][1] * r[0] - jac[0][1] * r[1]) / det,
             -(-jac[1][0] * r[0] + jac[0][0] * r[1]) / det,
         ];
-        // A step of at most 30 % in either parameter.
+        // A step of at most 0.3 in either logarithm (+35 %, -26 %).
         let scale = (0.3 / dx[0].abs().max(dx[1].abs())).min(1.0);
         dx = [dx[0] * scale, dx[1] * scale];
         let x_new = [x[0] + dx[0], x[1] + dx[1]];
@@ -299,6 +310,7 @@ fn evaluate(base: &ModelFile, values: &[f64]) -> Result<Candidate, String> {
                 plausible: plausible(&p, static_ok, table_1),
                 deflection_ok: p.deflection_per_thickness <= MAX_DEFLECTION_PER_THICKNESS,
                 table_1,
+                failed: false,
                 passed,
             })
         });
@@ -307,6 +319,7 @@ fn evaluate(base: &ModelFile, values: &[f64]) -> Result<Candidate, String> {
             plausible: false,
             deflection_ok: false,
             table_1: false,
+            failed: true,
         }));
     }
     Ok(Candidate {
@@ -395,15 +408,23 @@ pub(crate) fn run(count: usize, base: &ModelFile) -> Result<(), String> {
     println!(
         "plausible = CG within {CG_OFFSET_BUDGET} MAC of the hinge, first elastic mode >= {MIN_FIRST_MODE_HZ} Hz, wind-up <= {WIND_UP_BUDGET_DEG} deg at 6 N.m, corner deflection <= {MAX_DEFLECTION_PER_THICKNESS} t at the 15 deg step, Table 1 (claim 3)"
     );
-    // Which bound rejects the Table 2 fins (each counted where it fails).
+    // Which bound rejects the Table 2 fins (each counted where it fails, at the speeds where the
+    // claims could be decided).
     let at_speeds = |f: &dyn Fn(&AtSpeed) -> bool| {
         recalibrated
             .iter()
-            .filter(|c| c.speeds.iter().all(|s| !f(s)))
+            .filter(|c| {
+                c.speeds.iter().any(|s| !s.failed)
+                    && c.speeds.iter().filter(|s| !s.failed).all(|s| !f(s))
+            })
             .count()
     };
+    let failed_speeds: usize = recalibrated
+        .iter()
+        .map(|c| c.speeds.iter().filter(|s| s.failed).count())
+        .sum();
     println!(
-        "of the {converged} Table 2 fins: CG beyond {CG_OFFSET_BUDGET} MAC {}, first mode below {MIN_FIRST_MODE_HZ} Hz {}, wind-up above {WIND_UP_BUDGET_DEG} deg {}, corner deflection above {MAX_DEFLECTION_PER_THICKNESS} t at every speed {}, Table 1 missed at every speed {}",
+        "of the {converged} Table 2 fins: CG beyond {CG_OFFSET_BUDGET} MAC {}, first mode below {MIN_FIRST_MODE_HZ} Hz {}, wind-up above {WIND_UP_BUDGET_DEG} deg {}, corner deflection above {MAX_DEFLECTION_PER_THICKNESS} t at every decided speed {}, Table 1 missed at every decided speed {}; claims not decided (an error of the chain) at {failed_speeds} of {} speeds",
         recalibrated
             .iter()
             .filter(|c| c.cg_offset > CG_OFFSET_BUDGET)
@@ -418,6 +439,7 @@ pub(crate) fn run(count: usize, base: &ModelFile) -> Result<(), String> {
             .count(),
         at_speeds(&|s| s.deflection_ok),
         at_speeds(&|s| s.table_1),
+        converged * SPEED_FRACTIONS.len(),
     );
     println!(
         "windows: one character per speed fraction, p = passes where plausible, x = passes where not plausible, . = fails"

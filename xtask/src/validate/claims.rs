@@ -376,8 +376,9 @@ pub(super) fn claim_09(steps: &Steps) -> Result<Claim, String> {
     // Claim 9: AEM2 linear unit step grows without bound.
     let y2 = aem2_lin.history.signal("fin_root_angle").map_err(err)?;
     let t2 = &aem2_lin.history.time;
-    let env_early = oscillation(t2, y2, 0.05, 0.1);
-    let env_late = oscillation(t2, y2, DURATION - 0.05, DURATION);
+    let (e0, e1) = verdicts::GROWTH_EARLY_WINDOW;
+    let env_early = oscillation(t2, y2, e0, e1);
+    let env_late = oscillation(t2, y2, DURATION - verdicts::GROWTH_LATE_WINDOW, DURATION);
     Ok(Claim {
         id: 9,
         claim: "AEM2 linear unit step: unbounded growth",
@@ -392,7 +393,8 @@ pub(super) fn claim_09(steps: &Steps) -> Result<Claim, String> {
     })
 }
 
-/// Claim 10: AEM2 limited: a sustained limit cycle, mode 1 more pronounced than in AEM1.
+/// Claim 10: AEM2 limited: a sustained limit cycle held by the voltage limit, mode 1 more
+/// pronounced than mode 2.
 pub(super) fn claim_10(steps: &Steps) -> Result<Claim, String> {
     let h1 = &steps.aem1_lim.history;
     let aem2_lim = &steps.aem2_lim;
@@ -459,7 +461,7 @@ pub(super) fn claim_10(steps: &Steps) -> Result<Claim, String> {
 }
 
 /// Claim 11 (Fig. 8): the rigid-fin, steady-aerodynamics model and the elastic fin differ in
-/// steady state or overshoot by more than the 2 % budgets.
+/// steady state and in overshoot (damping) by more than the 2 % budgets.
 pub(super) fn claim_11(pipeline: &Pipeline, steps: &Steps) -> Result<Claim, String> {
     let (corners, rigid) = corner_and_rigid_responses(pipeline, steps)?;
     let text = corners

@@ -8,9 +8,9 @@ use super::claims::{
     NO_OVERSHOOT_PERCENT, PAPER_MATCHED_MACH,
 };
 use super::verdicts::{
-    EARLY_WINDOW, GROWTH_FACTOR, HOLDING_FRACTION, NONZERO_FINAL, PAPER_CORNER_OVERSHOOT_PERCENT,
-    PAPER_STATIC_DEFLECTION_PERCENT, READING_FACTOR, SIGNIFICANT_MOTION, STEADY_HINGE_DIFFERENCE,
-    SUSTAINED_FRACTION, UNIT_STEP_DEG,
+    EARLY_WINDOW, GROWTH_EARLY_WINDOW, GROWTH_FACTOR, GROWTH_LATE_WINDOW, HOLDING_FRACTION,
+    NONZERO_FINAL, PAPER_CORNER_OVERSHOOT_PERCENT, PAPER_STATIC_DEFLECTION_PERCENT, READING_FACTOR,
+    SIGNIFICANT_MOTION, STEADY_HINGE_DIFFERENCE, SUSTAINED_FRACTION, UNIT_STEP_DEG,
 };
 use super::{SETTLING_BAND_PERCENT, SETTLING_REQUIREMENT, STEADY_STATE_ERROR_REQUIREMENT};
 
@@ -102,7 +102,10 @@ pub(super) fn readings() -> Vec<Reading> {
             id: 9,
             paper: "\"the position response grows unboundedly and AEM2 linear model is dynamically unstable\" (Fig. 15)",
             threshold: format!(
-                "the fin-root oscillation of the last 50 ms at least {GROWTH_FACTOR} times that of 50-100 ms"
+                "the fin-root oscillation (peak to peak) of the last {} ms more than {GROWTH_FACTOR} times that of {}-{} ms",
+                1e3 * GROWTH_LATE_WINDOW,
+                1e3 * GROWTH_EARLY_WINDOW.0,
+                1e3 * GROWTH_EARLY_WINDOW.1
             ),
         },
         Reading {

@@ -53,6 +53,10 @@ pub(super) const STEADY_HINGE_DIFFERENCE: f64 = 0.01;
 /// Claim 9: how many times the late oscillation must exceed the early one to be "unbounded
 /// growth" over the run.
 pub(super) const GROWTH_FACTOR: f64 = 10.0;
+/// Claim 9's early window \[s\]: after the step's own transient.
+pub(super) const GROWTH_EARLY_WINDOW: (f64, f64) = (0.05, 0.1);
+/// Claim 9's late window: the last this many seconds of the run \[s\].
+pub(super) const GROWTH_LATE_WINDOW: f64 = 0.05;
 
 /// Overshoot \[%\] of `y` (sampled at `time`) beyond its final value and its static deviation
 /// from `command` \[%\]: asefin-sim's step metrics (the one definition of overshoot; final

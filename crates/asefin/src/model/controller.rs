@@ -80,15 +80,23 @@ impl ControllerSection {
         }
     }
 
-    /// The controller of given gains; `None` for designed gains (the pipeline designs them).
-    pub fn given_controller(&self) -> Option<PdController> {
+    /// The controller of given gains; `Ok(None)` for designed gains (the pipeline designs them).
+    ///
+    /// # Errors
+    /// The controller's own check ([`PdController::new`]) of gains that are not finite or a
+    /// filter that is not positive (a model file refuses them first, located at the line).
+    pub fn given_controller(&self) -> Result<Option<PdController>, asefin_actuator::ActuatorError> {
         match (self.gains, self.kp, self.kd) {
-            // Checked when the file was (`check`, by the same constructor): `ok` drops nothing.
             (GainSource::Given, Some(kp), Some(kd)) => {
-                PdController::new(kp, kd, self.derivative_time_constant).ok()
+                PdController::new(kp, kd, self.derivative_time_constant).map(Some)
             }
-            _ => None,
+            _ => Ok(None),
         }
+    }
+
+    /// Whether the gains are designed (`gains = "designed"`), not given.
+    pub fn is_designed(&self) -> bool {
+        self.gains == GainSource::Designed
     }
 
     /// The design spec of designed gains: asefin-actuator's default (Table 1: 2 % band,
@@ -191,13 +199,22 @@ mod tests {
     fn given_gains_are_the_files_and_designed_gains_need_none() {
         let c = parse("kp = 1300.0\nkd = 10.0\nderivative_time_constant = 1.3e-3\n");
         assert_eq!(c.gains, GainSource::Given);
-        let pd = c.given_controller().unwrap_or_else(|| panic!("given"));
+        let pd = c
+            .given_controller()
+            .ok()
+            .flatten()
+            .unwrap_or_else(|| panic!("given"));
         assert_eq!((pd.kp(), pd.kd()), (1300.0, 10.0));
         assert_eq!(pd.derivative_time_constant(), Some(1.3e-3));
         assert!(c.check().is_ok());
 
         let d = parse("gains = \"designed\"\ndesign_settling_time = 0.02\n");
-        assert!(d.given_controller().is_none());
+        assert!(d.given_controller().is_ok_and(|c| c.is_none()));
+        // Bad gains set on the typed model (not through the file's check) stay an error, not a
+        // design.
+        let mut bad = c;
+        bad.kp = Some(f64::NAN);
+        assert!(bad.given_controller().is_err());
         assert!(d.check().is_ok());
         let spec = d.design_spec();
         assert_eq!(spec.settling_time_target, 0.02);

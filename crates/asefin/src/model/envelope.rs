@@ -430,10 +430,7 @@ impl ModelFile {
             ));
         }
         if e.gain_schedule == GainSchedule::PerPoint
-            && self
-                .controller
-                .as_ref()
-                .is_none_or(|c| c.given_controller().is_some())
+            && self.controller.as_ref().is_none_or(|c| !c.is_designed())
         {
             return Err(self.invalid(
                 "envelope",

@@ -23,7 +23,7 @@ impl Pipeline {
             return Ok(*p);
         }
         let (a, c) = self.servo_sections()?;
-        let params = match c.given_controller() {
+        let params = match c.given_controller()? {
             Some(pd) => a.parameters(pd)?,
             None => self.designed_actuator(c)?,
         };
