@@ -144,12 +144,7 @@ impl Candidate {
 fn sampled_model(base: &ModelFile, values: &[f64]) -> Result<ModelFile, String> {
     let mut model = base.clone();
     // The paper's procedure: the PD designed on the rigid model, whatever the base's gains.
-    let controller = model
-        .controller
-        .get_or_insert_with(|| asefin::model::ControllerSection::given(0.0, 0.0, None));
-    controller.gains = asefin::model::GainSource::Designed;
-    controller.kp = None;
-    controller.kd = None;
+    crate::validate::design_gains(&mut model);
     for (d, v) in SPACE.iter().zip(values) {
         for key in d.keys {
             if *key == FORWARD_MASS {

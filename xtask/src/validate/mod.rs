@@ -162,6 +162,17 @@ pub(crate) fn all_claims(
     Ok((claims, steps, ss))
 }
 
+/// Sets `model`'s `[controller]` to designed gains (the paper's procedure), keeping its
+/// derivative filter and design targets; a model without one gets the default targets.
+pub(crate) fn design_gains(model: &mut asefin::model::ModelFile) {
+    let section = model
+        .controller
+        .get_or_insert_with(|| asefin::model::ControllerSection::given(0.0, 0.0, None));
+    section.gains = asefin::model::GainSource::Designed;
+    section.kp = None;
+    section.kd = None;
+}
+
 /// The model with the PD gains `asefin actuator --design` finds on the rigid model against
 /// Table 1 (the paper's own procedure), instead of the gains typed into the file: the file's
 /// derivative filter (if any) and design targets are kept, the filter inside the designed loop.
@@ -169,12 +180,7 @@ pub(crate) fn with_designed_gains(
     pipeline: &Pipeline,
 ) -> Result<(Pipeline, asefin_actuator::components::PdController), String> {
     let mut model = pipeline.model().clone();
-    let section = model
-        .controller
-        .get_or_insert_with(|| asefin::model::ControllerSection::given(0.0, 0.0, None));
-    section.gains = asefin::model::GainSource::Designed;
-    section.kp = None;
-    section.kd = None;
+    design_gains(&mut model);
     let designed = Pipeline::new(model);
     let gains = designed.actuator_parameters().map_err(err)?.controller;
     Ok((designed, gains))
