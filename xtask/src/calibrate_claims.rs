@@ -177,10 +177,11 @@ fn evaluate(base: &ModelFile, space: &[Dimension], values: &[f64]) -> Result<Can
 
 /// Runs the search: `--claims N` candidates, `--base FILE` the model (default the reference fin).
 pub fn run(args: &[String]) -> Result<ExitCode, String> {
-    const USAGE: &str = "usage: cargo xtask calibrate --claims N [--space table-2|controller|wide|recalibrated] [--base FILE]";
+    const USAGE: &str = "usage: cargo xtask calibrate --claims N [--space table-2|controller|wide|recalibrated] [--matched] [--current-loop] [--profile double-wedge|hexagonal|naca4|naca65a] [--base FILE]";
     let mut count = 0usize;
     let mut space: &[Dimension] = &TABLE_2;
     let mut recalibrated = false;
+    let mut options = crate::calibrate_windows::SearchOptions::default();
     let mut base_path = crate::reference_fin_path();
     let mut it = args.iter();
     while let Some(a) = it.next() {
@@ -193,6 +194,18 @@ pub fn run(args: &[String]) -> Result<ExitCode, String> {
                     .ok_or(USAGE)?;
             }
             "--base" => base_path = it.next().ok_or(USAGE)?.into(),
+            "--matched" => options.matched = true,
+            "--current-loop" => options.current_loop = true,
+            "--profile" => {
+                use asefin_modal::ProfileKind;
+                options.profile = Some(match it.next().map(String::as_str) {
+                    Some("double-wedge") => ProfileKind::DoubleWedge,
+                    Some("hexagonal") => ProfileKind::Hexagonal,
+                    Some("naca4") => ProfileKind::Naca4,
+                    Some("naca65a") => ProfileKind::Naca65a,
+                    _ => return Err(USAGE.into()),
+                });
+            }
             "--space" => {
                 space = match it.next().map(String::as_str) {
                     Some("table-2") => &TABLE_2,
@@ -212,8 +225,11 @@ pub fn run(args: &[String]) -> Result<ExitCode, String> {
         return Err(USAGE.into());
     }
     let base = ModelFile::from_path(&base_path).map_err(|e| e.to_string())?;
+    if (options.matched || options.current_loop || options.profile.is_some()) && !recalibrated {
+        return Err("--matched, --current-loop and --profile need --space recalibrated".into());
+    }
     if recalibrated {
-        crate::calibrate_windows::run(count, &base)?;
+        crate::calibrate_windows::run(count, &base, options)?;
         return Ok(ExitCode::SUCCESS);
     }
     let start = std::time::Instant::now();

@@ -16,9 +16,23 @@
 //!    claim of `cargo xtask validate`, and the plausibility bounds ([`plausible`]): a speed where
 //!    the fin is not plausible does not count for any claim.
 //!
-//! The GAF Mach number stays the base model's (0.75); the matched option (U = M·a at each speed)
-//! is not searched. The supply's 10 A limit is the clip of the current signal that asefin's
-//! drive models; a current loop with its own bandwidth is not modelled (docs/theory.md §7.3.2).
+//! The GAF Mach number stays the base model's (0.75) unless `--matched` is given: then each
+//! speed is flown matched, the GAF recomputed at M = U/a (the recalibration to Table 2 stays at
+//! Mach 0.75, the paper's GAF). The supply's 10 A limit is asefin's current-limiting drive (by
+//! default the current held at 10 A, an inner current loop of infinite bandwidth,
+//! docs/theory.md §7.3.2).
+//!
+//! `--profile KIND` (double-wedge, hexagonal with a 40 % flat, naca4, naca65a) replaces the flat
+//! plate by a section of one thickness ratio root to tip, which the recalibration solves
+//! instead of the thickness (its root thickness τ c_r kept within the same 1–8 mm).
+//!
+//! `--current-loop` samples an eleventh dimension, the bandwidth of the drive's current loop
+//! ([`CURRENT_LOOP`]; `actuator.current_loop_bandwidth_hz`), instead of the exact hold.
+//!
+//! Beside the paper's words the summary tests two readings that could make the claims
+//! consistent ([`READINGS`]): claim 10's cycle "due to the voltage input limit" read as held by
+//! either supply limit, and the small-deflection bound applied to the paper's unit (1°) step
+//! rather than to the 15° step.
 
 use crate::calibrate::{TARGET_FLUTTER_FREQUENCY_HZ, TARGET_FLUTTER_MODE, TARGET_FLUTTER_SPEED};
 use crate::calibrate_claims::halton;
@@ -67,7 +81,44 @@ const SPACE: [Dimension; 10] = [
     dim(&["controller.design_settling_time"], 0.010, 0.045, false),
 ];
 
-const PRIMES: [usize; 10] = [2, 3, 5, 7, 11, 13, 17, 19, 23, 29];
+/// `--current-loop`: the bandwidth of the drive's current loop, sampled as an eleventh
+/// dimension (200 Hz – 5 kHz, log-uniform; the first ten keep their Halton bases, so each
+/// candidate is the one of the search without it, with a finite current loop added).
+const CURRENT_LOOP: Dimension = dim(&["actuator.current_loop_bandwidth_hz"], 200.0, 5000.0, true);
+
+const PRIMES: [usize; 11] = [2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31];
+
+/// What the search varies and how it flies: `--matched`, `--current-loop`, `--profile KIND`.
+#[derive(Debug, Clone, Copy, Default)]
+pub(crate) struct SearchOptions {
+    /// Fly each speed at M = U/a, the GAF recomputed there.
+    pub(crate) matched: bool,
+    /// Sample the current loop's bandwidth ([`CURRENT_LOOP`]).
+    pub(crate) current_loop: bool,
+    /// A section profile instead of the flat plate: one thickness ratio τ root to tip, the
+    /// recalibration solving τ (with the span) instead of the plate thickness.
+    pub(crate) profile: Option<asefin_modal::ProfileKind>,
+}
+
+/// The flat fraction of a `--profile hexagonal` section [-].
+const HEXAGON_FLAT_FRACTION: f64 = 0.4;
+
+/// The first guess of a profile's thickness ratio from the base plate's thickness `t` \[m\]:
+/// a double wedge of root thickness 1.6 t has about the root bending stiffness of the plate
+/// (⟨t³⟩ = t_max³/4 over the chord).
+fn first_thickness_ratio(base: &ModelFile, t: f64) -> f64 {
+    1.6 * t / base.fin.root_chord
+}
+
+impl SearchOptions {
+    /// The sampled dimensions.
+    fn space(self) -> Vec<&'static Dimension> {
+        SPACE
+            .iter()
+            .chain(self.current_loop.then_some(&CURRENT_LOOP))
+            .collect()
+    }
+}
 
 /// Largest elastic corner deflection at the 15° step, in plate thicknesses.
 const MAX_DEFLECTION_PER_THICKNESS: f64 = 0.5;
@@ -84,13 +135,52 @@ const RECALIBRATION_TOLERANCE: f64 = 2e-3;
 /// recalibrated (a Table 2 fin).
 const RECALIBRATED_WITHIN: f64 = 0.01;
 
+/// A reading of the paper under which the claims and the plausibility are decided: the
+/// paper's words, or one of the alternatives that could make the claims consistent.
+#[derive(Debug, Clone, Copy)]
+struct Reading {
+    name: &'static str,
+    /// Claim 10's cycle held by either supply limit (not only the voltage).
+    either_limit_holds_the_cycle: bool,
+    /// The small-deflection bound on the paper's unit (1°) step instead of the 15° step.
+    deflection_at_unit_step: bool,
+}
+
+/// The paper's words first, then the alternative readings the summary tests.
+const READINGS: [Reading; 4] = [
+    Reading {
+        name: "the paper's words",
+        either_limit_holds_the_cycle: false,
+        deflection_at_unit_step: false,
+    },
+    Reading {
+        name: "claim 10 held by either limit",
+        either_limit_holds_the_cycle: true,
+        deflection_at_unit_step: false,
+    },
+    Reading {
+        name: "deflection bound at the unit step",
+        either_limit_holds_the_cycle: false,
+        deflection_at_unit_step: true,
+    },
+    Reading {
+        name: "both",
+        either_limit_holds_the_cycle: true,
+        deflection_at_unit_step: true,
+    },
+];
+
 /// The outcome at one flight speed.
 #[derive(Clone)]
 struct AtSpeed {
     /// Whether each claim passed.
     passed: Vec<bool>,
+    /// Claim 10's verdict when either supply limit may hold the cycle.
+    claim_10_either_limit: bool,
     /// Whether the fin is plausible there (every bound of [`plausible`]).
     plausible: bool,
+    /// Whether it is plausible with the deflection bound at the unit step.
+    plausible_at_unit_step: bool,
     /// Whether the corner deflection at the 15° step is within its bound.
     deflection_ok: bool,
     /// Whether Table 1 holds (claim 3).
@@ -111,6 +201,28 @@ struct Candidate {
     first_mode_hz: f64,
     wind_up_deg: f64,
     speeds: Vec<AtSpeed>,
+}
+
+impl AtSpeed {
+    /// Each claim's verdict under `reading`.
+    fn passed_under(&self, reading: Reading) -> Vec<bool> {
+        let mut passed = self.passed.clone();
+        if reading.either_limit_holds_the_cycle
+            && let Some(p) = passed.get_mut(9)
+        {
+            *p = self.claim_10_either_limit;
+        }
+        passed
+    }
+
+    /// Whether the fin is plausible here under `reading`.
+    fn plausible_under(&self, reading: Reading) -> bool {
+        if reading.deflection_at_unit_step {
+            self.plausible_at_unit_step
+        } else {
+            self.plausible
+        }
+    }
 }
 
 impl Candidate {
@@ -141,11 +253,31 @@ impl Candidate {
 }
 
 /// The base model with the sampled `values` set (keys edited by path, checked).
-fn sampled_model(base: &ModelFile, values: &[f64]) -> Result<ModelFile, String> {
+fn sampled_model(
+    base: &ModelFile,
+    space: &[&Dimension],
+    values: &[f64],
+    profile: Option<asefin_modal::ProfileKind>,
+) -> Result<ModelFile, String> {
     let mut model = base.clone();
     // The paper's procedure: the PD designed on the rigid model, whatever the base's gains.
     crate::validate::design_gains(&mut model);
-    for (d, v) in SPACE.iter().zip(values) {
+    if let Some(kind) = profile {
+        let t = model
+            .fin
+            .thickness
+            .take()
+            .ok_or("--profile needs a base fin with fin.thickness")?;
+        let ratio = first_thickness_ratio(base, t);
+        model.fin.profile = Some(asefin_modal::SectionProfile {
+            kind,
+            thickness_ratio_root: Some(ratio),
+            thickness_ratio_tip: Some(ratio),
+            flat_fraction: (kind == asefin_modal::ProfileKind::Hexagonal)
+                .then_some(HEXAGON_FLAT_FRACTION),
+        });
+    }
+    for (d, v) in space.iter().zip(values) {
         for key in d.keys {
             if *key == FORWARD_MASS {
                 // Below 0.1 g: no point mass (a zero mass is refused as doing nothing).
@@ -185,32 +317,70 @@ fn residual(model: &ModelFile) -> Result<([f64; 2], f64), String> {
     ))
 }
 
-/// `model` with its thickness and span solved for Table 2's flutter point: Newton on
-/// x = (ln t, ln s) with a finite-difference Jacobian, then Broyden updates.
+/// The largest thickness of `model`'s fin \[m\]: the plate's, or a profile's root thickness
+/// τ_r c_r.
+fn largest_thickness(model: &ModelFile) -> f64 {
+    match (&model.fin.profile, model.fin.thickness) {
+        (Some(p), _) => p.thickness_ratio_root.unwrap_or(f64::NAN) * model.fin.root_chord,
+        (None, Some(t)) => t,
+        (None, None) => f64::NAN,
+    }
+}
+
+/// `model` with its thickness (a profile's thickness ratio) and span solved for Table 2's
+/// flutter point: Newton on x = (ln t, ln s) with a finite-difference Jacobian, then Broyden
+/// updates.
 fn recalibrate(model: &ModelFile) -> Result<(ModelFile, [f64; 2], f64), String> {
+    let profiled = model.fin.profile.is_some();
     let set = |x: [f64; 2]| -> Result<ModelFile, String> {
         let (t, s) = (x[0].exp(), x[1].exp());
-        if !(1.0e-3..=8.0e-3).contains(&t) || !(0.05..=0.5).contains(&s) {
+        let largest = if profiled {
+            t * model.fin.root_chord
+        } else {
+            t
+        };
+        if !(1.0e-3..=8.0e-3).contains(&largest) || !(0.05..=0.5).contains(&s) {
             return Err(format!(
                 "recalibration left the plausible plate (thickness {:.2} mm, span {:.0} mm)",
-                1e3 * t,
+                1e3 * largest,
                 1e3 * s
             ));
         }
-        model
-            .with_value("fin.thickness", t)
+        let thickened = if profiled {
+            model
+                .with_value("fin.profile.thickness_ratio_root", t)
+                .and_then(|m| m.with_value("fin.profile.thickness_ratio_tip", t))
+        } else {
+            model.with_value("fin.thickness", t)
+        };
+        thickened
             .and_then(|m| m.with_value("fin.span", s))
             .map_err(|e| e.to_string())
     };
+    let first = match (&model.fin.profile, model.fin.thickness) {
+        (Some(p), _) => p.thickness_ratio_root,
+        (None, t) => t,
+    };
     let mut x = [
-        model
-            .fin
-            .thickness
-            .ok_or("the base fin needs fin.thickness")?
+        first
+            .ok_or("the base fin needs fin.thickness (or a profile's thickness ratio)")?
             .ln(),
         model.fin.span.ln(),
     ];
-    let (mut r, mut first) = residual(&set(x)?)?;
+    // A start whose Table 2 branch does not flutter is thinned and thickened by 20 % steps
+    // (0.8, 1.25, 0.64, 1.56, … of the first thickness), up to eight tries, until it does.
+    let x0 = x;
+    let mut start = residual(&set(x)?);
+    for k in 1..=8_u32 {
+        if start.is_ok() {
+            break;
+        }
+        let steps = k.div_ceil(2) as f64;
+        let sign = if k % 2 == 1 { -1.0 } else { 1.0 };
+        x[0] = x0[0] + sign * steps * 1.25_f64.ln();
+        start = set(x).and_then(|m| residual(&m));
+    }
+    let (mut r, mut first) = start?;
     let h = 0.02;
     let mut jac = [[0.0; 2]; 2];
     for j in 0..2 {
@@ -265,8 +435,11 @@ fn plausible(p: &plausibility::Plausibility, static_ok: bool, table_1: bool) -> 
     static_ok && table_1 && p.deflection_per_thickness <= MAX_DEFLECTION_PER_THICKNESS
 }
 
-fn evaluate(base: &ModelFile, values: &[f64]) -> Result<Candidate, String> {
-    let sampled = sampled_model(base, values)?;
+/// Recalibrates the candidate `values` on `base` and decides its claims at every speed of
+/// [`SPEED_FRACTIONS`] (`options.matched`: the GAF recomputed at M = U/a at each speed).
+fn evaluate(base: &ModelFile, values: &[f64], options: SearchOptions) -> Result<Candidate, String> {
+    let matched = options.matched;
+    let sampled = sampled_model(base, &options.space(), values, options.profile)?;
     let (model, r, flutter_speed) = recalibrate(&sampled)?;
     let first = Pipeline::new(model.clone());
     let factors = Arc::new(first.dlm_factors().map_err(|e| e.to_string())?);
@@ -291,18 +464,35 @@ fn evaluate(base: &ModelFile, values: &[f64]) -> Result<Candidate, String> {
     let static_ok = cg_offset <= CG_OFFSET_BUDGET
         && first_mode_hz >= MIN_FIRST_MODE_HZ
         && wind_up_deg <= WIND_UP_BUDGET_DEG;
+    let speed_of_sound = first
+        .flight_atmosphere()
+        .map_err(|e| e.to_string())?
+        .speed_of_sound;
     let mut speeds = Vec::new();
     for fraction in SPEED_FRACTIONS {
-        let flown = model
-            .with_value("flight.velocity", fraction * flutter_speed)
+        let velocity = fraction * flutter_speed;
+        let mut flown = model
+            .with_value("flight.velocity", velocity)
             .map_err(|e| e.to_string())?;
-        let pipeline = Pipeline::new(flown).with_dlm_factors(factors.clone());
+        if matched {
+            flown = flown
+                .with_value("aero.mach", velocity / speed_of_sound)
+                .map_err(|e| e.to_string())?;
+        }
+        let pipeline = if matched {
+            Pipeline::new(flown)
+        } else {
+            Pipeline::new(flown).with_dlm_factors(factors.clone())
+        };
         let at = all_claims(&pipeline).and_then(|(claims, steps, _)| {
             let p = plausibility::measure(&pipeline, &steps)?;
             let passed: Vec<bool> = claims.iter().map(|c| c.passed).collect();
             let table_1 = passed.get(2).copied().unwrap_or(false);
+            let unit_step_ok = p.unit_step_deflection_per_thickness <= MAX_DEFLECTION_PER_THICKNESS;
             Ok(AtSpeed {
+                claim_10_either_limit: crate::validate::claim_10_held_by_either_limit(&steps)?,
                 plausible: plausible(&p, static_ok, table_1),
+                plausible_at_unit_step: static_ok && table_1 && unit_step_ok,
                 deflection_ok: p.deflection_per_thickness <= MAX_DEFLECTION_PER_THICKNESS,
                 table_1,
                 failed: false,
@@ -311,7 +501,9 @@ fn evaluate(base: &ModelFile, values: &[f64]) -> Result<Candidate, String> {
         });
         speeds.push(at.unwrap_or(AtSpeed {
             passed: vec![false; 11],
+            claim_10_either_limit: false,
             plausible: false,
+            plausible_at_unit_step: false,
             deflection_ok: false,
             table_1: false,
             failed: true,
@@ -320,7 +512,7 @@ fn evaluate(base: &ModelFile, values: &[f64]) -> Result<Candidate, String> {
     Ok(Candidate {
         values: values.to_vec(),
         calibrated: (
-            model.fin.thickness.unwrap_or(f64::NAN),
+            largest_thickness(&model),
             model.fin.span,
             r[0].exp() - 1.0,
             r[1].exp() - 1.0,
@@ -353,13 +545,72 @@ fn windows(c: &Candidate) -> Vec<String> {
         .collect()
 }
 
-/// Runs `count` candidates on `base` and prints the table of docs/validation.md §1.2e.
-pub(crate) fn run(count: usize, base: &ModelFile) -> Result<(), String> {
+/// What the claims of the Table 2 fins say together under `reading`, at plausible speeds only
+/// (`only_plausible`) or at any speed: the most claims at one speed, the claims that never
+/// pass, the pairs of the others that never pass together; and the best (candidate, speed
+/// fraction, claims) when some speed passes any.
+fn conflicts(
+    recalibrated: &[(usize, &Candidate)],
+    reading: Reading,
+    only_plausible: bool,
+) -> String {
+    let mut together = [[false; 11]; 11];
+    let mut best: Option<(usize, f64, usize)> = None;
+    for (i, c) in recalibrated {
+        for (s, fraction) in c.speeds.iter().zip(SPEED_FRACTIONS) {
+            if only_plausible && !s.plausible_under(reading) {
+                continue;
+            }
+            let passed = s.passed_under(reading);
+            let count = passed.iter().filter(|p| **p).count();
+            if best.is_none_or(|b| count > b.2) {
+                best = Some((*i, fraction, count));
+            }
+            for a in 0..11 {
+                for b in 0..11 {
+                    together[a][b] |= passed[a] && passed[b];
+                }
+            }
+        }
+    }
+    let exclusive: Vec<String> = (0..11)
+        .flat_map(|a| (a + 1..11).map(move |b| (a, b)))
+        .filter(|&(a, b)| together[a][a] && together[b][b] && !together[a][b])
+        .map(|(a, b)| format!("{}&{}", a + 1, b + 1))
+        .collect();
+    let never: Vec<String> = (0..11)
+        .filter(|&a| !together[a][a])
+        .map(|a| (a + 1).to_string())
+        .collect();
+    let list = |v: Vec<String>| {
+        if v.is_empty() {
+            "none".to_string()
+        } else {
+            v.join(", ")
+        }
+    };
+    format!(
+        "at most {} of 11 claims together{}; claims never passing: {}; pairs of the others never passing together: {}",
+        best.map_or(0, |b| b.2),
+        best.filter(|b| b.2 > 0)
+            .map_or(String::new(), |(i, f, _)| format!(
+                " (first: candidate {i} at {f} U_F)"
+            )),
+        list(never),
+        list(exclusive)
+    )
+}
+
+/// Runs `count` candidates on `base` and prints the table of docs/validation.md §1.2e;
+/// `options` add the matched flight and the current loop's bandwidth.
+pub(crate) fn run(count: usize, base: &ModelFile, options: SearchOptions) -> Result<(), String> {
+    let matched = options.matched;
+    let space = options.space();
     let start = std::time::Instant::now();
     let mut results: Vec<(usize, Result<Candidate, String>)> = (1..=count)
         .into_par_iter()
         .map(|i| {
-            let values: Vec<f64> = SPACE
+            let values: Vec<f64> = space
                 .iter()
                 .zip(PRIMES)
                 .map(|(d, p)| {
@@ -371,7 +622,7 @@ pub(crate) fn run(count: usize, base: &ModelFile) -> Result<(), String> {
                     }
                 })
                 .collect();
-            (i, evaluate(base, &values))
+            (i, evaluate(base, &values, options))
         })
         .collect();
     let score = |c: &Candidate| {
@@ -392,8 +643,24 @@ pub(crate) fn run(count: usize, base: &ModelFile) -> Result<(), String> {
     let recalibrated: Vec<&Candidate> = ok.iter().copied().filter(|c| c.recalibrated()).collect();
     let converged = recalibrated.len();
     println!(
-        "{count} candidates, recalibrated to Table 2 (thickness and span), flown at {:?} of their own flutter speed, in {:.0} s: {} evaluated, {converged} within 1 % of Table 2, {} plausible at some speed",
+        "{count} candidates, recalibrated to Table 2 ({} and span), flown at {:?} of their own flutter speed ({}; {}), in {:.0} s: {} evaluated, {converged} within 1 % of Table 2, {} plausible at some speed",
+        options
+            .profile
+            .map_or("plate thickness".to_string(), |k| format!(
+                "the thickness ratio of a {} section, root to tip",
+                k.name()
+            )),
         SPEED_FRACTIONS,
+        if matched {
+            "matched: the GAF at M = U/a at each speed"
+        } else {
+            "the GAF at the base Mach number"
+        },
+        if options.current_loop {
+            "a current loop of 200 Hz - 5 kHz sampled"
+        } else {
+            "the current held at 10 A exactly"
+        },
         start.elapsed().as_secs_f64(),
         ok.len(),
         ok.iter()
@@ -441,7 +708,7 @@ pub(crate) fn run(count: usize, base: &ModelFile) -> Result<(), String> {
     );
     println!(
         "| # | {} | t [mm], span [mm] (ΔU, Δf) | U_F [m/s] | CG/MAC, mode 1, wind-up | most at one plausible speed (at any) | {} |",
-        SPACE
+        space
             .iter()
             .map(|d| d.keys[0])
             .collect::<Vec<_>>()
@@ -451,7 +718,7 @@ pub(crate) fn run(count: usize, base: &ModelFile) -> Result<(), String> {
             .collect::<Vec<_>>()
             .join(" | ")
     );
-    println!("|---|{}", "---|".repeat(SPACE.len() + 4 + 11));
+    println!("|---|{}", "---|".repeat(space.len() + 4 + 11));
     for (i, r) in results.iter().take(20) {
         match r {
             Ok(c) => println!(
@@ -487,42 +754,25 @@ pub(crate) fn run(count: usize, base: &ModelFile) -> Result<(), String> {
         }
     }
     // Claims that never hold together at one speed of a Table 2 fin: among plausible speeds,
-    // and among all speeds (the claims' own conflict, whatever the fin's plausibility).
-    for (which, only_plausible) in [("a plausible speed", true), ("any speed", false)] {
-        let mut together = [[false; 11]; 11];
-        let mut best = 0;
-        for c in &recalibrated {
-            for s in c.speeds.iter().filter(|s| s.plausible || !only_plausible) {
-                best = best.max(s.passed.iter().filter(|p| **p).count());
-                for a in 0..11 {
-                    for b in 0..11 {
-                        together[a][b] |= s.passed[a] && s.passed[b];
-                    }
-                }
+    // and among all speeds (the claims' own conflict, whatever the fin's plausibility); under
+    // the paper's words, then under each alternative reading.
+    let numbered: Vec<(usize, &Candidate)> = results
+        .iter()
+        .filter_map(|(i, r)| r.as_ref().ok().map(|c| (*i, c)))
+        .filter(|(_, c)| c.recalibrated())
+        .collect();
+    for reading in READINGS {
+        for (which, only_plausible) in [("a plausible speed", true), ("any speed", false)] {
+            if reading.deflection_at_unit_step && !only_plausible {
+                // The deflection bound is part of plausibility only.
+                continue;
             }
+            println!(
+                "{}: Table 2 fins at {which}: {}",
+                reading.name,
+                conflicts(&numbered, reading, only_plausible)
+            );
         }
-        let exclusive: Vec<String> = (0..11)
-            .flat_map(|a| (a + 1..11).map(move |b| (a, b)))
-            .filter(|&(a, b)| together[a][a] && together[b][b] && !together[a][b])
-            .map(|(a, b)| format!("{}&{}", a + 1, b + 1))
-            .collect();
-        let never: Vec<String> = (0..11)
-            .filter(|&a| !together[a][a])
-            .map(|a| (a + 1).to_string())
-            .collect();
-        println!(
-            "Table 2 fins at {which}: at most {best} of 11 claims together; claims never passing: {}; pairs of the others never passing together: {}",
-            if never.is_empty() {
-                "none".into()
-            } else {
-                never.join(", ")
-            },
-            if exclusive.is_empty() {
-                "none".into()
-            } else {
-                exclusive.join(", ")
-            }
-        );
     }
     let all = recalibrated.iter().any(|c| c.best() == 11);
     println!(

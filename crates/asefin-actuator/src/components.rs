@@ -453,7 +453,14 @@ impl PdController {
 /// names, when it builds a power-limited loop).
 pub(crate) fn check_limits(limits: &PowerLimits) -> Result<()> {
     positive("actuator.voltage_limit [V]", limits.voltage_limit)?;
-    positive("actuator.current_limit [A]", limits.current_limit)
+    positive("actuator.current_limit [A]", limits.current_limit)?;
+    match limits.current_loop_bandwidth {
+        Some(w) => positive(
+            "actuator.current_loop_bandwidth_hz [Hz]",
+            w / (2.0 * std::f64::consts::PI),
+        ),
+        None => Ok(()),
+    }
 }
 
 /// The whole servo actuator: motor, transmission, controller and power limits.
@@ -504,6 +511,7 @@ impl ActuatorParameters {
             limits: PowerLimits {
                 voltage_limit: 24.0,
                 current_limit: 10.0,
+                current_loop_bandwidth: None,
             },
         }
     }

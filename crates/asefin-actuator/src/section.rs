@@ -12,6 +12,7 @@
 //!     resistance: 1.0, inductance: 3e-4, torque_constant: 0.04, back_emf_constant: 0.04,
 //!     rotor_inertia: 1e-5, gear_inertia: 0.0, viscous_damping: 0.0, gear_ratio: 50.0,
 //!     efficiency: 1.2, voltage_limit: 24.0, current_limit: 10.0,
+//!     current_loop_bandwidth_hz: None,
 //! };
 //! let e = section.validate().unwrap_err();
 //! assert_eq!(asefin_actuator::file_key(&e), Some("efficiency"));
@@ -53,6 +54,10 @@ pub struct ActuatorSection {
     pub voltage_limit: f64,
     /// Motor current limit \[A\].
     pub current_limit: f64,
+    /// Bandwidth of the drive's current loop \[Hz\] (absent: infinite, the current held at the
+    /// limit exactly; docs/theory.md §7.3.2).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub current_loop_bandwidth_hz: Option<f64>,
 }
 
 fn default_efficiency() -> f64 {
@@ -86,6 +91,9 @@ impl ActuatorSection {
         PowerLimits {
             voltage_limit: self.voltage_limit,
             current_limit: self.current_limit,
+            current_loop_bandwidth: self
+                .current_loop_bandwidth_hz
+                .map(|f| 2.0 * std::f64::consts::PI * f),
         }
     }
 

@@ -88,6 +88,7 @@ fn main() {
         PowerLimits {
             voltage_limit: 24.0,
             current_limit: 4.0,
+            current_loop_bandwidth: None,
         },
     )
     .unwrap();

@@ -4,7 +4,7 @@
 
 use super::signals::{corner_angle, oscillation, tail_mean, zeta_names};
 use super::table::{Claim, Kind};
-use super::verdicts::{self, overshoot_and_static};
+use super::verdicts::{self, HoldingLimit, overshoot_and_static};
 use super::{DURATION, SETTLING_REQUIREMENT, STEADY_STATE_ERROR_REQUIREMENT, Steps, err};
 use asefin::Pipeline;
 use asefin::analyses::{self, StepResponse, VelocityGrid};
@@ -393,9 +393,9 @@ pub(super) fn claim_09(steps: &Steps) -> Result<Claim, String> {
     })
 }
 
-/// Claim 10: AEM2 limited: a sustained limit cycle held by the voltage limit, mode 1 more
-/// pronounced than mode 2.
-pub(super) fn claim_10(steps: &Steps) -> Result<Claim, String> {
+/// Claim 10: AEM2 limited: a sustained limit cycle held by the voltage limit (`holding`: the
+/// paper's words, or the search's alternative reading), mode 1 more pronounced than mode 2.
+pub(super) fn claim_10(steps: &Steps, holding: HoldingLimit) -> Result<Claim, String> {
     let h1 = &steps.aem1_lim.history;
     let aem2_lim = &steps.aem2_lim;
     // Claim 10: AEM2 limited unit step: a sustained limit cycle, first mode more pronounced.
@@ -452,7 +452,7 @@ pub(super) fn claim_10(steps: &Steps) -> Result<Claim, String> {
         // than the second": its amplitude above mode 2's (AEM1's ratio is shown, claim 6 reads
         // AEM1's modes).
         passed: lco.is_some_and(|l| l.trend == Trend::Sustained)
-            && verdicts::voltage_limit_holds(
+            && holding.holds(
                 m2.voltage_saturated_time / duration,
                 m2.current_limited_time / duration,
             )

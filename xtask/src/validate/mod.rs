@@ -157,9 +157,15 @@ pub(crate) fn all_claims(
     claims.push(claims::claim_07(&steps)?);
     claims.push(claims::claim_08(&steps)?);
     claims.push(claims::claim_09(&steps)?);
-    claims.push(claims::claim_10(&steps)?);
+    claims.push(claims::claim_10(&steps, verdicts::HoldingLimit::Voltage)?);
     claims.push(claims::claim_11(pipeline, &steps)?);
     Ok((claims, steps, ss))
+}
+
+/// Claim 10's verdict on `steps` under the reading "held by the power limit" (either limit),
+/// which the recalibrated search tests beside the paper's "due to the voltage input limit".
+pub(crate) fn claim_10_held_by_either_limit(steps: &Steps) -> Result<bool, String> {
+    Ok(claims::claim_10(steps, verdicts::HoldingLimit::Either)?.passed)
 }
 
 /// Sets `model`'s `[controller]` to designed gains (the paper's procedure), keeping its

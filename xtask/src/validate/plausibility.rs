@@ -21,6 +21,9 @@ const TABLE_1_LOAD: f64 = asefin_actuator::requirements::TABLE_1_MAX_LOAD_TORQUE
 pub(crate) struct Plausibility {
     /// Largest elastic corner displacement at the 15° step over the plate thickness [-].
     pub deflection_per_thickness: f64,
+    /// The same at the paper's unit (1°) power-limited AEM1 step [-]: the bound read on the
+    /// paper's own command, which the recalibrated search tests beside the 15° one.
+    pub unit_step_deflection_per_thickness: f64,
     /// Transmission wind-up at 6 N·m \[deg\] (`None` without a shaft).
     pub wind_up_deg: Option<f64>,
     /// First elastic mode \[Hz\].
@@ -44,26 +47,41 @@ pub(crate) fn measure(pipeline: &Pipeline, steps: &Steps) -> Result<Plausibility
     let thickness = pipeline.fin_summary().map_err(err)?.map_or(f64::NAN, |s| {
         s.element_thickness.iter().copied().fold(0.0, f64::max)
     });
-    let h = &steps.aem1_15.history;
-    let theta = tail_mean(h.signal("transmission_output").map_err(err)?, 0.1);
     let positions = modal.grid_positions();
-    let mut corner_text = Vec::new();
-    let mut worst: f64 = 0.0;
-    for (element, grid) in pipeline.corner_grids().map_err(err)? {
-        let w = tail_mean(
-            h.signal(&asefin::pipeline::corner_output_name(element))
-                .map_err(err)?,
-            0.1,
-        );
-        let x = positions[modal.grid_index(grid).map_err(err)?][0];
-        let elastic = w + (x - model.fin.hinge_x) * theta;
-        worst = worst.max(elastic.abs() / thickness);
-        corner_text.push(format!(
-            "el. {element}: {:.2} mm ({:.1} thicknesses)",
-            1e3 * elastic,
-            elastic.abs() / thickness
-        ));
-    }
+    let corners = pipeline.corner_grids().map_err(err)?;
+    // Each corner's final displacement minus its rigid part, on one step's history [m].
+    let elastic_corners = |h: &asefin_sim::TimeHistory| -> Result<Vec<(usize, f64)>, String> {
+        let theta = tail_mean(h.signal("transmission_output").map_err(err)?, 0.1);
+        corners
+            .iter()
+            .map(|&(element, grid)| {
+                let w = tail_mean(
+                    h.signal(&asefin::pipeline::corner_output_name(element))
+                        .map_err(err)?,
+                    0.1,
+                );
+                let x = positions[modal.grid_index(grid).map_err(err)?][0];
+                Ok((element, w + (x - model.fin.hinge_x) * theta))
+            })
+            .collect()
+    };
+    let worst_of = |c: &[(usize, f64)]| {
+        c.iter()
+            .fold(0.0_f64, |m, (_, e)| m.max(e.abs() / thickness))
+    };
+    let at_15 = elastic_corners(&steps.aem1_15.history)?;
+    let worst = worst_of(&at_15);
+    let unit_step = worst_of(&elastic_corners(&steps.aem1_lim.history)?);
+    let corner_text: Vec<String> = at_15
+        .iter()
+        .map(|(element, elastic)| {
+            format!(
+                "el. {element}: {:.2} mm ({:.1} thicknesses)",
+                1e3 * elastic,
+                elastic.abs() / thickness
+            )
+        })
+        .collect();
     let wind_up = model
         .shaft
         .as_ref()
@@ -90,6 +108,7 @@ pub(crate) fn measure(pipeline: &Pipeline, steps: &Steps) -> Result<Plausibility
     );
     Ok(Plausibility {
         deflection_per_thickness: worst,
+        unit_step_deflection_per_thickness: unit_step,
         wind_up_deg: wind_up,
         first_mode_hz,
         crossover_hz,

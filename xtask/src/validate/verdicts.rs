@@ -182,11 +182,31 @@ pub(super) fn sustaining_limit(voltage_fraction: f64, current_fraction: f64) -> 
     }
 }
 
-/// Claim 10: whether the voltage limit is the one that holds the cycle (the paper's "due to the
-/// voltage input limit"): saturated for at least [`HOLDING_FRACTION`] of the run, and at least
-/// as long as the current.
-pub(super) fn voltage_limit_holds(voltage_fraction: f64, current_fraction: f64) -> bool {
-    voltage_fraction >= HOLDING_FRACTION && voltage_fraction >= current_fraction
+/// Claim 10: which supply limit must hold the cycle.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum HoldingLimit {
+    /// The paper's words, "due to the voltage input limit": the voltage saturated for at least
+    /// [`HOLDING_FRACTION`] of the run, and at least as long as the current (claim 10 of
+    /// `cargo xtask validate`).
+    Voltage,
+    /// The reading "due to the power limit" that the search tests beside the paper's words:
+    /// either limit saturated for at least [`HOLDING_FRACTION`] of the run.
+    Either,
+}
+
+impl HoldingLimit {
+    /// Whether this limit holds a run whose voltage is saturated for `voltage_fraction` and
+    /// whose current is held for `current_fraction` of it \[-\].
+    pub(crate) fn holds(self, voltage_fraction: f64, current_fraction: f64) -> bool {
+        match self {
+            HoldingLimit::Voltage => {
+                voltage_fraction >= HOLDING_FRACTION && voltage_fraction >= current_fraction
+            }
+            HoldingLimit::Either => {
+                voltage_fraction >= HOLDING_FRACTION || current_fraction >= HOLDING_FRACTION
+            }
+        }
+    }
 }
 
 /// Claim 11 (Fig. 8): the rigid fin's (overshoot, static) against each elastic corner's;
@@ -341,10 +361,17 @@ mod tests {
         assert_eq!(sustaining_limit(0.009, 0.0), "neither limit");
         assert_eq!(sustaining_limit(0.01, 0.0), "the voltage limit");
         // The paper's cycle is "due to the voltage input limit": a current-held one fails.
-        assert!(!voltage_limit_holds(0.2 / 600.0, 424.1 / 600.0));
-        assert!(!voltage_limit_holds(0.2, 0.6));
-        assert!(voltage_limit_holds(0.6, 0.2));
-        assert!(!voltage_limit_holds(0.009, 0.0));
+        let voltage = HoldingLimit::Voltage;
+        assert!(!voltage.holds(0.2 / 600.0, 424.1 / 600.0));
+        assert!(!voltage.holds(0.2, 0.6));
+        assert!(voltage.holds(0.6, 0.2));
+        assert!(!voltage.holds(0.009, 0.0));
+        // Read as "due to the power limit", the current-held cycle passes; no limit still fails.
+        let either = HoldingLimit::Either;
+        assert!(either.holds(0.2 / 600.0, 424.1 / 600.0));
+        assert!(either.holds(0.6, 0.2));
+        assert!(either.holds(0.0, 0.01));
+        assert!(!either.holds(0.009, 0.009));
     }
 
     /// Claim 11: identical rigid and elastic responses fail; a corner 15 % off in steady state

@@ -83,6 +83,7 @@ fn max_diff(a: &[f64], b: &[f64]) -> f64 {
 const LIMITS: PowerLimits = PowerLimits {
     voltage_limit: 6.0,
     current_limit: 2.0,
+    current_loop_bandwidth: None,
 };
 
 /// Source: a second method — the power-limited simulation of the same plant (no freeplay,
@@ -136,6 +137,7 @@ fn unreachable_limits_give_the_freeplay_loop() {
     let wide = PowerLimits {
         voltage_limit: 1e6,
         current_limit: 1e6,
+        current_loop_bandwidth: None,
     };
     let lp = NonlinearLoop::new(servo(), &NonlinearSignals::default(), Some(fp), None)
         .unwrap()
@@ -201,6 +203,7 @@ fn freeplay_and_power_limits_together() {
             PowerLimits {
                 voltage_limit: 0.0,
                 current_limit: 2.0,
+                current_loop_bandwidth: None,
             },
             &DriveSignals::default(),
         );

@@ -196,13 +196,19 @@ impl NonlinearLoop {
     /// torque, the twist from the voltage, the voltage does not drive the current
     /// (B\[i, V\] ≤ 0), or the current's rate depends on a nonlinear torque or the motor's
     /// acceleration on the voltage directly (the hold voltage and the hold torque would depend
-    /// on each other).
+    /// on each other), or the limits carry a current loop of finite bandwidth (not modelled
+    /// here).
     pub fn with_power_limits(
         mut self,
         limits: PowerLimits,
         signals: &DriveSignals,
     ) -> Result<Self> {
         limits.validate()?;
+        if limits.current_loop_bandwidth.is_some() {
+            return Err(invalid(
+                "a current loop of finite bandwidth is not modelled with freeplay or friction (the drive there holds the current limit exactly; leave current_loop_bandwidth unset)".into(),
+            ));
+        }
         let p = &self.plant;
         let n = p.nstates();
         let v = input_index(p, &signals.voltage)?;
@@ -315,6 +321,7 @@ impl NonlinearLoop {
             &current,
             limits.voltage_limit,
             limits.current_limit,
+            0.0,
         );
         self.plant.b = b;
         self.plant.d = d;
@@ -338,6 +345,7 @@ impl NonlinearLoop {
                 d.hold.eval(x, &[u]),
                 d.limits.voltage_limit,
                 d.limits.current_limit,
+                0.0,
             )
         })
     }

@@ -19,6 +19,12 @@ pub struct PowerLimits {
     pub voltage_limit: f64,
     /// Armature current limit |i| ≤ i_lim \[A\].
     pub current_limit: f64,
+    /// Bandwidth ω_c of the drive's current loop \[rad/s\]; `None` (the default): infinite,
+    /// the current held at I_lim exactly from the moment it is reached. With a finite
+    /// bandwidth the drive applies V_c = V_hold + K(±I_lim − i), K = ω_c/B\[i, V\] (so
+    /// di/dt = ω_c(±I_lim − i)), whenever that is below (above) the clipped demand.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub current_loop_bandwidth: Option<f64>,
 }
 
 impl PowerLimits {
@@ -26,15 +32,21 @@ impl PowerLimits {
     pub const PAPER: PowerLimits = PowerLimits {
         voltage_limit: 24.0,
         current_limit: 10.0,
+        current_loop_bandwidth: None,
     };
 
-    /// Checks both limits are finite and > 0.
+    /// Checks both limits, and the current loop's bandwidth when given, are finite and > 0.
     ///
     /// # Errors
-    /// [`crate::SimError::InvalidParameter`] naming `voltage_limit [V]` or `current_limit [A]`.
+    /// [`crate::SimError::InvalidParameter`] naming `voltage_limit [V]`, `current_limit [A]` or
+    /// `current_loop_bandwidth [rad/s]`.
     pub fn validate(&self) -> Result<()> {
         positive("voltage_limit [V]", self.voltage_limit)?;
-        positive("current_limit [A]", self.current_limit)
+        positive("current_limit [A]", self.current_limit)?;
+        match self.current_loop_bandwidth {
+            Some(w) => positive("current_loop_bandwidth [rad/s]", w),
+            None => Ok(()),
+        }
     }
 }
 
@@ -48,13 +60,16 @@ pub enum LimiterRegime {
     VoltagePositive,
     /// V = −V_lim (code −1).
     VoltageNegative,
-    /// i = +I_lim held, V = V_hold (code 2).
+    /// i = +I_lim held, V = V_hold (code 2); with a current loop of finite bandwidth, the
+    /// loop acting: V = V_hold + K(I_lim − i).
     CurrentPositive,
-    /// i = −I_lim held, V = V_hold (code −2).
+    /// i = −I_lim held, V = V_hold (code −2); with a finite loop V = V_hold − K(I_lim + i).
     CurrentNegative,
-    /// i > +I_lim, the supply cannot hold it: V = −V_lim (code 3).
+    /// i > +I_lim, the supply cannot hold it (the hold or loop voltage below −V_lim):
+    /// V = −V_lim (code 3).
     OverCurrentPositive,
-    /// i < −I_lim, the supply cannot hold it: V = +V_lim (code −3).
+    /// i < −I_lim, the supply cannot hold it (the hold or loop voltage above +V_lim):
+    /// V = +V_lim (code −3).
     OverCurrentNegative,
 }
 

@@ -1,5 +1,6 @@
 //! The limiter logic of a run ([`Machine`]): the three linear dynamics (closed V = V_d,
-//! open V = constant, current hold V = V_hold) with their propagators built on first use,
+//! open V = constant, current hold V = V_hold, or the current loop's V_c = V_hold +
+//! K(±I_lim − i) when its bandwidth is finite) with their propagators built on first use,
 //! the boundaries g > 0 of each regime, the classification of a state into the regime the
 //! drive is in (the limiter semantics of the [`super`] module docs) and the applied voltage.
 
@@ -19,6 +20,11 @@ pub(super) struct Machine {
     pub(super) voltage_demand: Affine,
     pub(super) current: Affine,
     pub(super) hold_voltage: Affine,
+    /// The current regimes' applied voltage V_c± = V_hold + K(±I_lim − i) (V_hold for the
+    /// exact hold, K = 0).
+    pub(super) loop_voltage: [Affine; 2],
+    /// The current loop's gain K \[V/A\] (0: the exact hold).
+    pub(super) loop_gain: f64,
     /// Boundaries g > 0 of each regime (index = LimiterRegime::index).
     pub(super) boundaries: Vec<Vec<Affine>>,
     /// (A, F) of the three dynamics.
@@ -46,6 +52,11 @@ impl Machine {
         };
         let bv = lp.voltage_input;
         let bcol = |i: usize| p.b[(i, bv)];
+        let loop_gain = lp.current_loop_gain().unwrap_or(0.0);
+        let loop_voltage = [
+            Affine::combine(1.0, &vh, -loop_gain, &cur, loop_gain * i_lim),
+            Affine::combine(1.0, &vh, -loop_gain, &cur, -loop_gain * i_lim),
+        ];
         let closed = (
             Mat::from_fn(n, n, |i, j| p.a[(i, j)] + bcol(i) * vd.xs[j]),
             Mat::from_fn(n, rc + 1, |i, j| {
@@ -64,17 +75,19 @@ impl Machine {
                 |i, j| if j < rc { p.b[(i, ch[j])] } else { bcol(i) },
             ),
         );
+        // V = V_c± (its constant ±K I_lim through the constant-voltage channel).
+        let vc = &loop_voltage[0];
         let hold = (
-            Mat::from_fn(n, n, |i, j| p.a[(i, j)] + bcol(i) * vh.xs[j]),
+            Mat::from_fn(n, n, |i, j| p.a[(i, j)] + bcol(i) * vc.xs[j]),
             Mat::from_fn(n, rc + 1, |i, j| {
                 if j < rc {
-                    p.b[(i, ch[j])] + bcol(i) * vh.us[j]
+                    p.b[(i, ch[j])] + bcol(i) * vc.us[j]
                 } else {
-                    0.0
+                    bcol(i)
                 }
             }),
         );
-        let boundaries = regime_boundaries(&vd, &vh, &cur, v_lim, i_lim);
+        let boundaries = regime_boundaries(&vd, &vh, &cur, v_lim, i_lim, loop_gain);
         Self {
             n,
             rc,
@@ -83,6 +96,8 @@ impl Machine {
             voltage_demand: vd,
             current: cur,
             hold_voltage: vh,
+            loop_voltage,
+            loop_gain,
             boundaries,
             dynamics: [closed, open, hold],
             h,
@@ -120,13 +135,30 @@ impl Machine {
             self.hold_voltage.eval(x, u),
             self.v_lim,
             self.i_lim,
+            self.loop_gain,
         )
     }
 
+    /// The current regime's loop voltage V_c± (`None` outside the current regimes).
+    fn loop_voltage_of(&self, regime: LimiterRegime) -> Option<&Affine> {
+        match regime {
+            LimiterRegime::CurrentPositive => Some(&self.loop_voltage[0]),
+            LimiterRegime::CurrentNegative => Some(&self.loop_voltage[1]),
+            _ => None,
+        }
+    }
+
+    /// The constant of the regime's constant-voltage channel \[V\]: the rail of the open
+    /// regimes, ±K I_lim of the current regimes, 0 for `Linear`.
+    pub(super) fn constant_voltage(&self, regime: LimiterRegime) -> f64 {
+        self.loop_voltage_of(regime)
+            .map_or_else(|| regime.constant_voltage(self.v_lim), |v| v.c)
+    }
+
     pub(super) fn applied_voltage(&self, regime: LimiterRegime, x: &[f64], u: &[f64]) -> f64 {
-        match regime.dynamics() {
-            0 => self.voltage_demand.eval(x, u),
-            2 => self.hold_voltage.eval(x, u),
+        match (regime.dynamics(), self.loop_voltage_of(regime)) {
+            (0, _) => self.voltage_demand.eval(x, u),
+            (_, Some(v)) => v.eval(x, u),
             _ => regime.constant_voltage(self.v_lim),
         }
     }
@@ -147,18 +179,35 @@ impl Machine {
 
 /// The regime of the drive (the limiter semantics of the module docs) for the demanded
 /// voltage `vd` \[V\], the armature current `i` \[A\] and the hold voltage `vh` \[V\], with
-/// the limits `v_lim` \[V\] and `i_lim` \[A\] (shared with the nonlinear loop's drive).
-pub(crate) fn limiter_regime(vd: f64, i: f64, vh: f64, v_lim: f64, i_lim: f64) -> LimiterRegime {
+/// the limits `v_lim` \[V\] and `i_lim` \[A\] and the current loop's gain `loop_gain` K
+/// \[V/A\] (0: the exact hold, shared with the nonlinear loop's drive). With a finite loop the
+/// current regimes are entered when the clipped demand passes the loop's voltage
+/// V_c± = V_hold + K(±I_lim − i); with the exact hold, when |i| reaches I_lim and the clipped
+/// demand would drive it further.
+pub(crate) fn limiter_regime(
+    vd: f64,
+    i: f64,
+    vh: f64,
+    v_lim: f64,
+    i_lim: f64,
+    loop_gain: f64,
+) -> LimiterRegime {
     let vc = vd.clamp(-v_lim, v_lim);
-    let at = i_lim * (1.0 - 1e-10);
-    if i >= at && vc > vh {
-        if vh >= -v_lim {
+    let (v_pos, v_neg) = (vh + loop_gain * (i_lim - i), vh - loop_gain * (i_lim + i));
+    let (positive, negative) = if loop_gain > 0.0 {
+        (vc > v_pos, vc < v_neg)
+    } else {
+        let at = i_lim * (1.0 - 1e-10);
+        (i >= at && vc > vh, i <= -at && vc < vh)
+    };
+    if positive {
+        if v_pos >= -v_lim {
             LimiterRegime::CurrentPositive
         } else {
             LimiterRegime::OverCurrentPositive
         }
-    } else if i <= -at && vc < vh {
-        if vh <= v_lim {
+    } else if negative {
+        if v_neg <= v_lim {
             LimiterRegime::CurrentNegative
         } else {
             LimiterRegime::OverCurrentNegative
@@ -174,49 +223,80 @@ pub(crate) fn limiter_regime(vd: f64, i: f64, vh: f64, v_lim: f64, i_lim: f64) -
 
 /// The boundaries g > 0 of each regime (index = [`LimiterRegime::index`]): the switching
 /// functions of the limiter semantics, from the demanded voltage `vd`, the hold voltage `vh`
-/// and the current `cur`, with the limits V_lim \[V\] and I_lim \[A\].
+/// and the current `cur`, with the limits V_lim \[V\] and I_lim \[A\] and the current loop's
+/// gain `loop_gain` K \[V/A\] (0: the exact hold).
+///
+/// Outside the current regimes the drive stays out of the positive one while
+/// (I_lim − i) + (V_hold − V_x)/K > 0 and out of the negative one while
+/// (I_lim + i) + (V_x − V_hold)/K > 0, V_x the clipped demand (V_d or a rail); with the exact
+/// hold (1/K = 0) these are I_lim ∓ i > 0. Inside, the drive applies V_c± and leaves when the
+/// demand or a rail passes it.
 pub(crate) fn regime_boundaries(
     vd: &Affine,
     vh: &Affine,
     cur: &Affine,
     v_lim: f64,
     i_lim: f64,
+    loop_gain: f64,
 ) -> Vec<Vec<Affine>> {
-    let c = |alpha: f64, f: &Affine, k: f64| f.scaled(alpha, k);
+    // α f + c (f's own constant included).
+    let lin = |alpha: f64, f: &Affine, c: f64| Affine::combine(alpha, f, 0.0, f, c);
+    let inv = if loop_gain > 0.0 {
+        1.0 / loop_gain
+    } else {
+        0.0
+    };
+    let v_pos = Affine::combine(1.0, vh, -loop_gain, cur, loop_gain * i_lim);
+    let v_neg = Affine::combine(1.0, vh, -loop_gain, cur, -loop_gain * i_lim);
+    // Out of the positive (negative) current regime, with V_x = α_x vd + c_x.
+    let out_pos = |alpha_x: f64, c_x: f64| {
+        let g = Affine::combine(-1.0, cur, inv, vh, i_lim - inv * c_x);
+        Affine::combine(1.0, &g, -inv * alpha_x, vd, 0.0)
+    };
+    let out_neg = |alpha_x: f64, c_x: f64| {
+        let g = Affine::combine(1.0, cur, -inv, vh, i_lim + inv * c_x);
+        Affine::combine(1.0, &g, inv * alpha_x, vd, 0.0)
+    };
     REGIMES
         .iter()
         .map(|r| match r {
             LimiterRegime::Linear => vec![
-                c(-1.0, vd, v_lim),
-                c(1.0, vd, v_lim),
-                c(-1.0, cur, i_lim),
-                c(1.0, cur, i_lim),
+                lin(-1.0, vd, v_lim),
+                lin(1.0, vd, v_lim),
+                out_pos(1.0, 0.0),
+                out_neg(1.0, 0.0),
             ],
-            LimiterRegime::VoltagePositive => {
-                vec![c(1.0, vd, -v_lim), c(-1.0, cur, i_lim), c(1.0, cur, i_lim)]
-            }
-            LimiterRegime::VoltageNegative => {
-                vec![c(-1.0, vd, -v_lim), c(-1.0, cur, i_lim), c(1.0, cur, i_lim)]
-            }
-            LimiterRegime::CurrentPositive => {
-                vec![
-                    Affine::combine(1.0, vd, -1.0, vh, 0.0),
-                    c(-1.0, vh, v_lim),
-                    c(1.0, vh, v_lim),
-                ]
-            }
-            LimiterRegime::CurrentNegative => {
-                vec![
-                    Affine::combine(-1.0, vd, 1.0, vh, 0.0),
-                    c(1.0, vh, v_lim),
-                    c(-1.0, vh, v_lim),
-                ]
-            }
+            LimiterRegime::VoltagePositive => vec![
+                lin(1.0, vd, -v_lim),
+                out_pos(0.0, v_lim),
+                out_neg(0.0, v_lim),
+            ],
+            LimiterRegime::VoltageNegative => vec![
+                lin(-1.0, vd, -v_lim),
+                out_pos(0.0, -v_lim),
+                out_neg(0.0, -v_lim),
+            ],
+            LimiterRegime::CurrentPositive => vec![
+                Affine::combine(1.0, vd, -1.0, &v_pos, 0.0),
+                lin(-1.0, &v_pos, v_lim),
+                lin(1.0, &v_pos, v_lim),
+            ],
+            LimiterRegime::CurrentNegative => vec![
+                Affine::combine(-1.0, vd, 1.0, &v_neg, 0.0),
+                lin(1.0, &v_neg, v_lim),
+                lin(-1.0, &v_neg, v_lim),
+            ],
             LimiterRegime::OverCurrentPositive => {
-                vec![c(1.0, cur, -i_lim), c(-1.0, vh, -v_lim)]
+                vec![
+                    lin(-1.0, &out_pos(0.0, -v_lim), 0.0),
+                    lin(-1.0, &v_pos, -v_lim),
+                ]
             }
             LimiterRegime::OverCurrentNegative => {
-                vec![c(-1.0, cur, -i_lim), c(1.0, vh, -v_lim)]
+                vec![
+                    lin(-1.0, &out_neg(0.0, v_lim), 0.0),
+                    lin(1.0, &v_neg, -v_lim),
+                ]
             }
         })
         .collect()

@@ -26,6 +26,12 @@
 //!
 //! So |V| ≤ V_lim always, and |i| ≤ I_lim whenever the supply can hold it.
 //!
+//! That is a current loop of infinite bandwidth, the default. With
+//! [`PowerLimits::current_loop_bandwidth`] ω_c the loop is finite: the drive applies the lower
+//! (upper) of V_clip and the loop's V_c± = V_hold + K(±I_lim − i), K = ω_c/b_i,V, so that while
+//! it acts di/dt = ω_c(±I_lim − i) and the current approaches the limit without passing it; the
+//! hold is its limit ω_c → ∞ (docs/theory.md §7.3.2).
+//!
 //! The command's derivative θ̇_com enters only through the optional `command_rate` input and
 //! is piecewise constant: the Dirac impulse K_D Δθ δ(t) that an ideal PD puts into V_d at a
 //! command jump is not applied — any finite voltage limit clips it to zero area. (A linear

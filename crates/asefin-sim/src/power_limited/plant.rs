@@ -124,6 +124,13 @@ impl PowerLimitedLoop {
         })
     }
 
+    /// The current loop's gain K = ω_c/B\[i, V\] \[V/A\] of the limits' bandwidth (`None`:
+    /// infinite bandwidth, the exact hold).
+    pub(super) fn current_loop_gain(&self) -> Option<f64> {
+        let b_iv = self.plant.b[(self.current_state, self.voltage_input)];
+        self.limits.current_loop_bandwidth.map(|w| w / b_iv)
+    }
+
     /// The linear plant.
     pub fn plant(&self) -> &StateSpace {
         &self.plant

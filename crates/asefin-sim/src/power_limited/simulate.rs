@@ -30,7 +30,8 @@ pub struct LimitedSimulation {
     pub history: TimeHistory,
     /// Total time with the voltage at a rail \[s\] (exact switch times, not samples).
     pub voltage_saturated_time: f64,
-    /// Total time with the current held at ±I_lim \[s\].
+    /// Total time with the current held at ±I_lim (or the current loop of finite bandwidth
+    /// acting) \[s\].
     pub current_limited_time: f64,
     /// Total time with |i| > I_lim because the supply could not hold it \[s\] (normally 0).
     pub over_current_time: f64,
@@ -218,7 +219,7 @@ impl Run {
     /// Sets the constant voltage of the regime and arms the boundaries that hold (g > 0).
     fn rearm(&mut self) {
         let rc = self.m.rc;
-        self.w[rc] = self.regime.constant_voltage(self.m.v_lim);
+        self.w[rc] = self.m.constant_voltage(self.regime);
         self.armed = self.m.boundaries[self.regime.index()]
             .iter()
             .map(|g| g.eval(&self.x, &self.w[..rc]) > 0.0)

@@ -3,5 +3,6 @@
 
 mod support;
 
+mod current_loop;
 mod linear;
 mod power_limited;

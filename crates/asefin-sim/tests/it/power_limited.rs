@@ -42,6 +42,7 @@ fn very_large_limits_reproduce_the_linear_loop() {
     let huge = PowerLimits {
         voltage_limit: 1e9,
         current_limit: 1e9,
+        current_loop_bandwidth: None,
     };
     let commands = [
         Command::Step {
@@ -167,6 +168,7 @@ fn limited_step_agrees_with_brute_force_rk4() {
     let limits = PowerLimits {
         voltage_limit: 24.0,
         current_limit: 4.0,
+        current_loop_bandwidth: None,
     };
     let lp = flexible_loop(Sensor::Transmission, limits);
     let amp = 15f64.to_radians();
@@ -224,6 +226,7 @@ fn results_converge_as_tolerance_tightens() {
     let limits = PowerLimits {
         voltage_limit: 24.0,
         current_limit: 4.0,
+        current_loop_bandwidth: None,
     };
     let lp = flexible_loop(Sensor::Transmission, limits);
     let amp = 12f64.to_radians();
@@ -295,7 +298,8 @@ fn malformed_loops_are_refused() {
             &signals(),
             PowerLimits {
                 voltage_limit: -1.0,
-                current_limit: 1.0
+                current_limit: 1.0,
+                current_loop_bandwidth: None,
             }
         )
         .is_err()
@@ -408,7 +412,7 @@ proptest! {
         fin_root in proptest::bool::ANY,
     ) {
         let sensor = if fin_root { Sensor::FinRoot } else { Sensor::Transmission };
-        let lp = flexible_loop(sensor, PowerLimits { voltage_limit: v_lim, current_limit: i_lim });
+        let lp = flexible_loop(sensor, PowerLimits { voltage_limit: v_lim, current_limit: i_lim, current_loop_bandwidth: None });
         let amp = amp_deg.to_radians();
         let cmd = match kind {
             0 => Command::Step { amplitude: amp, start_time: t0 },

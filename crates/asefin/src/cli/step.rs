@@ -73,12 +73,16 @@ pub fn run(
         "voltage saturated    {:.2} ms",
         1e3 * m.voltage_saturated_time
     );
-    say!(
-        "current limited      {:.2} ms",
-        1e3 * m.current_limited_time
-    );
     // Table 1 on this step, as flown.
     let params = pipeline.actuator_parameters()?;
+    say!(
+        "current limited      {:.2} ms ({})",
+        1e3 * m.current_limited_time,
+        params.limits.current_loop_bandwidth.map_or(
+            "held at the limit exactly".to_string(),
+            |w| format!("current loop of {:.0} Hz", w / (2.0 * std::f64::consts::PI))
+        )
+    );
     for c in analyses::step_requirement_checks(
         &response,
         &params,

@@ -294,6 +294,7 @@ numeric_keys! {
     asefin_actuator::ActuatorSection {
         resistance, inductance, torque_constant, back_emf_constant, rotor_inertia,
         gear_inertia, viscous_damping, gear_ratio, efficiency, voltage_limit, current_limit,
+        current_loop_bandwidth_hz,
     }
     super::ControllerSection {
         kp, kd, derivative_time_constant, design_damping_ratio, design_settling_time,

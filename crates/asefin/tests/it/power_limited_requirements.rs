@@ -103,3 +103,54 @@ fn table_1_is_checked_on_the_loop_flown() {
         assert!(line.ends_with(verdict), "{line} against {verdict}");
     }
 }
+
+/// `[actuator] current_loop_bandwidth_hz` reaches the drive. Independent truth: a current loop
+/// of finite bandwidth approaches the 10 A limit exponentially instead of at the full rate, so
+/// on the rigid loop's 15° step it can only give less torque than the exact hold: the current
+/// never passes 10 A, the loop acts longer than the hold, and the step settles no sooner; a
+/// loop of 1 MHz is the hold (within 1e-6 of the command).
+#[test]
+fn a_finite_current_loop_slows_the_limited_step() {
+    use asefin::analyses::{StepRequest, step_response};
+    use asefin_actuator::topology::Topology;
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/reference-fin.toml");
+    let base = asefin::model::ModelFile::from_path(&path).unwrap();
+    let with_loop = |hz: Option<f64>| {
+        let mut model = base.clone();
+        model.actuator.as_mut().unwrap().current_loop_bandwidth_hz = hz;
+        let pipeline = Pipeline::new(model);
+        step_response(
+            &pipeline,
+            &StepRequest::new(Topology::Rigid, 15f64.to_radians()),
+        )
+        .unwrap()
+    };
+    let hold = with_loop(None);
+    let slow = with_loop(Some(300.0));
+    let fast = with_loop(Some(1.0e6));
+    let (mh, ms) = (&hold.summary.metrics, &slow.summary.metrics);
+    assert!(mh.current_limited_time > 1e-3, "{mh:?}");
+    assert!(
+        ms.current_limited_time > mh.current_limited_time,
+        "{ms:?} {mh:?}"
+    );
+    assert!(
+        ms.settling_time.unwrap() >= mh.settling_time.unwrap(),
+        "{ms:?} {mh:?}"
+    );
+    let peak = slow
+        .history
+        .signal("current")
+        .unwrap()
+        .iter()
+        .fold(0.0_f64, |m, i| m.max(i.abs()));
+    assert!(peak <= 10.0 * (1.0 + 1e-9), "peak current {peak} A");
+    let angle = |r: &asefin::analyses::StepResponse| {
+        r.history.signal("transmission_output").unwrap().to_vec()
+    };
+    let difference = angle(&hold)
+        .iter()
+        .zip(angle(&fast))
+        .fold(0.0_f64, |m, (a, b)| m.max((a - b).abs()));
+    assert!(difference < 1e-6 * 15f64.to_radians(), "{difference:e}");
+}

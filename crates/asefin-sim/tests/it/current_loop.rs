@@ -1,0 +1,173 @@
+//! The drive's current loop of finite bandwidth (`PowerLimits::current_loop_bandwidth`):
+//! the closed form of a locked rotor through both regimes, the exact hold as its infinite-
+//! bandwidth limit, and the current that never passes the limit.
+#![allow(clippy::unwrap_used)]
+
+use crate::support::{FIN, MOTOR, Sensor, flexible_plant};
+use asefin_core::{Mat, StateSpace};
+use asefin_sim::{
+    Command, LimiterRegime, LoopSignals, PowerLimitedLoop, PowerLimits, SimError, SimOptions,
+    simulate_power_limited,
+};
+
+const R: f64 = 1.0;
+const L: f64 = 1.0e-3;
+/// V_d per radian of command \[V/rad\]: a 1 rad step demands 1000 V, far past the rail.
+const DEMAND_GAIN: f64 = 1000.0;
+
+/// A locked rotor: L di/dt = V − R i, the demand V_d = 1000 θ_com, outputs V_d and i.
+fn locked_rotor() -> PowerLimitedLoop {
+    let plant = StateSpace::new(
+        Mat::from_fn(1, 1, |_, _| -R / L),
+        Mat::from_fn(1, 2, |_, j| if j == 1 { 1.0 / L } else { 0.0 }),
+        Mat::from_fn(2, 1, |i, _| if i == 1 { 1.0 } else { 0.0 }),
+        Mat::from_fn(
+            2,
+            2,
+            |i, j| if i == 0 && j == 0 { DEMAND_GAIN } else { 0.0 },
+        ),
+    )
+    .unwrap()
+    .with_names(
+        vec!["current".to_string()],
+        vec!["theta_com".to_string(), "voltage".to_string()],
+        vec!["voltage_demand".to_string(), "armature_current".to_string()],
+    )
+    .unwrap();
+    PowerLimitedLoop::new(plant, &LoopSignals::default(), PowerLimits::PAPER).unwrap()
+}
+
+/// The paper's limits with a current loop of bandwidth `omega_c` \[rad/s\].
+fn with_loop(omega_c: f64) -> PowerLimits {
+    PowerLimits {
+        current_loop_bandwidth: Some(omega_c),
+        ..PowerLimits::PAPER
+    }
+}
+
+/// Source: closed form. With ω_c = 5000 rad/s the loop's gain is K = ω_c L = 5 V/A and its
+/// voltage at rest K·I_lim = 50 V is above the 24 V rail, so the drive first applies 24 V:
+/// i = (24/R)(1 − e^{−Rt/L}); the loop takes over where its voltage R i + K(I_lim − i) falls to
+/// 24 V, at i* = (K I_lim − 24)/(K − R) = 6.5 A, t* = −(L/R) ln(1 − R i*/24); then
+/// di/dt = ω_c(I_lim − i): i = I_lim − (I_lim − i*) e^{−ω_c(t − t*)}, never above I_lim.
+#[test]
+fn locked_rotor_follows_the_rail_then_the_loop_in_closed_form() {
+    let omega_c = 5000.0;
+    let lp = locked_rotor().with_limits(with_loop(omega_c)).unwrap();
+    let k = omega_c * L;
+    let (v_lim, i_lim) = (24.0, 10.0);
+    let i_star = (k * i_lim - v_lim) / (k - R);
+    let t_star = -(L / R) * (1.0 - R * i_star / v_lim).ln();
+    let cmd = Command::Step {
+        amplitude: 1.0,
+        start_time: 0.0,
+    };
+    let sim = simulate_power_limited(&lp, &cmd, &SimOptions::new(3e-3, 1e-5)).unwrap();
+    let time = &sim.history.time;
+    let current = sim.history.signal("armature_current").unwrap();
+    let voltage = sim.history.signal("voltage_applied").unwrap();
+    let mut worst: f64 = 0.0;
+    for ((t, i), v) in time.iter().zip(current).zip(voltage) {
+        let (exact, exact_v) = if *t <= t_star {
+            (v_lim / R * (1.0 - (-R * t / L).exp()), v_lim)
+        } else {
+            let i = i_lim - (i_lim - i_star) * (-omega_c * (t - t_star)).exp();
+            (i, R * i + k * (i_lim - i))
+        };
+        worst = worst.max((i - exact).abs() / i_lim);
+        if (t - t_star).abs() > 1e-9 {
+            assert!(
+                (v - exact_v).abs() < 1e-8 * v_lim,
+                "t {t}: V {v} vs {exact_v}"
+            );
+        }
+        assert!(*i <= i_lim, "t {t}: i {i} above the limit");
+    }
+    assert!(worst < 1e-10, "largest current error {worst:.2e} of I_lim");
+    // One switch, from the rail to the loop, at t*.
+    assert_eq!(sim.switches.len(), 1, "{:?}", sim.switches);
+    let s = sim.switches[0];
+    assert_eq!(
+        (s.from, s.to),
+        (
+            LimiterRegime::VoltagePositive,
+            LimiterRegime::CurrentPositive
+        )
+    );
+    assert!((s.time - t_star).abs() < 1e-12, "{} vs {t_star}", s.time);
+}
+
+/// Source: a second method in the code. As the bandwidth grows the loop tends to the exact
+/// hold (|i| held at I_lim from the moment it is reached): on the flexible fin's 15° step the
+/// difference of the transmission angle shrinks about a hundredfold per decade of ω_c (the
+/// loop takes over at I_lim − i* = (V_lim − R I_lim)/(K − R) below the limit and closes the gap
+/// in 1/ω_c: a charge deficit of order ω_c⁻²), and the current never passes the limit.
+#[test]
+fn infinite_bandwidth_is_the_exact_hold() {
+    let lp = PowerLimitedLoop::new(
+        flexible_plant(&MOTOR, &FIN, Sensor::Transmission),
+        &LoopSignals {
+            command_rate: Some("command_rate".into()),
+            ..LoopSignals::default()
+        },
+        PowerLimits::PAPER,
+    )
+    .unwrap();
+    let cmd = Command::Step {
+        amplitude: 15f64.to_radians(),
+        start_time: 0.0,
+    };
+    let opts = SimOptions::new(0.05, 1e-5);
+    let hold = simulate_power_limited(&lp, &cmd, &opts).unwrap();
+    assert!(
+        hold.current_limited_time > 1e-3,
+        "the step must reach the limit"
+    );
+    let angle = hold.history.signal("transmission_angle").unwrap();
+    let mut differences = Vec::new();
+    for omega_c in [1e4, 1e5, 1e6] {
+        let sim = simulate_power_limited(
+            &lp.clone().with_limits(with_loop(omega_c)).unwrap(),
+            &cmd,
+            &opts,
+        )
+        .unwrap();
+        let other = sim.history.signal("transmission_angle").unwrap();
+        let d = angle
+            .iter()
+            .zip(other)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        let peak = sim
+            .history
+            .signal("current")
+            .unwrap()
+            .iter()
+            .map(|i| i.abs())
+            .fold(0.0, f64::max);
+        assert!(
+            peak <= 10.0 * (1.0 + 1e-9),
+            "ω_c {omega_c}: peak current {peak}"
+        );
+        eprintln!("ω_c {omega_c:.0e} rad/s: largest angle difference {d:.3e} rad");
+        differences.push(d);
+    }
+    assert!(differences[0] > 0.0);
+    for w in differences.windows(2) {
+        let ratio = w[0] / w[1];
+        assert!((50.0..200.0).contains(&ratio), "{differences:?}");
+    }
+}
+
+/// A bandwidth that is not finite and positive is refused by name.
+#[test]
+fn a_bandwidth_must_be_positive() {
+    for bad in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+        match locked_rotor().with_limits(with_loop(bad)) {
+            Err(SimError::InvalidParameter { name, .. }) => {
+                assert!(name.contains("current_loop_bandwidth"), "{name}")
+            }
+            other => panic!("{bad}: {other:?}"),
+        }
+    }
+}
