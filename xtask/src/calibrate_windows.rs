@@ -81,10 +81,16 @@ const SPACE: [Dimension; 10] = [
     dim(&["controller.design_settling_time"], 0.010, 0.045, false),
 ];
 
+/// The pseudo key of the current loop's bandwidth as a multiple m of the winding's own
+/// electrical pole R/L: ω_c = m R/L, the loop gain K = ω_c L = m R (m = 1: the loop pulls the
+/// current toward the limit at the winding's own rate; the exact hold is m → ∞).
+const CURRENT_LOOP_OVER_WINDING: &str = "current loop bandwidth / (R/L)";
+
 /// `--current-loop`: the bandwidth of the drive's current loop, sampled as an eleventh
-/// dimension (200 Hz – 5 kHz, log-uniform; the first ten keep their Halton bases, so each
-/// candidate is the one of the search without it, with a finite current loop added).
-const CURRENT_LOOP: Dimension = dim(&["actuator.current_loop_bandwidth_hz"], 200.0, 5000.0, true);
+/// dimension, m = 1–30 times the winding's electrical pole (log-uniform; the first ten keep
+/// their Halton bases, so each candidate is the one of the search without it, with a finite
+/// current loop added).
+const CURRENT_LOOP: Dimension = dim(&[CURRENT_LOOP_OVER_WINDING], 1.0, 30.0, true);
 
 const PRIMES: [usize; 11] = [2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31];
 
@@ -294,6 +300,16 @@ fn sampled_model(
                         .with_value("point_masses[0].mass", *v)
                         .map_err(|e| e.to_string())?;
                 }
+            } else if *key == CURRENT_LOOP_OVER_WINDING {
+                // After the winding's R and L (earlier dimensions) are set.
+                let a = model
+                    .actuator
+                    .as_ref()
+                    .ok_or("--current-loop needs an [actuator]")?;
+                let hz = v * a.resistance / a.inductance / (2.0 * std::f64::consts::PI);
+                model = model
+                    .with_value("actuator.current_loop_bandwidth_hz", hz)
+                    .map_err(|e| e.to_string())?;
             } else {
                 model = model.with_value(key, *v).map_err(|e| e.to_string())?;
             }
@@ -657,7 +673,7 @@ pub(crate) fn run(count: usize, base: &ModelFile, options: SearchOptions) -> Res
             "the GAF at the base Mach number"
         },
         if options.current_loop {
-            "a current loop of 200 Hz - 5 kHz sampled"
+            "a current loop of 1-30 times the winding's R/L sampled"
         } else {
             "the current held at 10 A exactly"
         },

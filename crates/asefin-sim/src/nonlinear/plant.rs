@@ -206,7 +206,7 @@ impl NonlinearLoop {
         limits.validate()?;
         if limits.current_loop_bandwidth.is_some() {
             return Err(invalid(
-                "a current loop of finite bandwidth is not modelled with freeplay or friction (the drive there holds the current limit exactly; leave current_loop_bandwidth unset)".into(),
+                "a current loop of finite bandwidth is not modelled with freeplay or friction (the drive there holds the current limit exactly; remove [actuator] current_loop_bandwidth_hz)".into(),
             ));
         }
         let p = &self.plant;

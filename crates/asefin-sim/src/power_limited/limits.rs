@@ -65,11 +65,11 @@ pub enum LimiterRegime {
     CurrentPositive,
     /// i = −I_lim held, V = V_hold (code −2); with a finite loop V = V_hold − K(I_lim + i).
     CurrentNegative,
-    /// i > +I_lim, the supply cannot hold it (the hold or loop voltage below −V_lim):
-    /// V = −V_lim (code 3).
+    /// The supply cannot hold the current: the hold voltage (at i ≥ +I_lim), or a finite
+    /// loop's V_c+, is below −V_lim; V = −V_lim (code 3). With the exact hold i > +I_lim.
     OverCurrentPositive,
-    /// i < −I_lim, the supply cannot hold it (the hold or loop voltage above +V_lim):
-    /// V = +V_lim (code −3).
+    /// The mirror image: the hold voltage (at i ≤ −I_lim), or V_c−, above +V_lim;
+    /// V = +V_lim (code −3). With the exact hold i < −I_lim.
     OverCurrentNegative,
 }
 

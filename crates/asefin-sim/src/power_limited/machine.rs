@@ -75,15 +75,18 @@ impl Machine {
                 |i, j| if j < rc { p.b[(i, ch[j])] } else { bcol(i) },
             ),
         );
-        // V = V_c± (its constant ±K I_lim through the constant-voltage channel).
+        // V = V_c± (its constant ±K I_lim through the constant-voltage channel; none for the
+        // exact hold, whose propagator stays that of V = V_hold).
         let vc = &loop_voltage[0];
         let hold = (
             Mat::from_fn(n, n, |i, j| p.a[(i, j)] + bcol(i) * vc.xs[j]),
             Mat::from_fn(n, rc + 1, |i, j| {
                 if j < rc {
                     p.b[(i, ch[j])] + bcol(i) * vc.us[j]
-                } else {
+                } else if loop_gain > 0.0 {
                     bcol(i)
+                } else {
+                    0.0
                 }
             }),
         );

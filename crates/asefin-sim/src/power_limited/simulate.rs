@@ -33,7 +33,8 @@ pub struct LimitedSimulation {
     /// Total time with the current held at ±I_lim (or the current loop of finite bandwidth
     /// acting) \[s\].
     pub current_limited_time: f64,
-    /// Total time with |i| > I_lim because the supply could not hold it \[s\] (normally 0).
+    /// Total time in the over-current regimes, the supply unable to hold the current (with the
+    /// exact hold |i| > I_lim) \[s\] (normally 0).
     pub over_current_time: f64,
     /// Every regime switch, in time order.
     pub switches: Vec<RegimeSwitch>,

@@ -49,7 +49,8 @@ fn with_loop(omega_c: f64) -> PowerLimits {
 /// voltage at rest K·I_lim = 50 V is above the 24 V rail, so the drive first applies 24 V:
 /// i = (24/R)(1 − e^{−Rt/L}); the loop takes over where its voltage R i + K(I_lim − i) falls to
 /// 24 V, at i* = (K I_lim − 24)/(K − R) = 6.5 A, t* = −(L/R) ln(1 − R i*/24); then
-/// di/dt = ω_c(I_lim − i): i = I_lim − (I_lim − i*) e^{−ω_c(t − t*)}, never above I_lim.
+/// di/dt = ω_c(I_lim − i): i = I_lim − (I_lim − i*) e^{−ω_c(t − t*)}, never above I_lim. The
+/// negative step is the mirror image (the negative rail, then the loop at −I_lim).
 #[test]
 fn locked_rotor_follows_the_rail_then_the_loop_in_closed_form() {
     let omega_c = 5000.0;
@@ -58,49 +59,209 @@ fn locked_rotor_follows_the_rail_then_the_loop_in_closed_form() {
     let (v_lim, i_lim) = (24.0, 10.0);
     let i_star = (k * i_lim - v_lim) / (k - R);
     let t_star = -(L / R) * (1.0 - R * i_star / v_lim).ln();
-    let cmd = Command::Step {
-        amplitude: 1.0,
-        start_time: 0.0,
-    };
-    let sim = simulate_power_limited(&lp, &cmd, &SimOptions::new(3e-3, 1e-5)).unwrap();
-    let time = &sim.history.time;
-    let current = sim.history.signal("armature_current").unwrap();
-    let voltage = sim.history.signal("voltage_applied").unwrap();
-    let mut worst: f64 = 0.0;
-    for ((t, i), v) in time.iter().zip(current).zip(voltage) {
-        let (exact, exact_v) = if *t <= t_star {
-            (v_lim / R * (1.0 - (-R * t / L).exp()), v_lim)
-        } else {
-            let i = i_lim - (i_lim - i_star) * (-omega_c * (t - t_star)).exp();
-            (i, R * i + k * (i_lim - i))
+    for sign in [1.0, -1.0] {
+        let cmd = Command::Step {
+            amplitude: sign,
+            start_time: 0.0,
         };
-        worst = worst.max((i - exact).abs() / i_lim);
-        if (t - t_star).abs() > 1e-9 {
-            assert!(
-                (v - exact_v).abs() < 1e-8 * v_lim,
-                "t {t}: V {v} vs {exact_v}"
-            );
+        let sim = simulate_power_limited(&lp, &cmd, &SimOptions::new(3e-3, 1e-5)).unwrap();
+        let time = &sim.history.time;
+        let current = sim.history.signal("armature_current").unwrap();
+        let voltage = sim.history.signal("voltage_applied").unwrap();
+        let mut worst: f64 = 0.0;
+        for ((t, i), v) in time.iter().zip(current).zip(voltage) {
+            let (exact, exact_v) = if *t <= t_star {
+                (v_lim / R * (1.0 - (-R * t / L).exp()), v_lim)
+            } else {
+                let i = i_lim - (i_lim - i_star) * (-omega_c * (t - t_star)).exp();
+                (i, R * i + k * (i_lim - i))
+            };
+            worst = worst.max((i - sign * exact).abs() / i_lim);
+            if (t - t_star).abs() > 1e-9 {
+                assert!(
+                    (v - sign * exact_v).abs() < 1e-8 * v_lim,
+                    "sign {sign}, t {t}: V {v} vs {}",
+                    sign * exact_v
+                );
+            }
+            assert!(i.abs() <= i_lim, "t {t}: i {i} beyond the limit");
         }
-        assert!(*i <= i_lim, "t {t}: i {i} above the limit");
+        eprintln!("locked rotor, sign {sign}: largest current error {worst:.2e} of I_lim");
+        assert!(worst < 1e-10, "largest current error {worst:.2e} of I_lim");
+        // One switch, from the rail to the loop, at t*.
+        let (rail, held) = if sign > 0.0 {
+            (
+                LimiterRegime::VoltagePositive,
+                LimiterRegime::CurrentPositive,
+            )
+        } else {
+            (
+                LimiterRegime::VoltageNegative,
+                LimiterRegime::CurrentNegative,
+            )
+        };
+        assert_eq!(sim.switches.len(), 1, "{:?}", sim.switches);
+        let s = sim.switches[0];
+        assert_eq!((s.from, s.to), (rail, held));
+        assert!((s.time - t_star).abs() < 1e-12, "{} vs {t_star}", s.time);
     }
-    assert!(worst < 1e-10, "largest current error {worst:.2e} of I_lim");
-    // One switch, from the rail to the loop, at t*.
-    assert_eq!(sim.switches.len(), 1, "{:?}", sim.switches);
-    let s = sim.switches[0];
-    assert_eq!(
-        (s.from, s.to),
-        (
-            LimiterRegime::VoltagePositive,
-            LimiterRegime::CurrentPositive
-        )
+}
+
+/// The flexible fin's drive as a second, independent method: fixed-step RK4 on the drive law
+/// itself, V = clip(clamp(clip(V_d), V_c−, V_c+), ±V_lim) with V_c± = R i + K_b ω_m +
+/// K(±I_lim − i) (a continuous right-hand side: no regimes, no events), under the doublet
+/// θ_com = ±`amplitude` for `half_period` each. Returns (transmission angle, current) every
+/// `out_every` steps.
+fn loop_rk4(
+    lp: &PowerLimitedLoop,
+    omega_c: f64,
+    amplitude: f64,
+    half_period: f64,
+    duration: f64,
+    h: f64,
+    out_every: usize,
+) -> Vec<[f64; 2]> {
+    let p = lp.plant();
+    let lim = lp.limits();
+    let n = p.nstates();
+    let k = omega_c * MOTOR.l;
+    let theta_at = |t: f64| {
+        if t < half_period {
+            amplitude
+        } else if t < 2.0 * half_period {
+            -amplitude
+        } else {
+            0.0
+        }
+    };
+    // θ_com is constant over each step (the doublet's switches are step boundaries).
+    let f = |theta: f64, x: &[f64], xd: &mut [f64]| {
+        let vd: f64 = (0..n).map(|j| p.c[(2, j)] * x[j]).sum::<f64>() + p.d[(2, 0)] * theta;
+        let vh = MOTOR.r * x[0] + MOTOR.kb * x[2];
+        let (v_pos, v_neg) = (
+            vh + k * (lim.current_limit - x[0]),
+            vh - k * (lim.current_limit + x[0]),
+        );
+        let v = vd
+            .clamp(-lim.voltage_limit, lim.voltage_limit)
+            .clamp(v_neg, v_pos)
+            .clamp(-lim.voltage_limit, lim.voltage_limit);
+        for r in 0..n {
+            xd[r] = (0..n).map(|j| p.a[(r, j)] * x[j]).sum::<f64>()
+                + p.b[(r, 0)] * theta
+                + p.b[(r, 2)] * v;
+        }
+    };
+    let steps = (duration / h).round() as usize;
+    let mut x = vec![0.0; n];
+    let mut k1 = vec![0.0; n];
+    let mut k2 = vec![0.0; n];
+    let mut k3 = vec![0.0; n];
+    let mut k4 = vec![0.0; n];
+    let mut xt = vec![0.0; n];
+    let mut out = vec![[x[1] / MOTOR.n, x[0]]];
+    for s in 0..steps {
+        let theta = theta_at((s as f64 + 0.5) * h);
+        f(theta, &x, &mut k1);
+        (0..n).for_each(|r| xt[r] = x[r] + 0.5 * h * k1[r]);
+        f(theta, &xt, &mut k2);
+        (0..n).for_each(|r| xt[r] = x[r] + 0.5 * h * k2[r]);
+        f(theta, &xt, &mut k3);
+        (0..n).for_each(|r| xt[r] = x[r] + h * k3[r]);
+        f(theta, &xt, &mut k4);
+        (0..n).for_each(|r| x[r] += h / 6.0 * (k1[r] + 2.0 * k2[r] + 2.0 * k3[r] + k4[r]));
+        if (s + 1) % out_every == 0 {
+            out.push([x[1] / MOTOR.n, x[0]]);
+        }
+    }
+    out
+}
+
+/// Source: an independent integrator. A 15° doublet on the flexible fin with a 4 A limit drives
+/// the current to both limits and back through the linear regime; with a finite loop the drive
+/// law is continuous, so fixed-step RK4 on it (h = 1e-6 s, the doublet's switches on the grid)
+/// converges to the exact, event-located run. Every regime but over-current is visited.
+#[test]
+fn doublet_through_both_limits_agrees_with_rk4() {
+    let limits = PowerLimits {
+        voltage_limit: 24.0,
+        current_limit: 4.0,
+        current_loop_bandwidth: Some(4.0e4),
+    };
+    let lp = PowerLimitedLoop::new(
+        flexible_plant(&MOTOR, &FIN, Sensor::Transmission),
+        &LoopSignals {
+            command_rate: Some("command_rate".into()),
+            ..LoopSignals::default()
+        },
+        limits,
+    )
+    .unwrap();
+    let (amplitude, half_period, duration, out_step) = (15f64.to_radians(), 0.02, 0.06, 1e-4);
+    let sim = simulate_power_limited(
+        &lp,
+        &Command::Doublet {
+            amplitude,
+            start_time: 0.0,
+            half_period,
+        },
+        &SimOptions::new(duration, out_step),
+    )
+    .unwrap();
+    let visited: Vec<LimiterRegime> = sim
+        .switches
+        .first()
+        .map(|s| s.from)
+        .into_iter()
+        .chain(sim.switches.iter().map(|s| s.to))
+        .collect();
+    for regime in [
+        LimiterRegime::Linear,
+        LimiterRegime::VoltagePositive,
+        LimiterRegime::VoltageNegative,
+        LimiterRegime::CurrentPositive,
+        LimiterRegime::CurrentNegative,
+    ] {
+        assert!(
+            visited.contains(&regime),
+            "{regime:?} not visited: {visited:?}"
+        );
+    }
+    let h = 1e-6;
+    let reference = loop_rk4(
+        &lp,
+        4.0e4,
+        amplitude,
+        half_period,
+        duration,
+        h,
+        (out_step / h).round() as usize,
     );
-    assert!((s.time - t_star).abs() < 1e-12, "{} vs {t_star}", s.time);
+    let angle = sim.history.signal("transmission_angle").unwrap();
+    let current = sim.history.signal("current").unwrap();
+    assert_eq!(reference.len(), angle.len());
+    let ea = reference
+        .iter()
+        .zip(angle)
+        .fold(0.0_f64, |m, (r, a)| m.max((r[0] - a).abs()))
+        / amplitude;
+    let ei = reference
+        .iter()
+        .zip(current)
+        .fold(0.0_f64, |m, (r, a)| m.max((r[1] - a).abs()))
+        / limits.current_limit;
+    eprintln!(
+        "finite loop, doublet: RK4 vs exact: angle {ea:.2e} of the step, current {ei:.2e} of I_lim"
+    );
+    assert!(ea < 1e-6, "angle error {ea:e}");
+    assert!(ei < 1e-5, "current error {ei:e}");
+    assert!(current.iter().all(|i| i.abs() <= 4.0 * (1.0 + 1e-9)));
 }
 
 /// Source: a second method in the code. As the bandwidth grows the loop tends to the exact
 /// hold (|i| held at I_lim from the moment it is reached): on the flexible fin's 15° step the
 /// difference of the transmission angle shrinks about a hundredfold per decade of ω_c (the
-/// loop takes over at I_lim − i* = (V_lim − R I_lim)/(K − R) below the limit and closes the gap
+/// loop takes over at I_lim − i* = (V_lim − R I_lim − K_b ω_m)/(K − R) below the limit and closes the gap
 /// in 1/ω_c: a charge deficit of order ω_c⁻²), and the current never passes the limit.
 #[test]
 fn infinite_bandwidth_is_the_exact_hold() {

@@ -209,6 +209,28 @@ fn bad_nonlinearities_are_refused() {
         err.contains("coulomb_friction") && err.contains("viscous"),
         "{err}"
     );
+    // A current loop of finite bandwidth is not modelled with freeplay: refused by its key.
+    let path = model("loop", "freeplay_deg = 0.1");
+    let text = std::fs::read_to_string(&path).unwrap().replace(
+        "current_limit = 10.0",
+        "current_loop_bandwidth_hz = 500.0\ncurrent_limit = 10.0",
+    );
+    std::fs::write(&path, text).unwrap();
+    let out = run(
+        &path,
+        &[
+            "--topology",
+            "aem1",
+            "--v-min",
+            "100",
+            "--v-max",
+            "200",
+            "--power-limited",
+        ],
+    );
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(!out.status.success(), "{err}");
+    assert!(err.contains("current_loop_bandwidth_hz"), "{err}");
     // No harmonics.
     let out = run(
         &model("harm", "freeplay_deg = 0.1"),

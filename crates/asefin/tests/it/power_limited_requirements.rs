@@ -104,11 +104,12 @@ fn table_1_is_checked_on_the_loop_flown() {
     }
 }
 
-/// `[actuator] current_loop_bandwidth_hz` reaches the drive. Independent truth: a current loop
-/// of finite bandwidth approaches the 10 A limit exponentially instead of at the full rate, so
-/// on the rigid loop's 15° step it can only give less torque than the exact hold: the current
-/// never passes 10 A, the loop acts longer than the hold, and the step settles no sooner; a
-/// loop of 1 MHz is the hold (within 1e-6 of the command).
+/// `[actuator] current_loop_bandwidth_hz` reaches the drive. A current loop of finite bandwidth
+/// approaches the 10 A limit exponentially instead of at the full rate: on the rigid loop's 15°
+/// step (measured, not a theorem: a slower loop could also settle sooner by overshooting less)
+/// a 300 Hz loop acts longer than the exact hold, the step settles no sooner and the current
+/// never passes 10 A; a loop of 1 MHz is the hold (the sim's own convergence test) within 1e-6
+/// of the command — so the key reaches the drive and its limit is the default.
 #[test]
 fn a_finite_current_loop_slows_the_limited_step() {
     use asefin::analyses::{StepRequest, step_response};
