@@ -31,7 +31,7 @@ pub const TARGET_FLUTTER_FREQUENCY_HZ: f64 = 144.1;
 pub const TARGET_FLUTTER_MODE: &str = "elastic 2";
 
 /// The parameters tuned when none are named: the documented calibration of the reference fin
-/// (docs/validation.md §1.1).
+/// (docs/validation/01-claims.md §1.1).
 const DEFAULT_PARAMETERS: [&str; 3] = ["fin.thickness", "shaft.torsional_stiffness", "fin.span"];
 
 /// Evaluations allowed to Nelder–Mead.

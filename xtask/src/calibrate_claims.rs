@@ -5,7 +5,7 @@
 //! claim of `cargo xtask validate`, and the plausibility numbers (elastic deflection at the 15°
 //! step against the plate thickness, transmission wind-up at 6 N·m against the 0.3° budget).
 //! It prints the candidates ranked by the number of claims they reproduce (plausible ones
-//! first), with the claims each gives up: the trade-off table of docs/validation.md §1.2d.
+//! first), with the claims each gives up: the trade-off table of docs/validation/01-claims.md §1.2d.
 //!
 //! `--space` picks what varies: `table-2` (default; the calibrated structure kept, the flight
 //! speed as a fraction of the candidate's flutter speed, modal damping, design targets, fin-side

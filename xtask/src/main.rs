@@ -17,6 +17,7 @@
 mod calibrate;
 mod calibrate_claims;
 mod calibrate_windows;
+mod recalibration;
 mod tidy;
 mod validate;
 

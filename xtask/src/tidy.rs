@@ -361,13 +361,30 @@ pub const OUTSIDE_REFERENCES: [&str; 3] = [
 
 /// Longest README, in lines.
 pub const README_MAX_LINES: usize = 150;
-/// Longest line of docs/validation.md outside code blocks, in characters.
+/// Longest line of docs/validation.md and docs/validation/*.md outside code blocks, in
+/// characters.
 pub const VALIDATION_MAX_LINE: usize = 200;
 
-/// The documents a newcomer reads: README.md at most [`README_MAX_LINES`] lines,
-/// docs/validation.md without a line over [`VALIDATION_MAX_LINE`] characters outside code
-/// blocks, and no document citing files outside the repository ([`OUTSIDE_REFERENCES`]). A
-/// document that cannot be read is a finding.
+/// The markdown files of `dir`, sorted (none when it cannot be listed).
+fn markdown_in(dir: &Path) -> Vec<PathBuf> {
+    let mut docs: Vec<PathBuf> = std::fs::read_dir(dir)
+        .map(|entries| {
+            entries
+                .flatten()
+                .map(|e| e.path())
+                .filter(|p| p.extension().is_some_and(|x| x == "md"))
+                .collect()
+        })
+        .unwrap_or_default();
+    docs.sort();
+    docs
+}
+
+/// The documents a newcomer reads: README.md at most [`README_MAX_LINES`] lines, the
+/// validation index docs/validation.md and its areas docs/validation/*.md without a line over
+/// [`VALIDATION_MAX_LINE`] characters outside code blocks, and no document citing files
+/// outside the repository ([`OUTSIDE_REFERENCES`]). A document that cannot be read is a
+/// finding.
 pub fn check_documents(root: &Path) -> Vec<Finding> {
     let mut findings = Vec::new();
     let read = |path: &Path, findings: &mut Vec<Finding>| {
@@ -391,32 +408,27 @@ pub fn check_documents(root: &Path) -> Vec<Finding> {
             ),
         });
     }
-    let validation = root.join("docs/validation.md");
-    let mut in_code = false;
-    for (i, line) in read(&validation, &mut findings).lines().enumerate() {
-        if line.starts_with("```") {
-            in_code = !in_code;
-        } else if !in_code && line.chars().count() > VALIDATION_MAX_LINE {
-            findings.push(Finding {
-                path: validation.clone(),
-                line: i + 1,
-                message: format!(
-                    "{} characters (at most {VALIDATION_MAX_LINE} outside code blocks)",
-                    line.chars().count()
-                ),
-            });
+    let areas = markdown_in(&root.join("docs/validation"));
+    for validation in std::iter::once(root.join("docs/validation.md")).chain(areas.clone()) {
+        let mut in_code = false;
+        for (i, line) in read(&validation, &mut findings).lines().enumerate() {
+            if line.starts_with("```") {
+                in_code = !in_code;
+            } else if !in_code && line.chars().count() > VALIDATION_MAX_LINE {
+                findings.push(Finding {
+                    path: validation.clone(),
+                    line: i + 1,
+                    message: format!(
+                        "{} characters (at most {VALIDATION_MAX_LINE} outside code blocks)",
+                        line.chars().count()
+                    ),
+                });
+            }
         }
     }
     let mut documents = vec![readme];
-    if let Ok(entries) = std::fs::read_dir(root.join("docs")) {
-        let mut docs: Vec<PathBuf> = entries
-            .flatten()
-            .map(|e| e.path())
-            .filter(|p| p.extension().is_some_and(|x| x == "md"))
-            .collect();
-        docs.sort();
-        documents.extend(docs);
-    }
+    documents.extend(markdown_in(&root.join("docs")));
+    documents.extend(areas);
     for path in documents {
         for (i, line) in read(&path, &mut findings).lines().enumerate() {
             if OUTSIDE_REFERENCES.iter().any(|r| line.contains(r)) {
@@ -542,12 +554,23 @@ mod tests {
             ),
         )
         .unwrap();
+        std::fs::create_dir_all(d.join("docs/validation")).unwrap();
+        std::fs::write(
+            d.join("docs/validation/01-area.md"),
+            format!("# A\n{long}\n"),
+        )
+        .unwrap();
         let f = check_documents(&d);
         let lines: Vec<(usize, bool)> = f
             .iter()
             .map(|f| (f.line, f.path.ends_with("README.md")))
             .collect();
-        assert_eq!(lines, [(0, true), (5, false), (6, false)], "{f:?}");
+        assert_eq!(
+            lines,
+            [(0, true), (5, false), (2, false), (6, false)],
+            "{f:?}"
+        );
+        assert!(f[2].path.ends_with("docs/validation/01-area.md"), "{f:?}");
         std::fs::remove_file(d.join("docs/validation.md")).unwrap();
         assert!(check_documents(&d).iter().any(
             |f| f.path.ends_with("docs/validation.md") && f.message.contains("cannot be read")

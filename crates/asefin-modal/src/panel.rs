@@ -1,7 +1,7 @@
 //! Panels: a flat rectangular plate mesh whose four edges are each free, simply supported or
 //! clamped, and its lowest natural modes. This is the structure of panel flutter (a skin panel
 //! with supersonic flow on one side), and of the published piston-theory panel results that
-//! asefin's plate elements and piston theory are checked against (docs/validation.md §10).
+//! asefin's plate elements and piston theory are checked against (docs/validation/10-supersonic.md §10).
 //!
 //! The plate is assembled with no constraint ([`crate::assemble_unconstrained`], the MITC4
 //! elements of [`crate::plate`]), and the supports then remove degrees of freedom. On the

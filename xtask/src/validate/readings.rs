@@ -164,12 +164,12 @@ mod tests {
 
     #[test]
     fn docs_quote_every_reading() {
-        let path = crate::project_root().join("docs/validation.md");
+        let path = crate::project_root().join("docs/validation/01-claims.md");
         let docs = std::fs::read_to_string(&path).unwrap();
         let table = markdown();
         assert!(
             docs.contains(&table),
-            "docs/validation.md does not quote the claims' readings: paste `cargo xtask validate --readings`:\n{table}"
+            "docs/validation/01-claims.md does not quote the claims' readings: paste `cargo xtask validate --readings`:\n{table}"
         );
         assert_eq!(readings().len(), 11);
     }

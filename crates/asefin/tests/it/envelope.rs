@@ -47,7 +47,7 @@ const GRID: &str = "[envelope]\nmach = [0.5, 0.65, 0.8]\naltitude = [0.0, 4000.0
 /// direct flutter run of the same model with `[aero] mach = 0.8` at that altitude — the same
 /// analysis (`flutter_on_schedule`) on another velocity grid, 400 points from 10 m/s, so it
 /// checks the envelope's wiring and grid, not the flutter speed (whose independent checks are
-/// the typical sections of docs/validation.md §8 and the journeys' root locus against p-k). Its
+/// the typical sections of docs/validation/08-analysis.md §8 and the journeys' root locus against p-k). Its
 /// dynamic pressure is ½ρU_f² of ISA; the constant-altitude crossing at sea level agrees with
 /// the matched-point iteration (a second method: GAFs recomputed at each Mach) within the Mach
 /// grid's interpolation.

@@ -4,7 +4,7 @@
 //! - The BAH wing (MSC Nastran SOL 145, subcase 2) through a model file: p-k over its
 //!   `[flutter]` schedule gives the rows of the library-API construction (the f06's generalized
 //!   masses and stiffnesses, the OP4's QHH) to 1e-9, and `asefin flutter --method pk --format
-//!   nastran` the f06 FLUTTER SUMMARY within the tolerances of docs/validation.md §14.
+//!   nastran` the f06 FLUTTER SUMMARY within the tolerances of docs/validation/14-nastran-bah.md §14.
 //! - The reference fin written as OP4 (its committed modal and GAF JSON): the model with
 //!   `hinge_mode = 1` gives the flutter points (root locus and p-k), the RFA and the
 //!   aeroelastic state space of the JSON import to 1e-9.
@@ -143,7 +143,7 @@ fn bah_model_file_gives_the_library_rows() {
 
     // The root locus on the RFA of the same QHH (no k = 0 sample: not fitted exactly there)
     // runs with the two rigid-body modes. Its crossings are those of a poor fit (default lags
-    // over k ≤ 7, max error 35 %), not p-k's: printed, not compared (docs/validation.md §14.5).
+    // over k ≤ 7, max error 35 %), not p-k's: printed, not compared (docs/validation/14-nastran-bah.md §14.5).
     let group = &ours[0].group;
     let velocities = &group.velocities;
     let fixed = asefin_analysis::FlightSchedule::Fixed {

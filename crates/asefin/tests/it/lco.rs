@@ -2,7 +2,7 @@
 //! describing function against time march, homogeneity in δ, and the refusals of bad
 //! `[nonlinearities]` keys. The fin is `fixtures/reference-fin-hand-gains.toml` (the reference
 //! fin's structure with the PD placed by hand, crossover on elastic mode 1, 220 m/s nominal),
-//! the fin of docs/validation.md §13.
+//! the fin of docs/validation/13-nonlinearities.md §13.
 #![allow(clippy::unwrap_used)]
 
 use asefin::lco::{LcoRequest, LcoTopology, lco, lco_loop};
@@ -376,7 +376,7 @@ fn aem2_has_no_stable_freeplay_limit_cycle() {
 /// onsets agree within 3.5 %, about twice the error measured (the march's cycle is last found at 234.75 m/s and lost
 /// at 234.5 m/s; describing function 231.1 m/s, −1.6 %); the amplitude agrees within 5 % from 242 m/s up (measured 3.0 % at
 /// 242 m/s, 0.2 % at 248 m/s) but not near the onset (+45 % at 236 m/s: the describing
-/// function's cycle near its turning point is larger than the march's, docs/validation.md §13).
+/// function's cycle near its turning point is larger than the march's, docs/validation/13-nonlinearities.md §13).
 #[test]
 fn reference_fin_onset_by_continuation() {
     use asefin_analysis::describing::{

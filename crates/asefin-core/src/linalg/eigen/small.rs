@@ -26,7 +26,7 @@
 use crate::c64;
 
 /// Largest order solved here; larger matrices go to faer. Measured on random dense matrices
-/// (`benches/eigenvalues.rs`, docs/validation.md §1.3): 2.3–3.8× faster than faer's eigenvalues
+/// (`benches/eigenvalues.rs`, docs/validation/01-claims.md §1.3): 2.3–3.8× faster than faer's eigenvalues
 /// from n = 10 to 96; the
 /// limit keeps large problems on faer's blocked algorithms.
 pub const SMALL_EIGENVALUE_LIMIT: usize = 96;
