@@ -3,7 +3,7 @@
 //! bandwidth limit, and the current that never passes the limit.
 #![allow(clippy::unwrap_used)]
 
-use crate::support::{FIN, MOTOR, Sensor, flexible_plant};
+use crate::support::{FIN, MOTOR, Sensor, flexible_plant, rk4_march};
 use asefin_core::{Mat, StateSpace};
 use asefin_sim::{
     Command, LimiterRegime, LoopSignals, PowerLimitedLoop, PowerLimits, SimError, SimOptions,
@@ -121,11 +121,9 @@ fn loop_rk4(
     h: f64,
     out_every: usize,
 ) -> Vec<[f64; 2]> {
-    let p = lp.plant();
     let lim = lp.limits();
-    let n = p.nstates();
     let k = omega_c * MOTOR.l;
-    let theta_at = |t: f64| {
+    let doublet = |t: f64| {
         if t < half_period {
             amplitude
         } else if t < 2.0 * half_period {
@@ -134,47 +132,17 @@ fn loop_rk4(
             0.0
         }
     };
-    // θ_com is constant over each step (the doublet's switches are step boundaries).
-    let f = |theta: f64, x: &[f64], xd: &mut [f64]| {
-        let vd: f64 = (0..n).map(|j| p.c[(2, j)] * x[j]).sum::<f64>() + p.d[(2, 0)] * theta;
+    let drive = |vd: f64, x: &[f64]| {
         let vh = MOTOR.r * x[0] + MOTOR.kb * x[2];
         let (v_pos, v_neg) = (
             vh + k * (lim.current_limit - x[0]),
             vh - k * (lim.current_limit + x[0]),
         );
-        let v = vd
-            .clamp(-lim.voltage_limit, lim.voltage_limit)
+        vd.clamp(-lim.voltage_limit, lim.voltage_limit)
             .clamp(v_neg, v_pos)
-            .clamp(-lim.voltage_limit, lim.voltage_limit);
-        for r in 0..n {
-            xd[r] = (0..n).map(|j| p.a[(r, j)] * x[j]).sum::<f64>()
-                + p.b[(r, 0)] * theta
-                + p.b[(r, 2)] * v;
-        }
+            .clamp(-lim.voltage_limit, lim.voltage_limit)
     };
-    let steps = (duration / h).round() as usize;
-    let mut x = vec![0.0; n];
-    let mut k1 = vec![0.0; n];
-    let mut k2 = vec![0.0; n];
-    let mut k3 = vec![0.0; n];
-    let mut k4 = vec![0.0; n];
-    let mut xt = vec![0.0; n];
-    let mut out = vec![[x[1] / MOTOR.n, x[0]]];
-    for s in 0..steps {
-        let theta = theta_at((s as f64 + 0.5) * h);
-        f(theta, &x, &mut k1);
-        (0..n).for_each(|r| xt[r] = x[r] + 0.5 * h * k1[r]);
-        f(theta, &xt, &mut k2);
-        (0..n).for_each(|r| xt[r] = x[r] + 0.5 * h * k2[r]);
-        f(theta, &xt, &mut k3);
-        (0..n).for_each(|r| xt[r] = x[r] + h * k3[r]);
-        f(theta, &xt, &mut k4);
-        (0..n).for_each(|r| x[r] += h / 6.0 * (k1[r] + 2.0 * k2[r] + 2.0 * k3[r] + k4[r]));
-        if (s + 1) % out_every == 0 {
-            out.push([x[1] / MOTOR.n, x[0]]);
-        }
-    }
-    out
+    rk4_march(lp, doublet, drive, duration, h, out_every)
 }
 
 /// Source: an independent integrator. A 15° doublet on the flexible fin with a 4 A limit drives

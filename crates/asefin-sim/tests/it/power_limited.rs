@@ -115,49 +115,19 @@ fn brute_force_rk4(
     h: f64,
     out_every: usize,
 ) -> Vec<[f64; 2]> {
-    let p = lp.plant();
     let lim = lp.limits();
-    let n = p.nstates();
-    let f = |x: &[f64], xd: &mut [f64]| {
-        let theta = amplitude;
-        let vd: f64 = (0..n).map(|j| p.c[(2, j)] * x[j]).sum::<f64>() + p.d[(2, 0)] * theta;
-        let mut v = vd.clamp(-lim.voltage_limit, lim.voltage_limit);
+    let drive = |vd: f64, x: &[f64]| {
+        let v = vd.clamp(-lim.voltage_limit, lim.voltage_limit);
         let i = x[0];
         let vh = MOTOR.r * i + MOTOR.kb * x[2];
         if i.abs() >= lim.current_limit && i.signum() * (v - vh) > 0.0 {
             let pull_back = i.signum() * (i.abs() - lim.current_limit) * MOTOR.l / (20.0 * h);
-            v = (vh - pull_back).clamp(-lim.voltage_limit, lim.voltage_limit);
-        }
-        for r in 0..n {
-            xd[r] = (0..n).map(|j| p.a[(r, j)] * x[j]).sum::<f64>()
-                + p.b[(r, 0)] * theta
-                + p.b[(r, 2)] * v;
+            (vh - pull_back).clamp(-lim.voltage_limit, lim.voltage_limit)
+        } else {
+            v
         }
     };
-    let steps = (duration / h).round() as usize;
-    let mut x = vec![0.0; n];
-    let (mut k1, mut k2, mut k3, mut k4, mut xt) = (
-        vec![0.0; n],
-        vec![0.0; n],
-        vec![0.0; n],
-        vec![0.0; n],
-        vec![0.0; n],
-    );
-    let mut out = vec![[x[1] / MOTOR.n, x[0]]];
-    for s in 0..steps {
-        f(&x, &mut k1);
-        (0..n).for_each(|r| xt[r] = x[r] + 0.5 * h * k1[r]);
-        f(&xt, &mut k2);
-        (0..n).for_each(|r| xt[r] = x[r] + 0.5 * h * k2[r]);
-        f(&xt, &mut k3);
-        (0..n).for_each(|r| xt[r] = x[r] + h * k3[r]);
-        f(&xt, &mut k4);
-        (0..n).for_each(|r| x[r] += h / 6.0 * (k1[r] + 2.0 * k2[r] + 2.0 * k3[r] + k4[r]));
-        if (s + 1) % out_every == 0 {
-            out.push([x[1] / MOTOR.n, x[0]]);
-        }
-    }
-    out
+    support::rk4_march(lp, |_| amplitude, drive, duration, h, out_every)
 }
 
 /// Source: an independent integrator (fixed-step RK4 at h = 2·10⁻⁷ s on the pointwise limiter)

@@ -166,3 +166,49 @@ pub fn flexible_plant(m: &Motor, f: &Fin, sensor: Sensor) -> StateSpace {
         )
         .unwrap()
 }
+
+/// Fixed-step classical RK4 on ẋ = A x + B [θ; θ̇; V] of a power-limited loop's plant (the
+/// test plants' state order: current, motor angle, motor speed, …), with θ_com = `command(t)`
+/// held over each step (evaluated at its middle, so command switches on step boundaries are
+/// exact), θ̇_com = 0, and the applied voltage V = `drive(V_d, x)` evaluated pointwise: the
+/// brute-force method the exact, event-located runs are checked against. Returns
+/// (transmission angle, current) at t = 0 and every `out_every` steps.
+pub fn rk4_march(
+    lp: &asefin_sim::PowerLimitedLoop,
+    command: impl Fn(f64) -> f64,
+    drive: impl Fn(f64, &[f64]) -> f64,
+    duration: f64,
+    h: f64,
+    out_every: usize,
+) -> Vec<[f64; 2]> {
+    let p = lp.plant();
+    let n = p.nstates();
+    let f = |theta: f64, x: &[f64], xd: &mut [f64]| {
+        let vd: f64 = (0..n).map(|j| p.c[(2, j)] * x[j]).sum::<f64>() + p.d[(2, 0)] * theta;
+        let v = drive(vd, x);
+        for r in 0..n {
+            xd[r] = (0..n).map(|j| p.a[(r, j)] * x[j]).sum::<f64>()
+                + p.b[(r, 0)] * theta
+                + p.b[(r, 2)] * v;
+        }
+    };
+    let steps = (duration / h).round() as usize;
+    let mut x = vec![0.0; n];
+    let [mut k1, mut k2, mut k3, mut k4, mut xt] = std::array::from_fn(|_| vec![0.0; n]);
+    let mut out = vec![[x[1] / MOTOR.n, x[0]]];
+    for s in 0..steps {
+        let theta = command((s as f64 + 0.5) * h);
+        f(theta, &x, &mut k1);
+        (0..n).for_each(|r| xt[r] = x[r] + 0.5 * h * k1[r]);
+        f(theta, &xt, &mut k2);
+        (0..n).for_each(|r| xt[r] = x[r] + 0.5 * h * k2[r]);
+        f(theta, &xt, &mut k3);
+        (0..n).for_each(|r| xt[r] = x[r] + h * k3[r]);
+        f(theta, &xt, &mut k4);
+        (0..n).for_each(|r| x[r] += h / 6.0 * (k1[r] + 2.0 * k2[r] + 2.0 * k3[r] + k4[r]));
+        if (s + 1) % out_every == 0 {
+            out.push([x[1] / MOTOR.n, x[0]]);
+        }
+    }
+    out
+}
