@@ -190,8 +190,8 @@ struct AtSpeed {
     deflection_ok: bool,
     /// Whether Table 1 holds (claim 3).
     table_1: bool,
-    /// Whether the claims could not be decided at this speed (an error of the chain).
-    failed: bool,
+    /// The error of the chain when the claims could not be decided at this speed.
+    failed: Option<String>,
 }
 
 /// One evaluated candidate.
@@ -384,18 +384,18 @@ fn evaluate(base: &ModelFile, values: &[f64], options: SearchOptions) -> Result<
                 plausible_at_unit_step: static_ok && table_1 && unit_step_ok,
                 deflection_ok: p.deflection_per_thickness <= MAX_DEFLECTION_PER_THICKNESS,
                 table_1,
-                failed: false,
+                failed: None,
                 passed,
             })
         });
-        speeds.push(at.unwrap_or(AtSpeed {
+        speeds.push(at.unwrap_or_else(|e| AtSpeed {
             passed: vec![false; 11],
             claim_10_either_limit: false,
             plausible: false,
             plausible_at_unit_step: false,
             deflection_ok: false,
             table_1: false,
-            failed: true,
+            failed: Some(e),
         }));
     }
     Ok(Candidate {
@@ -565,14 +565,17 @@ pub(crate) fn run(count: usize, base: &ModelFile, options: SearchOptions) -> Res
         recalibrated
             .iter()
             .filter(|c| {
-                c.speeds.iter().any(|s| !s.failed)
-                    && c.speeds.iter().filter(|s| !s.failed).all(|s| !f(s))
+                c.speeds.iter().any(|s| s.failed.is_none())
+                    && c.speeds
+                        .iter()
+                        .filter(|s| s.failed.is_none())
+                        .all(|s| !f(s))
             })
             .count()
     };
     let failed_speeds: usize = recalibrated
         .iter()
-        .map(|c| c.speeds.iter().filter(|s| s.failed).count())
+        .map(|c| c.speeds.iter().filter(|s| s.failed.is_some()).count())
         .sum();
     println!(
         "of the {converged} Table 2 fins: CG beyond {CG_OFFSET_BUDGET} MAC {}, first mode below {MIN_FIRST_MODE_HZ} Hz {}, wind-up above {WIND_UP_BUDGET_DEG} deg {}, corner deflection above {MAX_DEFLECTION_PER_THICKNESS} t at every decided speed {}, Table 1 missed at every decided speed {}; claims not decided (an error of the chain) at {failed_speeds} of {} speeds",
@@ -640,6 +643,22 @@ pub(crate) fn run(count: usize, base: &ModelFile, options: SearchOptions) -> Res
         println!("{} candidates could not be evaluated:", failed.len());
         for f in failed {
             println!("{f}");
+        }
+    }
+    // Why the chain could not decide the claims of a Table 2 fin (its first error).
+    for (i, r) in &results {
+        if let Ok(c) = r
+            && c.recalibrated()
+        {
+            let undecided: Vec<&String> =
+                c.speeds.iter().filter_map(|s| s.failed.as_ref()).collect();
+            if let Some(first) = undecided.first() {
+                println!(
+                    "candidate {i}: claims not decided at {} of {} speeds: {first}",
+                    undecided.len(),
+                    SPEED_FRACTIONS.len()
+                );
+            }
         }
     }
     // Claims that never hold together at one speed of a Table 2 fin: among plausible speeds,
