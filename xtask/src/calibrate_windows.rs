@@ -331,7 +331,12 @@ fn evaluate(base: &ModelFile, values: &[f64], options: SearchOptions) -> Result<
     let sampled = sampled_model(base, &options.space(), values, options.profile)?;
     let (model, r, flutter_speed) = recalibrate(&sampled)?;
     let first = Pipeline::new(model.clone());
-    let factors = Arc::new(first.dlm_factors().map_err(|e| e.to_string())?);
+    // Shared by every speed at the base Mach number; matched flight needs its own at each.
+    let factors = if matched {
+        None
+    } else {
+        Some(Arc::new(first.dlm_factors().map_err(|e| e.to_string())?))
+    };
     let summary = first
         .fin_summary()
         .map_err(|e| e.to_string())?
@@ -368,10 +373,9 @@ fn evaluate(base: &ModelFile, values: &[f64], options: SearchOptions) -> Result<
                 .with_value("aero.mach", velocity / speed_of_sound)
                 .map_err(|e| e.to_string())?;
         }
-        let pipeline = if matched {
-            Pipeline::new(flown)
-        } else {
-            Pipeline::new(flown).with_dlm_factors(factors.clone())
+        let pipeline = match &factors {
+            Some(f) => Pipeline::new(flown).with_dlm_factors(f.clone()),
+            None => Pipeline::new(flown),
         };
         let at = all_claims(&pipeline).and_then(|(claims, steps, _)| {
             let p = plausibility::measure(&pipeline, &steps)?;

@@ -269,12 +269,7 @@ impl BulkData {
         }
         for m in b.cmass2s.values_mut() {
             if let Some(pid) = m.pid {
-                m.mass = *b.pmasses.get(&pid).ok_or_else(|| {
-                    card_error(
-                        &m.card,
-                        format!("property {pid} is not a PMASS of the deck"),
-                    )
-                })?;
+                m.mass = *property(&b.pmasses, pid, &m.card, "PMASS")?;
             }
         }
         b.resolve_cord1(cord1s)?;
@@ -551,6 +546,19 @@ pub(crate) fn thru_range(c: &Card, a: i64, b: i64) -> Result<std::ops::RangeIncl
         ));
     }
     Ok(a + 1..=b)
+}
+
+/// The property `pid` of card `c` in `table` (the deck's `kind` cards: "PROD", "PELAS", …),
+/// or an error on `c` that names the missing property.
+pub(crate) fn property<'a, P>(
+    table: &'a BTreeMap<i64, P>,
+    pid: i64,
+    c: &Card,
+    kind: &str,
+) -> Result<&'a P> {
+    table
+        .get(&pid)
+        .ok_or_else(|| card_error(c, format!("property {pid} is not a {kind} of the deck")))
 }
 
 pub(crate) fn card_error(c: &Card, message: impl Into<String>) -> NastranError {

@@ -113,15 +113,7 @@ pub(super) fn rods(b: &Builder<'_>, model: &mut GridModel) -> Result<()> {
         let c = &rod.card;
         let section = match (rod.section, rod.pid) {
             (Some(s), _) => s,
-            (None, Some(pid)) => {
-                b.bulk
-                    .prods
-                    .get(&pid)
-                    .ok_or_else(|| {
-                        card_error(c, format!("property {pid} is not a PROD of the deck"))
-                    })?
-                    .section
-            }
+            (None, Some(pid)) => property(&b.bulk.prods, pid, c, "PROD")?.section,
             (None, None) => return Err(card_error(c, "no property")),
         };
         let (e, g, rho) = b.mat1(section.mid, c)?;

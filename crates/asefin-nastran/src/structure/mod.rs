@@ -54,7 +54,7 @@
 //! assert!((modes.frequencies_hz()[0] - 10.0 / std::f64::consts::PI).abs() < 1e-12);
 //! ```
 
-use crate::bulk::{BarOrientation, BulkData, CoordKind, card_error};
+use crate::bulk::{BarOrientation, BulkData, CoordKind, card_error, property};
 use crate::cards::Card;
 use crate::error::{NastranError, Result};
 use asefin_core::geometry::Matrix3;

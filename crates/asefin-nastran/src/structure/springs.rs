@@ -64,15 +64,7 @@ pub(super) fn scalars(b: &Builder<'_>, model: &mut GridModel) -> Result<()> {
         let c = &s.card;
         let k = match (s.k, s.pid) {
             (Some(k), _) => k,
-            (None, Some(pid)) => {
-                b.bulk
-                    .pelas
-                    .get(&pid)
-                    .ok_or_else(|| {
-                        card_error(c, format!("property {pid} is not a PELAS of the deck"))
-                    })?
-                    .k
-            }
+            (None, Some(pid)) => property(&b.bulk.pelas, pid, c, "PELAS")?.k,
             (None, None) => return Err(card_error(c, "no stiffness")),
         };
         let (a, other) = ends(s.end1, s.end2, c)?;
@@ -87,12 +79,7 @@ pub(super) fn scalars(b: &Builder<'_>, model: &mut GridModel) -> Result<()> {
     }
     for bush in b.bulk.cbushes.values() {
         let c = &bush.card;
-        let p = b.bulk.pbushes.get(&bush.pid).ok_or_else(|| {
-            card_error(
-                c,
-                format!("property {} is not a PBUSH of the deck", bush.pid),
-            )
-        })?;
+        let p = property(&b.bulk.pbushes, bush.pid, c, "PBUSH")?;
         let ga = b.grid(bush.ga, c)?;
         let gb = bush.gb.map(|g| b.grid(g, c)).transpose()?;
         let distinct = gb.is_some_and(|gb| b.basic[ga] != b.basic[gb]);

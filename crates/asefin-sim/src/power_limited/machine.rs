@@ -53,10 +53,7 @@ impl Machine {
         let bv = lp.voltage_input;
         let bcol = |i: usize| p.b[(i, bv)];
         let loop_gain = lp.current_loop_gain().unwrap_or(0.0);
-        let loop_voltage = [
-            Affine::combine(1.0, &vh, -loop_gain, &cur, loop_gain * i_lim),
-            Affine::combine(1.0, &vh, -loop_gain, &cur, -loop_gain * i_lim),
-        ];
+        let loop_voltage = loop_voltages(&vh, &cur, i_lim, loop_gain);
         let closed = (
             Mat::from_fn(n, n, |i, j| p.a[(i, j)] + bcol(i) * vd.xs[j]),
             Mat::from_fn(n, rc + 1, |i, j| {
@@ -224,6 +221,15 @@ pub(crate) fn limiter_regime(
     }
 }
 
+/// The current regimes' voltages V_c± = V_hold + K(±I_lim − i) from the hold voltage `vh`, the
+/// current `cur`, the limit I_lim \[A\] and the loop's gain K \[V/A\] (V_hold for K = 0).
+fn loop_voltages(vh: &Affine, cur: &Affine, i_lim: f64, loop_gain: f64) -> [Affine; 2] {
+    [
+        Affine::combine(1.0, vh, -loop_gain, cur, loop_gain * i_lim),
+        Affine::combine(1.0, vh, -loop_gain, cur, -loop_gain * i_lim),
+    ]
+}
+
 /// The boundaries g > 0 of each regime (index = [`LimiterRegime::index`]): the switching
 /// functions of the limiter semantics, from the demanded voltage `vd`, the hold voltage `vh`
 /// and the current `cur`, with the limits V_lim \[V\] and I_lim \[A\] and the current loop's
@@ -249,8 +255,7 @@ pub(crate) fn regime_boundaries(
     } else {
         0.0
     };
-    let v_pos = Affine::combine(1.0, vh, -loop_gain, cur, loop_gain * i_lim);
-    let v_neg = Affine::combine(1.0, vh, -loop_gain, cur, -loop_gain * i_lim);
+    let [v_pos, v_neg] = loop_voltages(vh, cur, i_lim, loop_gain);
     // Out of the positive (negative) current regime, with V_x = α_x vd + c_x.
     let out_pos = |alpha_x: f64, c_x: f64| {
         let g = Affine::combine(-1.0, cur, inv, vh, i_lim - inv * c_x);

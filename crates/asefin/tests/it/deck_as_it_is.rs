@@ -11,6 +11,7 @@
 
 #![allow(clippy::unwrap_used)]
 
+use crate::support::asefin_ok;
 use asefin::nastran::general::GeneralDeck;
 use asefin_nastran::F06;
 use std::path::PathBuf;
@@ -25,20 +26,6 @@ fn bah(name: &str) -> PathBuf {
 fn plate_deck() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
         .join("tests/data/journeys/nastran-plate-on-springs/plate_on_springs_sol145.bdf")
-}
-
-/// `asefin ARGS`, which must succeed: its standard output.
-fn asefin_ok<S: AsRef<std::ffi::OsStr>>(args: &[S]) -> String {
-    let out = Command::new(env!("CARGO_BIN_EXE_asefin"))
-        .args(args)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8_lossy(&out.stdout).into_owned()
 }
 
 /// The velocity and frequency where POINT `point` of `subcase` of the f06 changes damping
@@ -142,6 +129,7 @@ fn rigid_plate_on_springs_diverges_at_the_closed_form_speed() {
 
 #[test]
 fn a_deck_flutter_prints_one_schema_and_lists_ignored_cards_once() {
+    // The standard error is read too: not the shared runner.
     let out = Command::new(env!("CARGO_BIN_EXE_asefin"))
         .args(["flutter", "--json"])
         .arg(plate_deck())

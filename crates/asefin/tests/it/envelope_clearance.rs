@@ -10,7 +10,6 @@ use asefin::envelope::{EnvelopeResult, run_envelope};
 use asefin::model::ModelFile;
 use asefin::plot::envelope::{CellClass, margin_map_cells};
 use std::path::PathBuf;
-use std::process::Command;
 
 fn fixture(name: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -18,16 +17,7 @@ fn fixture(name: &str) -> PathBuf {
         .join(name)
 }
 
-fn asefin(args: &[&str]) -> String {
-    let out = Command::new(env!("CARGO_BIN_EXE_asefin"))
-        .args(args)
-        .output()
-        .unwrap();
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert!(out.status.success(), "asefin {args:?}: {stderr}");
-    assert!(!stderr.contains("panicked"), "{stderr}");
-    String::from_utf8(out.stdout).unwrap()
-}
+use crate::support::asefin_ok as asefin;
 
 /// The clipped delta on a smaller grid (four Machs on both sides of the gap, three altitudes).
 fn small_clipped_delta(controller: Option<(f64, f64)>) -> ModelFile {

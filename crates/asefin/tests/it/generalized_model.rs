@@ -26,7 +26,6 @@ use asefin_core::{Mat, c64};
 use asefin_modal::ModalModel;
 use asefin_nastran::{Deck, F06, Op4Data, Op4File, mkaero_pairs, write_op4};
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
 fn data(name: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -173,18 +172,7 @@ fn bah_model_file_gives_the_library_rows() {
     );
 }
 
-fn asefin(args: &[&str]) -> String {
-    let out = Command::new(env!("CARGO_BIN_EXE_asefin"))
-        .args(args)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "asefin {args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8(out.stdout).unwrap()
-}
+use crate::support::asefin_ok as asefin;
 
 /// Source: MSC Nastran's f06 of the BAH wing, subcase 2 (PK, Mach 0.2, 30 velocities):
 /// `asefin flutter --method pk --format nastran` on the model file, read back, against every

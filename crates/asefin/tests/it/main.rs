@@ -28,3 +28,4 @@ mod plausibility;
 mod power_limited_requirements;
 mod report_csv;
 mod rigid_fin_flutter;
+mod support;
