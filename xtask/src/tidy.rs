@@ -34,7 +34,8 @@ pub const LAYERS: &[&[&str]] = &[
     &["asefin-modal", "asefin-aero", "asefin-rfa"],
     &["asefin-statespace"],
     &["asefin-sim"],
-    &["asefin-actuator", "asefin-analysis"],
+    &["asefin-actuator"],
+    &["asefin-analysis"],
     &["asefin-nastran"],
     &["asefin"],
     &["xtask", "asefin-python"],
@@ -180,6 +181,58 @@ pub fn check_layers(root: &Path) -> Vec<Finding> {
                     line,
                     message: format!("dependency `{dep}` is in no layer"),
                 }),
+            }
+        }
+    }
+    findings
+}
+
+/// The crates named on each `layer N` line of docs/architecture.md's crate map against
+/// [`LAYERS`]: every crate drawn in the layer it is listed in, every listed crate drawn (the
+/// test-support crate and the top layer, xtask and the Python module, aside).
+pub fn check_layer_figure(root: &Path) -> Vec<Finding> {
+    let path = root.join("docs").join("architecture.md");
+    let Ok(text) = std::fs::read_to_string(&path) else {
+        return Vec::new();
+    };
+    let finding = |line, message| Finding {
+        path: path.clone(),
+        line,
+        message,
+    };
+    let mut findings = Vec::new();
+    let mut drawn: Vec<(usize, String)> = Vec::new();
+    for (i, line) in text.lines().enumerate() {
+        let Some(rest) = line.trim_start().strip_prefix("layer ") else {
+            continue;
+        };
+        let Some(layer) = rest
+            .split_whitespace()
+            .next()
+            .and_then(|n| n.parse::<usize>().ok())
+        else {
+            continue;
+        };
+        let names = rest
+            .split(|c: char| !(c.is_ascii_lowercase() || c == '-'))
+            .filter(|t| *t == "asefin" || t.starts_with("asefin-"));
+        for name in names {
+            if !LAYERS.get(layer).is_some_and(|l| l.contains(&name)) {
+                findings.push(finding(
+                    i + 1,
+                    format!("`{name}` is drawn in layer {layer}, not its layer of LAYERS in xtask/src/tidy.rs"),
+                ));
+            }
+            drawn.push((layer, name.to_string()));
+        }
+    }
+    for (layer, crates) in LAYERS.iter().enumerate().take(LAYERS.len() - 1) {
+        for name in crates.iter().filter(|n| **n != "asefin-testing") {
+            if !drawn.iter().any(|(l, n)| *l == layer && n == name) {
+                findings.push(finding(
+                    0,
+                    format!("`{name}` (layer {layer} of LAYERS) is not drawn on a `layer {layer}` line of the crate map"),
+                ));
             }
         }
     }
@@ -477,6 +530,7 @@ pub fn check(root: &Path) -> Vec<Finding> {
     findings.extend(check_test_binaries(root));
     findings.extend(check_sources(&root.join("xtask")));
     findings.extend(check_layers(root));
+    findings.extend(check_layer_figure(root));
     findings.extend(check_docs(root));
     findings.extend(check_documents(root));
     findings.extend(check_outputs(&root.join("crates")));
@@ -637,6 +691,34 @@ mod tests {
         assert_eq!(findings.len(), 1, "{findings:?}");
         assert!(findings[0].message.contains("depends on `asefin`"));
         assert_eq!(findings[0].line, 4);
+    }
+
+    /// A crate map that draws a crate one layer off, and leaves another out, is refused; the
+    /// repository's own map agrees with LAYERS.
+    #[test]
+    fn the_crate_map_is_drawn_from_the_layers() {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+        assert_eq!(check_layer_figure(&root), Vec::new());
+        let d = scratch("figure");
+        std::fs::create_dir_all(d.join("docs")).unwrap();
+        let text = std::fs::read_to_string(root.join("docs/architecture.md")).unwrap();
+        let planted = text.replace(
+            "layer 5        asefin-analysis",
+            "layer 4        asefin-analysis",
+        );
+        std::fs::write(d.join("docs/architecture.md"), planted).unwrap();
+        let found = check_layer_figure(&d);
+        assert_eq!(found.len(), 2, "{found:?}");
+        assert!(
+            found[0]
+                .message
+                .contains("`asefin-analysis` is drawn in layer 4")
+        );
+        assert!(
+            found[1]
+                .message
+                .contains("`asefin-analysis` (layer 5 of LAYERS) is not drawn")
+        );
     }
 
     /// A planted JSON round trip in the study code is found; the same line at the command line

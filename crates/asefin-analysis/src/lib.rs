@@ -26,6 +26,10 @@
 //!   facade's TOML studies (results in input order, identical for any thread count), and the
 //!   per-point stability kernel [`spectral_abscissa`] (eigenvalues with decoupled states
 //!   isolated first, [`spectrum`]).
+//! - **Envelope clearance** ([`envelope`]): the flight envelope in the Mach–altitude plane,
+//!   the matched flutter boundary and the margins on equivalent airspeed at constant Mach and
+//!   altitude, each grid point's checks against its requirement, the governing requirement and
+//!   the verdict, from the points the caller computed.
 //! - **Monte Carlo** ([`montecarlo`]): input distributions, the sampler whose draws depend
 //!   only on (seed, sample index), and the estimators of the outputs with their intervals.
 //! - The results are data (serde types); the `asefin` facade writes their tables and draws
@@ -63,6 +67,7 @@
 pub mod assignment;
 pub mod damping;
 pub mod describing;
+pub mod envelope;
 mod error;
 pub mod fin;
 pub mod flight;

@@ -247,7 +247,7 @@ pub fn run(model: &Path, output: &Output) -> CliResult {
     let loops_checked = r
         .topologies
         .iter()
-        .any(|t| *t != asefin::model::EnvelopeTopology::Locked);
+        .any(|t| *t != asefin_analysis::envelope::EnvelopeTopology::Locked);
     if loops_checked {
         say!(
             "least AEM1/AEM2 gain margin: {} dB (required {}), phase margin: {} deg (required {})",

@@ -37,18 +37,18 @@
 //! assert!(r.points[2].speed_ratio < 1.0);
 //! ```
 
-pub mod geometry;
-pub mod margins;
 pub mod output;
 mod points;
 
 use crate::model::{EnvelopeSection, MachAerodynamics, ModelFile};
 use crate::pipeline::{Pipeline, PipelineError};
 use asefin_aero::AeroMethod;
-use geometry::FlightEnvelope;
-use margins::{EasMargin, GridFlutter};
-pub use points::{EnvelopePoint, LoopMargin, PointCheck, Requirement};
-use serde::Serialize;
+use asefin_analysis::envelope::{ClearanceSetup, clear_envelope};
+pub use asefin_analysis::envelope::{
+    EnvelopePoint, EnvelopeResult, FlightEnvelope, Governing, IMPORTED_TABLE, LoopMargin,
+    MachMethod, NOT_ANALYSED, PointCheck, Requirement, StageTimes, TrajectoryPoint, checks,
+    geometry, margins,
+};
 use std::time::Instant;
 
 /// Errors of an envelope run.
@@ -88,133 +88,6 @@ impl EnvelopeError {
             Self::Mach { source, .. } | Self::Point { source, .. } => source.is_input(),
         }
     }
-}
-
-/// Wall-clock and summed task times of a run \[s\] (task times add up over threads).
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
-pub struct StageTimes {
-    /// GAF tables, summed over the Mach tasks \[s\].
-    pub gaf_seconds: f64,
-    /// RFA and aeroelastic model, summed over the Mach tasks \[s\].
-    pub rfa_seconds: f64,
-    /// Flutter sweeps (and damping), summed over the point tasks \[s\].
-    pub flutter_seconds: f64,
-    /// AEM1/AEM2 loop margins, summed over the point tasks \[s\].
-    pub loop_margin_seconds: f64,
-    /// Wall clock of the modes \[s\].
-    pub modes_wall_seconds: f64,
-    /// Wall clock of the per-Mach stage (GAF + RFA, parallel) \[s\].
-    pub mach_stage_wall_seconds: f64,
-    /// Wall clock of the per-point stage (flutter + margins, parallel) \[s\].
-    pub point_stage_wall_seconds: f64,
-}
-
-/// The `method` of a grid Mach of the transonic band left without a method.
-pub const NOT_ANALYSED: &str = "not analysed";
-
-/// The `method` of a grid Mach whose GAF table is imported (`[[envelope.methods]]`
-/// `source = "file"`).
-pub const IMPORTED_TABLE: &str = "imported GAF table";
-
-/// The aerodynamic method of one grid Mach.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct MachMethod {
-    /// Grid Mach [-].
-    pub mach: f64,
-    /// The method's model-file name, or `"not analysed"` (the transonic band).
-    pub method: &'static str,
-    /// The imported GAF table's path (`"imported GAF table"`).
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub path: Option<String>,
-    /// Piston theory's Mach factor (`[aero] mach_factor`) when the method is piston theory.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub mach_factor: Option<asefin_aero::piston::MachFactor>,
-}
-
-/// One sample of the trajectory against the boundary.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct TrajectoryPoint {
-    /// Time \[s\].
-    pub time: f64,
-    /// Mach [-].
-    pub mach: f64,
-    /// Altitude \[m\].
-    pub altitude: f64,
-    /// Equivalent airspeed \[m/s\].
-    pub equivalent_airspeed: f64,
-    /// Whether the sample lies inside the flight envelope.
-    pub inside_envelope: bool,
-    /// Flutter EAS at constant Mach, interpolated between the two grid Machs around the
-    /// sample (`None` outside the grid or across the transonic gap) \[m/s\].
-    pub flutter_equivalent_airspeed: Option<f64>,
-    /// EAS_f/EAS − 1 [-].
-    pub margin: Option<f64>,
-    /// margin ≥ the constant-Mach requirement.
-    pub passed: Option<bool>,
-}
-
-/// The result of an envelope run (the JSON of `asefin envelope --json`).
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct EnvelopeResult {
-    /// Grid Mach numbers [-].
-    pub machs: Vec<f64>,
-    /// Grid altitudes \[m\].
-    pub altitudes: Vec<f64>,
-    /// The method of every grid Mach.
-    pub methods: Vec<MachMethod>,
-    /// The flutter method (`state-space` or `pk`).
-    pub flutter_method: asefin_analysis::FlutterMethod,
-    /// The flight envelope analysed.
-    pub envelope: FlightEnvelope,
-    /// Every grid point, Mach-major (`points[i·altitudes + j]`).
-    pub points: Vec<EnvelopePoint>,
-    /// The matched flutter boundary: per grid Mach, the altitude \[m\] where U_f = M·a(h)
-    /// (`None` when the column does not bracket it).
-    pub boundary: Vec<Option<f64>>,
-    /// Margins on EAS at constant Mach (every grid Mach inside the envelope).
-    pub constant_mach: Vec<EasMargin>,
-    /// Margins on EAS at constant altitude (every grid altitude inside the envelope).
-    pub constant_altitude: Vec<EasMargin>,
-    /// The requirements checked.
-    pub requirements: crate::model::RequirementsSection,
-    /// Least damping −g over the envelope's points [-].
-    pub min_damping: Option<f64>,
-    /// Least AEM1/AEM2 gain margin over the envelope's points \[dB\].
-    pub min_gain_margin_db: Option<f64>,
-    /// Least AEM1/AEM2 phase margin over the envelope's points \[deg\].
-    pub min_phase_margin_deg: Option<f64>,
-    /// The loop models checked at every point inside the envelope.
-    pub topologies: Vec<crate::model::EnvelopeTopology>,
-    /// The transonic band (0.95 to the first supersonic method's Mach): never interpolated
-    /// across; its grid Machs without a method are not analysed.
-    pub transonic_gap: (f64, f64),
-    /// The flight envelope reaches Machs of the transonic band that no method analyses (at a
-    /// grid altitude), sampled by the grid or not: the envelope is not cleared.
-    pub transonic_band_in_envelope: bool,
-    /// One controller everywhere, or re-designed per point.
-    pub gain_schedule: crate::model::GainSchedule,
-    /// The governing requirement: the check of least margin inside the envelope (the worst
-    /// failure, or the nearest to failing) and its point.
-    pub governing: Option<Governing>,
-    /// Index (into `points`) of the worst point inside the envelope: the governing
-    /// requirement's point (without checks: the least speed ratio U_f/U).
-    pub worst_point: Option<usize>,
-    /// The trajectory, sample by sample.
-    pub trajectory: Vec<TrajectoryPoint>,
-    /// Every check passed: both EAS margins, damping, loop margins, the trajectory, every
-    /// point's checks.
-    pub passed: bool,
-    /// Times of the stages.
-    pub times: StageTimes,
-}
-
-/// The requirement that governs the clearance, and where.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct Governing {
-    /// Index into [`EnvelopeResult::points`].
-    pub point: usize,
-    /// The check.
-    pub check: PointCheck,
 }
 
 /// An envelope run: the result and the per-Mach pipelines (for the V-g of any point).
@@ -342,7 +215,7 @@ pub fn run_envelope(pipeline: &Pipeline, threads: usize) -> Result<EnvelopeRun, 
         .loop_margins
         .unwrap_or(model.actuator.is_some() && model.controller.is_some());
     let topologies = section.topologies_checked(loops);
-    if loops && section.gain_schedule == crate::model::GainSchedule::Fixed {
+    if loops && section.gain_schedule == asefin_analysis::envelope::GainSchedule::Fixed {
         // One controller for the whole envelope: designed gains are designed here, once, at
         // `[flight]` (on the `[aero]` Mach's aerodynamics), and every Mach's pipeline flies
         // them (`Pipeline::at_mach_with_method` carries them over).
@@ -412,7 +285,11 @@ pub fn run_envelope(pipeline: &Pipeline, threads: usize) -> Result<EnvelopeRun, 
             match &pipelines[i] {
                 Some(p) => points::analyse_point(p, &request)
                     .map_err(|e| point_error(machs[i], altitudes[j], e)),
-                None => Ok((EnvelopePoint::not_analysed(&request), 0.0, 0.0)),
+                None => Ok((
+                    EnvelopePoint::not_analysed(request.mach, request.altitude, request.inside),
+                    0.0,
+                    0.0,
+                )),
             }
         },
         None,
@@ -427,227 +304,51 @@ pub fn run_envelope(pipeline: &Pipeline, threads: usize) -> Result<EnvelopeRun, 
     }
     times.point_stage_wall_seconds = start.elapsed().as_secs_f64();
 
-    let result = summarize(
-        model,
-        section,
-        (&machs, &altitudes),
-        &methods,
+    let setup = ClearanceSetup {
+        requirements: section.requirements,
         topologies,
+        gain_schedule: section.gain_schedule,
+        flutter_method,
+        trajectory: section.trajectory.clone(),
+        transonic_gap: model.transonic_band(),
+    };
+    let result = clear_envelope(
+        setup,
+        (&machs, &altitudes),
+        mach_methods(model, &machs, &methods),
         envelope,
         grid_points,
         times,
+        |m| model.envelope_mach_not_analysed(m),
     );
     Ok(EnvelopeRun { result, pipelines })
 }
 
-/// The boundary, margins, worst point and verdict of the computed grid.
-#[allow(clippy::too_many_arguments)]
-fn summarize(
+/// What each grid Mach is analysed with, as the result reports it.
+fn mach_methods(
     model: &ModelFile,
-    section: &EnvelopeSection,
-    (machs, altitudes): (&[f64], &[f64]),
-    methods: &[Option<MachAerodynamics>],
-    topologies: Vec<crate::model::EnvelopeTopology>,
-    envelope: FlightEnvelope,
-    points: Vec<EnvelopePoint>,
-    times: StageTimes,
-) -> EnvelopeResult {
-    let nh = altitudes.len();
-    let req = section.requirements;
-    let grid: Vec<Vec<GridFlutter>> = (0..machs.len())
-        .map(|i| {
-            points[i * nh..(i + 1) * nh]
-                .iter()
-                .map(EnvelopePoint::grid_flutter)
-                .collect()
-        })
-        .collect();
-    let gap = model.transonic_band();
-    let lowest = altitudes.first().copied().unwrap_or(0.0);
-    let boundary = grid
-        .iter()
-        .map(|c| margins::constant_mach_flutter(c, lowest).0)
-        .collect();
-    let constant_mach =
-        margins::constant_mach_margins(&grid, &envelope, lowest, req.eas_margin_constant_mach);
-    let constant_altitude =
-        margins::constant_altitude_margins(&grid, &envelope, req.eas_margin_constant_altitude);
-    let inside: Vec<&EnvelopePoint> = points.iter().filter(|p| p.inside_envelope).collect();
-    let least = |f: &dyn Fn(&EnvelopePoint) -> Option<f64>| {
-        inside.iter().filter_map(|p| f(p)).reduce(f64::min)
-    };
-    let min_damping = least(&|p| p.min_damping);
-    let loop_min = |f: &dyn Fn(&LoopMargin) -> Option<f64>| {
-        least(&|p| {
-            [&p.aem1, &p.aem2]
-                .into_iter()
-                .flatten()
-                .filter_map(f)
-                .reduce(f64::min)
-        })
-    };
-    let min_gain_margin_db = loop_min(&|l| l.gain_margin_db);
-    let min_phase_margin_deg = loop_min(&|l| l.phase_margin_deg);
-    // The governing requirement: the smallest margin of any check inside the envelope.
-    let governing = points
-        .iter()
-        .enumerate()
-        .filter(|(_, p)| p.inside_envelope)
-        .filter_map(|(k, p)| p.governing.map(|g| (k, &p.checks[g])))
-        .min_by(|a, b| a.1.margin.total_cmp(&b.1.margin))
-        .map(|(point, check)| Governing {
-            point,
-            check: check.clone(),
-        });
-    // The worst point is the governing requirement's; without checks, the least speed ratio.
-    let worst_point = governing.as_ref().map(|g| g.point).or_else(|| {
-        points
-            .iter()
-            .enumerate()
-            .filter(|(_, p)| p.inside_envelope && p.analysed)
-            .min_by(|a, b| {
-                a.1.grid_flutter()
-                    .ratio()
-                    .total_cmp(&b.1.grid_flutter().ratio())
-            })
-            .map(|(k, _)| k)
-    });
-    let trajectory = trajectory_points(
-        section,
-        &envelope,
-        &constant_mach_line(&grid, machs, &envelope, lowest),
-        gap,
-    );
-    // Whether the flight envelope reaches Machs of the transonic band that no method analyses,
-    // whether or not the grid samples them (leaving Mach 1 out of the grid clears nothing).
-    // A band Mach between two grid Machs with aerodynamics, one of them an imported table, is
-    // covered by the user's data.
-    let covered_by_tables = |m: f64| {
-        let below = machs.iter().rposition(|&g| g <= m);
-        let above = machs.iter().position(|&g| g >= m);
-        match (below, above) {
-            (Some(i), Some(j)) => {
-                methods[i].is_some()
-                    && methods[j].is_some()
-                    && [i, j]
-                        .iter()
-                        .any(|&k| matches!(methods[k], Some(MachAerodynamics::Table(_))))
-            }
-            _ => false,
-        }
-    };
-    let transonic_band_in_envelope = (1..20).any(|k| {
-        let m = gap.0 + (gap.1 - gap.0) * k as f64 / 20.0;
-        model.envelope_mach_not_analysed(m)
-            && !covered_by_tables(m)
-            && altitudes.iter().any(|&h| envelope.contains(m, h))
-    });
-    let passed = !transonic_band_in_envelope
-        && constant_mach.iter().all(|m| m.passed)
-        && constant_altitude.iter().all(|m| m.passed)
-        // The locked fin's damping counts when it is a loop model checked (then it is also
-        // every point's `locked damping` check, on the map).
-        && (!topologies.contains(&crate::model::EnvelopeTopology::Locked)
-            || min_damping.is_none_or(|d| d >= req.min_damping))
-        && inside
-            .iter()
-            .all(|p| [&p.aem1, &p.aem2].into_iter().flatten().all(|l| l.passed))
-        && trajectory.iter().all(|t| t.passed != Some(false))
-        && inside.iter().all(|p| p.analysed && p.checks.iter().all(|c| c.passed));
-    EnvelopeResult {
-        machs: machs.to_vec(),
-        altitudes: altitudes.to_vec(),
-        methods: machs
-            .iter()
-            .zip(methods)
-            .map(|(&mach, m)| MachMethod {
-                mach,
-                method: match m {
-                    Some(MachAerodynamics::Method(method)) => method.name(),
-                    Some(MachAerodynamics::Table(_)) => IMPORTED_TABLE,
-                    None => NOT_ANALYSED,
-                },
-                path: match m {
-                    Some(MachAerodynamics::Table(path)) => Some(path.display().to_string()),
-                    _ => None,
-                },
-                mach_factor: model
-                    .aero
-                    .as_ref()
-                    .filter(|_| *m == Some(MachAerodynamics::Method(AeroMethod::PistonTheory)))
-                    .map(|a| a.mach_factor),
-            })
-            .collect(),
-        flutter_method: section.flutter_method.flutter_method(),
-        envelope,
-        points,
-        boundary,
-        constant_mach,
-        constant_altitude,
-        requirements: req,
-        min_damping,
-        min_gain_margin_db,
-        min_phase_margin_deg,
-        topologies,
-        transonic_gap: gap,
-        transonic_band_in_envelope,
-        gain_schedule: section.gain_schedule,
-        governing,
-        worst_point,
-        trajectory,
-        passed,
-        times,
-    }
-}
-
-/// (Mach, flutter EAS at constant Mach) of every grid Mach.
-fn constant_mach_line(
-    grid: &[Vec<GridFlutter>],
     machs: &[f64],
-    envelope: &FlightEnvelope,
-    lowest: f64,
-) -> Vec<(f64, f64)> {
-    grid.iter()
-        .zip(machs)
-        .map(|(c, &m)| {
-            let limit = envelope.limit_altitude_at(m, lowest).unwrap_or(lowest);
-            (m, margins::constant_mach_flutter(c, limit).1)
-        })
-        .collect()
-}
-
-fn trajectory_points(
-    section: &EnvelopeSection,
-    envelope: &FlightEnvelope,
-    line: &[(f64, f64)],
-    gap: (f64, f64),
-) -> Vec<TrajectoryPoint> {
-    let Some(t) = &section.trajectory else {
-        return Vec::new();
-    };
-    let required = section.requirements.eas_margin_constant_mach;
-    (0..t.time.len())
-        .map(|k| {
-            let (mach, altitude) = (t.mach[k], t.altitude[k]);
-            let eas = geometry::equivalent_airspeed(mach, altitude);
-            let flutter = line.windows(2).find_map(|w| {
-                let ((m0, e0), (m1, e1)) = (w[0], w[1]);
-                let across_gap = m0 < gap.0 && m1 >= gap.0;
-                (m0 <= mach && mach <= m1 && !across_gap)
-                    .then(|| e0 + (mach - m0) / (m1 - m0) * (e1 - e0))
-            });
-            let flutter = flutter.or_else(|| line.iter().find(|(m, _)| *m == mach).map(|l| l.1));
-            let margin = flutter.map(|f| f / eas - 1.0);
-            TrajectoryPoint {
-                time: t.time[k],
-                mach,
-                altitude,
-                equivalent_airspeed: eas,
-                inside_envelope: envelope.contains(mach, altitude),
-                flutter_equivalent_airspeed: flutter,
-                margin,
-                passed: margin.map(|m| m >= required),
-            }
+    methods: &[Option<MachAerodynamics>],
+) -> Vec<MachMethod> {
+    machs
+        .iter()
+        .zip(methods)
+        .map(|(&mach, m)| MachMethod {
+            mach,
+            method: match m {
+                Some(MachAerodynamics::Method(method)) => method.name(),
+                Some(MachAerodynamics::Table(_)) => IMPORTED_TABLE,
+                None => NOT_ANALYSED,
+            },
+            path: match m {
+                Some(MachAerodynamics::Table(path)) => Some(path.display().to_string()),
+                _ => None,
+            },
+            mach_factor: model
+                .aero
+                .as_ref()
+                .filter(|_| *m == Some(MachAerodynamics::Method(AeroMethod::PistonTheory)))
+                .map(|a| a.mach_factor),
         })
         .collect()
 }

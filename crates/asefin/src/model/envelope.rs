@@ -50,6 +50,9 @@
 
 use super::{ModelError, ModelFile};
 use asefin_aero::AeroMethod;
+use asefin_analysis::envelope::{
+    ClearanceRequirements, EnvelopeTopology, GainSchedule, Trajectory,
+};
 use serde::{Deserialize, Serialize};
 
 /// Lowest Mach number of supersonic aerodynamics by default (the supersonic lifting surface):
@@ -116,88 +119,6 @@ pub enum MachAerodynamics {
     Table(std::path::PathBuf),
 }
 
-/// `[envelope.trajectory]`: a flown path, time \[s\], Mach [-] and altitude \[m\] per sample.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct TrajectorySection {
-    /// Time of each sample \[s\], increasing.
-    pub time: Vec<f64>,
-    /// Flight Mach number of each sample [-].
-    pub mach: Vec<f64>,
-    /// Geometric altitude of each sample \[m\].
-    pub altitude: Vec<f64>,
-}
-
-/// `[envelope.requirements]`: the clearance rules (MIL-A-8870C style defaults).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct RequirementsSection {
-    /// Required margin of the flutter equivalent airspeed over the limit speed at constant
-    /// Mach [-] (0.15 = 15 %).
-    pub eas_margin_constant_mach: f64,
-    /// Required margin of the flutter equivalent airspeed over the limit speed at constant
-    /// altitude [-].
-    pub eas_margin_constant_altitude: f64,
-    /// Least damping −g of every elastic mode at every speed up to the limit speed [-]
-    /// (g = 2 Re λ/|λ|, positive unstable; 0.03 = the standard's g ≥ 0.03).
-    pub min_damping: f64,
-    /// Least gain margin of the AEM1 and AEM2 loops \[dB\].
-    pub gain_margin_db: f64,
-    /// Least phase margin of the AEM1 and AEM2 loops \[deg\].
-    pub phase_margin_deg: f64,
-    /// The commanded deflection whose steady hinge moment the actuator must hold at every
-    /// point \[deg\] (default 15°, Table 1's largest step).
-    pub command_deg: f64,
-}
-
-impl Default for RequirementsSection {
-    fn default() -> Self {
-        Self {
-            eas_margin_constant_mach: 0.15,
-            eas_margin_constant_altitude: 0.15,
-            min_damping: 0.03,
-            gain_margin_db: 6.0,
-            phase_margin_deg: 45.0,
-            command_deg: 15.0,
-        }
-    }
-}
-
-/// A loop model the envelope checks at every point (`[envelope] topologies`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum EnvelopeTopology {
-    /// The fin with its hinge held (ζ_c = 0): the classical flutter model (Nastran SOL 145).
-    Locked,
-    /// The servo loop closed on the transmission output (FWTF2).
-    Aem1,
-    /// The servo loop closed on the fin-root angle (FWTF3).
-    Aem2,
-}
-
-impl EnvelopeTopology {
-    /// The label in tables and figures: `locked`, `AEM1`, `AEM2`.
-    pub fn label(self) -> &'static str {
-        match self {
-            Self::Locked => "locked",
-            Self::Aem1 => "AEM1",
-            Self::Aem2 => "AEM2",
-        }
-    }
-}
-
-/// How the envelope's controller is chosen (`[envelope] gain_schedule`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum GainSchedule {
-    /// One controller everywhere: the given gains, or the design at `[flight]` (the default).
-    #[default]
-    Fixed,
-    /// Designed gains re-designed at every point (on the rigid fin at that point): a point
-    /// whose design fails is a failed cell with the reason.
-    PerPoint,
-}
-
 /// The flutter method of the envelope points.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
@@ -246,10 +167,10 @@ pub struct EnvelopeSection {
     pub dynamic_pressure_limit: Option<f64>,
     /// A flown path checked against the flutter boundary.
     #[serde(default)]
-    pub trajectory: Option<TrajectorySection>,
+    pub trajectory: Option<Trajectory>,
     /// The clearance requirements.
     #[serde(default)]
-    pub requirements: RequirementsSection,
+    pub requirements: ClearanceRequirements,
     /// `"state-space"` (default) or `"pk"`.
     #[serde(default)]
     pub flutter_method: EnvelopeFlutterMethod,
@@ -621,7 +542,7 @@ impl ModelFile {
         Ok(())
     }
 
-    fn check_requirements(&self, r: &RequirementsSection) -> Result<(), ModelError> {
+    fn check_requirements(&self, r: &ClearanceRequirements) -> Result<(), ModelError> {
         let section = "envelope.requirements";
         for (key, v, hi) in [
             ("eas_margin_constant_mach", r.eas_margin_constant_mach, 10.0),

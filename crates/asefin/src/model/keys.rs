@@ -313,8 +313,8 @@ numeric_keys! {
     }
     super::GridRange { start, stop, count }
     super::MethodRange { mach_min, mach_max }
-    super::TrajectorySection { time, mach, altitude }
-    super::RequirementsSection {
+    asefin_analysis::envelope::Trajectory { time, mach, altitude }
+    asefin_analysis::envelope::ClearanceRequirements {
         eas_margin_constant_mach, eas_margin_constant_altitude, min_damping, gain_margin_db,
         phase_margin_deg, command_deg,
     }

@@ -48,8 +48,8 @@ mod validate;
 pub use aero::{AeroSection, default_reduced_frequencies};
 pub use controller::{ControllerSection, GainSource};
 pub use envelope::{
-    EnvelopeFlutterMethod, EnvelopeSection, EnvelopeTopology, GainSchedule, GridRange,
-    MachAerodynamics, MethodRange, RequirementsSection, TRANSONIC_GAP_END, TrajectorySection,
+    EnvelopeFlutterMethod, EnvelopeSection, GridRange, MachAerodynamics, MethodRange,
+    TRANSONIC_GAP_END,
 };
 pub use flight::MAX_FLIGHT_MACH;
 pub use flutter::FlutterSection;

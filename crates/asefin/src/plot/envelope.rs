@@ -5,28 +5,10 @@
 use super::time::{Guide, PlotOptions, plot_curves};
 use super::{Curve, Result, draw_error};
 use crate::envelope::EnvelopeResult;
-use crate::envelope::geometry::equivalent_airspeed;
-use crate::envelope::margins::constant_mach_flutter;
+use asefin_analysis::envelope::geometry::altitude_of_equivalent_airspeed;
+use asefin_analysis::envelope::margins::constant_mach_flutter;
 use plotters::prelude::*;
 use std::path::Path;
-
-/// The altitude \[m\] where Mach `mach` flies at equivalent airspeed `eas` \[m/s\] (EAS falls
-/// with altitude), by bisection over −5 km … 86 km; `None` out of reach.
-fn altitude_of_eas(mach: f64, eas: f64) -> Option<f64> {
-    let (mut lo, mut hi) = (-5000.0, 86_000.0);
-    if equivalent_airspeed(mach, lo) < eas || equivalent_airspeed(mach, hi) > eas {
-        return None;
-    }
-    for _ in 0..80 {
-        let mid = 0.5 * (lo + hi);
-        if equivalent_airspeed(mach, mid) > eas {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-    }
-    Some(0.5 * (lo + hi))
-}
 
 /// Altitude \[km\] against Mach: the matched flutter boundary (U_f = M·a(h)), the line where the
 /// flight EAS is the flutter EAS over (1 + the constant-Mach requirement), and the flight
@@ -74,7 +56,9 @@ pub fn write_envelope_svg(path: &Path, result: &EnvelopeResult) -> Result<()> {
             .limit_altitude_at(m, result.altitudes.first().copied().unwrap_or(0.0))
             .unwrap_or(0.0);
         let (_, eas_f, _) = constant_mach_flutter(&column, limit);
-        if let Some(h) = altitude_of_eas(m, eas_f / (1.0 + required)).filter(|&h| in_range(h)) {
+        if let Some(h) =
+            altitude_of_equivalent_airspeed(m, eas_f / (1.0 + required)).filter(|&h| in_range(h))
+        {
             margin_line.0.push(m);
             margin_line.1.push(h);
         }
@@ -91,7 +75,7 @@ pub fn write_envelope_svg(path: &Path, result: &EnvelopeResult) -> Result<()> {
     if let Some(q) = result.envelope.dynamic_pressure_limit {
         let eas = (2.0 * q / asefin_core::atmosphere::SEA_LEVEL_DENSITY).sqrt();
         for &m in &result.machs {
-            if let Some(h) = altitude_of_eas(m, eas).filter(|&h| in_range(h)) {
+            if let Some(h) = altitude_of_equivalent_airspeed(m, eas).filter(|&h| in_range(h)) {
                 q_line.0.push(m);
                 q_line.1.push(h);
             }

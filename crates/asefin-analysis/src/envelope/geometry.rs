@@ -3,28 +3,26 @@
 //! speeds the clearance margins compare against: the largest Mach at an altitude and the lowest
 //! altitude (largest equivalent airspeed) at a Mach number.
 
-use asefin_core::atmosphere::{Atmosphere, MAX_ALTITUDE, MIN_ALTITUDE};
+use asefin_core::atmosphere::{
+    Atmosphere, MAX_ALTITUDE, MIN_ALTITUDE, SEA_LEVEL_DENSITY, equivalent_airspeed,
+};
 use serde::Serialize;
 
 /// Lowest and highest altitudes of the atmosphere model used here \[m\].
 const ALTITUDE_LIMITS: (f64, f64) = (MIN_ALTITUDE, MAX_ALTITUDE);
 
-/// The ISA state at `altitude` \[m\] (clamped into the model's range, which the model file's
-/// checks already enforce).
-pub fn atmosphere(altitude: f64) -> Atmosphere {
-    Atmosphere::at_clamped_altitude(altitude)
+/// Equivalent airspeed EAS = M·a(h)·√(ρ(h)/ρ₀) \[m/s\] of Mach `mach` at `altitude` \[m\]
+/// (ISA-1976, the altitude clamped into its range).
+pub fn equivalent_airspeed_at(mach: f64, altitude: f64) -> f64 {
+    let atm = Atmosphere::at_clamped_altitude(altitude);
+    equivalent_airspeed(mach * atm.speed_of_sound, atm.density)
 }
 
-/// Equivalent airspeed EAS = M·a(h)·√(ρ(h)/ρ₀) \[m/s\] of Mach `mach` at `altitude` \[m\].
-pub fn equivalent_airspeed(mach: f64, altitude: f64) -> f64 {
-    let atm = atmosphere(altitude);
-    asefin_core::atmosphere::equivalent_airspeed(mach * atm.speed_of_sound, atm.density)
-}
-
-/// Dynamic pressure q = ½ρ(h)(M·a(h))² \[Pa\] of Mach `mach` at `altitude` \[m\].
-pub fn dynamic_pressure(mach: f64, altitude: f64) -> f64 {
-    let atm = atmosphere(altitude);
-    0.5 * atm.density * (mach * atm.speed_of_sound).powi(2)
+/// Dynamic pressure q = ½ρ(h)(M·a(h))² \[Pa\] of Mach `mach` at `altitude` \[m\] (ISA-1976,
+/// the altitude clamped into its range).
+pub fn dynamic_pressure_at(mach: f64, altitude: f64) -> f64 {
+    let atm = Atmosphere::at_clamped_altitude(altitude);
+    atm.dynamic_pressure(mach * atm.speed_of_sound)
 }
 
 /// A flight envelope: a polygon of (Mach, altitude) vertices and/or a dynamic-pressure limit,
@@ -50,7 +48,7 @@ impl FlightEnvelope {
             .is_none_or(|p| on_boundary(p, mach, altitude) || point_in_polygon(p, mach, altitude));
         let in_q = self
             .dynamic_pressure_limit
-            .is_none_or(|q| dynamic_pressure(mach, altitude) <= q * (1.0 + tol));
+            .is_none_or(|q| dynamic_pressure_at(mach, altitude) <= q * (1.0 + tol));
         in_polygon && in_q && mach <= self.mach_span.1 * (1.0 + tol)
     }
 
@@ -66,7 +64,7 @@ impl FlightEnvelope {
             limit = limit.min(m);
         }
         if let Some(q) = self.dynamic_pressure_limit {
-            let atm = atmosphere(altitude);
+            let atm = Atmosphere::at_clamped_altitude(altitude);
             limit = limit.min((2.0 * q / atm.density).sqrt() / atm.speed_of_sound);
         }
         let low = match &self.points {
@@ -104,24 +102,32 @@ impl FlightEnvelope {
 }
 
 /// The altitude \[m\] where Mach `mach` flies at dynamic pressure `q` \[Pa\] (q decreases with
-/// altitude), by bisection; the atmosphere's ends when q is out of reach.
+/// altitude), the atmosphere's ends when q is out of reach.
 fn altitude_of_dynamic_pressure(mach: f64, q: f64) -> f64 {
-    let (mut lo, mut hi) = ALTITUDE_LIMITS;
-    if dynamic_pressure(mach, lo) <= q {
-        return lo;
+    if dynamic_pressure_at(mach, ALTITUDE_LIMITS.0) <= q {
+        return ALTITUDE_LIMITS.0;
     }
-    if dynamic_pressure(mach, hi) >= q {
-        return hi;
+    // q = ½ρ₀·EAS²: the line of constant q is the line of constant EAS.
+    altitude_of_equivalent_airspeed(mach, (2.0 * q / SEA_LEVEL_DENSITY).sqrt())
+        .unwrap_or(ALTITUDE_LIMITS.1)
+}
+
+/// The altitude \[m\] where Mach `mach` flies at equivalent airspeed `eas` \[m/s\] (EAS falls
+/// with altitude), by bisection over the atmosphere's range; `None` out of reach.
+pub fn altitude_of_equivalent_airspeed(mach: f64, eas: f64) -> Option<f64> {
+    let (mut lo, mut hi) = ALTITUDE_LIMITS;
+    if equivalent_airspeed_at(mach, lo) < eas || equivalent_airspeed_at(mach, hi) > eas {
+        return None;
     }
     for _ in 0..80 {
         let mid = 0.5 * (lo + hi);
-        if dynamic_pressure(mach, mid) > q {
+        if equivalent_airspeed_at(mach, mid) > eas {
             lo = mid;
         } else {
             hi = mid;
         }
     }
-    0.5 * (lo + hi)
+    Some(0.5 * (lo + hi))
 }
 
 /// Where the polygon's edges cross the line altitude = `value` (returning Machs) or, with
@@ -228,7 +234,7 @@ mod tests {
                 && h_lim > 0.0
                 && h_lim < 86_000.0
             {
-                proptest::prop_assert!((dynamic_pressure(m, h_lim) / q - 1.0).abs() < 1e-9);
+                proptest::prop_assert!((dynamic_pressure_at(m, h_lim) / q - 1.0).abs() < 1e-9);
                 proptest::prop_assert!(e.contains(m, h_lim + 1.0) && !e.contains(m, h_lim - 1.0));
             }
         }
@@ -244,10 +250,10 @@ mod tests {
             dynamic_pressure_limit: Some(q),
             mach_span: (0.3, 3.0),
         };
-        let m = e.limit_mach_at(0.0).unwrap();
+        let m = e.limit_mach_at(0.0).expect("sea level is inside");
         assert!((m - 0.8).abs() < 1e-4, "{m}");
-        let h = e.limit_altitude_at(2.0, 0.0).unwrap();
-        assert!((dynamic_pressure(2.0, h) / q - 1.0).abs() < 1e-9 && h > 0.0);
+        let h = e.limit_altitude_at(2.0, 0.0).expect("Mach 2 is inside");
+        assert!((dynamic_pressure_at(2.0, h) / q - 1.0).abs() < 1e-9 && h > 0.0);
         assert_eq!(e.limit_altitude_at(0.5, 0.0), Some(0.0));
         // The grid clips the limit Mach at altitude.
         assert_eq!(e.limit_mach_at(40_000.0), Some(3.0));

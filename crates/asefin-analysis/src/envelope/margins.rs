@@ -13,7 +13,8 @@
 //!
 //! When no crossing is bracketed the margin is a bound, stated by its [`MarginKind`].
 
-use super::geometry::{FlightEnvelope, atmosphere, equivalent_airspeed};
+use super::geometry::{FlightEnvelope, equivalent_airspeed_at};
+use asefin_core::atmosphere::{Atmosphere, equivalent_airspeed};
 use serde::Serialize;
 
 /// How a flutter equivalent airspeed of a margin was obtained.
@@ -85,7 +86,7 @@ pub struct GridFlutter {
 impl GridFlutter {
     /// Flight speed M·a(h) \[m/s\].
     pub fn flight_speed(&self) -> f64 {
-        self.mach * atmosphere(self.altitude).speed_of_sound
+        self.mach * Atmosphere::at_clamped_altitude(self.altitude).speed_of_sound
     }
 
     /// Speed ratio U_f/U (the sweep's end over U without flutter: a lower bound; 0 for a
@@ -105,9 +106,9 @@ impl GridFlutter {
 
     /// Flutter EAS at fixed aerodynamic Mach \[m/s\] (the sweep's end without flutter).
     pub fn flutter_eas(&self) -> f64 {
-        asefin_core::atmosphere::equivalent_airspeed(
+        equivalent_airspeed(
             self.flutter_velocity.unwrap_or(self.sweep_end),
-            atmosphere(self.altitude).density,
+            Atmosphere::at_clamped_altitude(self.altitude).density,
         )
     }
 }
@@ -161,7 +162,7 @@ pub fn constant_mach_flutter(
     }
     let (a, b) = (column[top_unsafe], column[top_unsafe + 1]);
     let h = crossing(a.altitude, a.excess(), b.altitude, b.excess());
-    (Some(h), equivalent_airspeed(m, h), MarginKind::Matched)
+    (Some(h), equivalent_airspeed_at(m, h), MarginKind::Matched)
 }
 
 /// The matched flutter Mach at constant altitude of one row (one altitude, Machs ascending),
@@ -182,21 +183,21 @@ pub fn constant_altitude_flutter(
     if !b.analysed {
         return (
             None,
-            equivalent_airspeed(a.mach, a.altitude),
+            equivalent_airspeed_at(a.mach, a.altitude),
             MarginKind::NotAnalysed,
         );
     }
     if a.mach < 1.0 && b.mach >= 1.0 {
         return (
             None,
-            equivalent_airspeed(a.mach, a.altitude),
+            equivalent_airspeed_at(a.mach, a.altitude),
             MarginKind::TransonicGap,
         );
     }
     let m = crossing(a.mach, a.excess(), b.mach, b.excess());
     (
         Some(m),
-        equivalent_airspeed(m, a.altitude),
+        equivalent_airspeed_at(m, a.altitude),
         MarginKind::Matched,
     )
 }
@@ -242,7 +243,7 @@ pub fn constant_mach_margins(
             let first = column.first().filter(|p| p.analysed)?;
             let m = first.mach;
             let h_lim = envelope.limit_altitude_at(m, lowest_altitude)?;
-            let limit_eas = equivalent_airspeed(m, h_lim);
+            let limit_eas = equivalent_airspeed_at(m, h_lim);
             Some(eas_margin(
                 m,
                 h_lim,
@@ -266,7 +267,7 @@ pub fn constant_altitude_margins(
             let row: Vec<GridFlutter> = grid.iter().map(|c| c[j]).collect();
             let h = row.first()?.altitude;
             let m_lim = envelope.limit_mach_at(h)?;
-            let limit_eas = equivalent_airspeed(m_lim, h);
+            let limit_eas = equivalent_airspeed_at(m_lim, h);
             Some(eas_margin(
                 h,
                 m_lim,
@@ -281,6 +282,7 @@ pub fn constant_altitude_margins(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use asefin_core::atmosphere::SEA_LEVEL_DENSITY;
 
     /// A fin whose flutter EAS is the same 300 m/s everywhere (U_f = 300/√σ): the matched
     /// boundary at Mach M is where M·a(h)·√σ(h) = 300 m/s, found on a coarse grid within the
@@ -296,7 +298,7 @@ mod tests {
                 altitudes
                     .iter()
                     .map(|&h| {
-                        let sigma = atmosphere(h).density / asefin_analysis::SEA_LEVEL_DENSITY;
+                        let sigma = Atmosphere::at_clamped_altitude(h).density / SEA_LEVEL_DENSITY;
                         GridFlutter {
                             analysed: true,
                             mach: m,
@@ -311,9 +313,9 @@ mod tests {
         // Mach 2: EAS(M 2, h) = 300 at h ≈ 11.6 km.
         let (h, eas, kind) = constant_mach_flutter(&grid[3], 0.0);
         assert_eq!(kind, MarginKind::Matched);
-        let h = h.unwrap();
+        let h = h.expect("a matched altitude");
         assert!(
-            (equivalent_airspeed(2.0, h) / eas_f - 1.0).abs() < 0.01,
+            (equivalent_airspeed_at(2.0, h) / eas_f - 1.0).abs() < 0.01,
             "{h}"
         );
         assert!((eas / eas_f - 1.0).abs() < 0.01);
@@ -324,16 +326,18 @@ mod tests {
         // At 10 km the matched Mach is 300/(a√σ) ≈ 1.74, between 1.5 and 2.0.
         let row: Vec<GridFlutter> = grid.iter().map(|c| c[10]).collect();
         let (m, _, kind) = constant_altitude_flutter(&row, 2.5);
-        let atm = atmosphere(10_000.0);
-        let exact = eas_f
-            / (atm.speed_of_sound * (atm.density / asefin_analysis::SEA_LEVEL_DENSITY).sqrt());
+        let atm = Atmosphere::at_clamped_altitude(10_000.0);
+        let exact = eas_f / (atm.speed_of_sound * (atm.density / SEA_LEVEL_DENSITY).sqrt());
         assert_eq!(kind, MarginKind::Matched);
-        assert!((m.unwrap() - exact).abs() < 1e-9, "{m:?} {exact}");
+        assert!(
+            (m.expect("a matched Mach") - exact).abs() < 1e-9,
+            "{m:?} {exact}"
+        );
         // At sea level it lies between 0.8 and 1.5, across the gap: the conservative bound.
         let row: Vec<GridFlutter> = grid.iter().map(|c| c[0]).collect();
         let (m, eas, kind) = constant_altitude_flutter(&row, 2.5);
         assert_eq!((m, kind), (None, MarginKind::TransonicGap));
-        assert!((eas - equivalent_airspeed(0.8, 0.0)).abs() < 1e-9);
+        assert!((eas - equivalent_airspeed_at(0.8, 0.0)).abs() < 1e-9);
     }
 
     /// A point not analysed (the transonic band) counts as unsafe and is never interpolated
@@ -363,7 +367,7 @@ mod tests {
         assert_eq!(row[2].ratio(), 0.0);
         let (m, eas, kind) = constant_altitude_flutter(&row, 1.1);
         assert_eq!((m, kind), (None, MarginKind::NotAnalysed));
-        assert!((eas - equivalent_airspeed(0.95, 0.0)).abs() < 1e-9);
+        assert!((eas - equivalent_airspeed_at(0.95, 0.0)).abs() < 1e-9);
         let margin = eas_margin(0.0, 1.1, 1.0, (m, eas, kind), -1.0);
         assert!(!margin.passed);
         // 0.95 flutters in flight (U_f = 0.97·U): matched between 0.9 and 0.95.
