@@ -60,6 +60,16 @@ pub enum NastranError {
         /// What is wrong.
         message: String,
     },
+    /// What a deck asks of its solution that asefin does not do, or a subcase that selects
+    /// what the bulk data lacks (the message names the file).
+    #[error("{0}")]
+    Solution(String),
+    /// The doublet lattice of a deck's panels failed.
+    #[error(transparent)]
+    Aero(#[from] asefin_aero::AeroError),
+    /// A flutter analysis of a deck failed.
+    #[error(transparent)]
+    Analysis(#[from] asefin_analysis::AnalysisError),
 }
 
 /// Result with [`NastranError`].

@@ -29,10 +29,12 @@
 //!   boxes, on asefin-aero's lifting surfaces and splines.
 //! - [`fin`]: [`fin::FinDeck`] — asefin's own fin model from a deck (the general mesh, plate law,
 //!   masses, hinge spring and root tie, boxes, Mach/k lists, flutter conditions), on asefin-modal.
+//! - [`solution`]: [`solution::GeneralDeck`] — a deck solved as it is: each subcase's normal
+//!   modes (SOL 103) and its FLUTTER card's p-k analysis (SOL 145, PK and PKNL) on the
+//!   doublet lattice of its panels, with [`solution::flutter_schedule`] the card's schedule.
 //!
-//! The readers return plain matrices and structs; building an asefin GAF table or a p-k problem
-//! from them is the caller's (the facade's `nastran::general`, the BAH wing test). The structure
-//! builders are on asefin-modal, the panels and splines on asefin-aero.
+//! The readers return plain matrices and structs; the structure builders are on asefin-modal,
+//! the panels and splines on asefin-aero, p-k on asefin-analysis.
 //!
 //! ```
 //! use asefin_nastran::{Deck, flfact};
@@ -55,6 +57,7 @@ pub mod modes_file;
 pub mod op4;
 mod op4_binary;
 pub mod op4_write;
+pub mod solution;
 pub mod structure;
 
 pub use bulk_write::{Field, FieldFormat, nastran_real, write_card};

@@ -277,7 +277,7 @@ fn run_schedule(
     )
 }
 
-/// `asefin flutter DECK.bdf`: the deck taken as it is ([`asefin::nastran::general`]): p-k over
+/// `asefin flutter DECK.bdf`: the deck taken as it is ([`asefin_nastran::solution`]): p-k over
 /// the FLUTTER card of every subcase with an FMETHOD, velocities in the deck's units.
 #[allow(clippy::too_many_arguments)]
 fn run_general_deck(
@@ -298,8 +298,8 @@ fn run_general_deck(
         "the deck's FLFACT",
     )?;
     let deck = match modes {
-        Some(file) => asefin::nastran::general::GeneralDeck::read_with_modes(path, file)?,
-        None => asefin::nastran::general::GeneralDeck::read(path)?,
+        Some(file) => asefin_nastran::solution::GeneralDeck::read_with_modes(path, file)?,
+        None => asefin_nastran::solution::GeneralDeck::read(path)?,
     };
     if !deck.bulk.ignored.is_empty() {
         eprintln!(

@@ -78,6 +78,12 @@ impl From<PipelineError> for CliError {
     }
 }
 
+impl From<asefin_nastran::NastranError> for CliError {
+    fn from(e: asefin_nastran::NastranError) -> Self {
+        PipelineError::from(e).into()
+    }
+}
+
 impl From<ModelError> for CliError {
     fn from(e: ModelError) -> Self {
         Self::Input(e.to_string())

@@ -54,9 +54,9 @@ pub fn run(model: &Path, output: &Output) -> CliResult {
 /// The normal modes of a deck's general structure: its EIGRL/EIGR count (10 without one);
 /// the ignored cards listed once on stderr; with `--out`, `deck_modes.json`.
 fn run_deck(path: &Path, output: &Output) -> CliResult {
-    let deck = asefin::nastran::general::GeneralDeck::read(path)?;
+    let deck = asefin_nastran::solution::GeneralDeck::read(path)?;
     let subcase = deck.case_control.subcases().remove(0);
-    let asefin::nastran::general::SubcaseModes {
+    let asefin_nastran::solution::SubcaseModes {
         structure,
         modes,
         requested: count,

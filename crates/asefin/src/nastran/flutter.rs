@@ -9,11 +9,11 @@
 
 use crate::pipeline::{Pipeline, PipelineError, Result};
 use asefin_analysis::{
-    DampingConvention, FlutterAnalysis, FlutterSchedule, PkOptions, PkProblem, ScheduleMethod,
-    ScheduledFlutter, pk_schedule,
+    DampingConvention, FlutterAnalysis, PkOptions, PkProblem, ScheduleMethod, ScheduledFlutter,
+    pk_schedule,
 };
 use asefin_core::c64;
-use asefin_nastran::{Deck, FlutterRow, FlutterSummary, INVERSE_KFREQ_OF_REAL_ROOT};
+use asefin_nastran::{FlutterRow, FlutterSummary, INVERSE_KFREQ_OF_REAL_ROOT};
 
 /// How asefin's results are labelled in a summary.
 #[derive(Debug, Clone, PartialEq)]
@@ -131,39 +131,4 @@ pub fn scheduled_flutter(pipeline: &Pipeline) -> Result<Vec<ScheduledFlutter>> {
         Ok(PkProblem::hinge_held(&structure, p.gaf()?)?)
     };
     pk_schedule::<_, PipelineError>(at_mach, &schedule, &PkOptions::default())
-}
-
-/// The schedule of FLUTTER card `id` of `deck`: its method (PK or PKNL), the FLFACT lists of
-/// density ratios, Mach numbers and velocities, and the AERO card's RHOREF (deck units).
-///
-/// # Errors
-/// [`asefin_nastran::NastranError`] for a missing or malformed card, or a method other than
-/// PK and PKNL (named with the card's file and line).
-pub fn schedule_from_deck(
-    deck: &Deck,
-    id: i64,
-) -> std::result::Result<FlutterSchedule, asefin_nastran::NastranError> {
-    let card = asefin_nastran::flutter(deck, id)?;
-    let method = match card.method.as_str() {
-        "PK" => ScheduleMethod::Pk,
-        "PKNL" => ScheduleMethod::Pknl,
-        other => {
-            let c = deck
-                .cards_named("FLUTTER")
-                .find(|c| c.int(0).ok().flatten() == Some(id));
-            return Err(asefin_nastran::NastranError::Card {
-                file: c.map(|c| c.file.clone()).unwrap_or_default(),
-                line: c.map_or(0, |c| c.line),
-                card: format!("FLUTTER {id}"),
-                message: format!("method {other:?}: asefin runs PK and PKNL only"),
-            });
-        }
-    };
-    Ok(FlutterSchedule {
-        method,
-        reference_density: asefin_nastran::aero(deck)?.rhoref,
-        density_ratios: asefin_nastran::flfact(deck, card.density)?,
-        machs: asefin_nastran::flfact(deck, card.mach)?,
-        velocities: asefin_nastran::flfact(deck, card.velocity)?,
-    })
 }

@@ -101,6 +101,18 @@ pub enum PipelineError {
     },
 }
 
+impl From<asefin_nastran::NastranError> for PipelineError {
+    /// A deck's error: the doublet lattice's and the analysis' as those stages' errors, a
+    /// reader's or the solution's refusal as the user's input (its message names the file).
+    fn from(e: asefin_nastran::NastranError) -> Self {
+        match e {
+            asefin_nastran::NastranError::Aero(e) => Self::Dlm(e),
+            asefin_nastran::NastranError::Analysis(e) => Self::Analysis(e),
+            e => Self::Inconsistent(e.to_string()),
+        }
+    }
+}
+
 impl PipelineError {
     /// Whether the error is the user's input (a model, study or JSON file, a command-line
     /// option, a missing file) rather than an analysis that ran and failed: the command line

@@ -12,8 +12,8 @@
 #![allow(clippy::unwrap_used)]
 
 use crate::support::asefin_ok;
-use asefin::nastran::general::GeneralDeck;
 use asefin_nastran::F06;
+use asefin_nastran::solution::GeneralDeck;
 use std::path::PathBuf;
 use std::process::Command;
 

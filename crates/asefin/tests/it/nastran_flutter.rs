@@ -9,13 +9,14 @@
 
 #![allow(clippy::unwrap_used)]
 
-use asefin::nastran::{SummaryOptions, flutter_summaries, schedule_from_deck, scheduled_summaries};
+use asefin::nastran::{SummaryOptions, flutter_summaries, scheduled_summaries};
 use asefin_aero::GafTable;
 use asefin_analysis::{
     DampingConvention, FlightSchedule, GafInterpolant, ModeLabels, PkOptions, PkProblem,
     ScheduleMethod, pk_flutter, pk_schedule,
 };
 use asefin_core::{Mat, c64};
+use asefin_nastran::solution::flutter_schedule;
 use asefin_nastran::{Deck, F06, Op4File, aero, mkaero_pairs, write_flutter_summaries};
 use std::path::PathBuf;
 
@@ -132,7 +133,7 @@ fn bah_flfact_schedules_give_the_f06_points() {
     let deck = Deck::read(bah("bah_plane_qhh.bdf")).unwrap();
     let f06 = F06::read(bah("bah_plane_qhh.f06")).unwrap();
     for (subcase, id) in [(1u32, 501i64), (2, 502)] {
-        let schedule = schedule_from_deck(&deck, id).unwrap();
+        let schedule = flutter_schedule(&deck, id).unwrap();
         assert_eq!(schedule.method, ScheduleMethod::Pk);
         let groups = schedule.groups().unwrap();
         assert_eq!(groups.len(), 1, "one density and one Mach per subcase");
@@ -152,7 +153,7 @@ fn bah_flfact_schedules_give_the_f06_points() {
             }
         }
     }
-    let e = schedule_from_deck(&deck, 999).unwrap_err().to_string();
+    let e = flutter_schedule(&deck, 999).unwrap_err().to_string();
     assert!(e.contains("FLUTTER 999"), "{e}");
 }
 
@@ -172,7 +173,7 @@ fn bah_schedule_pk_against_the_f06() {
         .unwrap();
     let n = modes.rows.len();
     let diag = |v: Vec<f64>| Mat::from_fn(n, n, |i, j| if i == j { v[i] } else { 0.0 });
-    let schedule = schedule_from_deck(&deck, 502).unwrap();
+    let schedule = flutter_schedule(&deck, 502).unwrap();
     let problem_at = |mach: f64| -> Result<PkProblem, asefin_analysis::AnalysisError> {
         let t = gaf_at(mach, &pairs, &qhh, aero.refc / 2.0);
         let mut labels = ModeLabels::modal(t.mode_names.clone());

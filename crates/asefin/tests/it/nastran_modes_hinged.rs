@@ -391,7 +391,7 @@ fn the_exports_hinge_free_deck_solved_and_read_back_flies_as_the_model_file() {
             &format!("EIGRL   1                       {nd}"),
         );
         std::fs::write(&free, deck_text).unwrap();
-        let deck = asefin::nastran::general::GeneralDeck::read(&free).unwrap();
+        let deck = asefin_nastran::solution::GeneralDeck::read(&free).unwrap();
         let subcase = deck.case_control.subcases().remove(0);
         let solved = deck.modes(&subcase, None).unwrap();
         let lambda = &solved.modes.eigenvalues;

@@ -1,4 +1,5 @@
-//! A Nastran deck taken as it is (`asefin modes DECK.bdf`, `asefin flutter DECK.bdf`): its
+//! A Nastran deck solved as it is (SOL 103 normal modes, SOL 145 flutter; the command line's
+//! `asefin modes DECK.bdf`, `asefin flutter DECK.bdf`): its
 //! case control selects what runs, its general structure gives the modes, its CAERO1 panels
 //! and splines the aerodynamics, its FLUTTER cards the conditions. No hinge and no fin are
 //! assumed: a stick wing, a plate on springs or a free-free model flutters as the deck
@@ -14,25 +15,28 @@
 //! SDAMP selects a TABDMP1 whose g(f) (G, CRIT or Q) is flown as viscous modal damping
 //! c_i = g(f_i) ω_i (Nastran's PK with KDAMP = 1); without SDAMP the modes fly undamped.
 //!
+//! Errors: the readers' [`NastranError`]s; what the deck asks that asefin does not do, or a
+//! subcase that selects what the bulk data lacks, is [`NastranError::Solution`] (naming the
+//! file); the doublet lattice's and the p-k analysis' errors are carried as they are.
+//!
 //! Deviations from Nastran, said in the notes: Nastran augments the ND modes with residual
 //! vectors before keeping LMODES; asefin computes LMODES eigenmodes instead. PARAM,G and
 //! PARAM,KDAMP = −1 are refused rather than approximated.
 
-use crate::pipeline::{PipelineError, Result};
+use crate::aeroelastic::DeckAerodynamics;
+use crate::bulk::BulkData;
+use crate::case_control::{CaseControl, Subcase};
+use crate::modes_file::NastranModes;
+use crate::structure::DeckStructure;
+use crate::{Deck, NastranError, Result};
 use asefin_aero::GafTable;
 use asefin_aero::dlm::compute_gaf_from_box_shapes;
 use asefin_analysis::{
-    FlutterSchedule, GafInterpolant, ModeLabels, PkOptions, PkProblem, ScheduledFlutter,
-    pk_schedule,
+    FlutterSchedule, GafInterpolant, ModeLabels, PkOptions, PkProblem, ScheduleMethod,
+    ScheduledFlutter, pk_schedule,
 };
 use asefin_core::Mat;
 use asefin_modal::GridModes;
-use asefin_nastran::aeroelastic::DeckAerodynamics;
-use asefin_nastran::bulk::BulkData;
-use asefin_nastran::case_control::{CaseControl, Subcase};
-use asefin_nastran::modes_file::NastranModes;
-use asefin_nastran::structure::DeckStructure;
-use asefin_nastran::{Deck, NastranError};
 use std::path::{Path, PathBuf};
 
 /// Velocities of the p-k sweep that answers a K or KE method FLUTTER card.
@@ -40,6 +44,38 @@ pub const K_METHOD_VELOCITIES: usize = 100;
 
 /// Mode count without EIGRL/EIGR.
 pub const DEFAULT_MODE_COUNT: usize = 10;
+
+/// The schedule of FLUTTER card `id` of `deck`: its method (PK or PKNL), the FLFACT lists of
+/// density ratios, Mach numbers and velocities, and the AERO card's RHOREF (deck units).
+///
+/// # Errors
+/// [`NastranError::Card`] for a missing or malformed card, or a method other than PK and PKNL
+/// (named with the card's file and line).
+pub fn flutter_schedule(deck: &Deck, id: i64) -> Result<FlutterSchedule> {
+    let card = crate::flutter(deck, id)?;
+    let method = match card.method.as_str() {
+        "PK" => ScheduleMethod::Pk,
+        "PKNL" => ScheduleMethod::Pknl,
+        other => {
+            let c = deck
+                .cards_named("FLUTTER")
+                .find(|c| c.int(0).ok().flatten() == Some(id));
+            return Err(NastranError::Card {
+                file: c.map(|c| c.file.clone()).unwrap_or_default(),
+                line: c.map_or(0, |c| c.line),
+                card: format!("FLUTTER {id}"),
+                message: format!("method {other:?}: asefin runs PK and PKNL only"),
+            });
+        }
+    };
+    Ok(FlutterSchedule {
+        method,
+        reference_density: crate::aero(deck)?.rhoref,
+        density_ratios: crate::flfact(deck, card.density)?,
+        machs: crate::flfact(deck, card.mach)?,
+        velocities: crate::flfact(deck, card.velocity)?,
+    })
+}
 
 /// The deck as read: its cards, typed bulk data and case control.
 #[derive(Debug, Clone)]
@@ -104,19 +140,15 @@ pub struct SubcaseFlutter {
     pub card_method: String,
 }
 
-fn input(e: NastranError) -> PipelineError {
-    PipelineError::Inconsistent(e.to_string())
-}
-
 impl GeneralDeck {
     /// Reads the deck `path` and its case control.
     ///
     /// # Errors
-    /// [`PipelineError::Inconsistent`] with the reader's one-line error (card, file, line).
+    /// The readers' [`NastranError`]s, each naming the card, file and line.
     pub fn read(path: &Path) -> Result<Self> {
-        let deck = Deck::read(path).map_err(input)?;
-        let bulk = BulkData::from_deck(&deck).map_err(input)?;
-        let case_control = CaseControl::read(path).map_err(input)?;
+        let deck = Deck::read(path)?;
+        let bulk = BulkData::from_deck(&deck)?;
+        let case_control = CaseControl::read(path)?;
         Ok(Self {
             path: path.to_path_buf(),
             deck,
@@ -133,11 +165,11 @@ impl GeneralDeck {
     /// # Errors
     /// As [`GeneralDeck::read`], and the modes file's reader.
     pub fn read_with_modes(path: &Path, modes: &Path) -> Result<Self> {
-        let mut deck = Deck::read(path).map_err(input)?;
-        let not_assembled = asefin_nastran::fin::keep_cards_with_external_modes(&mut deck);
-        let bulk = BulkData::from_deck(&deck).map_err(input)?;
-        let case_control = CaseControl::read(path).map_err(input)?;
-        let file = NastranModes::read(modes).map_err(input)?;
+        let mut deck = Deck::read(path)?;
+        let not_assembled = crate::fin::keep_cards_with_external_modes(&mut deck);
+        let bulk = BulkData::from_deck(&deck)?;
+        let case_control = CaseControl::read(path)?;
+        let file = NastranModes::read(modes)?;
         Ok(Self {
             path: path.to_path_buf(),
             deck,
@@ -163,7 +195,7 @@ impl GeneralDeck {
             return Ok(vec![0.0; n]);
         };
         let table = self.bulk.tabdmp1s.get(&id).ok_or_else(|| {
-            PipelineError::Inconsistent(format!(
+            NastranError::Solution(format!(
                 "{}: subcase {}: SDAMP = {id}: no TABDMP1 {id} in the bulk data",
                 self.path.display(),
                 subcase.id
@@ -175,7 +207,7 @@ impl GeneralDeck {
             .get("KDAMP")
             .is_some_and(|v| v.trim().starts_with('-'))
         {
-            return Err(PipelineError::Inconsistent(format!(
+            return Err(NastranError::Solution(format!(
                 "{}: PARAM,KDAMP = -1 (modal damping as complex stiffness): asefin's p-k takes the viscous form (KDAMP = 1): remove it",
                 self.path.display()
             )));
@@ -213,13 +245,12 @@ impl GeneralDeck {
         modes: &mut SubcaseModes,
         aero: &DeckAerodynamics,
     ) -> Result<(FlutterSchedule, String)> {
-        let card = asefin_nastran::flutter(&self.deck, id).map_err(input)?;
+        let card = crate::flutter(&self.deck, id)?;
         if !matches!(card.method.as_str(), "K" | "KE") {
-            let schedule = super::schedule_from_deck(&self.deck, id).map_err(input)?;
+            let schedule = flutter_schedule(&self.deck, id)?;
             return Ok((schedule, card.method));
         }
-        let ks: Vec<f64> = asefin_nastran::flfact(&self.deck, card.velocity)
-            .map_err(input)?
+        let ks: Vec<f64> = crate::flfact(&self.deck, card.velocity)?
             .iter()
             .map(|k| k.abs())
             .filter(|k| *k > 0.0)
@@ -236,7 +267,7 @@ impl GeneralDeck {
             omegas.iter().copied().reduce(f64::min),
             omegas.iter().copied().reduce(f64::max),
         ) else {
-            return Err(PipelineError::Inconsistent(format!(
+            return Err(NastranError::Solution(format!(
                 "{}: FLUTTER {id} ({}): no positive reduced frequency in FLFACT {} or no elastic mode",
                 self.path.display(),
                 card.method,
@@ -251,10 +282,10 @@ impl GeneralDeck {
             card.method, card.velocity
         ));
         let schedule = FlutterSchedule {
-            method: asefin_analysis::ScheduleMethod::Pk,
-            reference_density: asefin_nastran::aero(&self.deck).map_err(input)?.rhoref,
-            density_ratios: asefin_nastran::flfact(&self.deck, card.density).map_err(input)?,
-            machs: asefin_nastran::flfact(&self.deck, card.mach).map_err(input)?,
+            method: ScheduleMethod::Pk,
+            reference_density: crate::aero(&self.deck)?.rhoref,
+            density_ratios: crate::flfact(&self.deck, card.density)?,
+            machs: crate::flfact(&self.deck, card.mach)?,
             velocities: (0..n)
                 .map(|i| v_lo + (v_hi - v_lo) * i as f64 / (n - 1) as f64)
                 .collect(),
@@ -279,7 +310,7 @@ impl GeneralDeck {
                 .values()
                 .find(|e| !e.norm.is_empty() && !e.norm.eq_ignore_ascii_case("MASS"))
         {
-            return Err(PipelineError::Inconsistent(format!(
+            return Err(NastranError::Solution(format!(
                 "{}: EIGRL/EIGR {} normalizes the modes by {}: a punch file's vectors must be mass-normalized (NORM = MASS), or give the f06 with its generalized masses",
                 external.path.display(),
                 e.id,
@@ -301,7 +332,7 @@ impl GeneralDeck {
                 .get(&set)
                 .and_then(|s| s.ids.iter().find(|id| !file.shapes.contains_key(id)))
             {
-                return Err(PipelineError::Inconsistent(format!(
+                return Err(NastranError::Solution(format!(
                     "{}: grid {missing} of SET1 {set} has no eigenvector in the modes file",
                     external.path.display()
                 )));
@@ -335,14 +366,13 @@ impl GeneralDeck {
         if self.external.is_some() {
             // The constraints are in the modes already.
         } else if self.case_control.present {
-            bulk.select_constraint_sets(subcase.spc, subcase.mpc)
-                .map_err(input)?;
+            bulk.select_constraint_sets(subcase.spc, subcase.mpc)?;
         } else if !bulk.spcs.is_empty() || !bulk.mpcs.is_empty() {
             notes.push(
                 "no case control: every SPC and MPC card of the bulk data applies".to_string(),
             );
         }
-        let structure = DeckStructure::from_bulk(&bulk, &self.path).map_err(input)?;
+        let structure = DeckStructure::from_bulk(&bulk, &self.path)?;
         if let Some(external) = &self.external {
             let modes = self.external_modes(external, &structure, count)?;
             notes.push(format!(
@@ -366,7 +396,7 @@ impl GeneralDeck {
         }
         let eigen = match subcase.method {
             Some(id) => Some(bulk.eigens.get(&id).ok_or_else(|| {
-                PipelineError::Inconsistent(format!(
+                NastranError::Solution(format!(
                     "{}: case control METHOD = {id}: no EIGRL or EIGR {id} in the bulk data",
                     self.path.display()
                 ))
@@ -389,7 +419,7 @@ impl GeneralDeck {
         let modes = structure
             .model
             .modes(requested)
-            .map_err(|e| PipelineError::Inconsistent(format!("{}: {e}", self.path.display())))?;
+            .map_err(|e| NastranError::Solution(format!("{}: {e}", self.path.display())))?;
         notes.extend(structure.notes.iter().cloned());
         Ok(SubcaseModes {
             subcase: subcase.clone(),
@@ -407,13 +437,8 @@ impl GeneralDeck {
     /// No subcase with FMETHOD, SDAMP or PARAM,G (refused), the readers', the doublet
     /// lattice's and the p-k analysis' errors.
     pub fn flutter(&self) -> Result<Vec<SubcaseFlutter>> {
-        if self
-            .bulk
-            .param_real("G")
-            .map_err(input)?
-            .is_some_and(|g| g != 0.0)
-        {
-            return Err(PipelineError::Inconsistent(format!(
+        if self.bulk.param_real("G")?.is_some_and(|g| g != 0.0) {
+            return Err(NastranError::Solution(format!(
                 "{}: PARAM,G: asefin's flutter of a deck as it is takes modal damping from SDAMP and TABDMP1 only: remove it (or give the table)",
                 self.path.display()
             )));
@@ -439,13 +464,13 @@ impl GeneralDeck {
                     ..self.case_control.subcases().remove(0)
                 }],
                 [] => {
-                    return Err(PipelineError::Inconsistent(format!(
+                    return Err(NastranError::Solution(format!(
                         "{}: no FLUTTER card: asefin flutter runs the deck's FLUTTER/FLFACT request",
                         self.path.display()
                     )));
                 }
                 _ => {
-                    return Err(PipelineError::Inconsistent(format!(
+                    return Err(NastranError::Solution(format!(
                         "{}: {} FLUTTER cards and no FMETHOD in the case control: name one by FMETHOD",
                         self.path.display(),
                         ids.len()
@@ -480,8 +505,7 @@ impl GeneralDeck {
                 ),
                 None => {
                     let mut m = self.modes(&subcase, lmodes)?;
-                    let a = DeckAerodynamics::from_bulk(&m.bulk, &self.deck, &m.structure)
-                        .map_err(input)?;
+                    let a = DeckAerodynamics::from_bulk(&m.bulk, &self.deck, &m.structure)?;
                     m.notes.extend(a.notes.iter().cloned());
                     if let Some(n) = lmodes {
                         m.notes.push(format!(
@@ -510,7 +534,7 @@ impl GeneralDeck {
             }
             let mut problem = DeckFlutterProblem::new(&modes.modes, &aero)?;
             problem.damping = damping;
-            let results = pk_schedule::<_, PipelineError>(
+            let results = pk_schedule::<_, NastranError>(
                 |mach| problem.at_mach(mach),
                 &schedule,
                 &PkOptions::default(),
@@ -545,7 +569,7 @@ impl<'a> DeckFlutterProblem<'a> {
     /// # Errors
     /// The splines' shape check.
     pub fn new(modes: &GridModes, aero: &'a DeckAerodynamics) -> Result<Self> {
-        let shapes = aero.box_shapes(modes.shapes.as_ref()).map_err(input)?;
+        let shapes = aero.box_shapes(modes.shapes.as_ref())?;
         let names = (1..=modes.eigenvalues.len())
             .map(|i| format!("mode {i}"))
             .collect();
@@ -566,7 +590,7 @@ impl<'a> DeckFlutterProblem<'a> {
     pub fn gaf_at(&self, mach: f64) -> Result<GafTable> {
         let (nearest, ks) = self.aero.reduced_frequencies_at(mach);
         if ks.len() < 2 {
-            return Err(PipelineError::Inconsistent(format!(
+            return Err(NastranError::Solution(format!(
                 "MKAERO: {} reduced frequencies at Mach {nearest}: p-k interpolates Q(k) and needs at least two",
                 ks.len()
             )));
