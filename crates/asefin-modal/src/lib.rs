@@ -98,7 +98,7 @@ pub use interpolate::PointShapes;
 pub use laminate::{Lamina, Laminate, PlateLaw, Ply};
 pub use material::{Material, PlateMaterial, Thickness};
 pub use mesh::{Mesh, MeshSpec, Planform};
-pub use model::{ModalModel, ModalModelFile};
+pub use model::{GeneralizedMatrices, ModalModel, ModalModelFile};
 pub use plate::MassMatrix;
 pub use profile::{ProfileKind, ProfileShape, ProfiledFin, SectionProfile};
 pub use section::ThicknessMoments;

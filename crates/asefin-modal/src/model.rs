@@ -13,7 +13,7 @@
 //! | field | type | meaning |
 //! |---|---|---|
 //! | `schema` | string | `"asefin-modal/1"` |
-//! | `grids` | `[{id, x, y, z}]` | grid ids (unique, ≥ 1) and positions \[m\] (x aft, y root→tip, z up) |
+//! | `grids` | `[{id, x, y, z}]` | grid ids (unique, ≥ 1) and positions \[m\] (x aft, y root→tip, z up); empty for a model without geometry (generalized matrices) |
 //! | `elements` | `[{id, grids: [g1,g2,g3,g4]}]` | optional: quadrilaterals by grid id (corners counter-clockwise; used for plots and needed by piston theory, which interpolates the shapes inside the elements) |
 //! | `hinge_x` | number | hinge axis x \[m\] |
 //! | `hinge_mode` | integer | 0-based column of the hinge mode in the matrices and shapes |
@@ -191,9 +191,6 @@ impl TryFrom<ModalModelFile> for ModalModel {
                 format!("expected \"{SCHEMA}\", found \"{}\"", file.schema),
             ));
         }
-        if file.grids.is_empty() {
-            return Err(invalid("grids", "at least one grid is required"));
-        }
         let mut grid_lookup = HashMap::with_capacity(file.grids.len());
         for (k, g) in file.grids.iter().enumerate() {
             if g.id == 0 {
@@ -341,7 +338,96 @@ impl TryFrom<ModalModelFile> for ModalModel {
     }
 }
 
+/// The generalized matrices of a modal model without geometry (Nastran's M, K and B read from
+/// OP4 or an f06 listing): no grids, no shapes, so nothing that needs mode shapes (computed
+/// aerodynamics, splines, plots of shapes) applies to it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GeneralizedMatrices {
+    /// Mode names, one per column.
+    pub mode_names: Vec<String>,
+    /// Generalized mass matrix (n × n, symmetric positive definite) [modal units].
+    pub mass: Mat<f64>,
+    /// Generalized stiffness matrix (n × n; the hinge row and column zero) [modal units].
+    pub stiffness: Mat<f64>,
+    /// Generalized damping matrix (n × n; the hinge row and column zero) [modal units].
+    pub damping: Mat<f64>,
+    /// Column of the rigid hinge mode ζ_c.
+    pub hinge_mode: usize,
+    /// Structural mass \[kg\] (0: not known).
+    pub total_mass: f64,
+}
+
 impl ModalModel {
+    /// The modal model of generalized matrices alone: the elastic frequencies are
+    /// √(K_jj/M_jj)/2π of the columns other than the hinge, the fin-root rotations zero.
+    ///
+    /// ```
+    /// use asefin_core::Mat;
+    /// use asefin_modal::{GeneralizedMatrices, ModalModel};
+    /// let diag = |v: [f64; 2]| Mat::from_fn(2, 2, |i, j| if i == j { v[i] } else { 0.0 });
+    /// let model = ModalModel::from_generalized(GeneralizedMatrices {
+    ///     mode_names: vec!["hinge".into(), "bending".into()],
+    ///     mass: diag([1.0, 2.0]),
+    ///     stiffness: diag([0.0, 2.0 * (2.0 * std::f64::consts::PI * 10.0f64).powi(2)]),
+    ///     damping: Mat::zeros(2, 2),
+    ///     hinge_mode: 0,
+    ///     total_mass: 0.0,
+    /// })
+    /// .unwrap();
+    /// assert!((model.elastic_frequencies_hz()[0] - 10.0).abs() < 1e-12);
+    /// assert!(model.grid_ids().is_empty());
+    /// ```
+    ///
+    /// # Errors
+    /// [`ModalError::InvalidModalData`] naming the inconsistent matrix (as for a JSON file).
+    pub fn from_generalized(g: GeneralizedMatrices) -> Result<Self> {
+        let n = g.mode_names.len();
+        let rows = |m: &Mat<f64>| -> Vec<Vec<f64>> {
+            (0..m.nrows())
+                .map(|i| (0..m.ncols()).map(|j| m[(i, j)]).collect())
+                .collect()
+        };
+        let frequency = |j: usize| {
+            let (m, k) = (g.mass[(j, j)], g.stiffness[(j, j)]);
+            (k.max(0.0) / m).sqrt() / (2.0 * std::f64::consts::PI)
+        };
+        for (field, m) in [
+            ("mass", &g.mass),
+            ("stiffness", &g.stiffness),
+            ("damping", &g.damping),
+        ] {
+            if m.nrows() != n || m.ncols() != n {
+                return Err(invalid(
+                    field,
+                    format!(
+                        "expected {n}x{n} (one row/column per mode), found {}x{}",
+                        m.nrows(),
+                        m.ncols()
+                    ),
+                ));
+            }
+        }
+        let elastic_frequencies_hz = (0..n)
+            .filter(|&j| j != g.hinge_mode)
+            .map(frequency)
+            .collect();
+        Self::try_from(ModalModelFile {
+            schema: SCHEMA.into(),
+            grids: Vec::new(),
+            elements: Vec::new(),
+            hinge_x: 0.0,
+            hinge_mode: g.hinge_mode,
+            elastic_frequencies_hz,
+            mass: rows(&g.mass),
+            stiffness: rows(&g.stiffness),
+            damping: rows(&g.damping),
+            shapes: Vec::new(),
+            root_rotation: vec![0.0; n.saturating_sub(1)],
+            total_mass: g.total_mass,
+            mode_names: g.mode_names,
+        })
+    }
+
     /// Reads and validates a modal JSON file (module docs: schema).
     ///
     /// # Errors

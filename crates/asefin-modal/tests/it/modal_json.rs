@@ -242,3 +242,39 @@ fn non_finite_and_out_of_range_values_name_the_field() {
         assert_eq!(field_of(&err), field, "{err}");
     }
 }
+
+/// A model of generalized matrices alone (Nastran's M, K, B; no grids, no shapes): its JSON
+/// reads back to the same model, its frequencies are √(K_jj/M_jj)/2π of the elastic columns
+/// wherever the hinge column stands, and a matrix of the wrong order is refused by name.
+#[test]
+fn a_model_without_geometry_round_trips_and_names_a_wrong_matrix() {
+    use asefin_core::Mat;
+    use asefin_modal::GeneralizedMatrices;
+    let diag = |v: &[f64]| Mat::from_fn(v.len(), v.len(), |i, j| if i == j { v[i] } else { 0.0 });
+    let (m1, k1, m2, k2) = (2.0, 800.0, 0.5, 4.5e4);
+    let matrices = GeneralizedMatrices {
+        mode_names: vec!["bending".into(), "hinge".into(), "torsion".into()],
+        mass: diag(&[m1, 3.0, m2]),
+        stiffness: diag(&[k1, 0.0, k2]),
+        damping: diag(&[0.1, 0.0, 0.2]),
+        hinge_mode: 1,
+        total_mass: 0.0,
+    };
+    let m = ModalModel::from_generalized(matrices.clone()).unwrap();
+    let tau = 2.0 * std::f64::consts::PI;
+    let expected = [(k1 / m1).sqrt() / tau, (k2 / m2).sqrt() / tau];
+    assert_eq!(m.elastic_frequencies_hz(), expected);
+    assert_eq!(m.mode_names(), ["hinge", "bending", "torsion"]);
+    assert!(m.grid_ids().is_empty() && m.shape_w().nrows() == 0);
+    let back = ModalModel::from_json_str(&m.to_json_string().unwrap()).unwrap();
+    assert_eq!(back, m);
+    assert_eq!(back.modal_stiffness(), m.modal_stiffness());
+    let wrong = GeneralizedMatrices {
+        damping: Mat::zeros(2, 2),
+        ..matrices
+    };
+    assert_eq!(
+        field_of(&ModalModel::from_generalized(wrong).unwrap_err()),
+        "damping"
+    );
+}

@@ -8,7 +8,7 @@
 //!   ζ_c (canonical column 0; its K and B rows must be zero); without it a placeholder hinge
 //!   column is added (mass: the mean of M's diagonal, no coupling, zero aerodynamics), which
 //!   every flutter analysis holds, so the flutter problem is exactly the file's n modes. The
-//!   model has one grid with zero shapes (no geometry); the elastic frequencies listed are
+//!   model has no grids and no shapes ([`GeneralizedMatrices`]); the elastic frequencies listed are
 //!   √(K_jj/M_jj)/2π, and the "total mass" is the sum of M's diagonal (not a physical mass).
 //! - GAF: the `matrix` (QHH) matrices in MKAERO order, one per (Mach, k) pair of `machs` ×
 //!   `reduced_frequencies` (per Mach, every k) or of the `mkaero_bdf` deck's MKAERO1/MKAERO2
@@ -20,8 +20,7 @@ use super::{MACH_TOLERANCE, Pipeline, PipelineError, Result};
 use crate::model::Source;
 use asefin_aero::GafTable;
 use asefin_core::{Mat, c64};
-use asefin_modal::model::{GridPoint, GridShape, SCHEMA};
-use asefin_modal::{ModalModel, ModalModelFile};
+use asefin_modal::{GeneralizedMatrices, ModalModel};
 use asefin_nastran::{F06, Op4File};
 use std::path::{Path, PathBuf};
 
@@ -242,52 +241,28 @@ impl Pipeline {
         let order = self.generalized_order(n_file);
         let n = order.len();
         let placeholder_mass = (0..n_file).map(|i| g.mass[(i, i)]).sum::<f64>() / n_file as f64;
-        let at = |m: &Mat<f64>, fill: f64, i: usize, j: usize| match (order[i], order[j]) {
-            (Some(a), Some(b)) => m[(a, b)],
-            (None, None) => fill,
-            _ => 0.0,
-        };
-        let rows = |m: &Mat<f64>, fill: f64| -> Vec<Vec<f64>> {
-            (0..n)
-                .map(|i| (0..n).map(|j| at(m, fill, i, j)).collect())
-                .collect()
+        // Canonical order: the hinge (the placeholder's mass on its diagonal) first.
+        let canonical = |m: &Mat<f64>, fill: f64| {
+            Mat::from_fn(n, n, |i, j| match (order[i], order[j]) {
+                (Some(a), Some(b)) => m[(a, b)],
+                (None, None) => fill,
+                _ => 0.0,
+            })
         };
         let name = |i: usize| match (order[i], self.model.modes.hinge_mode) {
             (None, _) => "hinge (placeholder)".to_string(),
             (Some(j), Some(h)) if j + 1 == h => format!("hinge (mode {h})"),
             (Some(j), _) => format!("mode {}", j + 1),
         };
-        let mass = rows(&g.mass, placeholder_mass);
-        let stiffness = rows(&g.stiffness, 0.0);
-        let frequency = |i: usize| {
-            (stiffness[i][i].max(0.0) / mass[i][i]).sqrt() / (2.0 * std::f64::consts::PI)
-        };
-        let file = ModalModelFile {
-            schema: SCHEMA.into(),
-            grids: vec![GridPoint {
-                id: 1,
-                x: 0.0,
-                y: 0.0,
-                z: 0.0,
-            }],
-            elements: Vec::new(),
-            hinge_x: 0.0,
-            hinge_mode: 0,
+        let matrices = GeneralizedMatrices {
             mode_names: (0..n).map(name).collect(),
-            elastic_frequencies_hz: (1..n).map(frequency).collect(),
+            mass: canonical(&g.mass, placeholder_mass),
+            stiffness: canonical(&g.stiffness, 0.0),
+            damping: canonical(&g.damping, 0.0),
+            hinge_mode: 0,
             total_mass: (0..n_file).map(|i| g.mass[(i, i)]).sum(),
-            mass,
-            stiffness,
-            damping: rows(&g.damping, 0.0),
-            shapes: vec![GridShape {
-                grid: 1,
-                w: vec![0.0; n],
-                dw_dx: vec![0.0; n],
-                dw_dy: vec![0.0; n],
-            }],
-            root_rotation: vec![0.0; n - 1],
         };
-        ModalModel::try_from(file).map_err(|e| self.generalized_modal_error(e))
+        ModalModel::from_generalized(matrices).map_err(|e| self.generalized_modal_error(e))
     }
 
     /// An inconsistency of the imported matrices, located at the key that names them.
