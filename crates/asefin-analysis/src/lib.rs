@@ -73,6 +73,7 @@ pub mod fin;
 pub mod flight;
 pub mod flutter;
 pub mod gaf_interp;
+pub mod limit_cycles;
 pub mod margins;
 pub mod montecarlo;
 pub mod pk;
