@@ -22,6 +22,7 @@
 
 pub mod normal;
 pub mod statistics;
+pub mod summary;
 
 use crate::error::{AnalysisError, Result};
 use asefin_core::Mat;

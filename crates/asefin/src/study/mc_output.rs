@@ -2,8 +2,8 @@
 //! summary (`summary.json`: statistics with 95 % intervals of every output, the probability of
 //! violating each requirement with its Wilson interval, Spearman sensitivities of every output
 //! to every parameter) and the figures (histogram and empirical CDF of the flutter speed with
-//! the requirement line, tornado chart of its sensitivities). The estimators are
-//! asefin-analysis's [`asefin_analysis::montecarlo::statistics`].
+//! the requirement line, tornado chart of its sensitivities). The summary and its estimators
+//! are asefin-analysis's [`asefin_analysis::montecarlo::summary`].
 //!
 //! Missing values: a failed sample (`--keep-going`) counts in no statistic; a margin without
 //! crossover and a flutter speed without crossing in the velocity grid are +∞ (they meet every
@@ -12,66 +12,9 @@
 use super::output::{RESULT_COLUMNS, result_cells};
 use super::{StudyPoint, StudySection};
 use crate::pipeline::Result;
-use asefin_analysis::montecarlo::statistics::{Estimate, Summary, spearman, summarize, wilson};
-use serde::{Deserialize, Serialize};
+pub use asefin_analysis::montecarlo::summary::McSummary;
+use asefin_analysis::montecarlo::summary::{Column, RequirementSamples, summarize_samples};
 use std::path::{Path, PathBuf};
-
-/// Confidence level 1 − α of every interval of the summary: α = 0.05.
-pub const ALPHA: f64 = 0.05;
-
-/// The statistics of one output.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct QuantitySummary {
-    /// The output's column name (`flutter_velocity`, `gm3_db`, …).
-    pub name: String,
-    /// Its statistics.
-    pub summary: Summary,
-}
-
-/// The probability of violating one requirement.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Violation {
-    /// The requirement key (`flutter_speed_min`, …).
-    pub requirement: String,
-    /// Its limit (units of the key).
-    pub limit: f64,
-    /// Samples that violate it.
-    pub violations: usize,
-    /// Samples evaluated (not failed).
-    pub evaluated: usize,
-    /// The probability with its Wilson interval.
-    pub probability: Estimate,
-}
-
-/// Spearman rank correlation of one output with one parameter.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Sensitivity {
-    /// The output's column name.
-    pub output: String,
-    /// The parameter's model key.
-    pub parameter: String,
-    /// ρ_s ∈ [−1, 1] (`None` for a constant output).
-    pub spearman: Option<f64>,
-}
-
-/// `summary.json` of a Monte Carlo study.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct McSummary {
-    /// Samples of the study.
-    pub samples: usize,
-    /// Samples that failed (recorded with `--keep-going`).
-    pub failed: usize,
-    /// Confidence level of every interval [-].
-    pub confidence: f64,
-    /// The sampled model keys.
-    pub parameters: Vec<String>,
-    /// Statistics per output.
-    pub outputs: Vec<QuantitySummary>,
-    /// Violation probabilities per requirement.
-    pub requirements: Vec<Violation>,
-    /// Sensitivities of every output to every parameter.
-    pub sensitivities: Vec<Sensitivity>,
-}
 
 /// The outputs of the analyses a study ran, with their value per sample (NaN = missing).
 fn quantities(section: &StudySection, points: &[StudyPoint]) -> Vec<(&'static str, Vec<f64>)> {
@@ -133,8 +76,24 @@ fn keys(section: &StudySection) -> Vec<String> {
 
 /// The summary of a Monte Carlo study's points (every sample, in order).
 pub fn mc_summary(section: &StudySection, points: &[StudyPoint]) -> McSummary {
-    let keys = keys(section);
-    let quantities = quantities(section, points);
+    let parameters: Vec<Column> = keys(section)
+        .into_iter()
+        .enumerate()
+        .map(|(j, name)| Column {
+            name,
+            values: points
+                .iter()
+                .map(|p| p.parameters.get(j).copied().unwrap_or(f64::NAN))
+                .collect(),
+        })
+        .collect();
+    let outputs: Vec<Column> = quantities(section, points)
+        .into_iter()
+        .map(|(name, values)| Column {
+            name: name.into(),
+            values,
+        })
+        .collect();
     let evaluated: Vec<&StudyPoint> = points.iter().filter(|p| p.error.is_none()).collect();
     let mut requirements = Vec::new();
     if let Some(r) = &section.requirements {
@@ -142,13 +101,10 @@ pub fn mc_summary(section: &StudySection, points: &[StudyPoint]) -> McSummary {
         let mut add =
             |name: &str, limit: Option<f64>, violated: &dyn Fn(&StudyPoint, f64) -> bool| {
                 if let Some(limit) = limit {
-                    let k = evaluated.iter().filter(|p| violated(p, limit)).count();
-                    requirements.push(Violation {
+                    requirements.push(RequirementSamples {
                         requirement: name.into(),
                         limit,
-                        violations: k,
-                        evaluated: evaluated.len(),
-                        probability: wilson(k, evaluated.len(), ALPHA),
+                        violated: evaluated.iter().map(|p| violated(p, limit)).collect(),
                     });
                 }
             };
@@ -164,35 +120,13 @@ pub fn mc_summary(section: &StudySection, points: &[StudyPoint]) -> McSummary {
                 .is_some_and(|g| g.iter().any(|&m| below(m, l)))
         });
     }
-    let mut sensitivities = Vec::new();
-    for (name, y) in &quantities {
-        for (j, key) in keys.iter().enumerate() {
-            let x: Vec<f64> = points
-                .iter()
-                .map(|p| p.parameters.get(j).copied().unwrap_or(f64::NAN))
-                .collect();
-            sensitivities.push(Sensitivity {
-                output: (*name).into(),
-                parameter: key.clone(),
-                spearman: spearman(&x, y),
-            });
-        }
-    }
-    McSummary {
-        samples: points.len(),
-        failed: points.len() - evaluated.len(),
-        confidence: 1.0 - ALPHA,
-        parameters: keys,
-        outputs: quantities
-            .iter()
-            .map(|(name, v)| QuantitySummary {
-                name: (*name).into(),
-                summary: summarize(v, ALPHA),
-            })
-            .collect(),
+    summarize_samples(
+        points.len(),
+        points.len() - evaluated.len(),
+        &parameters,
+        &outputs,
         requirements,
-        sensitivities,
-    }
+    )
 }
 
 /// The per-sample table as CSV: `sample`, the sampled keys, then the sweep's result columns.
