@@ -96,7 +96,7 @@ pub struct RequirementSamples {
 /// let s = summarize_samples(4, 0, &[x], &[y], vec![r]);
 /// assert_eq!(s.sensitivities[0].spearman, Some(1.0));
 /// assert_eq!(s.requirements[0].violations, 1);
-/// assert!((s.outputs[0].summary.mean.value - 5.0).abs() < 1e-12);
+/// assert!(s.outputs[0].summary.mean.is_some_and(|m| (m.value - 5.0).abs() < 1e-12));
 /// ```
 pub fn summarize_samples(
     samples: usize,
