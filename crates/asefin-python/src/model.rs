@@ -282,7 +282,7 @@ impl NativeModel {
                 .map(|&k| approx.evaluate(c64::new(0.0, k)))
                 .collect();
             Ok((
-                asefin_rfa::output::summary(approx),
+                asefin::report::rfa::summary(approx),
                 fit.clone(),
                 table.reduced_frequencies.clone(),
                 table.matrices.clone(),

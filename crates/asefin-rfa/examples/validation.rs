@@ -8,8 +8,7 @@ mod support;
 
 use asefin_core::{Mat, c64};
 use asefin_rfa::{
-    MinimumStateOptions, RationalApproximation, RogerOptions, default_lags, fit_minimum_state,
-    fit_roger, optimize_lags, output,
+    MinimumStateOptions, RogerOptions, default_lags, fit_minimum_state, fit_roger, optimize_lags,
 };
 use std::time::Instant;
 use support::{jones, synthetic_gaf, theodorsen};
@@ -179,13 +178,16 @@ fn main() {
     if let (Some(dir), Some(ms)) = (plot_dir, ms_plot) {
         let dir = std::path::PathBuf::from(dir);
         std::fs::create_dir_all(&dir).unwrap();
-        output::write_coefficients(&dir.join("minimum-state.json"), &ms).unwrap();
-        let roger = fit_roger(&k, &q, &RogerOptions::default()).unwrap();
-        output::write_coefficients(&dir.join("roger.json"), &roger).unwrap();
-        println!(
-            "\n{}",
-            serde_json::to_string(&output::summary(&ms as &dyn RationalApproximation)).unwrap()
+        let write = |name: &str, text: String| {
+            asefin_core::io::write_atomic(&dir.join(name), text.as_bytes()).unwrap();
+        };
+        write(
+            "minimum-state.json",
+            serde_json::to_string_pretty(&ms).unwrap(),
         );
+        let roger = fit_roger(&k, &q, &RogerOptions::default()).unwrap();
+        write("roger.json", serde_json::to_string_pretty(&roger).unwrap());
+        println!("\n{}", serde_json::to_string(&ms.report).unwrap());
         println!("wrote the coefficients to {}", dir.display());
     }
 }

@@ -132,14 +132,6 @@ pub enum RfaError {
         /// What is valid, as text.
         expected: String,
     },
-    /// Writing an output file failed.
-    #[error("cannot write {path}: {message}")]
-    Output {
-        /// The file.
-        path: String,
-        /// The operating system's or the serializer's message.
-        message: String,
-    },
     /// A linear-algebra operation failed (e.g. a rank-deficient regression).
     #[error(transparent)]
     LinearAlgebra(#[from] CoreError),

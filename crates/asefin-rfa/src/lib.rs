@@ -17,7 +17,7 @@
 //!   condition estimate and warnings, the same for both methods;
 //! - [`RationalApproximation`] (evaluate, state count, roots, report) for both fits, and
 //!   [`RfaModel`], either fit with a `"method"`-tagged JSON form;
-//! - [`output`]: the `asefin rfa` summary, coefficient JSON and SVG plots of data vs fit.
+//! - [`output`]: the data-vs-fit series of a GAF element (the facade draws and formats them).
 //!
 //! The GAF table enters as `reduced_frequencies: &[f64]` and `matrices: &[Mat<c64>]`
 //! (each n_out × n_in), so any source (asefin-aero, Nastran, CFD) can be fitted.

@@ -1,66 +1,9 @@
-//! What `asefin rfa` prints and writes: the JSON summary (`--json`), the coefficients (JSON) and
-//! the data-vs-fit series of a GAF element ([`element_fit_series`]) that the facade draws for
-//! `--out DIR`.
+//! The data-vs-fit series of a GAF element ([`element_fit_series`]): the table's samples and the
+//! fit on a fine grid, which the facade draws for `asefin rfa --out DIR`.
 
 use crate::RationalApproximation;
 use crate::error::{Result, RfaError};
-use crate::report::FitWarning;
 use asefin_core::{Mat, c64};
-use serde::{Deserialize, Serialize};
-use std::path::Path;
-
-/// The summary printed by `asefin rfa --json`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct RfaSummary {
-    /// "roger" or "minimum-state".
-    pub method: String,
-    /// Lag roots β_n (Roger) or the poles γ_j of R = diag(−γ_j) (minimum state) [-].
-    pub lags: Vec<f64>,
-    /// Aerodynamic states added to the state-space model.
-    pub aero_states: usize,
-    /// Largest normalized error ([`crate::FitReport::max_error`]) [-].
-    pub max_error: f64,
-    /// Root mean square normalized error ([`crate::FitReport::rms_error`]) [-].
-    pub rms_error: f64,
-    /// (row, column) of the worst element.
-    pub worst_element: (usize, usize),
-    /// Reduced frequency of the largest error [-].
-    pub worst_reduced_frequency: f64,
-    /// Warnings of the fit.
-    pub warnings: Vec<FitWarning>,
-}
-
-/// The `--json` summary of a fit.
-pub fn summary(fit: &dyn RationalApproximation) -> RfaSummary {
-    let r = fit.report();
-    RfaSummary {
-        method: fit.method().into(),
-        lags: fit.roots().to_vec(),
-        aero_states: fit.aero_states(),
-        max_error: r.max_error,
-        rms_error: r.rms_error,
-        worst_element: r.worst_element,
-        worst_reduced_frequency: r.worst_reduced_frequency,
-        warnings: r.warnings.clone(),
-    }
-}
-
-fn output_error(path: &Path, message: impl ToString) -> RfaError {
-    RfaError::Output {
-        path: path.display().to_string(),
-        message: message.to_string(),
-    }
-}
-
-/// Writes `fit` (a [`crate::RogerFit`] or [`crate::MinimumStateFit`]) as pretty JSON to `path`,
-/// atomically ([`asefin_core::io::write_atomic`]).
-///
-/// # Errors
-/// [`RfaError::Output`] when serializing or writing fails.
-pub fn write_coefficients<T: Serialize>(path: &Path, fit: &T) -> Result<()> {
-    let text = serde_json::to_string_pretty(fit).map_err(|e| output_error(path, e))?;
-    asefin_core::io::write_atomic(path, text.as_bytes()).map_err(|e| output_error(path, e))
-}
 
 /// The series of a data-vs-fit figure of one GAF element: the table's samples and the fit
 /// evaluated on a fine grid.
@@ -134,24 +77,8 @@ mod tests {
         (k, q)
     }
 
-    /// The summary carries the fields `asefin rfa --json` promises, with the fit's values.
-    #[test]
-    fn summary_has_the_cli_fields() {
-        let (k, q) = sample();
-        let fit = fit_roger(&k, &q, &RogerOptions::with_lags(vec![0.2, 0.9])).unwrap();
-        let s = summary(&fit);
-        let v = serde_json::to_value(&s).unwrap();
-        for key in ["method", "lags", "aero_states", "max_error", "rms_error"] {
-            assert!(v.get(key).is_some(), "{key}");
-        }
-        assert_eq!(v["method"], "roger");
-        assert_eq!(s.aero_states, 4);
-        assert_eq!(s.max_error, fit.report.max_error);
-    }
-
     /// The data-vs-fit series: the table's samples of the element and 201 fit points over
-    /// 0 … k_max; an element outside the table is refused; the coefficients are written as JSON
-    /// that reads back.
+    /// 0 … k_max; an element outside the table is refused; the coefficients' JSON reads back.
     #[test]
     fn element_series_and_coefficients() {
         let (k, q) = sample();
@@ -163,20 +90,15 @@ mod tests {
         assert!((s.k_max - 1.8).abs() < 1e-12 && (s.fit_k[200] - s.k_max).abs() < 1e-12);
         assert_eq!(s.fit_q[0], fit.evaluate(c64::new(0.0, 0.0))[(1, 0)]);
         assert!(element_fit_series(&k, &q, &fit, 2, 0).is_err());
-        let dir = std::env::temp_dir().join(format!("asefin-rfa-output-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
-        write_coefficients(&dir.join("rfa.json"), &fit).unwrap();
-        let back: crate::RogerFit =
-            serde_json::from_str(&std::fs::read_to_string(dir.join("rfa.json")).unwrap()).unwrap();
+        let text = serde_json::to_string_pretty(&fit).unwrap();
+        let back: crate::RogerFit = serde_json::from_str(&text).unwrap();
         assert_eq!(back.lags, fit.lags);
         // The either-method wrapper carries the method tag and reads back.
         let model = crate::RfaModel::Roger(Box::new(fit.clone()));
-        write_coefficients(&dir.join("model.json"), &model).unwrap();
-        let text = std::fs::read_to_string(dir.join("model.json")).unwrap();
+        let text = serde_json::to_string_pretty(&model).unwrap();
         let v: serde_json::Value = serde_json::from_str(&text).unwrap();
         assert_eq!(v["method"], "roger");
         let back: crate::RfaModel = serde_json::from_str(&text).unwrap();
         assert_eq!(back.aero_states(), fit.aero_states());
-        std::fs::remove_dir_all(&dir).unwrap();
     }
 }

@@ -9,18 +9,14 @@ use std::path::Path;
 pub fn run(model: &Path, output: &Output) -> CliResult {
     let pipeline = super::load(model)?;
     let fit = pipeline.rfa()?;
-    let summary = asefin_rfa::output::summary(fit.approximation());
+    let summary = asefin::report::rfa::summary(fit.approximation());
     if let Some(mut dir) = OutputDir::open(output, "rfa")? {
-        let path = dir.path("rfa.json");
-        match fit {
-            asefin_rfa::RfaModel::Roger(f) => {
-                asefin_rfa::output::write_coefficients(&path, f.as_ref())
-            }
-            asefin_rfa::RfaModel::MinimumState(f) => {
-                asefin_rfa::output::write_coefficients(&path, f)
-            }
+        let coefficients = match fit {
+            asefin_rfa::RfaModel::Roger(f) => serde_json::to_string_pretty(f.as_ref()),
+            asefin_rfa::RfaModel::MinimumState(f) => serde_json::to_string_pretty(f),
         }
         .map_err(err)?;
+        dir.write("rfa.json", &coefficients)?;
         let gaf = pipeline.gaf()?;
         let n = gaf.mode_count();
         for (i, j) in [(0, 0), (0, 1.min(n - 1)), (1.min(n - 1), 1.min(n - 1))] {

@@ -110,19 +110,7 @@ mod tests {
     use super::*;
     use asefin_rfa::{RogerOptions, fit_roger};
 
-    fn sample() -> (Vec<f64>, Vec<Mat<c64>>) {
-        let k: Vec<f64> = (0..10).map(|l| 0.2 * l as f64).collect();
-        let q = k
-            .iter()
-            .map(|&k| {
-                let p = c64::new(0.0, k);
-                Mat::from_fn(2, 2, |i, j| {
-                    c64::new(1.0 + i as f64, j as f64) * (1.0 - 0.3 * p / (p + 0.2))
-                })
-            })
-            .collect();
-        (k, q)
-    }
+    use crate::report::rfa::tests::sample;
 
     /// The SVG has both panels' captions and one circle per table sample per panel; an element
     /// outside the table is refused; `write_plots` writes one file per element.

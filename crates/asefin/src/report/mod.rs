@@ -7,6 +7,7 @@
 pub mod csv;
 pub mod deck_modes;
 mod flutter_json;
+pub mod rfa;
 
 pub use deck_modes::{DeckMode, DeckModesReport};
 pub use flutter_json::{FlutterConditionJson, FlutterJson};

@@ -331,7 +331,7 @@ fn reference_fin_rfa_from_the_cli() {
     ]);
     let ours: serde_json::Value = serde_json::from_str(&text).unwrap();
     let json = json_import();
-    let summary = asefin_rfa::output::summary(json.rfa().unwrap().approximation());
+    let summary = asefin::report::rfa::summary(json.rfa().unwrap().approximation());
     let theirs = serde_json::to_value(&summary).unwrap();
     for key in ["lags", "aero_states", "max_error", "rms_error"] {
         let (a, b) = (&ours[key], &theirs[key]);
