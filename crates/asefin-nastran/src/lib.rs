@@ -29,6 +29,8 @@
 //!   boxes, on asefin-aero's lifting surfaces and splines.
 //! - [`fin`]: [`fin::FinDeck`] — asefin's own fin model from a deck (the general mesh, plate law,
 //!   masses, hinge spring and root tie, boxes, Mach/k lists, flutter conditions), on asefin-modal.
+//! - [`fin_write`]: [`fin_write::fin_decks`] — asefin's fin written as SOL 103 and SOL 145 decks
+//!   (the mapping of every card is in the module).
 //! - [`solution`]: [`solution::GeneralDeck`] — a deck solved as it is: each subcase's normal
 //!   modes (SOL 103) and its FLUTTER card's p-k analysis (SOL 145, PK and PKNL) on the
 //!   doublet lattice of its panels, with [`solution::flutter_schedule`] the card's schedule.
@@ -53,6 +55,7 @@ pub mod error;
 pub mod f06;
 pub mod f06_write;
 pub mod fin;
+pub mod fin_write;
 pub mod modes_file;
 pub mod op4;
 mod op4_binary;

@@ -10,10 +10,8 @@
 
 use asefin::Pipeline;
 use asefin::model::ModelFile;
-use asefin::nastran::{
-    export::{SHAFT_TOP_GRID, TRANSMISSION_GRID},
-    export_decks, export_schedule,
-};
+use asefin::nastran::{export_decks, export_schedule};
+use asefin_nastran::fin_write::{SHAFT_TOP_GRID, TRANSMISSION_GRID};
 use asefin_nastran::{Card, Deck, FieldFormat, aero, flfact, flutter, mkaero_pairs};
 use std::path::PathBuf;
 
