@@ -505,55 +505,58 @@ pub fn fit_minimum_state(
         sum
     };
     let scale_sq: f64 = c.iter().flatten().map(|v| v * v).sum();
-    // D-step: for each GAF row i, min over D[i, :] of Σ_j ‖c_ij − Σ_s D_is (E_sj h_s,ij)‖².
-    let d_step = |e: &Mat<f64>| -> Result<(Mat<f64>, f64)> {
-        let mut d = Mat::<f64>::zeros(rows, states);
+    // One half of the alternating least squares: for each `outer` index o, the `states`
+    // unknowns x_o minimizing Σ_q ‖c_e − Σ_s (known(q, s) h_s,e) x_os‖² over the `inner`
+    // indices q (e = element(o, q)): the D-step has o = GAF row, known = E; the E-step
+    // o = GAF column, known = D.
+    let half_step = |outer: usize,
+                     inner: usize,
+                     element: &dyn Fn(usize, usize) -> usize,
+                     known: &dyn Fn(usize, usize) -> f64,
+                     what: &str|
+     -> Result<(Vec<Vec<f64>>, f64)> {
         let mut rcond = 1.0_f64;
-        let mut m = Mat::<f64>::zeros(m2 * cols, states);
-        let mut b = Mat::<f64>::zeros(m2 * cols, 1);
-        for i in 0..rows {
-            for j in 0..cols {
-                let e_idx = i + j * rows;
+        let mut m = Mat::<f64>::zeros(m2 * inner, states);
+        let mut b = Mat::<f64>::zeros(m2 * inner, 1);
+        let mut x = Vec::with_capacity(outer);
+        for o in 0..outer {
+            for q in 0..inner {
+                let e_idx = element(o, q);
                 for r in 0..m2 {
                     for s in 0..states {
-                        m[(j * m2 + r, s)] = e[(s, j)] * h[e_idx][(r, s)];
+                        m[(q * m2 + r, s)] = known(q, s) * h[e_idx][(r, s)];
                     }
-                    b[(j * m2 + r, 0)] = c[e_idx][r];
+                    b[(q * m2 + r, 0)] = c[e_idx][r];
                 }
             }
-            let sol =
-                constrained_least_squares(m.as_ref(), b.as_ref(), None, "minimum-state D-step")?;
+            let sol = constrained_least_squares(m.as_ref(), b.as_ref(), None, what)?;
             rcond = rcond.min(sol.rcond);
-            for s in 0..states {
-                d[(i, s)] = sol.x[(s, 0)];
-            }
+            x.push((0..states).map(|s| sol.x[(s, 0)]).collect::<Vec<f64>>());
         }
-        Ok((d, rcond))
+        Ok((x, rcond))
+    };
+    // D-step: for each GAF row i, min over D[i, :] of Σ_j ‖c_ij − Σ_s D_is (E_sj h_s,ij)‖².
+    let d_step = |e: &Mat<f64>| -> Result<(Mat<f64>, f64)> {
+        let (x, rcond) = half_step(
+            rows,
+            cols,
+            &|i, j| i + j * rows,
+            &|j, s| e[(s, j)],
+            "minimum-state D-step",
+        )?;
+        Ok((Mat::from_fn(rows, states, |i, s| x[i][s]), rcond))
     };
     // E-step: for each GAF column j, min over E[:, j] of Σ_i ‖c_ij − Σ_s (D_is h_s,ij) E_sj‖²;
     // the rows of E come back with unit norm (the D-step that follows absorbs the scale).
     let e_step = |d: &Mat<f64>| -> Result<(Mat<f64>, f64)> {
-        let mut e = Mat::<f64>::zeros(states, cols);
-        let mut rcond = 1.0_f64;
-        let mut m = Mat::<f64>::zeros(m2 * rows, states);
-        let mut b = Mat::<f64>::zeros(m2 * rows, 1);
-        for j in 0..cols {
-            for i in 0..rows {
-                let e_idx = i + j * rows;
-                for r in 0..m2 {
-                    for s in 0..states {
-                        m[(i * m2 + r, s)] = d[(i, s)] * h[e_idx][(r, s)];
-                    }
-                    b[(i * m2 + r, 0)] = c[e_idx][r];
-                }
-            }
-            let sol =
-                constrained_least_squares(m.as_ref(), b.as_ref(), None, "minimum-state E-step")?;
-            rcond = rcond.min(sol.rcond);
-            for s in 0..states {
-                e[(s, j)] = sol.x[(s, 0)];
-            }
-        }
+        let (x, rcond) = half_step(
+            cols,
+            rows,
+            &|j, i| i + j * rows,
+            &|i, s| d[(i, s)],
+            "minimum-state E-step",
+        )?;
+        let mut e = Mat::from_fn(states, cols, |s, j| x[j][s]);
         normalize(&mut Mat::zeros(0, states), &mut e);
         Ok((e, rcond))
     };

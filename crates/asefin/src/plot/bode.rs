@@ -91,12 +91,7 @@ pub fn write_bode_svg(path: &Path, title: &str, curves: &[BodeData]) -> Result<(
                     ))
                     .map_err(|e| draw_error(path, e))?;
             }
-            chart
-                .configure_series_labels()
-                .position(SeriesLabelPosition::LowerLeft)
-                .background_style(WHITE.mix(0.8))
-                .border_style(BLACK)
-                .draw()
+            super::draw_legend(&mut chart, SeriesLabelPosition::LowerLeft, 0.8)
                 .map_err(|e| draw_error(path, e))?;
         }
         root.present().map_err(|e| draw_error(path, e))?;

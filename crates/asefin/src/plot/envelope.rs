@@ -396,12 +396,7 @@ pub fn write_margin_map_svg(path: &Path, result: &EnvelopeResult) -> Result<()> 
                 )))
                 .map_err(|e| err(&e))?;
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::LowerRight)
-            .background_style(WHITE.mix(0.9))
-            .border_style(BLACK)
-            .draw()
+        super::draw_legend(&mut chart, SeriesLabelPosition::LowerRight, 0.9)
             .map_err(|e| err(&e))?;
         root.present().map_err(|e| err(&e))?;
     }

@@ -90,13 +90,7 @@ fn xy_plot(
                 ))
                 .map_err(|e| err(&e))?;
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperLeft)
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .draw()
-            .map_err(|e| err(&e))?;
+        super::draw_legend(&mut chart, SeriesLabelPosition::UpperLeft, 0.8).map_err(|e| err(&e))?;
         root.present().map_err(|e| err(&e))?;
     }
     super::write_svg(path, &svg)?;

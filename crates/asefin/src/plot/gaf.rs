@@ -55,11 +55,7 @@ fn draw_complex(
         chart
             .draw_series(im.iter().map(|&p| Circle::new(p, 3, RED.filled())))
             .map_err(|e| draw_error(path, e))?;
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .draw()
+        super::draw_legend(&mut chart, SeriesLabelPosition::MiddleRight, 0.8)
             .map_err(|e| draw_error(path, e))?;
         root.present().map_err(|e| draw_error(path, e))?;
     }

@@ -243,12 +243,7 @@ pub fn plot_lco_svg(path: &std::path::Path, title: &str, report: &LcoReport) -> 
                 ))
                 .legend(move |(x, y)| Cross::new((x + 10, y), 6, red));
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperLeft)
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .draw()
+        super::draw_legend(&mut chart, SeriesLabelPosition::UpperLeft, 0.8)
             .map_err(|e| err(e.to_string()))?;
         root.present().map_err(|e| err(e.to_string()))?;
     }

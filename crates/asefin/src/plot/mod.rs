@@ -98,6 +98,26 @@ pub(crate) fn draw_error(path: &Path, message: impl std::fmt::Display) -> PlotEr
     }
 }
 
+/// Draws the series legend of `chart` at `position` on a white box of `opacity`, framed in
+/// black (every figure's legend); the error is the drawing backend's message.
+pub(crate) fn draw_legend<'a, DB: plotters::prelude::DrawingBackend + 'a, CT>(
+    chart: &mut plotters::prelude::ChartContext<'a, DB, CT>,
+    position: plotters::prelude::SeriesLabelPosition,
+    opacity: f64,
+) -> std::result::Result<(), String>
+where
+    CT: plotters::coord::CoordTranslate,
+{
+    use plotters::prelude::{BLACK, Color as _, WHITE};
+    chart
+        .configure_series_labels()
+        .position(position)
+        .background_style(WHITE.mix(opacity))
+        .border_style(BLACK)
+        .draw()
+        .map_err(|e| e.to_string())
+}
+
 /// Writes a rendered SVG figure to `path` atomically ([`asefin_core::io::write_atomic`]).
 pub(crate) fn write_svg(path: &Path, svg: &str) -> Result<()> {
     asefin_core::io::write_atomic(path, svg.as_bytes()).map_err(|e| draw_error(path, e))

@@ -182,12 +182,7 @@ pub fn write_nyquist_svg(
                     + Text::new(label.unwrap_or_default(), (8, -14), font.clone())])
                 .map_err(|e| draw_error(path, e))?;
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .draw()
+        super::draw_legend(&mut chart, SeriesLabelPosition::UpperRight, 0.85)
             .map_err(|e| draw_error(path, e))?;
         root.present().map_err(|e| draw_error(path, e))?;
     }

@@ -86,13 +86,7 @@ pub fn write_histogram_svg(
                     .map_err(|e| e.to_string())?
                     .label(format!("requirement {r}"))
                     .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], RED));
-                chart
-                    .configure_series_labels()
-                    .position(SeriesLabelPosition::UpperLeft)
-                    .background_style(WHITE.mix(0.8))
-                    .border_style(BLACK)
-                    .draw()
-                    .map_err(|e| e.to_string())?;
+                super::draw_legend(chart, SeriesLabelPosition::UpperLeft, 0.8)?;
             }
             Ok(())
         },
@@ -146,13 +140,7 @@ pub fn write_ecdf_svg(
                     .label(format!("requirement {r}"))
                     .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], RED));
             }
-            chart
-                .configure_series_labels()
-                .position(SeriesLabelPosition::UpperLeft)
-                .background_style(WHITE.mix(0.8))
-                .border_style(BLACK)
-                .draw()
-                .map_err(|e| e.to_string())
+            super::draw_legend(chart, SeriesLabelPosition::UpperLeft, 0.8)
         },
     )
 }

@@ -316,12 +316,7 @@ pub fn plot_curves(
                     .map_err(|e| err(e.to_string()))?;
             }
         }
-        chart
-            .configure_series_labels()
-            .position(options.legend.position())
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .draw()
+        super::draw_legend(&mut chart, options.legend.position(), 0.8)
             .map_err(|e| err(e.to_string()))?;
         root.present().map_err(|e| err(e.to_string()))?;
     }
