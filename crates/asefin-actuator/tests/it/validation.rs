@@ -158,14 +158,13 @@ fn aem1_without_elastic_modes_is_eq_24() {
     }
 }
 
-/// One elastic mode, q = 0: the closed loops of AEM1 and AEM2 agree with a second, direct
-/// derivation — the coupled equations of motion of motor, armature and fin (eq 4 rows c and
-/// s, eq 7, eqs 19–21) solved as one complex linear system at each frequency — for the
-/// fed-back angles and the hinge moment, with ideal and filtered PD.
-#[test]
-fn coupled_topologies_match_direct_equations_of_motion() {
-    let (m_cc, m_cs, m_ss, c_ss, k_ss, phi_root) = (J_FIN, 3e-4, 1.5e-3, 0.02, 4.0e3, 0.3);
-    // Aeroelastic system by eqs (11)–(18) at q = 0: states [ζ_s, ζ̇_s].
+/// One elastic mode at q = 0: (m_cc, m_cs, m_ss, c_ss, k_ss, φ_root) in SI and modal units.
+const ONE_MODE: (f64, f64, f64, f64, f64, f64) = (J_FIN, 3e-4, 1.5e-3, 0.02, 4.0e3, 0.3);
+
+/// The aeroelastic system of [`ONE_MODE`] by eqs (11)–(18) at q = 0, states [ζ_s, ζ̇_s]: inputs
+/// ζ_c, ζ̇_c, ζ̈_c; outputs the hinge moment, the fin-root angle and, with `modal_output`, ζ_s.
+fn one_mode_aero(modal_output: bool) -> StateSpace {
+    let (m_cc, m_cs, m_ss, c_ss, k_ss, phi_root) = ONE_MODE;
     let a = Mat::from_fn(2, 2, |i, j| {
         [[0.0, 1.0], [-k_ss / m_ss, -c_ss / m_ss]][i][j]
     });
@@ -174,26 +173,41 @@ fn coupled_topologies_match_direct_equations_of_motion() {
         3,
         |i, j| if i == 1 && j == 2 { -m_cs / m_ss } else { 0.0 },
     );
-    let c = Mat::from_fn(3, 2, |i, j| match (i, j) {
+    let outputs: &[&str] = if modal_output {
+        &["hinge_moment", "fin_root_angle", "zeta_s_1"]
+    } else {
+        &["hinge_moment", "fin_root_angle"]
+    };
+    let c = Mat::from_fn(outputs.len(), 2, |i, j| match (i, j) {
         (0, 0) => m_cs / m_ss * k_ss,
         (0, 1) => m_cs / m_ss * c_ss,
         (1, 0) => phi_root,
         (2, 0) => 1.0,
         _ => 0.0,
     });
-    let d = Mat::from_fn(3, 3, |i, j| match (i, j) {
+    let d = Mat::from_fn(outputs.len(), 3, |i, j| match (i, j) {
         (0, 2) => -(m_cc - m_cs * m_cs / m_ss),
         (1, 0) => 1.0,
         _ => 0.0,
     });
-    let aero = StateSpace::new(a, b, c, d)
+    StateSpace::new(a, b, c, d)
         .unwrap()
         .with_names(
             ["zeta_s_1", "zeta_s_1_dot"],
             ["zeta_c", "zeta_c_dot", "zeta_c_ddot"],
-            ["hinge_moment", "fin_root_angle", "zeta_s_1"],
+            outputs.iter().copied(),
         )
-        .unwrap();
+        .unwrap()
+}
+
+/// One elastic mode, q = 0: the closed loops of AEM1 and AEM2 agree with a second, direct
+/// derivation — the coupled equations of motion of motor, armature and fin (eq 4 rows c and
+/// s, eq 7, eqs 19–21) solved as one complex linear system at each frequency — for the
+/// fed-back angles and the hinge moment, with ideal and filtered PD.
+#[test]
+fn coupled_topologies_match_direct_equations_of_motion() {
+    let (m_cc, m_cs, m_ss, c_ss, k_ss, phi_root) = ONE_MODE;
+    let aero = one_mode_aero(true);
     for tau in [None, Some(2e-4)] {
         let mut p = ActuatorParameters::catalogue_example();
         p.controller = p.controller.with_derivative_time_constant(tau).unwrap();
@@ -614,34 +628,7 @@ fn actuator_report_json() {
 fn power_limited_plant_closes_to_the_topology() {
     use asefin_actuator::topology::{FinModel, Topology, power_limited_plant};
     use asefin_statespace::{Connection, FrequencyResponse, connect};
-    let (m_cc, m_cs, m_ss, c_ss, k_ss, phi_root) = (J_FIN, 3e-4, 1.5e-3, 0.02, 4.0e3, 0.3);
-    let a = Mat::from_fn(2, 2, |i, j| {
-        [[0.0, 1.0], [-k_ss / m_ss, -c_ss / m_ss]][i][j]
-    });
-    let b = Mat::from_fn(
-        2,
-        3,
-        |i, j| if i == 1 && j == 2 { -m_cs / m_ss } else { 0.0 },
-    );
-    let c = Mat::from_fn(2, 2, |i, j| match (i, j) {
-        (0, 0) => m_cs / m_ss * k_ss,
-        (0, 1) => m_cs / m_ss * c_ss,
-        (1, 0) => phi_root,
-        _ => 0.0,
-    });
-    let d = Mat::from_fn(2, 3, |i, j| match (i, j) {
-        (0, 2) => -(m_cc - m_cs * m_cs / m_ss),
-        (1, 0) => 1.0,
-        _ => 0.0,
-    });
-    let aero = StateSpace::new(a, b, c, d)
-        .unwrap()
-        .with_names(
-            ["zeta_s_1", "zeta_s_1_dot"],
-            ["zeta_c", "zeta_c_dot", "zeta_c_ddot"],
-            ["hinge_moment", "fin_root_angle"],
-        )
-        .unwrap();
+    let aero = one_mode_aero(false);
     for tau in [None, Some(2e-4)] {
         let mut p = ActuatorParameters::catalogue_example();
         p.controller = p.controller.with_derivative_time_constant(tau).unwrap();

@@ -123,8 +123,15 @@ fn balance(sec: &Section, u: f64, delta: f64) -> Vec<LcoSolution> {
     freeplay_harmonic_balance(&ch, &opts).unwrap()
 }
 
-/// Time march from α₀ = `start`·δ; (amplitude/δ, frequency, trend) of the last half.
-fn march(sec: &Section, u: f64, delta: f64, start: f64) -> Option<(f64, f64, Trend)> {
+/// The freeplay loop marched from the state `x0` with `options`: the limit cycle of α on the
+/// last quarter (its amplitude at least 10⁻³ δ) and the history.
+fn marched(
+    sec: &Section,
+    u: f64,
+    delta: f64,
+    x0: &[f64],
+    options: &SimOptions,
+) -> (Option<asefin_sim::LimitCycle>, asefin_sim::TimeHistory) {
     let lp = NonlinearLoop::new(
         plant(sec, u),
         &NonlinearSignals {
@@ -135,16 +142,11 @@ fn march(sec: &Section, u: f64, delta: f64, start: f64) -> Option<(f64, f64, Tre
         None,
     )
     .unwrap();
-    let sim = simulate_nonlinear(
-        &lp,
-        &Command::Step {
-            amplitude: 0.0,
-            start_time: 0.0,
-        },
-        Some(&[0.0, start * delta, 0.0, 0.0]),
-        &SimOptions::new(40.0, 2e-3),
-    )
-    .unwrap();
+    let command = Command::Step {
+        amplitude: 0.0,
+        start_time: 0.0,
+    };
+    let sim = simulate_nonlinear(&lp, &command, Some(x0), options).unwrap();
     let alpha = sim.history.signal("freeplay_twist").unwrap();
     let lc = detect_limit_cycle(
         &sim.history.time,
@@ -154,7 +156,14 @@ fn march(sec: &Section, u: f64, delta: f64, start: f64) -> Option<(f64, f64, Tre
             min_amplitude: 1e-3 * delta,
             ..Default::default()
         },
-    )?;
+    );
+    (lc, sim.history)
+}
+
+/// Time march from α₀ = `start`·δ; (amplitude/δ, frequency, trend) of the last quarter.
+fn march(sec: &Section, u: f64, delta: f64, start: f64) -> Option<(f64, f64, Trend)> {
+    let x0 = [0.0, start * delta, 0.0, 0.0];
+    let lc = marched(sec, u, delta, &x0, &SimOptions::new(40.0, 2e-3)).0?;
     Some((
         lc.amplitude_deg.to_radians() / delta,
         lc.frequency_hz,
@@ -220,41 +229,13 @@ fn march_from(
     delta: f64,
     x0: &[f64],
 ) -> (Option<asefin_sim::LimitCycle>, Vec<f64>) {
-    let lp = NonlinearLoop::new(
-        plant(sec, u),
-        &NonlinearSignals {
-            command: None,
-            ..Default::default()
-        },
-        Some(freeplay(sec, delta)),
-        None,
-    )
-    .unwrap();
-    let sim = simulate_nonlinear(
-        &lp,
-        &Command::Step {
-            amplitude: 0.0,
-            start_time: 0.0,
-        },
-        Some(x0),
-        &SimOptions {
-            record_states: true,
-            ..SimOptions::new(60.0, 1e-3)
-        },
-    )
-    .unwrap();
-    let alpha = sim.history.signal("freeplay_twist").unwrap();
-    let lc = detect_limit_cycle(
-        &sim.history.time,
-        alpha,
-        &LimitCycleOptions {
-            tail_fraction: 0.25,
-            min_amplitude: 1e-3 * delta,
-            ..Default::default()
-        },
-    );
+    let options = SimOptions {
+        record_states: true,
+        ..SimOptions::new(60.0, 1e-3)
+    };
+    let (lc, history) = marched(sec, u, delta, x0, &options);
     let last = ["h", "alpha", "h_dot", "alpha_dot"].map(|n| {
-        *sim.history
+        *history
             .signal(&format!("state:{n}"))
             .unwrap()
             .last()

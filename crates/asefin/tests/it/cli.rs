@@ -210,21 +210,14 @@ fn modes_reports_the_centre_of_gravity_and_plots_the_thickness() {
     let model = dir.join("fin.toml");
     std::fs::write(&model, profiled).unwrap();
     let out_dir = dir.join("out");
-    let out = asefin()
-        .arg("modes")
-        .arg(&model)
-        .arg("--json")
-        .arg("--out")
-        .arg(&out_dir)
-        .output()
-        .unwrap();
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let stdout = crate::support::asefin_ok(&[
+        "modes".as_ref(),
+        model.as_os_str(),
+        "--json".as_ref(),
+        "--out".as_ref(),
+        out_dir.as_os_str(),
+    ]);
+    let v: serde_json::Value = serde_json::from_str(&stdout).unwrap();
     assert!(v["mass"].as_f64().unwrap() > 0.0);
     let xp = v["centre_of_gravity"][0].as_f64().unwrap();
     assert!(xp > 0.0 && xp != x, "{xp} vs {x}");

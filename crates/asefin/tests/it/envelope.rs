@@ -479,21 +479,14 @@ fn command_line_outputs_and_exit_codes() {
         );
     std::fs::write(&good, small_fin(&grid)).unwrap();
     let out_dir = dir.join("out");
-    let out = std::process::Command::new(bin)
-        .arg("envelope")
-        .arg(&good)
-        .arg("--json")
-        .arg("--out")
-        .arg(&out_dir)
-        .output()
-        .unwrap();
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let json: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let stdout = crate::support::asefin_ok(&[
+        "envelope".as_ref(),
+        good.as_os_str(),
+        "--json".as_ref(),
+        "--out".as_ref(),
+        out_dir.as_os_str(),
+    ]);
+    let json: serde_json::Value = serde_json::from_str(&stdout).unwrap();
     assert_eq!(json["points"].as_array().unwrap().len(), 2);
     // Plumbing: every output is written and listed in the manifest; the points CSV has one
     // row per point of the JSON.

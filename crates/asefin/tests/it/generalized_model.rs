@@ -14,6 +14,7 @@
 
 #![allow(clippy::unwrap_used)]
 
+use crate::support::gaf_at;
 use asefin::Pipeline;
 use asefin::analyses::{VelocityGrid, flutter};
 use asefin::model::{ModelFile, Source};
@@ -71,25 +72,6 @@ fn branch_difference(a: &FlutterAnalysis, b: &FlutterAnalysis) -> f64 {
         }
     }
     worst
-}
-
-/// The GAF table of Mach `mach` from QHH matrices in MKAERO1 order (the library-API
-/// construction of the BAH tests).
-fn gaf_at(mach: f64, pairs: &[(f64, f64)], qhh: &[Mat<c64>], b: f64) -> GafTable {
-    let mut at: Vec<(f64, Mat<c64>)> = pairs
-        .iter()
-        .zip(qhh)
-        .filter(|((m, _), _)| (*m - mach).abs() < 1e-9)
-        .map(|((_, k), q)| (*k, q.clone()))
-        .collect();
-    at.sort_by(|a, b| a.0.total_cmp(&b.0));
-    GafTable {
-        mach,
-        reference_semichord: b,
-        reduced_frequencies: at.iter().map(|a| a.0).collect(),
-        mode_names: (1..=qhh[0].nrows()).map(|i| format!("mode {i}")).collect(),
-        matrices: at.into_iter().map(|a| a.1).collect(),
-    }
 }
 
 /// Source: MSC Nastran's BAH wing run (the f06's ACTUAL MODES USED table and the QHH of its

@@ -21,7 +21,6 @@ use asefin::Pipeline;
 use asefin::model::ModelFile;
 use asefin_analysis::{DampingConvention, FlightSchedule, FlutterMethod};
 use std::path::PathBuf;
-use std::process::Command;
 
 fn decks() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../asefin-nastran/tests/data/decks")
@@ -156,19 +155,15 @@ fn fin_deck_gives_the_modes_and_flutter_of_the_model_file() {
 
 #[test]
 fn pure_flutter_deck_runs_asefin_flutter_json() {
-    let out = Command::new(env!("CARGO_BIN_EXE_asefin"))
-        .arg("flutter")
-        .arg(decks().join("wing.toml"))
-        .args(["--method", "pk", "--json"])
-        .output()
-        .unwrap();
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let wing = decks().join("wing.toml");
+    let stdout = crate::support::asefin_ok(&[
+        "flutter".as_ref(),
+        wing.as_os_str(),
+        "--method".as_ref(),
+        "pk".as_ref(),
+        "--json".as_ref(),
+    ]);
+    let v: serde_json::Value = serde_json::from_str(&stdout).unwrap();
     // One schema whatever the model: the crossings under `flutter`, the deck's condition
     // under `conditions`.
     let crossings = v["flutter"].as_array().unwrap();

@@ -9,8 +9,8 @@
 
 #![allow(clippy::unwrap_used)]
 
+use crate::support::gaf_at;
 use asefin::nastran::{SummaryOptions, flutter_summaries, scheduled_summaries};
-use asefin_aero::GafTable;
 use asefin_analysis::{
     DampingConvention, FlightSchedule, GafInterpolant, ModeLabels, PkOptions, PkProblem,
     ScheduleMethod, pk_flutter, pk_schedule,
@@ -107,24 +107,6 @@ fn summary_round_trip_and_nastran_damping() {
         differ > 0,
         "the two conventions differ on heavily damped rows"
     );
-}
-
-/// GAF table of Mach `mach` from the QHH matrices in MKAERO1 order.
-fn gaf_at(mach: f64, pairs: &[(f64, f64)], qhh: &[Mat<c64>], b: f64) -> GafTable {
-    let mut at: Vec<(f64, Mat<c64>)> = pairs
-        .iter()
-        .zip(qhh)
-        .filter(|((m, _), _)| (*m - mach).abs() < 1e-9)
-        .map(|((_, k), q)| (*k, q.clone()))
-        .collect();
-    at.sort_by(|a, b| a.0.total_cmp(&b.0));
-    GafTable {
-        mach,
-        reference_semichord: b,
-        reduced_frequencies: at.iter().map(|a| a.0).collect(),
-        mode_names: (1..=qhh[0].nrows()).map(|i| format!("mode {i}")).collect(),
-        matrices: at.into_iter().map(|a| a.1).collect(),
-    }
 }
 
 /// Source: MSC Nastran's f06 of the BAH wing (the points of its FLUTTER SUMMARY pages).
