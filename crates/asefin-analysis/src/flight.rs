@@ -127,7 +127,9 @@ impl FlightSchedule {
                         expected: "a finite value ≥ 0".into(),
                     });
                 }
-                Ok((2.0 * q / rho).sqrt())
+                Ok(asefin_core::atmosphere::velocity_of_dynamic_pressure(
+                    q, rho,
+                ))
             })
             .collect()
     }

@@ -55,6 +55,26 @@ pub fn equivalent_airspeed(velocity: f64, density: f64) -> f64 {
     velocity * (density / SEA_LEVEL_DENSITY).sqrt()
 }
 
+/// Dynamic pressure q = ½ρU² \[Pa\] of the true airspeed `velocity` \[m/s\] in air of density
+/// `density` [kg/m³].
+pub fn dynamic_pressure(velocity: f64, density: f64) -> f64 {
+    0.5 * density * velocity * velocity
+}
+
+/// True airspeed U = √(2q/ρ) \[m/s\] that flies at dynamic pressure `dynamic_pressure` \[Pa\] in
+/// air of density `density` [kg/m³]; at ρ₀ ([`SEA_LEVEL_DENSITY`]) it is the equivalent
+/// airspeed of that dynamic pressure.
+///
+/// ```
+/// use asefin_core::atmosphere::{SEA_LEVEL_DENSITY, velocity_of_dynamic_pressure};
+/// // q = ½ρU²: 50 kPa at sea level is 285.7 m/s.
+/// let u = velocity_of_dynamic_pressure(50.0e3, SEA_LEVEL_DENSITY);
+/// assert!((0.5 * SEA_LEVEL_DENSITY * u * u - 50.0e3).abs() < 1e-9);
+/// ```
+pub fn velocity_of_dynamic_pressure(dynamic_pressure: f64, density: f64) -> f64 {
+    (2.0 * dynamic_pressure / density).sqrt()
+}
+
 /// Layer base geopotential altitudes \[m\] and lapse rates [K/m].
 const LAYERS: [(f64, f64); 7] = [
     (0.0, -0.0065),
@@ -182,7 +202,7 @@ impl Atmosphere {
 
     /// Dynamic pressure q = ρU²/2 \[Pa\] at true airspeed `velocity` \[m/s\].
     pub fn dynamic_pressure(&self, velocity: f64) -> f64 {
-        0.5 * self.density * velocity * velocity
+        dynamic_pressure(velocity, self.density)
     }
 
     /// Mach number U/a [-] at true airspeed `velocity` \[m/s\].

@@ -126,7 +126,10 @@ impl FlightCondition {
     pub fn from_altitude_dynamic_pressure(altitude: f64, dynamic_pressure: f64) -> Result<Self> {
         let atm = Atmosphere::at_altitude(altitude)?;
         let q = non_negative("dynamic pressure [Pa]", dynamic_pressure)?;
-        Self::from_atmosphere_velocity(&atm, (2.0 * q / atm.density).sqrt())
+        Self::from_atmosphere_velocity(
+            &atm,
+            crate::atmosphere::velocity_of_dynamic_pressure(q, atm.density),
+        )
     }
 
     /// Density `density` [kg/m³] (> 0) and U = √(2q/ρ) for the dynamic pressure q \[Pa\].
@@ -136,7 +139,10 @@ impl FlightCondition {
     pub fn from_density_dynamic_pressure(density: f64, dynamic_pressure: f64) -> Result<Self> {
         let density = crate::check::positive("density [kg/m³] (with a dynamic pressure)", density)?;
         let q = non_negative("dynamic pressure [Pa]", dynamic_pressure)?;
-        Self::new(density, (2.0 * q / density).sqrt())
+        Self::new(
+            density,
+            crate::atmosphere::velocity_of_dynamic_pressure(q, density),
+        )
     }
 
     /// The same condition with the aerodynamics taken at Mach `mach` [-] (a fixed-Mach,
@@ -150,7 +156,7 @@ impl FlightCondition {
 
     /// Dynamic pressure q = ρU²/2 \[Pa\].
     pub fn dynamic_pressure(&self) -> f64 {
-        0.5 * self.density * self.velocity * self.velocity
+        crate::atmosphere::dynamic_pressure(self.velocity, self.density)
     }
 
     /// Equivalent airspeed EAS = U √(ρ/ρ₀) \[m/s\] ([`crate::atmosphere::equivalent_airspeed`]).
@@ -266,7 +272,10 @@ impl FlightSpec {
             (None, Some(v), None) => FlightCondition::from_atmosphere_velocity(&air, v),
             (None, None, Some(q)) => {
                 let q = non_negative("dynamic pressure [Pa]", q)?;
-                FlightCondition::from_atmosphere_velocity(&air, (2.0 * q / air.density).sqrt())
+                FlightCondition::from_atmosphere_velocity(
+                    &air,
+                    crate::atmosphere::velocity_of_dynamic_pressure(q, air.density),
+                )
             }
             _ => Err(CoreError::OutOfRange {
                 what: "[flight] mach, velocity, dynamic_pressure (how many are given)".into(),

@@ -5,6 +5,7 @@
 
 use asefin_core::atmosphere::{
     Atmosphere, MAX_ALTITUDE, MIN_ALTITUDE, SEA_LEVEL_DENSITY, equivalent_airspeed,
+    velocity_of_dynamic_pressure,
 };
 use serde::Serialize;
 
@@ -65,7 +66,7 @@ impl FlightEnvelope {
         }
         if let Some(q) = self.dynamic_pressure_limit {
             let atm = Atmosphere::at_clamped_altitude(altitude);
-            limit = limit.min((2.0 * q / atm.density).sqrt() / atm.speed_of_sound);
+            limit = limit.min(velocity_of_dynamic_pressure(q, atm.density) / atm.speed_of_sound);
         }
         let low = match &self.points {
             Some(p) => edge_crossings(p, altitude, false)
@@ -108,7 +109,7 @@ fn altitude_of_dynamic_pressure(mach: f64, q: f64) -> f64 {
         return ALTITUDE_LIMITS.0;
     }
     // q = ½ρ₀·EAS²: the line of constant q is the line of constant EAS.
-    altitude_of_equivalent_airspeed(mach, (2.0 * q / SEA_LEVEL_DENSITY).sqrt())
+    altitude_of_equivalent_airspeed(mach, velocity_of_dynamic_pressure(q, SEA_LEVEL_DENSITY))
         .unwrap_or(ALTITUDE_LIMITS.1)
 }
 

@@ -6,7 +6,7 @@ use super::checks::{LoopMargin, PointCheck};
 use super::margins::GridFlutter;
 use crate::FlutterCrossing;
 use asefin_actuator::requirements::ActuatorDemand;
-use asefin_core::atmosphere::{Atmosphere, equivalent_airspeed};
+use asefin_core::atmosphere::{Atmosphere, dynamic_pressure, equivalent_airspeed};
 use serde::Serialize;
 
 /// One grid point of the envelope.
@@ -117,7 +117,7 @@ impl EnvelopePoint {
         let flutter_velocity = first.map(|c| c.velocity);
         EnvelopePoint {
             flutter_velocity,
-            flutter_dynamic_pressure: flutter_velocity.map(|u| 0.5 * density * u * u),
+            flutter_dynamic_pressure: flutter_velocity.map(|u| dynamic_pressure(u, density)),
             flutter_equivalent_airspeed: flutter_velocity.map(|u| equivalent_airspeed(u, density)),
             flutter_frequency_hz: first.map(|c| c.frequency_hz),
             flutter_mode: first.map(|c| c.mode.clone()),

@@ -73,7 +73,10 @@ pub fn write_envelope_svg(path: &Path, result: &EnvelopeResult) -> Result<()> {
     // The dynamic-pressure line q = ½ρ₀·EAS²: EAS = √(2q/ρ₀) at every Mach.
     let mut q_line = (Vec::new(), Vec::new());
     if let Some(q) = result.envelope.dynamic_pressure_limit {
-        let eas = (2.0 * q / asefin_core::atmosphere::SEA_LEVEL_DENSITY).sqrt();
+        let eas = asefin_core::atmosphere::velocity_of_dynamic_pressure(
+            q,
+            asefin_core::atmosphere::SEA_LEVEL_DENSITY,
+        );
         for &m in &result.machs {
             if let Some(h) = altitude_of_equivalent_airspeed(m, eas).filter(|&h| in_range(h)) {
                 q_line.0.push(m);

@@ -59,7 +59,9 @@ impl Study {
                 let velocity = match (spec.mach, spec.velocity, spec.dynamic_pressure) {
                     (Some(m), _, _) => m * atm.speed_of_sound,
                     (_, Some(v), _) => v,
-                    (_, _, Some(q)) => (2.0 * q / atm.density).sqrt(),
+                    (_, _, Some(q)) => {
+                        asefin_core::atmosphere::velocity_of_dynamic_pressure(q, atm.density)
+                    }
                     _ => base.velocity,
                 };
                 FlightCondition::from_atmosphere_velocity(&atm, velocity)?
