@@ -197,6 +197,38 @@ pub struct FlutterAnalysis {
 }
 
 impl FlutterAnalysis {
+    /// The analysis of a sweep by `method`: the crossings (flutter sorted by velocity,
+    /// divergence as found) and one branch per mode of `labels`, its point at each of the
+    /// `velocities` sweep velocities given by `point(velocity index, mode index)`.
+    pub(crate) fn assemble(
+        method: FlutterMethod,
+        labels: &ModeLabels,
+        (mut flutter, divergence): (Vec<FlutterCrossing>, Vec<FlutterCrossing>),
+        velocities: usize,
+        point: impl Fn(usize, usize) -> BranchPoint,
+    ) -> Self {
+        flutter.sort_by(|a, b| a.velocity.total_cmp(&b.velocity));
+        let branches = labels
+            .names
+            .iter()
+            .enumerate()
+            .map(|(i, name)| ModeBranch {
+                mode: name.clone(),
+                points: (0..velocities).map(|k| point(k, i)).collect(),
+            })
+            .collect();
+        FlutterAnalysis {
+            report: FlutterReport {
+                flutter,
+                divergence,
+                method,
+                damping_convention: DampingConvention::Asefin,
+                structural_damping_ratios: Vec::new(),
+            },
+            branches,
+        }
+    }
+
     /// Reports the damping of every branch point in `convention` (recomputed from its
     /// eigenvalue) and records the convention in the report. `semichord` \[m\] gives
     /// Nastran's real-root value 2bσ/(U ln 2) (NaN without it). The crossings, found on
@@ -475,30 +507,16 @@ where
             divergence.push(FlutterCrossing::at(&point, 0.0, mode));
         }
     }
-    flutter.sort_by(|a, b| a.velocity.total_cmp(&b.velocity));
-
-    let branches = labels
-        .names
-        .iter()
-        .enumerate()
-        .map(|(i, name)| ModeBranch {
-            mode: name.clone(),
-            points: history
-                .iter()
-                .map(|(p, _, bs)| BranchPoint::new(p, bs[i].lambda, None))
-                .collect(),
-        })
-        .collect();
-    Ok(FlutterAnalysis {
-        report: FlutterReport {
-            flutter,
-            divergence,
-            method: FlutterMethod::StateSpace,
-            damping_convention: DampingConvention::Asefin,
-            structural_damping_ratios: Vec::new(),
+    Ok(FlutterAnalysis::assemble(
+        FlutterMethod::StateSpace,
+        labels,
+        (flutter, divergence),
+        history.len(),
+        |k, i| {
+            let (p, _, bs) = &history[k];
+            BranchPoint::new(p, bs[i].lambda, None)
         },
-        branches,
-    })
+    ))
 }
 
 /// Label of a divergence: the branch whose last shape correlates best with the eigenvector of

@@ -21,12 +21,9 @@
 //! §2.6 (PK method); Hassig, "An approximate true damping solution of the flutter equation by
 //! determinant iteration", J. Aircraft 8 (1971).
 
-use crate::damping::DampingConvention;
 use crate::error::{AnalysisError, Result, check_increasing, check_positive};
 use crate::flight::FlightSchedule;
-use crate::flutter::{
-    BranchPoint, FlutterAnalysis, FlutterCrossing, FlutterMethod, FlutterReport, ModeBranch,
-};
+use crate::flutter::{BranchPoint, FlutterAnalysis, FlutterCrossing, FlutterMethod};
 use crate::gaf_interp::GafInterpolant;
 use crate::roots::{bisect_switch, brent};
 use crate::tracking::{
@@ -503,29 +500,16 @@ pub fn pk_flutter(
             divergence.push(FlutterCrossing::at(&point, 0.0, mode));
         }
     }
-    flutter.sort_by(|a, b| a.velocity.total_cmp(&b.velocity));
-    let branches = labels
-        .names
-        .iter()
-        .enumerate()
-        .map(|(i, name)| ModeBranch {
-            mode: name.clone(),
-            points: history
-                .iter()
-                .map(|(p, _, s)| BranchPoint::new(p, s[i].0.lambda, Some(s[i].1)))
-                .collect(),
-        })
-        .collect();
-    Ok(FlutterAnalysis {
-        report: FlutterReport {
-            flutter,
-            divergence,
-            method: FlutterMethod::Pk,
-            damping_convention: DampingConvention::Asefin,
-            structural_damping_ratios: Vec::new(),
+    Ok(FlutterAnalysis::assemble(
+        FlutterMethod::Pk,
+        labels,
+        (flutter, divergence),
+        history.len(),
+        |k, i| {
+            let (p, _, s) = &history[k];
+            BranchPoint::new(p, s[i].0.lambda, Some(s[i].1))
         },
-        branches,
-    })
+    ))
 }
 
 /// Label of a static divergence: the in-vacuo mode best correlated with the null vector of
