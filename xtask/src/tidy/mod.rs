@@ -4,11 +4,15 @@
 //! - no ignored test: no `ignore` test attribute in any Rust file;
 //! - no file past [`MAX_LINES`] lines (split a file by concept before it gets there);
 //! - dependencies point one way: every `asefin-*` crate depends (under `[dependencies]`) only
-//!   on crates of a strictly lower layer of [`LAYERS`] (docs/architecture.md, "Crate map and data flow");
+//!   on crates of a strictly lower layer of [`layers::LAYERS`], and docs/architecture.md's crate
+//!   map ("Crate map and data flow") draws each crate in its layer;
 //! - every public item of a library crate's `src/` has a doc comment (`///` above it, or `//!`
 //!   at the top of the module file a `pub mod` declares);
 //! - result files are written atomically: no file is created or written in place outside
 //!   `asefin_core::io` (in the non-test code of `crates/*/src` and `xtask/src`);
+//! - libraries return data: no print and no file written in a library crate's non-test code
+//!   (the facade's reports, plots and command line write; [`KNOWN_VIOLATIONS`] lists the two
+//!   writers left);
 //! - values stay typed inside the process: no JSON or TOML serialization away from a format
 //!   boundary (the command line, reports, plots, `output` modules, the model file's parser,
 //!   the Python package);
@@ -19,6 +23,9 @@
 //! `cargo test -p xtask` runs them on the tree, and on planted violations to show that each
 //! can fail.
 
+mod layers;
+
+pub use layers::{check_layer_figure, check_layers};
 use std::path::{Path, PathBuf};
 
 /// The longest a Rust source file may be \[lines\].
@@ -26,19 +33,17 @@ pub const MAX_LINES: usize = 800;
 
 /// Known violations still to be mended (a ratchet: each entry must still be a violation, so
 /// the list can only shrink). Paths relative to the workspace root.
-pub const KNOWN_VIOLATIONS: &[(&str, &str)] = &[];
-
-/// The crate layers, lowest first: a crate may depend only on crates of a lower layer.
-pub const LAYERS: &[&[&str]] = &[
-    &["asefin-core", "asefin-testing"],
-    &["asefin-modal", "asefin-aero", "asefin-rfa"],
-    &["asefin-statespace"],
-    &["asefin-sim"],
-    &["asefin-actuator"],
-    &["asefin-analysis"],
-    &["asefin-nastran"],
-    &["asefin"],
-    &["xtask", "asefin-python"],
+pub const KNOWN_VIOLATIONS: &[(&str, &str)] = &[
+    // The GAF table's and the time history's own file writers (their JSON and CSV are the
+    // owners' formats), still called by the facade, the benches and the examples.
+    (
+        "crates/asefin-aero/src/table.rs",
+        "a library prints or writes a file",
+    ),
+    (
+        "crates/asefin-sim/src/history.rs",
+        "a library prints or writes a file",
+    ),
 ];
 
 /// One finding: the file (and line, 1-based, 0 for the whole file) and what is wrong.
@@ -106,134 +111,6 @@ pub fn check_sources(root: &Path) -> Vec<Finding> {
                 line: 0,
                 message: format!("{lines} lines, more than {MAX_LINES}: split it by concept"),
             });
-        }
-    }
-    findings
-}
-
-fn layer_of(name: &str) -> Option<usize> {
-    LAYERS.iter().position(|layer| layer.contains(&name))
-}
-
-/// The `asefin-*` names under `[dependencies]` of a Cargo.toml text.
-fn normal_dependencies(manifest: &str) -> Vec<(usize, String)> {
-    let mut section = String::new();
-    let mut out = Vec::new();
-    for (i, line) in manifest.lines().enumerate() {
-        let t = line.trim();
-        if t.starts_with('[') {
-            section = t.to_string();
-            continue;
-        }
-        if section == "[dependencies]" {
-            let name = t.split(['.', '=', ' ']).next().unwrap_or("");
-            if name.starts_with("asefin") {
-                out.push((i + 1, name.to_string()));
-            }
-        }
-    }
-    out
-}
-
-/// Upward or unknown dependencies of the crates `root/crates/*` and `root/xtask`.
-pub fn check_layers(root: &Path) -> Vec<Finding> {
-    let mut manifests: Vec<PathBuf> = std::fs::read_dir(root.join("crates"))
-        .map(|entries| {
-            entries
-                .flatten()
-                .map(|e| e.path().join("Cargo.toml"))
-                .filter(|p| p.exists())
-                .collect()
-        })
-        .unwrap_or_default();
-    manifests.push(root.join("xtask").join("Cargo.toml"));
-    manifests.sort();
-    let mut findings = Vec::new();
-    for path in manifests {
-        let Ok(text) = std::fs::read_to_string(&path) else {
-            continue;
-        };
-        let name = text
-            .lines()
-            .find_map(|l| l.trim().strip_prefix("name = "))
-            .map(|n| n.trim_matches('"').to_string())
-            .unwrap_or_default();
-        let Some(own) = layer_of(&name) else {
-            findings.push(Finding {
-                path: path.clone(),
-                line: 0,
-                message: format!("crate `{name}` is in no layer of xtask/src/tidy.rs LAYERS"),
-            });
-            continue;
-        };
-        for (line, dep) in normal_dependencies(&text) {
-            match layer_of(&dep) {
-                Some(l) if l < own => {}
-                Some(_) => findings.push(Finding {
-                    path: path.clone(),
-                    line,
-                    message: format!(
-                        "`{name}` depends on `{dep}`, which is not below it (LAYERS in xtask/src/tidy.rs)"
-                    ),
-                }),
-                None => findings.push(Finding {
-                    path: path.clone(),
-                    line,
-                    message: format!("dependency `{dep}` is in no layer"),
-                }),
-            }
-        }
-    }
-    findings
-}
-
-/// The crates named on each `layer N` line of docs/architecture.md's crate map against
-/// [`LAYERS`]: every crate drawn in the layer it is listed in, every listed crate drawn (the
-/// test-support crate and the top layer, xtask and the Python module, aside).
-pub fn check_layer_figure(root: &Path) -> Vec<Finding> {
-    let path = root.join("docs").join("architecture.md");
-    let Ok(text) = std::fs::read_to_string(&path) else {
-        return Vec::new();
-    };
-    let finding = |line, message| Finding {
-        path: path.clone(),
-        line,
-        message,
-    };
-    let mut findings = Vec::new();
-    let mut drawn: Vec<(usize, String)> = Vec::new();
-    for (i, line) in text.lines().enumerate() {
-        let Some(rest) = line.trim_start().strip_prefix("layer ") else {
-            continue;
-        };
-        let Some(layer) = rest
-            .split_whitespace()
-            .next()
-            .and_then(|n| n.parse::<usize>().ok())
-        else {
-            continue;
-        };
-        let names = rest
-            .split(|c: char| !(c.is_ascii_lowercase() || c == '-'))
-            .filter(|t| *t == "asefin" || t.starts_with("asefin-"));
-        for name in names {
-            if !LAYERS.get(layer).is_some_and(|l| l.contains(&name)) {
-                findings.push(finding(
-                    i + 1,
-                    format!("`{name}` is drawn in layer {layer}, not its layer of LAYERS in xtask/src/tidy.rs"),
-                ));
-            }
-            drawn.push((layer, name.to_string()));
-        }
-    }
-    for (layer, crates) in LAYERS.iter().enumerate().take(LAYERS.len() - 1) {
-        for name in crates.iter().filter(|n| **n != "asefin-testing") {
-            if !drawn.iter().any(|(l, n)| *l == layer && n == name) {
-                findings.push(finding(
-                    0,
-                    format!("`{name}` (layer {layer} of LAYERS) is not drawn on a `layer {layer}` line of the crate map"),
-                ));
-            }
         }
     }
     findings
@@ -336,7 +213,8 @@ fn non_test_lines_with(
     let mut findings = Vec::new();
     for path in rust_files(root) {
         let in_src = path.components().any(|c| c.as_os_str() == "src");
-        if !in_src || allowed(&path) || path.ends_with("xtask/src/tidy.rs") {
+        if !in_src || allowed(&path) || path.parent().is_some_and(|d| d.ends_with("xtask/src/tidy"))
+        {
             continue;
         }
         let Ok(text) = std::fs::read_to_string(&path) else {
@@ -367,6 +245,27 @@ pub fn check_outputs(root: &Path) -> Vec<Finding> {
         &needles,
         &|p| p.ends_with("asefin-core/src/io.rs"),
         "writes a file in place: use asefin_core::io::write_atomic",
+    )
+}
+
+/// Non-test lines of the library crates' `src/` below `root` (every crate but the facade and
+/// the Python package) that print or write a file: the libraries return data, the `asefin`
+/// facade formats and writes it (its `report/`, `plot/` and command line).
+pub fn check_library_output(root: &Path) -> Vec<Finding> {
+    let needles = [
+        ["print", "ln!("].concat(),
+        ["eprint", "ln!("].concat(),
+        ["print", "!("].concat(),
+        ["write_", "atomic"].concat(),
+    ];
+    non_test_lines_with(
+        root,
+        &needles,
+        &|p| {
+            let in_crate = |c: &str| p.components().any(|x| x.as_os_str() == c);
+            in_crate("asefin") || in_crate("asefin-python") || p.ends_with("asefin-core/src/io.rs")
+        },
+        "a library prints or writes a file: return the data, the facade writes it",
     )
 }
 
@@ -535,6 +434,7 @@ pub fn check(root: &Path) -> Vec<Finding> {
     findings.extend(check_documents(root));
     findings.extend(check_outputs(&root.join("crates")));
     findings.extend(check_outputs(&root.join("xtask")));
+    findings.extend(check_library_output(&root.join("crates")));
     findings.extend(check_round_trips(&root.join("crates")));
     findings.extend(check_round_trips(&root.join("xtask")));
     let known = |f: &Finding, (path, what): &(&str, &str)| {
@@ -551,7 +451,7 @@ pub fn check(root: &Path) -> Vec<Finding> {
                 path: root.join(k.0),
                 line: 0,
                 message: format!(
-                    "mended (`{}`): remove it from KNOWN_VIOLATIONS in xtask/src/tidy.rs",
+                    "mended (`{}`): remove it from KNOWN_VIOLATIONS in xtask/src/tidy/mod.rs",
                     k.1
                 ),
             });
@@ -576,10 +476,11 @@ pub fn run() -> Result<std::process::ExitCode, String> {
 
 #[cfg(test)]
 #[allow(clippy::unwrap_used)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
 
-    fn scratch(name: &str) -> PathBuf {
+    /// A scratch workspace with a core crate and the xtask manifest.
+    pub(crate) fn scratch(name: &str) -> PathBuf {
         let d = std::env::temp_dir().join(format!("asefin-tidy-{name}-{}", std::process::id()));
         let _ = std::fs::remove_dir_all(&d);
         std::fs::create_dir_all(d.join("crates/asefin-core/src")).unwrap();
@@ -678,47 +579,23 @@ mod tests {
         assert!(findings[0].path.ends_with("tests/extra.rs"));
     }
 
-    /// A planted upward dependency (core on the facade) is found.
+    /// A planted print in a library crate is found; the same line in the facade and in a test
+    /// module is not.
     #[test]
-    fn planted_upward_dependency_is_found() {
-        let d = scratch("layers");
-        std::fs::write(
-            d.join("crates/asefin-core/Cargo.toml"),
-            "[package]\nname = \"asefin-core\"\n[dependencies]\nasefin.workspace = true\n[dev-dependencies]\nasefin-modal.workspace = true\n",
-        )
-        .unwrap();
-        let findings = check_layers(&d);
-        assert_eq!(findings.len(), 1, "{findings:?}");
-        assert!(findings[0].message.contains("depends on `asefin`"));
-        assert_eq!(findings[0].line, 4);
-    }
-
-    /// A crate map that draws a crate one layer off, and leaves another out, is refused; the
-    /// repository's own map agrees with LAYERS.
-    #[test]
-    fn the_crate_map_is_drawn_from_the_layers() {
-        let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
-        assert_eq!(check_layer_figure(&root), Vec::new());
-        let d = scratch("figure");
-        std::fs::create_dir_all(d.join("docs")).unwrap();
-        let text = std::fs::read_to_string(root.join("docs/architecture.md")).unwrap();
-        let planted = text.replace(
-            "layer 5        asefin-analysis",
-            "layer 4        asefin-analysis",
-        );
-        std::fs::write(d.join("docs/architecture.md"), planted).unwrap();
-        let found = check_layer_figure(&d);
-        assert_eq!(found.len(), 2, "{found:?}");
-        assert!(
-            found[0]
-                .message
-                .contains("`asefin-analysis` is drawn in layer 4")
-        );
-        assert!(
-            found[1]
-                .message
-                .contains("`asefin-analysis` (layer 5 of LAYERS) is not drawn")
-        );
+    fn planted_library_print_is_found() {
+        let d = scratch("library-print");
+        let line = ["print", "ln!(\"{x}\");"].concat();
+        for dir in ["crates/asefin-rfa/src", "crates/asefin/src/cli"] {
+            std::fs::create_dir_all(d.join(dir)).unwrap();
+            std::fs::write(
+                d.join(dir).join("fit.rs"),
+                format!("//! Fit.\nfn f(x: f64) {{ {line} }}\n#[cfg(test)]\nmod tests {{ fn g(x: f64) {{ {line} }} }}\n"),
+            )
+            .unwrap();
+        }
+        let found = check_library_output(&d.join("crates"));
+        assert_eq!(found.len(), 1, "{found:?}");
+        assert!(found[0].path.ends_with("asefin-rfa/src/fit.rs") && found[0].line == 2);
     }
 
     /// A planted JSON round trip in the study code is found; the same line at the command line
