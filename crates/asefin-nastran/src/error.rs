@@ -1,10 +1,11 @@
-//! The error type of asefin-nastran: every variant names the file and the line (1-based) of
-//! the bad input, and the matrix or card it belongs to.
+//! The error type of asefin-nastran: a reader's error names the file and the line (1-based)
+//! of the bad input, and the matrix or card it belongs to; a deck's solution refuses what it
+//! does not do naming the file, and carries the doublet lattice's and the analysis' errors.
 
 use std::path::PathBuf;
 use thiserror::Error;
 
-/// Errors reading Nastran files (OP4, f06, bulk data).
+/// Errors reading Nastran files (OP4, f06, bulk data) and solving a deck as it is.
 #[derive(Debug, Error)]
 #[non_exhaustive]
 pub enum NastranError {

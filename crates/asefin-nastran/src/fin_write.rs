@@ -32,7 +32,8 @@
 //!
 //! Approximate: Nastran's CQUAD4 is not asefin's MITC4 and drops the plate's rotary inertia, so
 //! Nastran's own modes differ slightly from asefin's; asefin's reading of the deck builds its
-//! own elements and reproduces its model. A rigid plate (`material.rigid`) is refused.
+//! own elements and reproduces its model. A rigid plate (`material.rigid`) and a deck's CBAR
+//! spindle have no cards here: the `asefin` facade refuses them before it calls [`fin_decks`].
 
 use crate::{Field, FieldFormat, write_card};
 use asefin_analysis::FlutterSchedule;

@@ -61,13 +61,17 @@ fn plant<'a>(
     topology: LcoTopology,
     actuator: &'a mut Option<asefin_actuator::ActuatorParameters>,
 ) -> Result<LcoPlant<'a>> {
+    // The stages in the order a run meets them: the schedule, the aeroelastic model, the
+    // actuator of a servo loop (the first failing one is the error reported).
+    let schedule = FlightSchedule::fixed_in(pipeline.flight_atmosphere()?, pipeline.mach()?)?;
+    let aeroelastic = pipeline.aeroelastic_model()?;
     if topology != LcoTopology::Locked {
         *actuator = Some(pipeline.actuator_parameters()?);
     }
     Ok(LcoPlant {
-        aeroelastic: pipeline.aeroelastic_model()?,
+        aeroelastic,
         actuator: actuator.as_ref(),
-        schedule: FlightSchedule::fixed_in(pipeline.flight_atmosphere()?, pipeline.mach()?)?,
+        schedule,
     })
 }
 

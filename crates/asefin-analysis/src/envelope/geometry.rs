@@ -4,8 +4,7 @@
 //! altitude (largest equivalent airspeed) at a Mach number.
 
 use asefin_core::atmosphere::{
-    Atmosphere, MAX_ALTITUDE, MIN_ALTITUDE, SEA_LEVEL_DENSITY, equivalent_airspeed,
-    velocity_of_dynamic_pressure,
+    Atmosphere, MAX_ALTITUDE, MIN_ALTITUDE, equivalent_airspeed, velocity_of_dynamic_pressure,
 };
 use serde::Serialize;
 
@@ -105,30 +104,38 @@ impl FlightEnvelope {
 /// The altitude \[m\] where Mach `mach` flies at dynamic pressure `q` \[Pa\] (q decreases with
 /// altitude), the atmosphere's ends when q is out of reach.
 fn altitude_of_dynamic_pressure(mach: f64, q: f64) -> f64 {
-    if dynamic_pressure_at(mach, ALTITUDE_LIMITS.0) <= q {
-        return ALTITUDE_LIMITS.0;
+    let (lo, hi) = ALTITUDE_LIMITS;
+    let at = |h: f64| dynamic_pressure_at(mach, h);
+    if at(lo) <= q {
+        return lo;
     }
-    // q = ½ρ₀·EAS²: the line of constant q is the line of constant EAS.
-    altitude_of_equivalent_airspeed(mach, velocity_of_dynamic_pressure(q, SEA_LEVEL_DENSITY))
-        .unwrap_or(ALTITUDE_LIMITS.1)
+    if at(hi) >= q {
+        return hi;
+    }
+    bisect_altitude(at, q)
 }
 
 /// The altitude \[m\] where Mach `mach` flies at equivalent airspeed `eas` \[m/s\] (EAS falls
 /// with altitude), by bisection over the atmosphere's range; `None` out of reach.
 pub fn altitude_of_equivalent_airspeed(mach: f64, eas: f64) -> Option<f64> {
+    let (lo, hi) = ALTITUDE_LIMITS;
+    let at = |h: f64| equivalent_airspeed_at(mach, h);
+    (at(lo) >= eas && at(hi) <= eas).then(|| bisect_altitude(at, eas))
+}
+
+/// The altitude \[m\] in the atmosphere's range where `f`, falling with altitude from above
+/// `target` at the lowest to below it at the highest, equals `target` (80 bisections).
+fn bisect_altitude(f: impl Fn(f64) -> f64, target: f64) -> f64 {
     let (mut lo, mut hi) = ALTITUDE_LIMITS;
-    if equivalent_airspeed_at(mach, lo) < eas || equivalent_airspeed_at(mach, hi) > eas {
-        return None;
-    }
     for _ in 0..80 {
         let mid = 0.5 * (lo + hi);
-        if equivalent_airspeed_at(mach, mid) > eas {
+        if f(mid) > target {
             lo = mid;
         } else {
             hi = mid;
         }
     }
-    Some(0.5 * (lo + hi))
+    0.5 * (lo + hi)
 }
 
 /// Where the polygon's edges cross the line altitude = `value` (returning Machs) or, with

@@ -81,16 +81,16 @@ pub enum LcoError {
     #[error("{0}")]
     Request(String),
     /// The harmonic balance, the flight schedule or an eigenvalue verdict.
-    #[error(transparent)]
+    #[error("analysis: {0}")]
     Analysis(#[from] AnalysisError),
     /// The servo loop's assembly.
-    #[error(transparent)]
+    #[error("actuator: {0}")]
     Actuator(#[from] asefin_actuator::ActuatorError),
     /// A time march.
-    #[error(transparent)]
+    #[error("simulation: {0}")]
     Sim(#[from] asefin_sim::SimError),
     /// The aeroelastic state space or its frequency response.
-    #[error(transparent)]
+    #[error("state space: {0}")]
     StateSpace(#[from] asefin_statespace::StateSpaceError),
     /// Linear algebra or the flight condition.
     #[error(transparent)]

@@ -114,6 +114,18 @@ impl Pipeline {
         }
         let a = self.aero_section()?;
         let modal = self.modal()?;
+        if a.source == Source::Compute && modal.grid_ids().is_empty() {
+            // A modal file of generalized matrices only: nothing to put a spline on.
+            return Err(self
+                .model
+                .invalid(
+                    "aero",
+                    "source",
+                    "compute",
+                    "expected \"file\" or \"op4\": the modes have no grids (generalized matrices only), so there are no mode shapes to compute aerodynamics on",
+                )
+                .into());
+        }
         let table = match a.source {
             Source::Compute if a.method() == AeroMethod::PistonTheory => {
                 self.guard_allocation("aerodynamics", || self.piston_theory_gaf(modal))?

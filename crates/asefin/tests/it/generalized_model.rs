@@ -612,3 +612,42 @@ fn bad_input_is_named() {
         }
     }
 }
+
+/// A modal file of generalized matrices only (no grids: what `asefin modes --out` writes for
+/// Nastran's matrices) with computed aerodynamics is the user's input error, located at
+/// `[aero] source`, not a failure of the doublet lattice's spline.
+#[test]
+fn modes_without_grids_refuse_computed_aerodynamics() {
+    use asefin_modal::GeneralizedMatrices;
+    let diag = |v: [f64; 2]| Mat::from_fn(2, 2, |i, j| if i == j { v[i] } else { 0.0 });
+    let modes = ModalModel::from_generalized(GeneralizedMatrices {
+        mode_names: vec!["hinge".into(), "mode 1".into()],
+        mass: diag([1e-4, 1.0]),
+        stiffness: diag([0.0, 4.0e5]),
+        damping: Mat::zeros(2, 2),
+        hinge_mode: 0,
+        total_mass: 0.0,
+    })
+    .unwrap();
+    let dir = std::env::temp_dir().join(format!("asefin-gridless-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("modes.json"), modes.to_json_string().unwrap()).unwrap();
+    let fin = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/reference-fin.toml"),
+    )
+    .unwrap()
+    .replace(
+        "[modes]\ncount = 5",
+        "[modes]\nsource = \"file\"\npath = \"modes.json\"\n",
+    );
+    let path = dir.join("fin.toml");
+    std::fs::write(&path, &fin).unwrap();
+    let e = Pipeline::from_path(&path).unwrap().gaf().unwrap_err();
+    let message = e.to_string();
+    assert!(e.is_input(), "{message}");
+    assert!(
+        message.contains("aero.source") && message.contains("no grids"),
+        "{message}"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
