@@ -157,8 +157,8 @@ fn finite_all(field: &str, values: &[f64]) -> Result<()> {
     }
 }
 
-fn square(field: &str, rows: &[Vec<f64>], n: usize) -> Result<Mat<f64>> {
-    let m = from_rows(rows, field).map_err(|e| invalid(field, e.to_string()))?;
+/// The error of a matrix `field` that is not n × n (one row and column per mode), if it is not.
+fn check_order(field: &str, m: &Mat<f64>, n: usize) -> Result<()> {
     if m.nrows() != n || m.ncols() != n {
         return Err(invalid(
             field,
@@ -169,6 +169,12 @@ fn square(field: &str, rows: &[Vec<f64>], n: usize) -> Result<Mat<f64>> {
             ),
         ));
     }
+    Ok(())
+}
+
+fn square(field: &str, rows: &[Vec<f64>], n: usize) -> Result<Mat<f64>> {
+    let m = from_rows(rows, field).map_err(|e| invalid(field, e.to_string()))?;
+    check_order(field, &m, n)?;
     if asymmetry(m.as_ref()) > 1e-9 {
         return Err(invalid(
             field,
@@ -396,16 +402,7 @@ impl ModalModel {
             ("stiffness", &g.stiffness),
             ("damping", &g.damping),
         ] {
-            if m.nrows() != n || m.ncols() != n {
-                return Err(invalid(
-                    field,
-                    format!(
-                        "expected {n}x{n} (one row/column per mode), found {}x{}",
-                        m.nrows(),
-                        m.ncols()
-                    ),
-                ));
-            }
+            check_order(field, m, n)?;
         }
         let elastic_frequencies_hz = (0..n)
             .filter(|&j| j != g.hinge_mode)

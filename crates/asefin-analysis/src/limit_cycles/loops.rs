@@ -28,10 +28,29 @@ pub fn lco_loop(
         LcoTopology::Aem1 => Topology::Aem1,
         LcoTopology::Aem2 => Topology::Aem2,
     };
+    servo_loop(plant, &aero, |params, fin, extra| {
+        Ok(build_topology_with(params, topo, fin, extra)?.closed_loop)
+    })
+}
+
+/// A servo loop around the aeroelastic system `aero` with the elements' inputs
+/// ([`freeplay_inputs`]), assembled by `build` from the plant's actuator.
+fn servo_loop(
+    plant: &LcoPlant<'_>,
+    aero: &StateSpace,
+    build: impl FnOnce(
+        &asefin_actuator::ActuatorParameters,
+        FinModel<'_>,
+        &ExtraInputs<'_>,
+    ) -> std::result::Result<StateSpace, asefin_actuator::ActuatorError>,
+) -> Result<StateSpace> {
     let params = plant.servo()?;
     let wires = motor_torque_wires(params);
-    let extra = freeplay_inputs(&wires);
-    Ok(build_topology_with(params, topo, FinModel::Aeroelastic(&aero), &extra)?.closed_loop)
+    Ok(build(
+        params,
+        FinModel::Aeroelastic(aero),
+        &freeplay_inputs(&wires),
+    )?)
 }
 
 /// The wire of a torque τ at the motor: the drive's hinge-moment input N η τ (eq 21: the hinge
@@ -67,15 +86,9 @@ pub(super) fn limited_plant_at(
         LcoTopology::Aem2 => Topology::Aem2,
         _ => Topology::Aem1,
     };
-    let params = plant.servo()?;
-    let wires = motor_torque_wires(params);
-    let extra = freeplay_inputs(&wires);
-    Ok(power_limited_plant_with(
-        params,
-        topo,
-        FinModel::Aeroelastic(&aero),
-        &extra,
-    )?)
+    servo_loop(plant, &aero, |params, fin, extra| {
+        power_limited_plant_with(params, topo, fin, extra)
+    })
 }
 
 /// The index of input (or output) `name` of `sys`.

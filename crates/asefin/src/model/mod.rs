@@ -211,6 +211,22 @@ pub struct ShaftSection {
     pub attachment_length: Option<f64>,
 }
 
+impl ShaftSection {
+    /// The shaft of asefin-modal's structure (the attachment length as its root attachment).
+    pub fn shaft(&self) -> asefin_modal::Shaft {
+        asefin_modal::Shaft {
+            torsional_stiffness: self.torsional_stiffness,
+            bending_stiffness: self.bending_stiffness,
+            translational_stiffness: self.translational_stiffness,
+            inertia: self.inertia,
+            attachment: match self.attachment_length {
+                Some(length) => asefin_modal::RootAttachment::AroundHinge { length },
+                None => asefin_modal::RootAttachment::WholeRootChord,
+            },
+        }
+    }
+}
+
 /// `[mesh]`: chordwise × spanwise plate elements (default 6 × 7 = 42, the paper's):
 /// asefin-modal's [`asefin_modal::MeshSpec`].
 pub use asefin_modal::MeshSpec as MeshSection;

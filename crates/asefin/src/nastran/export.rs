@@ -6,7 +6,6 @@
 use crate::analyses::VelocityGrid;
 use crate::pipeline::{Pipeline, PipelineError, Result};
 use asefin_analysis::{FlutterSchedule, SEA_LEVEL_DENSITY, ScheduleMethod};
-use asefin_modal::{RootAttachment, Shaft};
 use asefin_nastran::FieldFormat;
 pub use asefin_nastran::fin_write::NastranDecks;
 use asefin_nastran::fin_write::{FinExport, PanelExport, fin_decks};
@@ -74,16 +73,7 @@ pub fn export_decks(pipeline: &Pipeline, format: FieldFormat) -> Result<NastranD
         law: &law,
         shell_sections: &sections,
         lumped_mass: fin.plate_mass() == asefin_modal::MassMatrix::Lumped,
-        shaft: m.shaft.as_ref().map(|s| Shaft {
-            torsional_stiffness: s.torsional_stiffness,
-            bending_stiffness: s.bending_stiffness,
-            translational_stiffness: s.translational_stiffness,
-            inertia: s.inertia,
-            attachment: match s.attachment_length {
-                Some(length) => RootAttachment::AroundHinge { length },
-                None => RootAttachment::WholeRootChord,
-            },
-        }),
+        shaft: m.shaft.as_ref().map(crate::model::ShaftSection::shaft),
         point_masses: &m.point_masses,
         mode_count: m.modes.computed_count(),
         damping_ratio: m.modes.damping_ratio,

@@ -17,8 +17,7 @@ use asefin_actuator::ActuatorParameters;
 use asefin_aero::{AeroMethod, GafTable};
 use asefin_core::{Mat, StateSpace};
 use asefin_modal::{
-    FinStructure, FinSummary, ModalModel, Planform, PointMass, ProfiledFin, RootAttachment, Shaft,
-    Thickness,
+    FinStructure, FinSummary, ModalModel, Planform, PointMass, ProfiledFin, Thickness,
 };
 use asefin_rfa::{MinimumStateOptions, RfaModel, RogerOptions};
 use asefin_statespace::{AeroelasticModel, FlightCondition, OutputShapes, StructuralPartition};
@@ -200,16 +199,7 @@ impl Pipeline {
                     .into());
             }
         };
-        let shaft = m.shaft.as_ref().map(|s| Shaft {
-            torsional_stiffness: s.torsional_stiffness,
-            bending_stiffness: s.bending_stiffness,
-            translational_stiffness: s.translational_stiffness,
-            inertia: s.inertia,
-            attachment: match s.attachment_length {
-                Some(length) => RootAttachment::AroundHinge { length },
-                None => RootAttachment::WholeRootChord,
-            },
-        });
+        let shaft = m.shaft.as_ref().map(crate::model::ShaftSection::shaft);
         let point_masses: &[PointMass] = &m.point_masses;
         Ok(FinStructure::new(
             self.planform(),
