@@ -65,3 +65,46 @@ pub enum CoreError {
         range: String,
     },
 }
+
+/// A value of an input file that a library refuses, named by where it stands in the file: the
+/// section (a dotted path such as `modes` or `envelope.methods[1]`), the key, the value as
+/// written (`(absent)` for a missing key) and what would be accepted (`expected …`, or a
+/// sentence saying what is wrong).
+///
+/// A library that reads its own keys returns it; the reader of the file (the command line's
+/// model file) turns section and key into `file:line:column`, at one place.
+///
+/// ```
+/// use asefin_core::KeyProblem;
+/// let p = KeyProblem::new("modes", "hinge_mode", 7, "expected a mode number from 1 to 5");
+/// assert_eq!(p.to_string(), "modes.hinge_mode = 7: expected a mode number from 1 to 5");
+/// ```
+#[derive(Debug, Clone, PartialEq, Eq, Error)]
+#[error("{section}.{key} = {value}: {expected}")]
+pub struct KeyProblem {
+    /// The section, a dotted path (`modes`, `aero`, `envelope.methods[1]`).
+    pub section: String,
+    /// The key in the section (`hinge_mode`).
+    pub key: String,
+    /// The value given, as text (`(absent)` for a missing key).
+    pub value: String,
+    /// What would be accepted (`expected …`), or a sentence saying what is wrong.
+    pub expected: String,
+}
+
+impl KeyProblem {
+    /// The problem of `section.key` holding `value`, with what is `expected`.
+    pub fn new(
+        section: &str,
+        key: &str,
+        value: impl ToString,
+        expected: impl Into<String>,
+    ) -> Self {
+        Self {
+            section: section.into(),
+            key: key.into(),
+            value: value.to_string(),
+            expected: expected.into(),
+        }
+    }
+}

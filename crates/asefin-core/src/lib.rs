@@ -54,7 +54,7 @@ pub mod optimize;
 pub mod state_space;
 pub mod units;
 
-pub use error::CoreError;
+pub use error::{CoreError, KeyProblem};
 pub use faer::{Col, ColRef, Mat, MatMut, MatRef, Par, c64};
 pub use state_space::StateSpace;
 

@@ -71,6 +71,13 @@ pub enum NastranError {
     /// A flutter analysis of a deck failed.
     #[error(transparent)]
     Analysis(#[from] asefin_analysis::AnalysisError),
+    /// A key of the model file that names what the Nastran file does not hold (a matrix
+    /// name, a mode number, a Mach number), located by the model file's reader.
+    #[error(transparent)]
+    Input(#[from] asefin_core::KeyProblem),
+    /// The generalized matrices do not make a modal model.
+    #[error(transparent)]
+    Modal(#[from] asefin_modal::ModalError),
 }
 
 /// Result with [`NastranError`].

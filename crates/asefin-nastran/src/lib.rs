@@ -31,6 +31,9 @@
 //!   masses, hinge spring and root tie, boxes, Mach/k lists, flutter conditions), on asefin-modal.
 //! - [`fin_write`]: [`fin_write::fin_decks`] — asefin's fin written as SOL 103 and SOL 145 decks
 //!   (the mapping of every card is in the module).
+//! - [`generalized`]: [`generalized::modal_model`], [`generalized::gaf_table`] — asefin's modal
+//!   model and GAF table of Nastran's generalized matrices (OP4 M, K, B and QHH; the f06's
+//!   generalized masses and stiffnesses).
 //! - [`solution`]: [`solution::GeneralDeck`] — a deck solved as it is: each subcase's normal
 //!   modes (SOL 103) and its FLUTTER card's p-k analysis (SOL 145, PK and PKNL) on the
 //!   doublet lattice of its panels, with [`solution::flutter_schedule`] the card's schedule.
@@ -56,6 +59,7 @@ pub mod f06;
 pub mod f06_write;
 pub mod fin;
 pub mod fin_write;
+pub mod generalized;
 pub mod modes_file;
 pub mod op4;
 mod op4_binary;
