@@ -56,6 +56,8 @@
 //!   missile control fin" (the paper of this project), eqs 19–24 and Table 1.
 //! - Evans, W. R., "Control system synthesis by root locus method", AIEE Trans. 69, 1950.
 
+#![cfg_attr(test, allow(clippy::unwrap_used))]
+
 pub mod bode;
 pub mod components;
 pub mod design;
@@ -68,4 +70,4 @@ pub mod topology;
 
 pub use components::{ActuatorParameters, DcMotor, PdController, PowerLimits, Transmission};
 pub use error::{ActuatorError, Result};
-pub use section::{ActuatorSection, file_key};
+pub use section::{ActuatorSection, ControllerSection, GainSource, file_key};

@@ -29,7 +29,6 @@
 //! ```
 
 mod aero;
-mod controller;
 mod edit;
 mod envelope;
 mod envelope_methods;
@@ -46,7 +45,7 @@ mod structure;
 mod validate;
 
 pub use aero::{AeroSection, default_reduced_frequencies};
-pub use controller::{ControllerSection, GainSource};
+pub use asefin_actuator::{ControllerSection, GainSource};
 pub use envelope::{
     EnvelopeFlutterMethod, EnvelopeSection, GridRange, MachAerodynamics, MethodRange,
     TRANSONIC_GAP_END,
@@ -481,6 +480,17 @@ impl ModelFile {
         expected: &str,
     ) -> ModelError {
         self.source.invalid(section, key, value, expected)
+    }
+
+    /// A library's refusal of a key ([`asefin_core::KeyProblem`]), located at the key's line
+    /// and column: the one place where the libraries' key paths become `file:line:column`.
+    pub fn located(&self, problem: asefin_core::KeyProblem) -> ModelError {
+        self.invalid(
+            &problem.section,
+            &problem.key,
+            problem.value,
+            &problem.expected,
+        )
     }
 
     /// Plausibility warnings (values that are legal but probably not what was meant, such as

@@ -427,9 +427,7 @@ impl ModelFile {
             a.validate().map_err(|e| actuator_error("actuator", e))?;
         }
         if let Some(c) = &self.controller {
-            c.check().map_err(|(key, value, expected)| {
-                self.invalid("controller", key, value, &expected)
-            })?;
+            c.check().map_err(|p| self.located(p))?;
         }
         self.check_flight()?;
         self.validate_envelope()?;

@@ -26,10 +26,7 @@ impl Pipeline {
     /// A refusal of the generalized matrices, located at the model file's key.
     fn located(&self, e: NastranError) -> PipelineError {
         match e {
-            NastranError::Input(p) => self
-                .model
-                .invalid(&p.section, &p.key, p.value, &p.expected)
-                .into(),
+            NastranError::Input(p) => self.model.located(p).into(),
             NastranError::Modal(e) => e.into(),
             e => e.into(),
         }
