@@ -84,6 +84,7 @@ pub mod interpolate;
 mod json_path;
 pub mod laminate;
 pub mod material;
+pub mod material_section;
 pub mod mesh;
 pub mod model;
 pub mod panel;

@@ -1,78 +1,10 @@
-//! `[material]`, `[laminae.NAME]` and `[[plies]]`: what the plate is made of, turned into
-//! asefin-modal's [`PlateLaw`] (which owns the laws and their checks; docs/theory.md,
-//! "Orthotropic plates and laminates").
-//!
-//! Three forms, exactly one per model:
-//! - isotropic `[material]`: `youngs_modulus`, `poisson`, `density` (as always);
-//! - orthotropic `[material]` (Nastran MAT8): `e1`, `e2`, `g12`, `nu12`, `density`,
-//!   `angle_deg` (the 1-axis from the fin's x axis, positive towards +y; absent = 0), optional
-//!   `g13`, `g23` (absent = `g12`); one homogeneous plate of `[fin] thickness`;
-//! - a laminate (Nastran PCOMP): named `[laminae.NAME]` (the MAT8 keys) and `[[plies]]`
-//!   (`lamina`, `thickness`, `angle_deg`) bottom to top, and no `[material]`; the plate's
-//!   thickness is the plies' sum (`[fin] thickness` may repeat it, nothing else).
+//! `[material]`, `[laminae.NAME]` and `[[plies]]`: what the plate is made of. The section
+//! types and their checks are asefin-modal's ([`asefin_modal::material_section`], which turns
+//! them into a [`PlateLaw`]); this module gives the model's plate law with its refusals
+//! located at the file's line, and tests the three forms through the model file.
 
 use super::{ModelError, ModelFile};
-use asefin_modal::{Lamina, Laminate, ModalError, PlateLaw};
-use serde::{Deserialize, Serialize};
-
-/// `[material]`: an isotropic material (`youngs_modulus`, `poisson`) or an orthotropic lamina
-/// (`e1`, `e2`, `g12`, `nu12`, `angle_deg`, `g13`, `g23`), with `density` and `rigid`. A study
-/// can set an absent key ([`ModelFile::with_value`], e.g. `material.angle_deg`).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct MaterialSection {
-    /// Young's modulus E \[Pa\] (isotropic).
-    #[serde(default)]
-    pub youngs_modulus: Option<f64>,
-    /// Poisson ratio ν [-] (isotropic; −1 < ν < 0.5).
-    #[serde(default)]
-    pub poisson: Option<f64>,
-    /// Density ρ [kg/m³].
-    pub density: f64,
-    /// A rigid plate (no elastic plate modes; mass and inertia kept) on the shaft springs.
-    #[serde(default)]
-    pub rigid: bool,
-    /// Young's modulus along the 1-axis E1 \[Pa\] (orthotropic).
-    #[serde(default)]
-    pub e1: Option<f64>,
-    /// Young's modulus along the 2-axis E2 \[Pa\] (orthotropic).
-    #[serde(default)]
-    pub e2: Option<f64>,
-    /// In-plane shear modulus G12 \[Pa\] (orthotropic).
-    #[serde(default)]
-    pub g12: Option<f64>,
-    /// Major Poisson ratio ν12 [-] (orthotropic).
-    #[serde(default)]
-    pub nu12: Option<f64>,
-    /// Transverse shear modulus G13 \[Pa\] (orthotropic; absent = G12).
-    #[serde(default)]
-    pub g13: Option<f64>,
-    /// Transverse shear modulus G23 \[Pa\] (orthotropic; absent = G12).
-    #[serde(default)]
-    pub g23: Option<f64>,
-    /// Angle of the 1-axis from the fin's x axis, positive towards +y \[deg\] (orthotropic;
-    /// absent = 0).
-    #[serde(default)]
-    pub angle_deg: Option<f64>,
-}
-
-impl From<asefin_modal::Material> for MaterialSection {
-    fn from(m: asefin_modal::Material) -> Self {
-        Self {
-            youngs_modulus: Some(m.youngs_modulus),
-            poisson: Some(m.poisson),
-            density: m.density,
-            rigid: m.rigid,
-            e1: None,
-            e2: None,
-            g12: None,
-            nu12: None,
-            g13: None,
-            g23: None,
-            angle_deg: None,
-        }
-    }
-}
+use asefin_modal::PlateLaw;
 
 impl ModelFile {
     /// Whether the plate is a laminate (`[[plies]]` given).
@@ -80,158 +12,26 @@ impl ModelFile {
         !self.plies.is_empty()
     }
 
-    /// What the plate is made of (`None`: neither `[material]` nor `[[plies]]`), checked:
-    /// every bad value is an error naming its key (`material.e1`, `laminae.t300.nu12`,
-    /// `plies[2].angle_deg`, `plies[1].lamina`).
+    /// What the plate is made of (`None`: neither `[material]` nor `[[plies]]`), checked by
+    /// asefin-modal's [`asefin_modal::material_section::plate_law`]: every bad value is an
+    /// error naming its key (`material.e1`, `laminae.t300.nu12`, `plies[2].angle_deg`,
+    /// `plies[1].lamina`).
     ///
     /// # Errors
     /// [`ModelError::Invalid`] located at the key.
     pub fn plate_law(&self) -> Result<Option<PlateLaw>, ModelError> {
-        if self.is_laminate() {
-            if self.material.is_some() {
-                return Err(self.invalid(
-                    "",
-                    "material",
-                    "[material]",
-                    "a laminate ([[plies]]) takes its materials from [laminae]: give either [material] or [laminae] with [[plies]], not both",
-                ));
-            }
-            let laminate = Laminate::new(self.laminae.clone(), self.plies.clone())
-                .map_err(|e| self.modal_error(e))?;
-            return Ok(Some(laminate.into()));
-        }
-        if let Some(name) = self.laminae.keys().next() {
-            return Err(self.invalid(
-                "laminae",
-                name,
-                "[laminae]",
-                "laminae are used by [[plies]], and there are none: add the plies (bottom to top) or remove [laminae]",
-            ));
-        }
-        let Some(m) = &self.material else {
-            return Ok(None);
-        };
-        let orthotropic = [
-            ("e1", m.e1),
-            ("e2", m.e2),
-            ("g12", m.g12),
-            ("nu12", m.nu12),
-            ("g13", m.g13),
-            ("g23", m.g23),
-            ("angle_deg", m.angle_deg),
-        ];
-        let isotropic = [("youngs_modulus", m.youngs_modulus), ("poisson", m.poisson)];
-        let given = |keys: &[(&'static str, Option<f64>)]| {
-            keys.iter()
-                .find(|(_, v)| v.is_some())
-                .map(|(k, v)| (*k, v.unwrap_or(f64::NAN)))
-        };
-        let law = match (given(&isotropic), given(&orthotropic)) {
-            (Some(_), Some((key, value))) => {
-                return Err(self.invalid(
-                    "material",
-                    key,
-                    value,
-                    "an isotropic [material] (youngs_modulus, poisson) cannot also have orthotropic keys (e1, e2, g12, nu12, g13, g23, angle_deg): give one form",
-                ));
-            }
-            (_, Some(_)) => {
-                let need = |key: &str, v: Option<f64>| {
-                    v.ok_or_else(|| {
-                        self.invalid(
-                            "material",
-                            key,
-                            "(absent)",
-                            "expected e1, e2, g12 and nu12 for an orthotropic [material]",
-                        )
-                    })
-                };
-                PlateLaw::Orthotropic {
-                    lamina: Lamina {
-                        e1: need("e1", m.e1)?,
-                        e2: need("e2", m.e2)?,
-                        g12: need("g12", m.g12)?,
-                        nu12: need("nu12", m.nu12)?,
-                        g13: m.g13,
-                        g23: m.g23,
-                        density: m.density,
-                    },
-                    angle_deg: m.angle_deg.unwrap_or(0.0),
-                    rigid: m.rigid,
-                }
-            }
-            _ => {
-                let need = |key: &str, v: Option<f64>| {
-                    v.ok_or_else(|| {
-                        self.invalid(
-                            "material",
-                            key,
-                            "(absent)",
-                            "expected youngs_modulus and poisson (isotropic) or e1, e2, g12, nu12 (orthotropic)",
-                        )
-                    })
-                };
-                PlateLaw::Isotropic(asefin_modal::Material {
-                    youngs_modulus: need("youngs_modulus", m.youngs_modulus)?,
-                    poisson: need("poisson", m.poisson)?,
-                    density: m.density,
-                    rigid: m.rigid,
-                })
-            }
-        };
-        match &law {
-            PlateLaw::Isotropic(iso) => iso.validate(),
-            PlateLaw::Orthotropic {
-                lamina, angle_deg, ..
-            } => lamina.validate("material").and_then(|()| {
-                if angle_deg.is_finite() {
-                    Ok(())
-                } else {
-                    Err(ModalError::InvalidParameter {
-                        field: "material.angle_deg".into(),
-                        value: *angle_deg,
-                        expected: "a finite angle [deg]".into(),
-                    })
-                }
-            }),
-            PlateLaw::Laminate(_) => Ok(()),
-        }
-        .map_err(|e| self.modal_error(e))?;
-        Ok(Some(law))
+        asefin_modal::material_section::plate_law(
+            self.material.as_ref(),
+            &self.laminae,
+            &self.plies,
+        )
+        .map_err(|p| self.located(p))
     }
 
     /// The plate thickness of a laminate (the plies' sum) \[m\], when the plate is one.
     pub fn laminate_thickness(&self) -> Option<f64> {
         self.is_laminate()
             .then(|| self.plies.iter().map(|p| p.thickness).sum())
-    }
-
-    /// An asefin-modal error about a material key, located at that key.
-    fn modal_error(&self, e: ModalError) -> ModelError {
-        match e {
-            ModalError::InvalidParameter {
-                field,
-                value,
-                expected,
-            } => {
-                let (section, key) = field.rsplit_once('.').unwrap_or(("", &field));
-                self.invalid(section, key, value, &format!("expected {expected}"))
-            }
-            ModalError::InvalidLaminate { field, reason } => {
-                let (section, key) = field.rsplit_once('.').unwrap_or(("", &field));
-                let value = match (section, key) {
-                    ("", "plies") => format!("[{} plies]", self.plies.len()),
-                    _ => section
-                        .strip_prefix("plies[")
-                        .and_then(|i| i.strip_suffix(']'))
-                        .and_then(|i| i.parse::<usize>().ok())
-                        .and_then(|i| self.plies.get(i))
-                        .map_or_else(|| "?".to_string(), |p| format!("\"{}\"", p.lamina)),
-                };
-                self.invalid(section, key, value, &reason)
-            }
-            other => self.invalid("material", "?", "?", &other.to_string()),
-        }
     }
 }
 

@@ -46,6 +46,7 @@ mod validate;
 
 pub use aero::{AeroSection, default_reduced_frequencies};
 pub use asefin_actuator::{ControllerSection, GainSource};
+pub use asefin_modal::material_section::MaterialSection;
 pub use envelope::{
     EnvelopeFlutterMethod, EnvelopeSection, GridRange, MachAerodynamics, MethodRange,
     TRANSONIC_GAP_END,
@@ -53,7 +54,6 @@ pub use envelope::{
 pub use flight::MAX_FLIGHT_MACH;
 pub use flutter::FlutterSection;
 pub use limits::LimitsSection;
-pub use material::MaterialSection;
 pub use nonlinear::NonlinearitiesSection;
 pub use source::TomlSource;
 pub use structure::{DECK_SECTIONS, StructureSection, StructureSource};
