@@ -2,7 +2,8 @@
 //! air density ρ, speed of sound a, true airspeed U, Mach number M and dynamic pressure
 //! q = ρU²/2 — and the one resolution of a model file's `[flight]` section, [`FlightSpec`]: the
 //! air (an ISA altitude, or a density with its temperature or speed of sound, as in a wind
-//! tunnel) with exactly one of Mach number, velocity or dynamic pressure.
+//! tunnel) with exactly one of Mach number, velocity or dynamic pressure, checked once by
+//! [`FlightSpec::check`] (each conflict a [`KeyProblem`] naming its key).
 //!
 //! The aeroelastic matrices of the paper (after eq 8) take ρ and U (q = ρU²/2, lag poles
 //! (U/b)βₙ); the aerodynamics take the Mach number. A condition built from the standard
@@ -29,12 +30,19 @@
 //! };
 //! let f = tunnel.condition().unwrap();
 //! assert_eq!((f.altitude, f.density), (None, 1.18));
+//! // Density with an altitude: refused, naming the key.
+//! let both = FlightSpec { altitude: Some(0.0), ..tunnel };
+//! assert_eq!(both.check().unwrap_err().key, "altitude");
 //! assert!((f.dynamic_pressure() - 0.5 * 1.18 * 625.0).abs() < 1e-9);
 //! ```
 
 use crate::atmosphere::Atmosphere;
-use crate::{CoreError, Result};
+use crate::{CoreError, KeyProblem, Result};
 use serde::{Deserialize, Serialize};
+
+/// Fastest flight accepted (a Mach number) [-]: beyond hypersonic re-entry speeds a value is a
+/// unit or digit error (every method's own Mach range is narrower still).
+pub const MAX_FLIGHT_MACH: f64 = 10.0;
 
 /// One flight condition.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -286,6 +294,146 @@ impl FlightSpec {
                 range: "exactly one".into(),
             }),
         }
+    }
+
+    /// Checks the section (the one check of `[flight]`): the air (an ISA `altitude`, or a wind
+    /// tunnel's `density` with its `temperature` or `speed_of_sound`), exactly one speed
+    /// (`mach`, `velocity`, `dynamic_pressure`) and a flight speed up to Mach
+    /// [`MAX_FLIGHT_MACH`].
+    ///
+    /// # Errors
+    /// The first bad or conflicting key, with its value and what is expected.
+    pub fn check(&self) -> std::result::Result<(), KeyProblem> {
+        let non_negative =
+            |section: &str, key: &str, v: f64| -> std::result::Result<(), KeyProblem> {
+                non_negative(key, v).map(|_| ()).map_err(|_| {
+                    KeyProblem::new(section, key, v, "expected a non-negative finite number")
+                })
+            };
+        let fl = self;
+        // The air: an ISA altitude, or a density with its temperature or speed of sound.
+        for (key, v) in [
+            ("density", fl.density),
+            ("temperature", fl.temperature),
+            ("speed_of_sound", fl.speed_of_sound),
+        ] {
+            if let Some(v) = v
+                && !(v.is_finite() && v > 0.0)
+            {
+                return Err(KeyProblem::new(
+                    "flight",
+                    key,
+                    v,
+                    "expected a finite value > 0",
+                ));
+            }
+        }
+        if let Some(h) = fl.altitude
+            && !(h.is_finite() && (-5000.0..=86_000.0).contains(&h))
+        {
+            return Err(KeyProblem::new(
+                "flight",
+                "altitude",
+                h,
+                "expected -5000 <= altitude <= 86000 m",
+            ));
+        }
+        // Which keys describe the air, each conflict named by its key.
+        match (fl.altitude, fl.density, fl.temperature, fl.speed_of_sound) {
+            (Some(h), Some(_), _, _) => {
+                return Err(KeyProblem::new(
+                    "flight",
+                    "altitude",
+                    h,
+                    "expected either altitude (the standard atmosphere) or density with temperature or speed_of_sound (a wind tunnel), not both",
+                ));
+            }
+            (_, Some(rho), None, None) => {
+                return Err(KeyProblem::new(
+                    "flight",
+                    "density",
+                    rho,
+                    "expected temperature or speed_of_sound with it (the speed of sound relates velocity and Mach number)",
+                ));
+            }
+            (_, Some(_), Some(_), Some(a)) => {
+                return Err(KeyProblem::new(
+                    "flight",
+                    "speed_of_sound",
+                    a,
+                    "expected temperature or speed_of_sound with density, not both",
+                ));
+            }
+            (_, None, Some(t), _) | (_, None, None, Some(t)) => {
+                let key = if fl.temperature.is_some() {
+                    "temperature"
+                } else {
+                    "speed_of_sound"
+                };
+                return Err(KeyProblem::new(
+                    "flight",
+                    key,
+                    t,
+                    "expected density with it (without density the standard atmosphere at the altitude gives the air)",
+                ));
+            }
+            _ => {}
+        }
+        let air = fl
+            .atmosphere()
+            .map_err(|e| KeyProblem::new("flight", "density", "(as given)", e.to_string()))?;
+        let given = [
+            fl.mach.is_some(),
+            fl.velocity.is_some(),
+            fl.dynamic_pressure.is_some(),
+        ]
+        .iter()
+        .filter(|g| **g)
+        .count();
+        if given != 1 {
+            return Err(KeyProblem::new(
+                "flight",
+                "mach",
+                format!("({given} of mach, velocity, dynamic_pressure given)"),
+                "expected exactly one of mach, velocity, dynamic_pressure",
+            ));
+        }
+        for (key, v) in [
+            ("mach", fl.mach),
+            ("velocity", fl.velocity),
+            ("dynamic_pressure", fl.dynamic_pressure),
+        ] {
+            if let Some(v) = v {
+                non_negative("flight", key, v)?;
+            }
+        }
+        // A flight speed past the hypersonic range is a unit or digit error.
+        if let (Ok(condition), Some(key)) = (fl.condition(), fl.speed_key())
+            && let Some(a) = condition.speed_of_sound
+            && condition.velocity > MAX_FLIGHT_MACH * a
+        {
+            let value = fl
+                .mach
+                .or(fl.velocity)
+                .or(fl.dynamic_pressure)
+                .unwrap_or(f64::NAN);
+            return Err(KeyProblem::new(
+                "flight",
+                key,
+                value,
+                format!(
+                    "expected a flight speed up to Mach {MAX_FLIGHT_MACH} ({:.0} m/s in {}); this is U = {:.4e} m/s, Mach {:.1}",
+                    MAX_FLIGHT_MACH * a,
+                    air.altitude.map_or_else(
+                        || format!("air of a = {a:.1} m/s"),
+                        |h| format!("air at altitude {h} m")
+                    ),
+                    condition.velocity,
+                    condition.velocity / a
+                ),
+            ));
+        }
+        Ok(())
     }
 }
 

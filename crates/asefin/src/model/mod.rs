@@ -32,7 +32,6 @@ mod aero;
 mod edit;
 mod envelope;
 mod envelope_methods;
-mod flight;
 mod flutter;
 mod generalized;
 mod keys;
@@ -46,12 +45,12 @@ mod validate;
 
 pub use aero::{AeroSection, default_reduced_frequencies};
 pub use asefin_actuator::{ControllerSection, GainSource};
+pub use asefin_core::flight::MAX_FLIGHT_MACH;
 pub use asefin_modal::material_section::MaterialSection;
 pub use envelope::{
     EnvelopeFlutterMethod, EnvelopeSection, GridRange, MachAerodynamics, MethodRange,
     TRANSONIC_GAP_END,
 };
-pub use flight::MAX_FLIGHT_MACH;
 pub use flutter::FlutterSection;
 pub use limits::LimitsSection;
 pub use nonlinear::NonlinearitiesSection;
@@ -370,7 +369,7 @@ pub use asefin_actuator::ActuatorSection;
 
 /// `[flight]`: the flight condition of the state-space model (altitude and exactly one of
 /// mach, velocity, dynamic_pressure): asefin-core's [`asefin_core::flight::FlightSpec`], which
-/// also resolves it.
+/// also checks and resolves it.
 pub use asefin_core::flight::FlightSpec as FlightSection;
 
 /// A whole model file.

@@ -429,7 +429,9 @@ impl ModelFile {
         if let Some(c) = &self.controller {
             c.check().map_err(|p| self.located(p))?;
         }
-        self.check_flight()?;
+        if let Some(f) = &self.flight {
+            f.check().map_err(|p| self.located(p))?;
+        }
         self.validate_envelope()?;
         self.check_nonlinearities()?;
         self.check_flutter_schedule()?;
