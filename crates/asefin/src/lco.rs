@@ -9,7 +9,7 @@ pub use asefin_analysis::limit_cycles::{
 use asefin_analysis::limit_cycles::{LcoElements, LcoError, LcoPlant, limit_cycles};
 use asefin_core::StateSpace;
 use asefin_core::flight::FlightCondition;
-use asefin_sim::{Freeplay, MarchOutcome, MotorFriction, SimOptions};
+use asefin_sim::MarchOutcome;
 
 impl From<LcoError> for PipelineError {
     /// A limit-cycle analysis' error as the error of the stage that failed.
@@ -36,22 +36,7 @@ fn elements(pipeline: &Pipeline) -> Result<LcoElements> {
             .missing("shaft", "for freeplay in the hinge-shaft torsion")
             .into());
     }
-    let fp = Freeplay {
-        half_gap: n.freeplay_deg.to_radians(),
-        preload: n.preload_deg.to_radians(),
-        contact_stiffness: n.contact_stiffness_ratio * k0,
-        nominal_stiffness: k0,
-    };
-    let friction = (n.coulomb_friction > 0.0 || n.motor_speed_limit > 0.0).then(|| MotorFriction {
-        coulomb: n.coulomb_friction,
-        breakaway: n.breakaway(),
-        speed_limit: (n.motor_speed_limit > 0.0).then_some(n.motor_speed_limit),
-    });
-    Ok(LcoElements {
-        freeplay: fp,
-        friction,
-        march: SimOptions::new(n.march_duration, n.time_step),
-    })
+    Ok(n.elements(k0))
 }
 
 /// The model's plant for `topology`: its aeroelastic model, its actuator for the servo

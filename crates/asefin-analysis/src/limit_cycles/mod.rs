@@ -26,6 +26,7 @@
 mod branches;
 mod loops;
 mod march;
+mod section;
 
 use crate::describing::HarmonicBalanceOptions;
 use crate::{AnalysisError, FlightSchedule};
@@ -36,6 +37,7 @@ use branches::{describing_branches, harmonic_branches, linear_flutter};
 pub use loops::lco_loop;
 use loops::limited_plant_at;
 use march::march;
+pub use section::NonlinearitiesSection;
 use serde::{Deserialize, Serialize};
 
 /// The fin a limit-cycle analysis flies: its aeroelastic model, the actuator of the servo

@@ -45,6 +45,7 @@ mod validate;
 
 pub use aero::{AeroSection, default_reduced_frequencies};
 pub use asefin_actuator::{ControllerSection, GainSource};
+pub use asefin_analysis::limit_cycles::NonlinearitiesSection;
 pub use asefin_core::flight::MAX_FLIGHT_MACH;
 pub use asefin_modal::material_section::MaterialSection;
 pub use envelope::{
@@ -53,7 +54,6 @@ pub use envelope::{
 };
 pub use flutter::FlutterSection;
 pub use limits::LimitsSection;
-pub use nonlinear::NonlinearitiesSection;
 pub use source::TomlSource;
 pub use structure::{DECK_SECTIONS, StructureSection, StructureSource};
 pub(crate) use validate::MAX_MAGNITUDE;
