@@ -15,6 +15,7 @@
 //!   integration Q_ij = Σ φ_i(force point) ΔCp_j A ([`generalized_forces`]).
 //! - [`table`]: [`GafTable`] with its JSON schema.
 //! - [`method`]: [`AeroMethod`], its Mach range and its GAF computation.
+//! - [`section`]: the model file's `[aero]` section, the method and its settings.
 //! - [`dlm`]: the AIC matrix D(M, k), w/U = D ΔCp (steady horseshoe vortices with
 //!   Prandtl–Glauert, plus the oscillatory doublet-lattice increment with the quartic spanwise
 //!   approximation of Rodden, Taylor & McIntosh 1998 and Desmarais' 1982 approximation of the
@@ -67,6 +68,7 @@ mod error;
 pub mod geometry;
 pub mod method;
 pub mod piston;
+pub mod section;
 pub mod series;
 pub mod shapes;
 pub mod spline;

@@ -23,6 +23,7 @@
 //! - [`cost`]: estimated memory and work of a computation, checked against the model's limits
 //!   before it starts.
 //! - [`io`]: atomic file output (temporary file + rename), the one way results are written.
+//! - [`source`]: [`Source`], where a model ingredient comes from (computed, JSON, Nastran).
 //! - [`optimize`]: the Nelder–Mead simplex minimizer (lag-root optimization, calibration).
 //! - [`units`]: degree/radian conversions used at the input/output edges.
 //! - [`CoreError`]: the error type of these operations.
@@ -51,11 +52,13 @@ pub mod geometry;
 pub mod io;
 pub mod linalg;
 pub mod optimize;
+pub mod source;
 pub mod state_space;
 pub mod units;
 
 pub use error::{CoreError, KeyProblem};
 pub use faer::{Col, ColRef, Mat, MatMut, MatRef, Par, c64};
+pub use source::Source;
 pub use state_space::StateSpace;
 
 /// Result type of asefin-core operations.

@@ -24,24 +24,6 @@
 
 use super::{ModelError, ModelFile, Source};
 
-impl Source {
-    /// The model-file spelling (`"compute"`, `"file"`, `"op4"`, `"f06"`).
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::Compute => "compute",
-            Self::File => "file",
-            Self::Op4 => "op4",
-            Self::F06 => "f06",
-        }
-    }
-
-    /// Whether the ingredient is read from Nastran's matrices (`op4` or `f06`): no geometry,
-    /// no mode shapes.
-    pub fn is_nastran(self) -> bool {
-        matches!(self, Self::Op4 | Self::F06)
-    }
-}
-
 impl ModelFile {
     /// Whether the modes are Nastran's generalized matrices (`[modes] source = "op4"` or
     /// `"f06"`): no geometry, no mode shapes, the `[fin]` planform a placeholder.

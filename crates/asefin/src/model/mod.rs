@@ -28,7 +28,6 @@
 //! assert_eq!(model.modes.computed_count(), 5);
 //! ```
 
-mod aero;
 mod edit;
 mod envelope;
 mod envelope_methods;
@@ -43,8 +42,8 @@ mod source;
 mod structure;
 mod validate;
 
-pub use aero::{AeroSection, default_reduced_frequencies};
 pub use asefin_actuator::{ControllerSection, GainSource};
+pub use asefin_aero::section::{AeroSection, default_reduced_frequencies};
 pub use asefin_analysis::limit_cycles::NonlinearitiesSection;
 pub use asefin_core::flight::MAX_FLIGHT_MACH;
 pub use asefin_modal::material_section::MaterialSection;
@@ -229,22 +228,8 @@ impl ShaftSection {
 /// asefin-modal's [`asefin_modal::MeshSpec`].
 pub use asefin_modal::MeshSpec as MeshSection;
 
-/// Where a model ingredient comes from.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
-#[serde(rename_all = "kebab-case")]
-pub enum Source {
-    /// Computed by asefin (finite elements for modes, doublet lattice for GAFs).
-    #[default]
-    Compute,
-    /// Read from a JSON file (`path`).
-    File,
-    /// Read from a Nastran OUTPUT4 file (`path`): the generalized matrices MHH, KHH, BHH of
-    /// `[modes]`, the QHH of `[aero]` (a generalized-matrix model, docs/nastran.md).
-    Op4,
-    /// `[modes]` only: the generalized masses and stiffnesses of an f06 listing's REAL
-    /// EIGENVALUES table (`path`; diagonal M and K).
-    F06,
-}
+/// Where a model ingredient comes from: asefin-core's [`asefin_core::Source`].
+pub use asefin_core::Source;
 
 /// `[modes]`: the modal reduction.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

@@ -1,7 +1,17 @@
-//! `[aero]`: the aerodynamic method, its Mach number and box grid, or an imported GAF table;
-//! the method follows the Mach number when the file names none.
+//! The model file's `[aero]` section: the aerodynamic method, its Mach number and box grid, or
+//! an imported GAF table; the method follows the Mach number when the file names none
+//! ([`AeroSection::method`]), and the section gives the methods' settings
+//! ([`AeroSection::piston_theory`], [`AeroSection::supersonic_lifting_surface`]).
+//!
+//! ```
+//! use asefin_aero::{AeroMethod, section::AeroSection};
+//! let aero: AeroSection = serde_json::from_str(r#"{"mach": 2.0}"#).unwrap();
+//! assert_eq!(aero.method(), AeroMethod::SupersonicLiftingSurface);
+//! assert_eq!((aero.chordwise_panels, aero.spanwise_panels), (8, 10));
+//! assert!(aero.root_reflection && !aero.is_computed_doublet_lattice());
+//! ```
 
-use super::{Source, default_true};
+use asefin_core::Source;
 use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
 
@@ -12,7 +22,7 @@ pub struct AeroSection {
     /// The aerodynamic method (`"doublet-lattice"`, `"supersonic-lifting-surface"` or
     /// `"piston-theory"`); absent, it follows the Mach number ([`AeroSection::method`]).
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub method: Option<asefin_aero::AeroMethod>,
+    pub method: Option<crate::AeroMethod>,
     /// Mach number of the GAF table, within the method's range (0 ≤ M < 1 for the doublet
     /// lattice); an imported table must have this Mach number. Required (a deck's FLUTTER or
     /// MKAERO card may give it: the parse leaves it NaN until then).
@@ -32,7 +42,7 @@ pub struct AeroSection {
     #[serde(default = "default_reduced_frequencies")]
     pub reduced_frequencies: Vec<f64>,
     /// Mirror image in the root plane (fin on a body or a wind-tunnel wall).
-    #[serde(default = "default_true")]
+    #[serde(default = "root_reflection_default")]
     pub root_reflection: bool,
     /// `compute` (doublet lattice, default), `file` (GAF JSON at `path`) or `op4` (the QHH
     /// matrices `matrix` of the OP4 file at `path`, one per (Mach, k) pair).
@@ -61,7 +71,7 @@ pub struct AeroSection {
     /// Piston theory only: μ of the leading factor 4q/μ, `"ackeret"` (μ = √(M² − 1), default)
     /// or `"classical"` (μ = M).
     #[serde(default)]
-    pub mach_factor: asefin_aero::piston::MachFactor,
+    pub mach_factor: crate::piston::MachFactor,
     /// Piston theory only: the lowest Mach number accepted [-] (default 1.2; lower values,
     /// still > 1, are accepted with a warning).
     #[serde(default = "default_piston_min_mach")]
@@ -73,46 +83,46 @@ pub struct AeroSection {
 }
 
 fn default_supersonic_chordwise_boxes() -> usize {
-    asefin_aero::supersonic::grid::DEFAULT_CHORDWISE_BOXES
+    crate::supersonic::grid::DEFAULT_CHORDWISE_BOXES
 }
 
 fn default_piston_order() -> u8 {
     1
 }
 fn default_piston_min_mach() -> f64 {
-    asefin_aero::piston::DEFAULT_MIN_MACH
+    crate::piston::DEFAULT_MIN_MACH
 }
 
 impl AeroSection {
     /// The aerodynamic method: `method` when given, else the one of the Mach number — the
     /// doublet lattice below M = 1, the supersonic lifting surface from M = 1.05
-    /// ([`asefin_aero::AeroMethod::for_mach`]).
-    pub fn method(&self) -> asefin_aero::AeroMethod {
+    /// ([`crate::AeroMethod::for_mach`]).
+    pub fn method(&self) -> crate::AeroMethod {
         self.method
-            .unwrap_or_else(|| asefin_aero::AeroMethod::for_mach(self.mach))
+            .unwrap_or_else(|| crate::AeroMethod::for_mach(self.mach))
     }
 
     /// Whether asefin computes this table by the doublet lattice (`source = "compute"` and the
     /// doublet-lattice method): the tables whose factors a study shares and whose Mach number
     /// the transonic warning reads.
     pub fn is_computed_doublet_lattice(&self) -> bool {
-        self.source == Source::Compute && self.method() == asefin_aero::AeroMethod::DoubletLattice
+        self.source == Source::Compute && self.method() == crate::AeroMethod::DoubletLattice
     }
 
     /// The supersonic lifting surface with `supersonic_chordwise_boxes`.
-    pub fn supersonic_lifting_surface(&self) -> asefin_aero::supersonic::SupersonicLiftingSurface {
-        asefin_aero::supersonic::SupersonicLiftingSurface {
+    pub fn supersonic_lifting_surface(&self) -> crate::supersonic::SupersonicLiftingSurface {
+        crate::supersonic::SupersonicLiftingSurface {
             chordwise_boxes: self.supersonic_chordwise_boxes,
         }
     }
 
     /// The piston theory of `order`, `mach_factor` and `piston_theory_min_mach` (air, γ = 1.4).
-    pub fn piston_theory(&self) -> asefin_aero::piston::PistonTheory {
-        asefin_aero::piston::PistonTheory {
+    pub fn piston_theory(&self) -> crate::piston::PistonTheory {
+        crate::piston::PistonTheory {
             order: self.order,
             mach_factor: self.mach_factor,
             min_mach: self.piston_theory_min_mach,
-            ..asefin_aero::piston::PistonTheory::default()
+            ..crate::piston::PistonTheory::default()
         }
     }
 }
@@ -132,4 +142,8 @@ pub fn default_reduced_frequencies() -> Vec<f64> {
     vec![
         0.0, 0.02, 0.05, 0.1, 0.15, 0.2, 0.3, 0.4, 0.5, 0.7, 1.0, 1.4, 2.0,
     ]
+}
+
+fn root_reflection_default() -> bool {
+    true
 }
