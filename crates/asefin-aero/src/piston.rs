@@ -48,6 +48,11 @@ use crate::table::GafTable;
 use asefin_core::{Mat, MatRef, c64};
 use serde::{Deserialize, Serialize};
 
+/// Below this Mach number piston theory is flagged as inaccurate [-]: classical piston theory's
+/// typical-section flutter speed is 5.7 % above linear supersonic theory at M = 2 and 65 % at
+/// M = 1.3 (docs/validation.md).
+pub const ACCURATE_MACH: f64 = 2.0;
+
 /// Default lower Mach limit of piston theory [-].
 pub const DEFAULT_MIN_MACH: f64 = 1.2;
 

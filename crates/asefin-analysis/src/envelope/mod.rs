@@ -1,7 +1,9 @@
 //! Flutter clearance of a flight envelope over a Mach–altitude grid: the vehicle's envelope in
 //! that plane ([`geometry`]), the requirements and their checks at a point ([`checks`]), the
 //! grid point's results ([`point`]), the matched flutter boundary and the margins on
-//! equivalent airspeed ([`margins`]), and the clearance of the whole grid ([`clearance`]).
+//! equivalent airspeed ([`margins`]), and the clearance of the whole grid ([`clearance`]); the
+//! model file's `[envelope]` section ([`section`]) and the method of each grid Mach
+//! ([`methods`]).
 //!
 //! The caller computes the points (the `asefin` facade flies one pipeline per grid Mach); this
 //! module turns them into the margins, the governing requirement and the verdict. Atmosphere:
@@ -30,7 +32,9 @@ pub mod checks;
 pub mod clearance;
 pub mod geometry;
 pub mod margins;
+pub mod methods;
 pub mod point;
+pub mod section;
 
 pub use checks::{
     ClearanceRequirements, EnvelopeTopology, GainSchedule, LoopMargin, PointCheck, Requirement,
@@ -40,4 +44,9 @@ pub use clearance::{
     StageTimes, Trajectory, TrajectoryPoint, clear_envelope,
 };
 pub use geometry::FlightEnvelope;
+pub use methods::EnvelopeMethods;
 pub use point::EnvelopePoint;
+pub use section::{
+    EnvelopeFlutterMethod, EnvelopeSection, GridRange, MachAerodynamics, MethodRange,
+    TRANSONIC_GAP_END,
+};

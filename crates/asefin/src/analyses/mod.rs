@@ -434,7 +434,11 @@ pub fn matched_point_flutter(
                         .unwrap_or_else(|| asefin_aero::AeroMethod::for_mach(mach))
                 },
             );
-            if !pipeline.model().method_accepts_mach(aero_method, mach) {
+            if !pipeline
+                .model()
+                .envelope_methods()
+                .method_accepts_mach(aero_method, mach)
+            {
                 return Err(AnalysisError::Model {
                     at: format!("Mach {mach:.4}"),
                     message: format!(

@@ -165,17 +165,21 @@ fn grid_methods(
     machs
         .iter()
         .map(|&m| {
-            if model.envelope_mach_not_analysed(m) {
+            if model.envelope_methods().mach_not_analysed(m) {
                 return Ok(None);
             }
-            model.envelope_aerodynamics(m).map(Some).ok_or_else(|| {
-                PipelineError::from(model.invalid(
-                    "envelope",
-                    "mach",
-                    m,
-                    "no [[envelope.methods]] range holds this Mach number",
-                ))
-            })
+            model
+                .envelope_methods()
+                .aerodynamics(m)
+                .map(Some)
+                .ok_or_else(|| {
+                    PipelineError::from(model.invalid(
+                        "envelope",
+                        "mach",
+                        m,
+                        "no [[envelope.methods]] range holds this Mach number",
+                    ))
+                })
         })
         .collect()
 }
@@ -310,7 +314,7 @@ pub fn run_envelope(pipeline: &Pipeline, threads: usize) -> Result<EnvelopeRun, 
         gain_schedule: section.gain_schedule,
         flutter_method,
         trajectory: section.trajectory.clone(),
-        transonic_gap: model.transonic_band(),
+        transonic_gap: model.envelope_methods().transonic_band(),
     };
     let result = clear_envelope(
         setup,
@@ -319,7 +323,7 @@ pub fn run_envelope(pipeline: &Pipeline, threads: usize) -> Result<EnvelopeRun, 
         envelope,
         grid_points,
         times,
-        |m| model.envelope_mach_not_analysed(m),
+        |m| model.envelope_methods().mach_not_analysed(m),
     );
     Ok(EnvelopeRun { result, pipelines })
 }

@@ -30,7 +30,6 @@
 
 mod edit;
 mod envelope;
-mod envelope_methods;
 mod flutter;
 mod generalized;
 mod keys;
@@ -44,13 +43,13 @@ mod validate;
 
 pub use asefin_actuator::{ControllerSection, GainSource};
 pub use asefin_aero::section::{AeroSection, default_reduced_frequencies};
-pub use asefin_analysis::limit_cycles::NonlinearitiesSection;
-pub use asefin_core::flight::MAX_FLIGHT_MACH;
-pub use asefin_modal::material_section::MaterialSection;
-pub use envelope::{
+pub use asefin_analysis::envelope::{
     EnvelopeFlutterMethod, EnvelopeSection, GridRange, MachAerodynamics, MethodRange,
     TRANSONIC_GAP_END,
 };
+pub use asefin_analysis::limit_cycles::NonlinearitiesSection;
+pub use asefin_core::flight::MAX_FLIGHT_MACH;
+pub use asefin_modal::material_section::MaterialSection;
 pub use flutter::FlutterSection;
 pub use limits::LimitsSection;
 pub use source::TomlSource;

@@ -17,10 +17,7 @@ pub(crate) const MAX_MAGNITUDE: f64 = 1e30;
 /// is given by its Mach number [-].
 const MACH_MISMATCH_WARNING: f64 = 0.05;
 
-/// Below this Mach number piston theory is flagged as inaccurate [-]: classical piston theory's
-/// typical-section flutter speed is 5.7 % above linear supersonic theory at M = 2 and 65 % at
-/// M = 1.3 (docs/validation.md).
-pub const PISTON_THEORY_ACCURATE_MACH: f64 = 2.0;
+use asefin_aero::piston::ACCURATE_MACH as PISTON_THEORY_ACCURATE_MACH;
 
 impl ModelFile {
     /// Checks every section (called once by [`ModelFile::from_toml_str`]).
@@ -656,7 +653,12 @@ impl ModelFile {
                 ),
             );
         }
-        warnings.extend(self.envelope_warnings());
+        warnings.extend(
+            self.envelope_methods()
+                .warnings()
+                .into_iter()
+                .map(|p| self.located(p).to_string()),
+        );
         warnings
     }
 }

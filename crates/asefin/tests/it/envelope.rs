@@ -164,9 +164,9 @@ fn bad_envelopes_are_located_errors() {
     // the key; Mach 1.1 is the supersonic lifting surface's; Mach 6 is no method's.
     let sonic = base.replace("mach = [0.5, 0.8]", "mach = [0.5, 1.0, 1.1]");
     let m = parse(&small_fin(&sonic)).unwrap();
-    assert!(m.envelope_mach_not_analysed(1.0));
+    assert!(m.envelope_methods().mach_not_analysed(1.0));
     assert_eq!(
-        m.envelope_method(1.1),
+        m.envelope_methods().method(1.1),
         Some(asefin_aero::AeroMethod::SupersonicLiftingSurface)
     );
     let warning = m
@@ -253,7 +253,7 @@ fn bad_envelopes_are_located_errors() {
         );
     let m = parse(&lowered).unwrap();
     assert_eq!(
-        m.envelope_method(1.1),
+        m.envelope_methods().method(1.1),
         Some(asefin_aero::AeroMethod::PistonTheory)
     );
     let both = base.replace(
@@ -656,7 +656,7 @@ fn an_imported_transonic_table_fills_the_band() {
             "points = [[0.3, 7000.0], [1.3, 7000.0], [1.3, 9000.0], [0.3, 9000.0]]",
         );
     let model = parse(&small_fin(&format!("{grid}{methods}"))).unwrap();
-    assert!(!model.envelope_mach_not_analysed(1.0));
+    assert!(!model.envelope_methods().mach_not_analysed(1.0));
     let r = asefin::envelope::run_envelope(&Pipeline::new(model), 0)
         .unwrap()
         .result;

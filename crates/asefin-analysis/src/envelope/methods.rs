@@ -1,24 +1,46 @@
-//! Which aerodynamic method serves each Mach number of `[envelope]`: `[[envelope.methods]]`
-//! ranges, `[aero] method`, or the method of the Mach number (doublet lattice below 1, the
-//! supersonic lifting surface from 1.05); the transonic band between them, whose grid Machs
-//! are not analysed; the checks and warnings of both.
+//! Which aerodynamic method serves each Mach number of the envelope's grid:
+//! `[[envelope.methods]]` ranges, `[aero] method`, or the method of the Mach number (doublet
+//! lattice below 1, the supersonic lifting surface from 1.05); the transonic band between them,
+//! whose grid Machs are not analysed; the checks and warnings of both ([`EnvelopeMethods`]).
+//!
+//! ```
+//! use asefin_aero::{AeroMethod, section::AeroSection};
+//! use asefin_analysis::envelope::methods::EnvelopeMethods;
+//! let aero: AeroSection = serde_json::from_str(r#"{"mach": 0.8}"#).unwrap();
+//! let methods = EnvelopeMethods { envelope: None, aero: Some(&aero) };
+//! // Without [[envelope.methods]] the method follows the Mach number; M = 1 has none.
+//! assert_eq!(methods.transonic_band(), (0.95, 1.05));
+//! assert!(methods.mach_not_analysed(1.0));
+//! assert!(methods.method_accepts_mach(AeroMethod::PistonTheory, 2.0));
+//! ```
 
-use super::envelope::{
-    EnvelopeSection, MachAerodynamics, MethodRange, TRANSONIC_GAP_END, grid_key,
-};
-use super::{ModelError, ModelFile, Source};
+use super::section::{EnvelopeSection, MachAerodynamics, MethodRange, TRANSONIC_GAP_END, grid_key};
 use asefin_aero::AeroMethod;
+use asefin_aero::piston::ACCURATE_MACH;
+use asefin_aero::section::AeroSection;
+use asefin_core::{KeyProblem, Source};
 
-impl ModelFile {
+/// The aerodynamics of the envelope's Mach numbers: its `[[envelope.methods]]` (none without
+/// an `[envelope]`) and `[aero]`, whose method and piston-theory settings apply where no range
+/// names a method.
+#[derive(Debug, Clone, Copy)]
+pub struct EnvelopeMethods<'a> {
+    /// `[envelope]`, when the model has one.
+    pub envelope: Option<&'a EnvelopeSection>,
+    /// `[aero]`, when the model has one.
+    pub aero: Option<&'a AeroSection>,
+}
+
+impl EnvelopeMethods<'_> {
     /// Lowest Mach number of supersonic aerodynamics in this model [-]: the upper end of the
     /// transonic gap. [`TRANSONIC_GAP_END`] (the supersonic lifting surface), or `[aero]
     /// piston_theory_min_mach` when piston theory is the model's only supersonic method (named
     /// by `[aero] method` without `[[envelope.methods]]`, or by every supersonic range of them).
     pub fn transonic_gap_end(&self) -> f64 {
-        let Some(a) = self.aero.as_ref() else {
+        let Some(a) = self.aero else {
             return TRANSONIC_GAP_END;
         };
-        let ranges = self.envelope.as_ref().map_or(&[][..], |e| &e.methods[..]);
+        let ranges = self.envelope.map_or(&[][..], |e| &e.methods[..]);
         let supersonic: Vec<AeroMethod> = if ranges.is_empty() {
             a.method
                 .into_iter()
@@ -50,15 +72,15 @@ impl ModelFile {
 
     /// Whether the envelope's grid Mach `mach` [-] is left not analysed: inside the transonic
     /// band with no method for it.
-    pub fn envelope_mach_not_analysed(&self, mach: f64) -> bool {
+    pub fn mach_not_analysed(&self, mach: f64) -> bool {
         let (lo, hi) = self.transonic_band();
-        mach > lo && mach < hi && self.envelope_aerodynamics(mach).is_none()
+        mach > lo && mach < hi && self.aerodynamics(mach).is_none()
     }
 
     /// Whether `method` can compute at `mach` in this model (piston theory with the `[aero]`
     /// settings, its lowest Mach `piston_theory_min_mach`).
     pub fn method_accepts_mach(&self, method: AeroMethod, mach: f64) -> bool {
-        match (method, &self.aero) {
+        match (method, self.aero) {
             (AeroMethod::PistonTheory, Some(a)) => a.piston_theory().check_mach(mach).is_ok(),
             _ => method.accepts_mach(mach),
         }
@@ -68,10 +90,10 @@ impl ModelFile {
     /// range that holds it, or `[aero] method` when there are none (absent: the method of the
     /// Mach number, [`AeroMethod::for_mach`], none in the transonic band 0.95 < M < 1.05);
     /// `None` when no range holds it.
-    pub fn envelope_method(&self, mach: f64) -> Option<AeroMethod> {
-        let e = self.envelope.as_ref()?;
+    pub fn method(&self, mach: f64) -> Option<AeroMethod> {
+        let e = self.envelope?;
         if e.methods.is_empty() {
-            let a = self.aero.as_ref()?;
+            let a = self.aero?;
             return match a.method {
                 Some(m) => Some(m),
                 // Following the Mach number: nothing in the transonic band.
@@ -88,10 +110,10 @@ impl ModelFile {
     }
 
     /// The aerodynamics of the envelope's Mach `mach` [-]: its method
-    /// ([`ModelFile::envelope_method`]) or the imported table of the `[[envelope.methods]]`
+    /// ([`EnvelopeMethods::method`]) or the imported table of the `[[envelope.methods]]`
     /// entry that holds it; `None` when neither.
-    pub fn envelope_aerodynamics(&self, mach: f64) -> Option<MachAerodynamics> {
-        let table = self.envelope.as_ref().and_then(|e| {
+    pub fn aerodynamics(&self, mach: f64) -> Option<MachAerodynamics> {
+        let table = self.envelope.and_then(|e| {
             e.methods
                 .iter()
                 .find(|r| r.source == Source::File && r.mach_min <= mach && mach <= r.mach_max)
@@ -99,49 +121,45 @@ impl ModelFile {
         });
         table
             .map(MachAerodynamics::Table)
-            .or_else(|| self.envelope_method(mach).map(MachAerodynamics::Method))
+            .or_else(|| self.method(mach).map(MachAerodynamics::Method))
     }
 
     /// Warnings of `[envelope]`: grid Machs of the transonic band left not analysed, and
     /// piston theory named for Machs where it is inaccurate.
-    pub(super) fn envelope_warnings(&self) -> Vec<String> {
-        let Some(e) = &self.envelope else {
+    pub fn warnings(&self) -> Vec<KeyProblem> {
+        let Some(e) = self.envelope else {
             return Vec::new();
         };
         let (lo, hi) = self.transonic_band();
         let mut warnings = Vec::new();
         for (i, m) in e.machs().into_iter().enumerate() {
-            if self.envelope_mach_not_analysed(m) {
+            if self.mach_not_analysed(m) {
                 let (key, value) = grid_key(e.mach.is_some(), "mach", i, m);
                 warnings.push(
-                    self.invalid(
+                    KeyProblem::new(
                         "envelope",
                         &key,
                         value,
-                        &format!(
+                        format!(
                             "not analysed: {lo} < M < {hi} is transonic, where asefin has no method; the envelope is not cleared there (leaving the Mach out of the grid does not clear the band either)"
                         ),
-                    )
-                    .to_string(),
+                    ),
                 );
             }
         }
         for (i, r) in e.methods.iter().enumerate() {
-            if r.method == Some(AeroMethod::PistonTheory)
-                && r.mach_min < super::validate::PISTON_THEORY_ACCURATE_MACH
-            {
+            if r.method == Some(AeroMethod::PistonTheory) && r.mach_min < ACCURATE_MACH {
                 warnings.push(
-                    self.invalid(
+                    KeyProblem::new(
                         &format!("envelope.methods[{i}]"),
                         "mach_min",
                         r.mach_min,
-                        &format!(
+                        format!(
                             "piston theory from M = {} is inaccurate below M = {} (unconservative near M = 1, docs/validation.md): use method = \"supersonic-lifting-surface\" there",
                             r.mach_min,
-                            super::validate::PISTON_THEORY_ACCURATE_MACH
+                            ACCURATE_MACH
                         ),
-                    )
-                    .to_string(),
+                    ),
                 );
             }
         }
@@ -150,12 +168,12 @@ impl ModelFile {
 
     /// Each range: mach_min ≤ mach_max, inside its method's Mach range, and no two ranges
     /// overlapping.
-    pub(super) fn check_method_ranges(&self, e: &EnvelopeSection) -> Result<(), ModelError> {
+    pub fn check_ranges(&self, e: &EnvelopeSection) -> Result<(), KeyProblem> {
         let gap = self.transonic_gap_end();
         for (i, r) in e.methods.iter().enumerate() {
             let section = format!("envelope.methods[{i}]");
             if !(r.mach_min.is_finite() && r.mach_min >= 0.0) {
-                return Err(self.invalid(
+                return Err(KeyProblem::new(
                     &section,
                     "mach_min",
                     r.mach_min,
@@ -163,16 +181,16 @@ impl ModelFile {
                 ));
             }
             if !(r.mach_max.is_finite() && r.mach_max >= r.mach_min) {
-                return Err(self.invalid(
+                return Err(KeyProblem::new(
                     &section,
                     "mach_max",
                     r.mach_max,
-                    &format!("expected a Mach number ≥ mach_min = {}", r.mach_min),
+                    format!("expected a Mach number ≥ mach_min = {}", r.mach_min),
                 ));
             }
             if r.source == Source::File {
                 if r.path.is_none() {
-                    return Err(self.invalid(
+                    return Err(KeyProblem::new(
                         &section,
                         "path",
                         "(absent)",
@@ -180,18 +198,18 @@ impl ModelFile {
                     ));
                 }
                 if r.mach_max != r.mach_min {
-                    return Err(self.invalid(
+                    return Err(KeyProblem::new(
                         &section,
                         "mach_max",
                         r.mach_max,
-                        &format!(
+                        format!(
                             "expected mach_max = mach_min = {}: an imported GAF table holds one Mach number (give one entry per table)",
                             r.mach_min
                         ),
                     ));
                 }
             } else if !matches!(r.source, Source::Compute) {
-                return Err(self.invalid(
+                return Err(KeyProblem::new(
                     &section,
                     "source",
                     r.source.name(),
@@ -200,23 +218,23 @@ impl ModelFile {
             }
             let Some(method) = r.method.filter(|_| r.source == Source::Compute) else {
                 if r.source == Source::Compute {
-                    return Err(self.invalid(
+                    return Err(KeyProblem::new(
                         &section,
                         "method",
                         "(absent)",
                         "expected a method (\"doublet-lattice\", \"supersonic-lifting-surface\", \"piston-theory\"), or source = \"file\" with path",
                     ));
                 }
-                check_no_overlap(self, e, i, r)?;
+                check_no_overlap(e, i, r)?;
                 continue;
             };
             for (key, m) in [("mach_min", r.mach_min), ("mach_max", r.mach_max)] {
                 if !self.method_accepts_mach(method, m) {
-                    return Err(self.invalid(
+                    return Err(KeyProblem::new(
                         &section,
                         key,
                         m,
-                        &format!(
+                        format!(
                             "{}; method = \"{}\" accepts {}",
                             gap_sentence(m, gap)
                                 .unwrap_or_else(|| "outside the method's range".into()),
@@ -226,27 +244,19 @@ impl ModelFile {
                     ));
                 }
             }
-            check_no_overlap(self, e, i, r)?;
+            check_no_overlap(e, i, r)?;
         }
         Ok(())
     }
 
     /// The `i`-th grid Mach `m`: a method holds it (M = 1 and the transonic gap named).
-    pub(super) fn check_envelope_mach(
-        &self,
-        e: &EnvelopeSection,
-        i: usize,
-        m: f64,
-    ) -> Result<(), ModelError> {
+    pub fn check_mach(&self, e: &EnvelopeSection, i: usize, m: f64) -> Result<(), KeyProblem> {
         let (key, value) = grid_key(e.mach.is_some(), "mach", i, m);
         let gap = self.transonic_gap_end();
-        let method = self.envelope_method(m);
+        let method = self.method(m);
         if method.is_some_and(|method| self.method_accepts_mach(method, m))
-            || self.envelope_mach_not_analysed(m)
-            || matches!(
-                self.envelope_aerodynamics(m),
-                Some(MachAerodynamics::Table(_))
-            )
+            || self.mach_not_analysed(m)
+            || matches!(self.aerodynamics(m), Some(MachAerodynamics::Table(_)))
         {
             return Ok(());
         }
@@ -261,7 +271,7 @@ impl ModelFile {
                 "no [[envelope.methods]] range holds this Mach number (a Mach range without a method): add one".into()
             }
         };
-        Err(self.invalid("envelope", &key, value, &reason))
+        Err(KeyProblem::new("envelope", &key, value, &reason))
     }
 }
 
@@ -281,19 +291,14 @@ fn gap_sentence(mach: f64, gap_end: f64) -> Option<String> {
 }
 
 /// Entry `i` of `[[envelope.methods]]` overlaps none before it.
-fn check_no_overlap(
-    model: &ModelFile,
-    e: &EnvelopeSection,
-    i: usize,
-    r: &MethodRange,
-) -> Result<(), ModelError> {
+fn check_no_overlap(e: &EnvelopeSection, i: usize, r: &MethodRange) -> Result<(), KeyProblem> {
     for (j, other) in e.methods.iter().enumerate().take(i) {
         if r.mach_min <= other.mach_max && other.mach_min <= r.mach_max {
-            return Err(model.invalid(
+            return Err(KeyProblem::new(
                 &format!("envelope.methods[{i}]"),
                 "mach_min",
                 r.mach_min,
-                &format!(
+                format!(
                     "the range {}–{} overlaps envelope.methods[{j}] ({}–{}): each Mach number must have one method",
                     r.mach_min, r.mach_max, other.mach_min, other.mach_max
                 ),
