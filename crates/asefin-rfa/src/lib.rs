@@ -59,6 +59,7 @@ mod optimize;
 pub mod output;
 mod report;
 mod roger;
+pub mod section;
 mod serde_mat;
 mod weighting;
 

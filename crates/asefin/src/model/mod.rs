@@ -290,62 +290,9 @@ fn default_damping_ratio() -> f64 {
     0.02
 }
 
-fn default_true() -> bool {
-    true
-}
-
-/// RFA method.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
-#[serde(rename_all = "kebab-case")]
-pub enum RfaMethod {
-    /// Roger's method with preset lag roots (the paper's eq 8).
-    #[default]
-    Roger,
-    /// Karpel's minimum-state method.
-    MinimumState,
-}
-
-/// `[rfa]`: rational function approximation of the GAF.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct RfaSection {
-    /// `roger` (default) or `minimum-state`.
-    #[serde(default)]
-    pub method: RfaMethod,
-    /// Lag roots β_n > 0 (reduced, i.e. in units of U/b); absent = default placement.
-    #[serde(default)]
-    pub lags: Option<Vec<f64>>,
-    /// Number of lag roots when `lags` is absent (Roger).
-    #[serde(default = "default_lag_count")]
-    pub lag_count: usize,
-    /// Aerodynamic states of the minimum-state method.
-    #[serde(default = "default_lag_count")]
-    pub states: usize,
-    /// Optimize the Roger lag roots for the least fit error.
-    #[serde(default)]
-    pub optimize_lags: bool,
-    /// Fit exactly at k = 0 (needs k = 0 in the GAF table). Default true; false for an imported
-    /// table without k = 0 (Nastran's MKAERO lists often start at k = 0.001).
-    #[serde(default = "default_true")]
-    pub exact_at_zero: bool,
-}
-
-fn default_lag_count() -> usize {
-    4
-}
-
-impl Default for RfaSection {
-    fn default() -> Self {
-        Self {
-            method: RfaMethod::Roger,
-            lags: None,
-            lag_count: default_lag_count(),
-            states: default_lag_count(),
-            optimize_lags: false,
-            exact_at_zero: true,
-        }
-    }
-}
+/// `[rfa]`: the rational function approximation of the GAF: asefin-rfa's
+/// [`asefin_rfa::section::RfaSection`], which also checks and fits it.
+pub use asefin_rfa::section::{RfaMethod, RfaSection};
 
 /// `[actuator]`: DC motor, transmission and power limits (eqs 19–22): asefin-actuator's
 /// [`asefin_actuator::ActuatorSection`], which also checks it.

@@ -2,7 +2,7 @@
 //! error naming `[section] key = value`, the file and the key's line, before any computation.
 
 use super::keys::NumericKeys;
-use super::{ModelError, ModelFile, RfaMethod, Source};
+use super::{ModelError, ModelFile, Source};
 
 /// Shortest and longest planform dimension accepted \[m\]: outside, a value is a unit error.
 const MIN_LENGTH: f64 = 1e-3;
@@ -376,37 +376,7 @@ impl ModelFile {
             }
         }
         if let Some(r) = &self.rfa {
-            if let Some(lags) = &r.lags {
-                if let Some(b) = lags.iter().find(|b| !(b.is_finite() && **b > 0.0)) {
-                    return Err(self.invalid("rfa", "lags", b, "expected lag roots > 0"));
-                }
-                let mut sorted = lags.clone();
-                sorted.sort_by(f64::total_cmp);
-                if sorted.windows(2).any(|w| w[1] - w[0] <= 1e-12 * w[1].abs()) {
-                    return Err(self.invalid(
-                        "rfa",
-                        "lags",
-                        format!("{lags:?}"),
-                        "expected distinct lag roots",
-                    ));
-                }
-            }
-            if r.lag_count == 0 && r.lags.is_none() && r.method == RfaMethod::MinimumState {
-                return Err(self.invalid(
-                    "rfa",
-                    "lag_count",
-                    0,
-                    "expected at least one lag root for the minimum-state method (lag_count = 0 is a Roger fit without lags)",
-                ));
-            }
-            if r.method == RfaMethod::MinimumState && r.states == 0 {
-                return Err(self.invalid(
-                    "rfa",
-                    "states",
-                    0,
-                    "expected at least one aerodynamic state",
-                ));
-            }
+            r.check().map_err(|p| self.located(p))?;
         }
         // The actuator crate checks its own sections (once); the error names the key.
         let actuator_error = |section: &str, e: asefin_actuator::ActuatorError| match &e {

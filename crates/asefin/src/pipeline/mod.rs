@@ -12,14 +12,14 @@
 //! modes never runs the aerodynamics, and a new flight condition reuses the GAF and the RFA
 //! ([`Pipeline::aeroelastic_at`] takes the flight condition as an argument).
 
-use crate::model::{ModelFile, RfaMethod, Source};
+use crate::model::{ModelFile, Source};
 use asefin_actuator::ActuatorParameters;
 use asefin_aero::{AeroMethod, GafTable};
 use asefin_core::{Mat, StateSpace};
 use asefin_modal::{
     FinStructure, FinSummary, ModalModel, Planform, PointMass, ProfiledFin, Thickness,
 };
-use asefin_rfa::{MinimumStateOptions, RfaModel, RogerOptions};
+use asefin_rfa::RfaModel;
 use asefin_statespace::{AeroelasticModel, FlightCondition, OutputShapes, StructuralPartition};
 use std::sync::{Arc, OnceLock};
 
@@ -448,41 +448,7 @@ impl Pipeline {
             // Piston theory's Q = A0 + ik A1 is exact without lag terms.
             section.lag_count = 0;
         }
-        let k = &gaf.reduced_frequencies;
-        let k_max = k.iter().copied().fold(0.0, f64::max);
-        let fit = match section.method {
-            RfaMethod::Roger => {
-                let lags = match &section.lags {
-                    Some(l) => l.clone(),
-                    None => asefin_rfa::default_lags(k_max, section.lag_count)?,
-                };
-                let options = RogerOptions {
-                    lags,
-                    lag_count: section.lag_count,
-                    exact_at_zero: section.exact_at_zero,
-                    ..RogerOptions::default()
-                };
-                let fit = if section.optimize_lags {
-                    asefin_rfa::optimize_lags(k, &gaf.matrices, &options)?
-                } else {
-                    asefin_rfa::fit_roger(k, &gaf.matrices, &options)?
-                };
-                RfaModel::Roger(Box::new(fit))
-            }
-            RfaMethod::MinimumState => {
-                let options = MinimumStateOptions {
-                    states: section.states,
-                    initial_roots: section.lags.clone().unwrap_or_default(),
-                    exact_at_zero: section.exact_at_zero,
-                    ..MinimumStateOptions::default()
-                };
-                RfaModel::MinimumState(Box::new(asefin_rfa::fit_minimum_state(
-                    k,
-                    &gaf.matrices,
-                    &options,
-                )?))
-            }
-        };
+        let fit = section.fit(&gaf.reduced_frequencies, &gaf.matrices)?;
         Ok(self.rfa.get_or_init(|| fit))
     }
 
