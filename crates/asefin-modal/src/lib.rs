@@ -79,6 +79,7 @@
 pub mod beam;
 mod cost;
 mod error;
+pub mod fin_section;
 pub mod grid_model;
 pub mod interpolate;
 mod json_path;

@@ -148,80 +148,8 @@ fn compact_number(value: &str) -> String {
     }
 }
 
-/// `[fin]`: the trapezoidal planform and the hinge axis.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct FinSection {
-    /// Root chord c_r \[m\].
-    pub root_chord: f64,
-    /// Tip chord c_t \[m\].
-    pub tip_chord: f64,
-    /// Span from root to tip \[m\].
-    pub span: f64,
-    /// Leading-edge sweep angle \[deg\].
-    pub le_sweep_deg: f64,
-    /// Uniform plate thickness \[m\] (ignored when `thickness_per_element` is given; absent
-    /// with a `profile` that gives the thickness); with `[[plies]]` absent or equal to the
-    /// plies' total thickness.
-    #[serde(default)]
-    pub thickness: Option<f64>,
-    /// Thickness of each element \[m\], in element-number order.
-    #[serde(default)]
-    pub thickness_per_element: Option<Vec<f64>>,
-    /// Section profile (`{ kind = "double-wedge", thickness_ratio_root = 0.04,
-    /// thickness_ratio_tip = 0.03 }`): the thickness over the planform, integrated over each
-    /// element; absent = a flat plate of `thickness` ([`asefin_modal::profile`]).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub profile: Option<asefin_modal::SectionProfile>,
-    /// Hinge-axis position x_h measured aft from the root leading edge \[m\]; within the root
-    /// chord (0 ≤ x_h ≤ c_r) unless `allow_hinge_outside_root_chord` is set. Required with a
-    /// `[shaft]` (the spindle axis); absent without one (a clamped root) it is the root's
-    /// quarter chord, the reference point of the hinge moment and the CG lever.
-    #[serde(default = "unset_hinge_x")]
-    pub hinge_x: f64,
-    /// Accept a hinge axis ahead of the root leading edge or behind the root trailing edge (a
-    /// fin on an outrigger spindle); absent = false, such a hinge is refused as a likely typo.
-    #[serde(default)]
-    pub allow_hinge_outside_root_chord: bool,
-}
-
-/// `[shaft]`: the hinge shaft between the transmission output (clamped for the elastic modes)
-/// and the fin root. Absent: the root edge is clamped.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct ShaftSection {
-    /// Torsional stiffness about the hinge axis K_θ [N·m/rad].
-    pub torsional_stiffness: f64,
-    /// Bending stiffness of the shaft about the streamwise (x) axis [N·m/rad]; absent = rigid.
-    #[serde(default)]
-    pub bending_stiffness: Option<f64>,
-    /// Translational stiffness of the shaft top in z [N/m]; absent = rigid.
-    #[serde(default)]
-    pub translational_stiffness: Option<f64>,
-    /// Mass moment of inertia of the shaft about the hinge axis [kg·m²].
-    #[serde(default)]
-    pub inertia: f64,
-    /// Chordwise length of the root tied rigidly to the shaft, centred on the hinge \[m\];
-    /// absent = the whole root chord.
-    #[serde(default)]
-    pub attachment_length: Option<f64>,
-}
-
-impl ShaftSection {
-    /// The shaft of asefin-modal's structure (the attachment length as its root attachment).
-    pub fn shaft(&self) -> asefin_modal::Shaft {
-        asefin_modal::Shaft {
-            torsional_stiffness: self.torsional_stiffness,
-            bending_stiffness: self.bending_stiffness,
-            translational_stiffness: self.translational_stiffness,
-            inertia: self.inertia,
-            attachment: match self.attachment_length {
-                Some(length) => asefin_modal::RootAttachment::AroundHinge { length },
-                None => asefin_modal::RootAttachment::WholeRootChord,
-            },
-        }
-    }
-}
+/// `[fin]`, `[shaft]` and `[modes]`: asefin-modal's sections, which also check themselves.
+pub use asefin_modal::fin_section::{FinSection, ModesSection, ShaftSection};
 
 /// `[mesh]`: chordwise × spanwise plate elements (default 6 × 7 = 42, the paper's):
 /// asefin-modal's [`asefin_modal::MeshSpec`].
@@ -229,66 +157,6 @@ pub use asefin_modal::MeshSpec as MeshSection;
 
 /// Where a model ingredient comes from: asefin-core's [`asefin_core::Source`].
 pub use asefin_core::Source;
-
-/// `[modes]`: the modal reduction.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct ModesSection {
-    /// Number of elastic modes kept (the rigid hinge mode comes in addition); absent = 5 for
-    /// computed modes, all the file's modes for an imported modal model (given, it must equal
-    /// the file's count).
-    #[serde(default)]
-    pub count: Option<usize>,
-    /// Modal damping ratio ζ of every elastic mode [-].
-    #[serde(default = "default_damping_ratio")]
-    pub damping_ratio: f64,
-    /// `compute` (finite elements, default), `file` (modal JSON at `path`), `op4` (the
-    /// generalized matrices `mass`, `stiffness`, `damping` of the OP4 file at `path`) or `f06`
-    /// (the diagonal generalized masses and stiffnesses of the f06 listing at `path`).
-    #[serde(default)]
-    pub source: Source,
-    /// Modal JSON, OP4 or f06 file, relative to the model file.
-    #[serde(default)]
-    pub path: Option<PathBuf>,
-    /// `source = "op4"`: name of the generalized mass matrix M [kg·m² per modal unit², the
-    /// file's units] in the OP4 file (e.g. `"MHH"`), real, symmetric positive definite, n × n.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub mass: Option<String>,
-    /// `source = "op4"`: name of the generalized stiffness matrix K (e.g. `"KHH"`), real,
-    /// symmetric, n × n; a zero diagonal entry is a rigid-body mode (ω = 0).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub stiffness: Option<String>,
-    /// `source = "op4"`: name of the generalized damping matrix B (e.g. `"BHH"`); absent: none.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub damping: Option<String>,
-    /// `source = "op4"` or `"f06"`: the 1-based mode (column of the matrices) that is the rigid
-    /// hinge rotation ζ_c \[rad\], whose stiffness and damping rows must be zero; absent = a
-    /// pure flutter model (no hinge mode, no actuator).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub hinge_mode: Option<usize>,
-    /// `source = "f06"`: the REAL EIGENVALUES table whose qualifier contains this text (default
-    /// `"ACTUAL MODES USED"`, residual vectors included; `""` = the last table).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub f06_table: Option<String>,
-}
-
-impl ModesSection {
-    /// Default number of elastic modes computed when `count` is absent.
-    pub const DEFAULT_COUNT: usize = 5;
-
-    /// The number of elastic modes to compute: `count`, or [`ModesSection::DEFAULT_COUNT`].
-    pub fn computed_count(&self) -> usize {
-        self.count.unwrap_or(Self::DEFAULT_COUNT)
-    }
-}
-/// The absent `hinge_x` (NaN, replaced when the file is read).
-fn unset_hinge_x() -> f64 {
-    f64::NAN
-}
-
-fn default_damping_ratio() -> f64 {
-    0.02
-}
 
 /// `[rfa]`: the rational function approximation of the GAF: asefin-rfa's
 /// [`asefin_rfa::section::RfaSection`], which also checks and fits it.

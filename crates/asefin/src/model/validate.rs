@@ -4,11 +4,6 @@
 use super::keys::NumericKeys;
 use super::{ModelError, ModelFile, Source};
 
-/// Shortest and longest planform dimension accepted \[m\]: outside, a value is a unit error.
-const MIN_LENGTH: f64 = 1e-3;
-/// See [`MIN_LENGTH`].
-const MAX_LENGTH: f64 = 1e3;
-
 /// Largest magnitude of any number of a model file (and smallest non-zero one): no SI quantity
 /// of a fin model comes near these, and the arithmetic of the chain overflows beyond them.
 pub(crate) const MAX_MAGNITUDE: f64 = 1e30;
@@ -35,74 +30,9 @@ impl ModelFile {
         };
         let f = &self.fin;
         self.check_magnitudes()?;
-        for (key, v) in [
-            ("root_chord", f.root_chord),
-            ("tip_chord", f.tip_chord),
-            ("span", f.span),
-        ] {
-            positive("fin", key, v)?;
-            if !(MIN_LENGTH..=MAX_LENGTH).contains(&v) {
-                return Err(self.invalid(
-                    "fin",
-                    key,
-                    v,
-                    &format!("expected a length between {MIN_LENGTH} m and {MAX_LENGTH} m (lengths are in metres)"),
-                ));
-            }
-        }
-        if !(f.le_sweep_deg.is_finite() && f.le_sweep_deg.abs() < 80.0) {
-            return Err(self.invalid(
-                "fin",
-                "le_sweep_deg",
-                f.le_sweep_deg,
-                "expected |sweep| < 80 deg",
-            ));
-        }
-        if !(f.hinge_x.is_finite()) {
-            return Err(self.invalid("fin", "hinge_x", f.hinge_x, "expected a finite number"));
-        }
-        if !f.allow_hinge_outside_root_chord && !(0.0..=f.root_chord).contains(&f.hinge_x) {
-            return Err(self.invalid(
-                "fin",
-                "hinge_x",
-                f.hinge_x,
-                &format!(
-                    "expected a hinge within the root chord, 0 <= hinge_x <= root_chord = {} m (x aft of the root leading edge; set allow_hinge_outside_root_chord = true for a hinge outside it)",
-                    f.root_chord
-                ),
-            ));
-        }
-        let shortest = f.root_chord.min(f.tip_chord).min(f.span);
-        if let Some(t) = f.thickness {
-            positive("fin", "thickness", t)?;
-            if t > 0.5 * shortest {
-                return Err(self.invalid(
-                    "fin",
-                    "thickness",
-                    t,
-                    &format!("expected a plate thinner than half the fin's smallest dimension ({shortest} m)"),
-                ));
-            }
-        }
-        if let Some(ts) = &f.thickness_per_element {
-            let n = self.mesh.chordwise * self.mesh.spanwise;
-            if ts.len() != n {
-                return Err(self.invalid(
-                    "fin",
-                    "thickness_per_element",
-                    format!("[{} values]", ts.len()),
-                    &format!("expected one thickness per element ({n})"),
-                ));
-            }
-            if let Some(bad) = ts.iter().find(|t| !(t.is_finite() && **t > 0.0)) {
-                return Err(self.invalid(
-                    "fin",
-                    "thickness_per_element",
-                    bad,
-                    "expected positive thicknesses",
-                ));
-            }
-        }
+        f.check(self.mesh.chordwise * self.mesh.spanwise)
+            .map_err(|p| self.located(p))?;
+        let shortest = f.shortest_dimension();
         self.validate_profile()?;
         // asefin-modal checks the material or laminate (once); the error names the key.
         self.plate_law()?;
@@ -143,17 +73,7 @@ impl ModelFile {
             }
         }
         if let Some(s) = &self.shaft {
-            positive("shaft", "torsional_stiffness", s.torsional_stiffness)?;
-            if let Some(b) = s.bending_stiffness {
-                positive("shaft", "bending_stiffness", b)?;
-            }
-            if let Some(k) = s.translational_stiffness {
-                positive("shaft", "translational_stiffness", k)?;
-            }
-            non_negative("shaft", "inertia", s.inertia)?;
-            if let Some(a) = s.attachment_length {
-                positive("shaft", "attachment_length", a)?;
-            }
+            s.check().map_err(|p| self.located(p))?;
         }
         if self.mesh.chordwise == 0 {
             return Err(self.invalid("mesh", "chordwise", 0, "expected at least one element"));
