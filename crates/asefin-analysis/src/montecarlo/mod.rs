@@ -21,6 +21,7 @@
 //! order-statistic intervals, Wilson intervals of probabilities, Spearman rank correlation).
 
 pub mod normal;
+pub mod spec;
 pub mod statistics;
 pub mod summary;
 

@@ -283,12 +283,7 @@ impl ModelFile {
     /// A library's refusal of a key ([`asefin_core::KeyProblem`]), located at the key's line
     /// and column: the one place where the libraries' key paths become `file:line:column`.
     pub fn located(&self, problem: asefin_core::KeyProblem) -> ModelError {
-        self.invalid(
-            &problem.section,
-            &problem.key,
-            problem.value,
-            &problem.expected,
-        )
+        self.source.located(problem)
     }
 
     /// Plausibility warnings (values that are legal but probably not what was meant, such as

@@ -136,6 +136,16 @@ impl TomlSource {
         find_in_table(document.get_ref(), offset)
     }
 
+    /// A library's refusal of a key ([`asefin_core::KeyProblem`]), located at the key.
+    pub fn located(&self, problem: asefin_core::KeyProblem) -> ModelError {
+        self.invalid(
+            &problem.section,
+            &problem.key,
+            problem.value,
+            &problem.expected,
+        )
+    }
+
     /// The error for `section.key = value` (`key` may carry an index, `section` may be a path
     /// such as `point_masses[1]`), located at the key's value in this file. `expected` says
     /// what would be accepted ("expected a positive length", or a sentence).

@@ -40,7 +40,7 @@ mod points;
 pub mod shard;
 
 pub use mc_output::{McSummary, mc_summary, plot_monte_carlo, samples_csv, samples_json};
-pub use montecarlo::{DistributionName, MonteCarlo, ParameterSpec, Requirements, StudyKind};
+pub use montecarlo::{DistributionName, MonteCarlo, ParameterSpec, StudyKind, StudyRequirements};
 pub use output::{plot, to_csv};
 
 use crate::model::{ModelError, ModelFile, TomlSource};
@@ -100,7 +100,7 @@ pub struct StudySection {
     pub flutter_velocities: Option<Range>,
     /// `[study.requirements]`: limits whose violation probability a Monte Carlo study reports.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub requirements: Option<Requirements>,
+    pub requirements: Option<StudyRequirements>,
 }
 
 fn is_sweep(kind: &StudyKind) -> bool {

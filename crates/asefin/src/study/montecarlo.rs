@@ -29,8 +29,9 @@
 
 use super::{POINT_BYTES, StudySection};
 use crate::model::{ModelError, ModelFile, TomlSource};
-use asefin_analysis::AnalysisError;
-use asefin_analysis::montecarlo::{Distribution, Sampler};
+use asefin_analysis::montecarlo::Sampler;
+use asefin_analysis::montecarlo::spec::study_sampler;
+pub use asefin_analysis::montecarlo::spec::{DistributionName, ParameterSpec, StudyRequirements};
 use serde::{Deserialize, Serialize};
 
 /// `[study] kind`: a sweep of one quantity, or a Monte Carlo study.
@@ -42,61 +43,6 @@ pub enum StudyKind {
     Sweep,
     /// `"monte-carlo"`: `samples`, `seed` and `[[study.parameters]]`.
     MonteCarlo,
-}
-
-/// `distribution` of a `[[study.parameters]]` entry.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum DistributionName {
-    /// `mean`, `std`.
-    Normal,
-    /// `mean`, `std` of the parent normal, `min`, `max`.
-    TruncatedNormal,
-    /// `min`, `max`.
-    Uniform,
-    /// `mean`, `std` of the value itself (> 0).
-    Lognormal,
-}
-
-/// One `[[study.parameters]]` entry: a numeric model key and its distribution (the key's SI
-/// units, degrees in keys ending `_deg`).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct ParameterSpec {
-    /// The model key, `"section.key"` (e.g. `"shaft.torsional_stiffness"`).
-    pub key: String,
-    /// The distribution.
-    pub distribution: DistributionName,
-    /// Mean (normal, truncated normal: of the parent normal; lognormal: of the value).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub mean: Option<f64>,
-    /// Standard deviation (> 0), as `mean`.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub std: Option<f64>,
-    /// Lower bound (truncated normal, uniform).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub min: Option<f64>,
-    /// Upper bound (> `min`; truncated normal, uniform).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub max: Option<f64>,
-}
-
-/// `[study.requirements]`: the limits a sample must meet; the Monte Carlo summary gives the
-/// probability of violating each one with its interval.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Requirements {
-    /// Smallest acceptable flutter speed \[m/s\] (analysis `flutter`): violated by a sample whose
-    /// first flutter crossing is below it (no crossing in the velocity grid meets it).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub flutter_speed_min: Option<f64>,
-    /// Smallest acceptable gain margin of every loop FWTF1–3 \[dB\] (analysis `margins`; a loop
-    /// without phase crossover meets it).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub gain_margin_min_db: Option<f64>,
-    /// Smallest acceptable phase margin of every loop FWTF1–3 \[deg\] (analysis `margins`).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub phase_margin_min_deg: Option<f64>,
 }
 
 /// The Monte Carlo part of a study: its keys and its sampler.
@@ -183,7 +129,7 @@ impl MonteCarlo {
                     "expected each model key once (it is already sampled above)",
                 ));
             }
-            let d = distribution(p, &at, source)?;
+            let d = p.distribution(&at).map_err(|e| source.located(e))?;
             if let Err(e) = model.with_value(&p.key, d.quantile(0.5)) {
                 let expected = match &e {
                     ModelError::Syntax { .. } => format!(
@@ -196,32 +142,12 @@ impl MonteCarlo {
             keys.push(p.key.clone());
             distributions.push(d);
         }
-        let sampler = Sampler::new(
+        let sampler = study_sampler(
             &distributions,
             section.correlation.as_deref(),
             section.seed.unwrap_or(0),
         )
-        .map_err(|e| match e {
-            AnalysisError::InvalidValue {
-                what,
-                value,
-                expected,
-            } => {
-                let key = what.strip_prefix("correlation").unwrap_or("");
-                let shown = if value.is_nan() {
-                    "(matrix)".to_string()
-                } else {
-                    value.to_string()
-                };
-                source.invalid(
-                    "study",
-                    &format!("correlation{key}"),
-                    shown,
-                    &format!("expected {expected}"),
-                )
-            }
-            other => source.invalid("study", "correlation", "(matrix)", &other.to_string()),
-        })?;
+        .map_err(|p| source.located(p))?;
         Ok(Self {
             keys,
             samples,
@@ -273,88 +199,4 @@ pub(super) fn refuse_monte_carlo_keys(
         }
     }
     Ok(())
-}
-
-/// The checked distribution of `p` (a field missing, unused or out of range is an error at
-/// `at`.field).
-fn distribution(
-    p: &ParameterSpec,
-    at: &str,
-    source: &TomlSource,
-) -> Result<Distribution, ModelError> {
-    let name = match p.distribution {
-        DistributionName::Normal => "normal",
-        DistributionName::TruncatedNormal => "truncated-normal",
-        DistributionName::Uniform => "uniform",
-        DistributionName::Lognormal => "lognormal",
-    };
-    let (needs, unused): (&[&str], &[&str]) = match p.distribution {
-        DistributionName::Normal | DistributionName::Lognormal => {
-            (&["mean", "std"], &["min", "max"])
-        }
-        DistributionName::TruncatedNormal => (&["mean", "std", "min", "max"], &[]),
-        DistributionName::Uniform => (&["min", "max"], &["mean", "std"]),
-    };
-    let field = |f: &str| match f {
-        "mean" => p.mean,
-        "std" => p.std,
-        "min" => p.min,
-        _ => p.max,
-    };
-    for f in needs {
-        if field(f).is_none() {
-            return Err(source.invalid(
-                at,
-                f,
-                "(absent)",
-                &format!(
-                    "expected `{f}` for distribution = \"{name}\" (it needs {})",
-                    needs.join(", ")
-                ),
-            ));
-        }
-    }
-    for f in unused {
-        if let Some(v) = field(f) {
-            return Err(source.invalid(
-                at,
-                f,
-                v,
-                &format!(
-                    "expected no `{f}` for distribution = \"{name}\" (it takes {})",
-                    needs.join(", ")
-                ),
-            ));
-        }
-    }
-    let g = |f: &str| field(f).unwrap_or(f64::NAN);
-    let d = match p.distribution {
-        DistributionName::Normal => Distribution::Normal {
-            mean: g("mean"),
-            std: g("std"),
-        },
-        DistributionName::TruncatedNormal => Distribution::TruncatedNormal {
-            mean: g("mean"),
-            std: g("std"),
-            min: g("min"),
-            max: g("max"),
-        },
-        DistributionName::Uniform => Distribution::Uniform {
-            min: g("min"),
-            max: g("max"),
-        },
-        DistributionName::Lognormal => Distribution::LogNormal {
-            mean: g("mean"),
-            std: g("std"),
-        },
-    };
-    d.check().map_err(|e| match e {
-        AnalysisError::InvalidValue {
-            what,
-            value,
-            expected,
-        } => source.invalid(at, &what, value, &format!("expected {expected}")),
-        other => source.invalid(at, "distribution", name, &other.to_string()),
-    })?;
-    Ok(d)
 }
