@@ -11,12 +11,15 @@
 //!
 //! A negative velocity (Nastran's request for eigenvectors) counts by its magnitude. The
 //! density of a group is ρ = ρ_ref · ratio (Nastran's AERO RHOREF times the FLFACT ratio);
-//! units are the caller's (SI for a model file, the deck's for a Nastran deck).
+//! units are the caller's (SI for a model file, the deck's for a Nastran deck). A model file
+//! gives the schedule in its `[flutter]` section ([`FlutterSection`]).
 
+use crate::SEA_LEVEL_DENSITY;
 use crate::error::{AnalysisError, Result};
 use crate::flight::FlightSchedule;
 use crate::flutter::FlutterAnalysis;
 use crate::pk::{PkOptions, PkProblem, pk_flutter};
+use asefin_core::KeyProblem;
 use serde::{Deserialize, Serialize};
 
 /// How the three lists of a schedule combine (the METHOD field of Nastran's FLUTTER card).
@@ -250,6 +253,92 @@ where
         out.push(ScheduledFlutter { group, analysis });
     }
     Ok(out)
+}
+
+/// The model file's `[flutter]` section: a flutter schedule as MSC Nastran's FLUTTER card and
+/// its FLFACT lists give it ([`FlutterSection::schedule`], checked by
+/// [`FlutterSection::check`]). `asefin flutter` runs p-k over it and `asefin export nastran`
+/// writes it as the deck's FLUTTER/FLFACT cards:
+///
+/// ```toml
+/// [flutter]
+/// method = "pk"                 # "pk": every combination; "pknl": matched triples
+/// reference_density = 1.225     # kg/m3, Nastran's AERO RHOREF (default: ISA sea level)
+/// density_ratios = [1.0, 0.5]   # rho / reference_density
+/// machs = [0.75]                # default: [aero] mach
+/// velocities = [100.0, 150.0, 200.0, 250.0, 300.0]   # m/s
+/// ```
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FlutterSection {
+    /// `pk` (every Mach × density ratio × velocity, Nastran's PK) or `pknl` (the i-th entries
+    /// of the three lists together, Nastran's PKNL). Default `pk`.
+    #[serde(default)]
+    pub method: ScheduleMethod,
+    /// Reference density ρ_ref [kg/m³] of the ratios (Nastran's AERO RHOREF). Default: the
+    /// ISA sea-level density 1.225 kg/m³.
+    #[serde(default)]
+    pub reference_density: Option<f64>,
+    /// Density ratios ρ/ρ_ref [-] (Nastran's FLFACT of densities), each > 0.
+    pub density_ratios: Vec<f64>,
+    /// Mach numbers of the aerodynamics [-] (FLFACT of Mach numbers); default `[aero] mach`.
+    #[serde(default)]
+    pub machs: Option<Vec<f64>>,
+    /// Velocities \[m/s\] (FLFACT of velocities), each non-zero; a negative one counts by its
+    /// magnitude (Nastran's request for eigenvectors).
+    pub velocities: Vec<f64>,
+}
+
+impl FlutterSection {
+    /// The schedule, its Mach numbers defaulting to `aero_mach` (the model's `[aero] mach`)
+    /// and its reference density to the ISA sea-level 1.225 kg/m³.
+    pub fn schedule(&self, aero_mach: f64) -> FlutterSchedule {
+        FlutterSchedule {
+            method: self.method,
+            reference_density: self.reference_density.unwrap_or(SEA_LEVEL_DENSITY),
+            density_ratios: self.density_ratios.clone(),
+            machs: self.machs.clone().unwrap_or_else(|| vec![aero_mach]),
+            velocities: self.velocities.clone(),
+        }
+    }
+
+    /// Checks the schedule ([`FlutterSchedule::validate`]); without `machs` the model's
+    /// `aero_mach` is needed.
+    ///
+    /// # Errors
+    /// The bad key of `[flutter]`, with its value and the schedule's reason.
+    pub fn check(&self, aero_mach: Option<f64>) -> std::result::Result<(), KeyProblem> {
+        if self.machs.is_none() && aero_mach.is_none() {
+            return Err(KeyProblem::new(
+                "flutter",
+                "machs",
+                "(absent)",
+                "expected a list of Mach numbers (or an [aero] section whose mach is the default)",
+            ));
+        }
+        self.schedule(aero_mach.unwrap_or(0.0))
+            .validate()
+            .map_err(|e| {
+                let (key, value) = match &e {
+                    AnalysisError::InvalidValue { what, value, .. } => {
+                        let key = what.split('[').next().unwrap_or(what);
+                        let key = if key == "reference density" {
+                            "reference_density"
+                        } else {
+                            key
+                        };
+                        (key.to_string(), value.to_string())
+                    }
+                    AnalysisError::Empty { what, .. } => (what.clone(), "[]".into()),
+                    AnalysisError::DimensionMismatch { what, found, .. } => (
+                        what.trim_start_matches("PKNL ").to_string(),
+                        format!("{found} values"),
+                    ),
+                    _ => ("method".into(), self.method.nastran_name().into()),
+                };
+                KeyProblem::new("flutter", &key, value, e.to_string())
+            })
+    }
 }
 
 #[cfg(test)]

@@ -14,83 +14,24 @@
 //! ```
 
 use super::{ModelError, ModelFile};
-use asefin_analysis::{AnalysisError, FlutterSchedule, SEA_LEVEL_DENSITY, ScheduleMethod};
-use serde::{Deserialize, Serialize};
-
-/// `[flutter]`: the FLFACT-style schedule of a p-k flutter analysis.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct FlutterSection {
-    /// `pk` (every Mach × density ratio × velocity, Nastran's PK) or `pknl` (the i-th entries
-    /// of the three lists together, Nastran's PKNL). Default `pk`.
-    #[serde(default)]
-    pub method: ScheduleMethod,
-    /// Reference density ρ_ref [kg/m³] of the ratios (Nastran's AERO RHOREF). Default: the
-    /// ISA sea-level density 1.225 kg/m³.
-    #[serde(default)]
-    pub reference_density: Option<f64>,
-    /// Density ratios ρ/ρ_ref [-] (Nastran's FLFACT of densities), each > 0.
-    pub density_ratios: Vec<f64>,
-    /// Mach numbers of the aerodynamics [-] (FLFACT of Mach numbers); default `[aero] mach`.
-    #[serde(default)]
-    pub machs: Option<Vec<f64>>,
-    /// Velocities \[m/s\] (FLFACT of velocities), each non-zero; a negative one counts by its
-    /// magnitude (Nastran's request for eigenvectors).
-    pub velocities: Vec<f64>,
-}
+use asefin_analysis::FlutterSchedule;
+pub use asefin_analysis::schedule::FlutterSection;
 
 impl ModelFile {
     /// The `[flutter]` schedule, `None` without the section (Mach numbers defaulting to
     /// `[aero] mach`, the reference density to 1.225 kg/m³).
     pub fn flutter_schedule(&self) -> Option<FlutterSchedule> {
-        let f = self.flutter.as_ref()?;
         let aero_mach = self.aero.as_ref().map_or(0.0, |a| a.mach);
-        Some(FlutterSchedule {
-            method: f.method,
-            reference_density: f.reference_density.unwrap_or(SEA_LEVEL_DENSITY),
-            density_ratios: f.density_ratios.clone(),
-            machs: f.machs.clone().unwrap_or_else(|| vec![aero_mach]),
-            velocities: f.velocities.clone(),
-        })
+        Some(self.flutter.as_ref()?.schedule(aero_mach))
     }
 
-    /// Checks `[flutter]` ([`FlutterSchedule::validate`]), the error naming the key; Mach
-    /// numbers need an `[aero]` section when not given.
+    /// Checks `[flutter]` ([`FlutterSection::check`]), located at the key.
     pub(super) fn check_flutter_schedule(&self) -> Result<(), ModelError> {
         let Some(f) = &self.flutter else {
             return Ok(());
         };
-        if f.machs.is_none() && self.aero.is_none() {
-            return Err(self.invalid(
-                "flutter",
-                "machs",
-                "(absent)",
-                "expected a list of Mach numbers (or an [aero] section whose mach is the default)",
-            ));
-        }
-        let Some(schedule) = self.flutter_schedule() else {
-            return Ok(());
-        };
-        schedule.validate().map_err(|e| {
-            let (key, value) = match &e {
-                AnalysisError::InvalidValue { what, value, .. } => {
-                    let key = what.split('[').next().unwrap_or(what);
-                    let key = if key == "reference density" {
-                        "reference_density"
-                    } else {
-                        key
-                    };
-                    (key.to_string(), value.to_string())
-                }
-                AnalysisError::Empty { what, .. } => (what.clone(), "[]".into()),
-                AnalysisError::DimensionMismatch { what, found, .. } => (
-                    what.trim_start_matches("PKNL ").to_string(),
-                    format!("{found} values"),
-                ),
-                _ => ("method".into(), f.method.nastran_name().into()),
-            };
-            self.invalid("flutter", &key, value, &e.to_string())
-        })
+        f.check(self.aero.as_ref().map(|a| a.mach))
+            .map_err(|p| self.located(p))
     }
 }
 
