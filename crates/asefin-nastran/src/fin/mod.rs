@@ -64,6 +64,7 @@ mod aero;
 mod external;
 mod hinge;
 mod plate;
+pub mod sections;
 mod spindle;
 
 pub use aero::{DeckAero, FlutterCondition};

@@ -54,7 +54,7 @@ impl ModelFile {
                 table.entry("fin").or_insert_with(placeholder_fin);
                 if let Some((_, sections)) = &deck {
                     table.entry("modes").or_insert_with(empty_table);
-                    if sections.has_aero() {
+                    if sections.aero.is_some() {
                         table.entry("aero").or_insert_with(empty_table);
                     }
                 }
@@ -62,7 +62,7 @@ impl ModelFile {
                     .try_into()
                     .map_err(|e| source.syntax(&e))?;
                 if let Some((_, sections)) = &deck {
-                    sections.clone().apply(&mut model, &user);
+                    structure::apply(sections.clone(), &mut model, &user);
                 }
                 model
             }
