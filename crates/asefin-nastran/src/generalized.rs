@@ -18,11 +18,14 @@
 //!   pressure, asefin's convention (force = q Q(k) ζ, docs/theory.md), taken as is.
 //!
 //! A key of the model file that names what the files do not hold comes back as
-//! [`NastranError::Input`], naming the key; the model file's reader locates it.
+//! [`NastranError::Input`], naming the key; the model file's reader locates it. The keys
+//! themselves are checked before any file is read ([`check_keys`]).
 
 use crate::{Deck, F06, NastranError, Op4File, Op4Matrix, RealEigenRow, Result};
 use asefin_aero::GafTable;
-use asefin_core::{KeyProblem, Mat, c64};
+use asefin_aero::section::AeroSection;
+use asefin_core::{KeyProblem, Mat, Source, c64};
+use asefin_modal::fin_section::ModesSection;
 use asefin_modal::{GeneralizedMatrices, ModalError, ModalModel};
 use std::path::Path;
 
@@ -513,4 +516,219 @@ fn check_mass(mass: &Mat<f64>) -> std::result::Result<(), String> {
     asefin_core::linalg::Cholesky::factor(mass.as_ref(), "mass")
         .map(|_| ())
         .map_err(|_| "not positive definite".to_string())
+}
+
+/// What the model file gives beside `[modes]` and `[aero]`, for [`check_keys`].
+#[derive(Debug, Clone, Copy)]
+pub struct GivenKeys {
+    /// `[modes] damping_ratio` is written in the file (not the default).
+    pub damping_ratio: bool,
+    /// `[aero] reduced_frequencies` is written in the file (not the default).
+    pub reduced_frequencies: bool,
+    /// Whether `[actuator]`, `[controller]` and `[nonlinearities]` are given.
+    pub loop_sections: [(&'static str, bool); 3],
+}
+
+/// Checks that the generalized-matrix keys of `[modes]` and `[aero]` fit together, before any
+/// file is read: the OP4 keys with `source = "op4"` only, the files and matrix names named, a
+/// 1-based hinge mode, no computed aerodynamics on modes without shapes, no actuator on a
+/// model without a hinge mode (`given` says what else the model file gives).
+///
+/// # Errors
+/// The first key that does not fit, with its value and what is expected.
+pub fn check_keys(
+    m: &ModesSection,
+    aero: Option<&AeroSection>,
+    given: &GivenKeys,
+) -> std::result::Result<(), KeyProblem> {
+    let op4_keys = [
+        ("mass", m.mass.is_some()),
+        ("stiffness", m.stiffness.is_some()),
+        ("damping", m.damping.is_some()),
+    ];
+    let only = |section: &str, key: &str, sources: &str| {
+        KeyProblem::new(
+            section,
+            key,
+            "(given)",
+            format!("this key applies to source = {sources} only: remove it"),
+        )
+    };
+    if m.source != Source::Op4
+        && let Some((key, _)) = op4_keys.iter().find(|k| k.1)
+    {
+        return Err(only("modes", key, "\"op4\""));
+    }
+    if !m.source.is_nastran() && m.hinge_mode.is_some() {
+        return Err(only("modes", "hinge_mode", "\"op4\" or \"f06\""));
+    }
+    if m.source != Source::F06 && m.f06_table.is_some() {
+        return Err(only("modes", "f06_table", "\"f06\""));
+    }
+    if let Some(a) = aero {
+        for (key, given) in [
+            ("matrix", a.matrix.is_some()),
+            ("machs", a.machs.is_some()),
+            ("mkaero_bdf", a.mkaero_bdf.is_some()),
+        ] {
+            if given && a.source != Source::Op4 {
+                return Err(only("aero", key, "\"op4\""));
+            }
+        }
+        if a.source == Source::F06 {
+            return Err(KeyProblem::new(
+                "aero",
+                "source",
+                "f06",
+                "expected \"compute\", \"file\" or \"op4\" (an f06 listing holds no GAF matrices)",
+            ));
+        }
+        if a.source == Source::Op4 {
+            check_op4_aero(a, given.reduced_frequencies)?;
+        }
+    }
+    if !m.source.is_nastran() {
+        return Ok(());
+    }
+    let source = m.source.name();
+    if m.path.is_none() {
+        return Err(KeyProblem::new(
+            "modes",
+            "path",
+            "(absent)",
+            format!("expected the {source} file (relative to the model file)"),
+        ));
+    }
+    if m.source == Source::Op4 {
+        for (key, given) in &op4_keys[..2] {
+            if !given {
+                return Err(KeyProblem::new(
+                    "modes",
+                    key,
+                    "(absent)",
+                    "expected the name of the matrix in the OP4 file (e.g. \"MHH\", \"KHH\")",
+                ));
+            }
+        }
+    }
+    if m.hinge_mode == Some(0) {
+        return Err(KeyProblem::new(
+            "modes",
+            "hinge_mode",
+            0,
+            "expected a 1-based mode number (column of the matrices)",
+        ));
+    }
+    if given.damping_ratio {
+        return Err(KeyProblem::new(
+            "modes",
+            "damping_ratio",
+            m.damping_ratio,
+            "imported generalized matrices carry their own damping: remove damping_ratio (source = \"op4\" takes damping = \"BHH\")",
+        ));
+    }
+    if let Some(a) = aero
+        && a.source == Source::Compute
+    {
+        return Err(KeyProblem::new(
+            "aero",
+            "source",
+            "compute",
+            format!(
+                "expected \"op4\" or \"file\": modes from source = \"{source}\" have no mode shapes to compute aerodynamics on"
+            ),
+        ));
+    }
+    if m.hinge_mode.is_none() {
+        for (section, given) in given.loop_sections {
+            if given {
+                return Err(KeyProblem::new(
+                    section,
+                    "",
+                    format!("[{section}]"),
+                    "a generalized-matrix model without [modes] hinge_mode is a pure flutter model: it has no hinge for an actuator (name the hinge mode, or remove this section)",
+                ));
+            }
+        }
+    }
+    Ok(())
+}
+
+/// `[aero] source = "op4"`: the file, the matrix name, the reference semichord and one
+/// (Mach, k) layout (`ks_given`: the model file gives `reduced_frequencies`).
+fn check_op4_aero(a: &AeroSection, ks_given: bool) -> std::result::Result<(), KeyProblem> {
+    for (key, given, what) in [
+        (
+            "path",
+            a.path.is_some(),
+            "the OP4 file (relative to the model file)",
+        ),
+        (
+            "matrix",
+            a.matrix.is_some(),
+            "the name of the GAF matrices in the OP4 file (e.g. \"QHH\")",
+        ),
+        (
+            "reference_semichord",
+            a.reference_semichord.is_some(),
+            "the reference semichord b of the table's k = ωb/U, in the matrices' length unit (Nastran's REFC/2)",
+        ),
+    ] {
+        if !given {
+            return Err(KeyProblem::new(
+                "aero",
+                key,
+                "(absent)",
+                format!("expected {what}"),
+            ));
+        }
+    }
+    match (&a.machs, &a.mkaero_bdf) {
+        (Some(_), Some(_)) => Err(KeyProblem::new(
+            "aero",
+            "mkaero_bdf",
+            "(given with machs)",
+            "expected either machs with reduced_frequencies or mkaero_bdf, not both",
+        )),
+        (None, None) => Err(KeyProblem::new(
+            "aero",
+            "machs",
+            "(absent)",
+            "expected the (Mach, k) layout of the OP4 matrices: machs and reduced_frequencies (MKAERO1 order), or mkaero_bdf",
+        )),
+        (Some(machs), None) => {
+            if !ks_given {
+                return Err(KeyProblem::new(
+                    "aero",
+                    "reduced_frequencies",
+                    "(absent)",
+                    "expected the k list of the OP4's MKAERO1 layout (with machs)",
+                ));
+            }
+            if machs.is_empty() {
+                return Err(KeyProblem::new(
+                    "aero",
+                    "machs",
+                    "[]",
+                    "expected at least one Mach number",
+                ));
+            }
+            if let Some(bad) = machs.iter().find(|x| !(x.is_finite() && **x >= 0.0)) {
+                return Err(KeyProblem::new(
+                    "aero",
+                    "machs",
+                    bad,
+                    "expected Mach numbers >= 0",
+                ));
+            }
+            Ok(())
+        }
+        (None, Some(_)) if ks_given => Err(KeyProblem::new(
+            "aero",
+            "reduced_frequencies",
+            "(given with mkaero_bdf)",
+            "the deck's MKAERO cards give the reduced frequencies: remove this key",
+        )),
+        (None, Some(_)) => Ok(()),
+    }
 }
