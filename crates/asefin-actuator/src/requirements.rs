@@ -9,10 +9,15 @@
 //! | `max_load_torque` | largest fin torque N η K_t min(V_lim/R, i_lim) [N·m] | stall torque at the voltage limit, capped by the current limit, through eq 21 |
 //! | `fin_speed_at_max_load` | steady fin speed at the voltage limit against T_max at the fin \[rad/s\] | T_m = T_max/(N η) (eq 21), ω_m = (K_t V_lim − R T_m)/(K_t K_b + R c) (motor steady state; = (V_lim − R T_m/K_t)/K_b for c = 0), fin speed ω_m/N (eq 19) |
 //! | `current_at_max_load` | i = (T_m + c ω_m)/K_t at that operating point \[A\] | ≤ current limit |
+//!
+//! The same requirements on a simulated step (the caller simulates it): [`step_checks`] on any
+//! loop as flown, linear or power-limited (settling, steady-state error, largest hinge moment
+//! against the stall torque), and [`power_limited_settling_check`] on the power-limited rigid
+//! loop.
 
 use crate::Result;
 use crate::components::ActuatorParameters;
-use crate::topology::{self, RigidFin, THETA_COM};
+use crate::topology::{self, RigidFin, THETA_COM, Topology};
 use asefin_sim::{StepMetrics, format_poles};
 use serde::{Deserialize, Serialize};
 
@@ -326,4 +331,113 @@ pub fn actuator_demand(params: &ActuatorParameters, hinge_moment: f64) -> Result
         current_limit: lim.current_limit,
         voltage_limit: lim.voltage_limit,
     })
+}
+
+/// A simulated step of a servo loop, as the Table 1 checks read it.
+#[derive(Debug, Clone, Copy)]
+pub struct SimulatedStep<'a> {
+    /// The loop simulated.
+    pub topology: Topology,
+    /// Whether the power limits were applied.
+    pub limited: bool,
+    /// Command amplitude \[rad\].
+    pub amplitude: f64,
+    /// Metrics of the fed-back angle.
+    pub metrics: &'a StepMetrics,
+    /// Largest |hinge moment| of the step \[N·m\], when the history has it (checked on the
+    /// aeroelastic loops only: the rigid loop's moment is its steady estimate).
+    pub peak_hinge_moment: Option<f64>,
+}
+
+/// The Table 1 verdicts of one simulated step as flown (any topology, linear or
+/// power-limited): `settling_time_<A>deg_<loop>`, `steady_state_error_<A>deg_<loop>` and
+/// `hinge_moment_<A>deg_<loop>` (the largest |hinge moment| against the stall torque at the fin
+/// N η K_t min(V_lim/R, i_lim)), `<loop>` = `aem1_power_limited` and so on.
+pub fn step_checks(
+    step: &SimulatedStep<'_>,
+    params: &ActuatorParameters,
+    requirements: &Requirements,
+) -> Vec<RequirementCheck> {
+    let m = step.metrics;
+    let deg = (step.amplitude.to_degrees() * 1e6).round() / 1e6;
+    let amplitude = format_amplitude(deg);
+    let flown = format!(
+        "{}_{}",
+        step.topology.label().to_lowercase(),
+        if step.limited {
+            "power_limited"
+        } else {
+            "linear"
+        }
+    );
+    let what = format!(
+        "{} step to {deg}°, {}, simulated",
+        step.topology.label(),
+        if step.limited {
+            "power-limited"
+        } else {
+            "linear"
+        }
+    );
+    let mut checks = vec![
+        RequirementCheck::new(
+            &format!("settling_time_{amplitude}deg_{flown}"),
+            &format!(
+                "{}-% settling time of the {what}",
+                requirements.settling_band * 100.0
+            ),
+            m.settling_time.unwrap_or(f64::INFINITY),
+            requirements.settling_time,
+            "s",
+            Comparison::AtMost,
+        ),
+        RequirementCheck::new(
+            &format!("steady_state_error_{amplitude}deg_{flown}"),
+            &format!("steady-state error |r - y_f|/|r| of the {what}"),
+            m.steady_state_error,
+            requirements.steady_state_error,
+            "-",
+            Comparison::AtMost,
+        ),
+    ];
+    if let Some(peak) = step.peak_hinge_moment
+        && step.topology != Topology::Rigid
+    {
+        let stall = params.stall_torque_at_fin();
+        checks.push(RequirementCheck::new(
+            &format!("hinge_moment_{amplitude}deg_{flown}"),
+            &format!("largest |hinge moment| of the {what}, within the stall torque at the fin"),
+            peak,
+            stall,
+            "N.m",
+            Comparison::AtMost,
+        ));
+    }
+    checks
+}
+
+/// `settling_time_<A>deg_power_limited`: the settling time `settling_time` \[s\] of the
+/// simulated power-limited rigid-loop step to `amplitude` \[rad\] with the actuator `params`,
+/// against Table 1's settling time (a large-signal requirement: the power-limited loop slows
+/// down as the voltage saturates).
+pub fn power_limited_settling_check(
+    amplitude: f64,
+    settling_time: f64,
+    params: &ActuatorParameters,
+    requirements: &Requirements,
+) -> RequirementCheck {
+    let deg = (amplitude.to_degrees() * 1e6).round() / 1e6;
+    RequirementCheck::new(
+        &format!("settling_time_{}deg_power_limited", format_amplitude(deg)),
+        &format!(
+            "{}-% settling time of the power-limited rigid-loop step to {deg}° ({} V, {} A), simulated",
+            requirements.settling_band * 100.0,
+            params.limits.voltage_limit,
+            params.limits.current_limit
+        ),
+        settling_time,
+        requirements.settling_time,
+        "s",
+        Comparison::AtMost,
+    )
 }

@@ -9,7 +9,9 @@ use asefin_actuator::ActuatorParameters;
 use asefin_actuator::bode::BodeData;
 use asefin_actuator::design::PdDesignSpec;
 use asefin_actuator::report::ActuatorReport;
-use asefin_actuator::requirements::{Comparison, RequirementCheck, Requirements, format_amplitude};
+use asefin_actuator::requirements::{
+    RequirementCheck, Requirements, SimulatedStep, power_limited_settling_check, step_checks,
+};
 use asefin_actuator::topology::{
     FinModel, THETA_COM, THETA_COM_RATE, Topology, build_topology, power_limited_plant,
 };

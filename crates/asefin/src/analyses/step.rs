@@ -195,19 +195,11 @@ fn power_limited_settling_checks(
         .map(|&amplitude| {
             let step = table_1_step(pipeline, params, Topology::Rigid, flight, amplitude)?;
             let settling = step.summary.metrics.settling_time.unwrap_or(f64::INFINITY);
-            let deg = (amplitude.to_degrees() * 1e6).round() / 1e6;
-            Ok(RequirementCheck::new(
-                &format!("settling_time_{}deg_power_limited", format_amplitude(deg)),
-                &format!(
-                    "{}-% settling time of the power-limited rigid-loop step to {deg}° ({} V, {} A), simulated",
-                    requirements.settling_band * 100.0,
-                    params.limits.voltage_limit,
-                    params.limits.current_limit
-                ),
+            Ok(power_limited_settling_check(
+                amplitude,
                 settling,
-                requirements.settling_time,
-                "s",
-                Comparison::AtMost,
+                params,
+                requirements,
             ))
         })
         .collect()
@@ -226,63 +218,19 @@ pub fn step_requirement_checks(
     params: &ActuatorParameters,
     requirements: &Requirements,
 ) -> Vec<RequirementCheck> {
-    let m = &response.summary.metrics;
-    let deg = (response.amplitude.to_degrees() * 1e6).round() / 1e6;
-    let amplitude = format_amplitude(deg);
-    let flown = format!(
-        "{}_{}",
-        response.topology.label().to_lowercase(),
-        if response.limited {
-            "power_limited"
-        } else {
-            "linear"
-        }
-    );
-    let what = format!(
-        "{} step to {deg}°, {}, simulated",
-        response.topology.label(),
-        if response.limited {
-            "power-limited"
-        } else {
-            "linear"
-        }
-    );
-    let mut checks = vec![
-        RequirementCheck::new(
-            &format!("settling_time_{amplitude}deg_{flown}"),
-            &format!(
-                "{}-% settling time of the {what}",
-                requirements.settling_band * 100.0
-            ),
-            m.settling_time.unwrap_or(f64::INFINITY),
-            requirements.settling_time,
-            "s",
-            Comparison::AtMost,
-        ),
-        RequirementCheck::new(
-            &format!("steady_state_error_{amplitude}deg_{flown}"),
-            &format!("steady-state error |r - y_f|/|r| of the {what}"),
-            m.steady_state_error,
-            requirements.steady_state_error,
-            "-",
-            Comparison::AtMost,
-        ),
-    ];
-    if let Ok(moment) = response.history.signal("hinge_moment")
-        && response.topology != Topology::Rigid
-    {
-        let peak = moment.iter().fold(0.0f64, |a, v| a.max(v.abs()));
-        let stall = params.stall_torque_at_fin();
-        checks.push(RequirementCheck::new(
-            &format!("hinge_moment_{amplitude}deg_{flown}"),
-            &format!("largest |hinge moment| of the {what}, within the stall torque at the fin"),
-            peak,
-            stall,
-            "N.m",
-            Comparison::AtMost,
-        ));
-    }
-    checks
+    let peak_hinge_moment = response
+        .history
+        .signal("hinge_moment")
+        .ok()
+        .map(|moment| moment.iter().fold(0.0f64, |a, v| a.max(v.abs())));
+    let step = SimulatedStep {
+        topology: response.topology,
+        limited: response.limited,
+        amplitude: response.amplitude,
+        metrics: &response.summary.metrics,
+        peak_hinge_moment,
+    };
+    step_checks(&step, params, requirements)
 }
 
 /// Table 1 on the loop the model flies: power-limited AEM1 steps of every Table 1 amplitude at
