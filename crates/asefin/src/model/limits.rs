@@ -1,55 +1,13 @@
-//! `[limits]`: the largest run a model may start, and the estimate that enforces it.
-//!
-//! Before any computation, the model's estimated peak memory and work (the finite-element
-//! eigenproblem of asefin-modal, the aerodynamic influence matrices of asefin-aero, each
-//! stating its own [`Cost`]) are compared with these limits; a model above them is refused
-//! with the estimate and the key that drives it, so a typo such as `chordwise = 1000` ends in
-//! a one-line error instead of an allocation of tens of gigabytes. Users with larger machines
-//! raise the limits in the model file:
-//!
-//! ```toml
-//! [limits]
-//! memory_gb = 16.0      # estimated peak memory allowed [GB] (default 4)
-//! work_gflop = 20000.0  # estimated work allowed [Gflop] (default 3000, ≈ 10 min on 2 cores)
-//! ```
+//! `[limits]` (asefin-core's [`LimitsSection`]) against this model's stages: the estimated
+//! peak memory and work of the finite-element eigenproblem (asefin-modal) and the aerodynamic
+//! influence matrices (asefin-aero), each stating its own [`Cost`], with the model-file key
+//! that sizes it; a model above the limits is refused with the estimate and that key, so a typo
+//! such as `chordwise = 1000` ends in a one-line error instead of an allocation of tens of
+//! gigabytes.
 
 use super::{ModelError, ModelFile, Source};
-use asefin_core::cost::{Cost, format_bytes};
-use serde::{Deserialize, Serialize};
-
-/// `[limits]`: refusal thresholds of the resource estimate.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct LimitsSection {
-    /// Largest estimated peak memory of a run \[GB\] (10⁹ bytes).
-    pub memory_gb: f64,
-    /// Largest estimated work of a run \[Gflop\] (10⁹ floating-point operations; the
-    /// reference fin's whole chain is about 1 Gflop, and a 2-core machine does about 5 Gflop
-    /// per second on the doublet-lattice kernel).
-    pub work_gflop: f64,
-}
-
-impl Default for LimitsSection {
-    fn default() -> Self {
-        Self {
-            memory_gb: 4.0,
-            work_gflop: 3000.0,
-        }
-    }
-}
-
-/// Measured throughput used to turn an estimated work into a time in messages [flop/s]
-/// (the doublet-lattice kernel of the reference fin on a 2-core machine).
-const MEASURED_FLOP_RATE: f64 = 5.0e9;
-
-/// Which stage an estimate belongs to, and the key that sizes it.
-struct StageCost {
-    cost: Cost,
-    section: &'static str,
-    key: &'static str,
-    value: String,
-    detail: String,
-}
+pub use asefin_core::cost::LimitsSection;
+use asefin_core::cost::{Cost, StageCost};
 
 impl ModelFile {
     /// Estimated peak memory and work of computing this model's modes and GAF table (the
@@ -114,79 +72,12 @@ impl ModelFile {
         stages
     }
 
-    /// Refuses a model whose estimated memory or work exceeds `[limits]`, naming the key of
-    /// the stage that dominates, the estimate and the limit.
+    /// Refuses a model whose estimated memory or work exceeds `[limits]`
+    /// ([`LimitsSection::check`]), located at the key of the stage that dominates.
     pub(super) fn check_limits(&self) -> Result<(), ModelError> {
-        let limits = self.limits;
-        if !(limits.memory_gb.is_finite() && limits.memory_gb > 0.0) {
-            return Err(self.invalid(
-                "limits",
-                "memory_gb",
-                limits.memory_gb,
-                "expected a positive number of GB",
-            ));
-        }
-        if !(limits.work_gflop.is_finite() && limits.work_gflop > 0.0) {
-            return Err(self.invalid(
-                "limits",
-                "work_gflop",
-                limits.work_gflop,
-                "expected a positive number of Gflop",
-            ));
-        }
-        let stages = self.stage_costs();
-        let total = stages
-            .iter()
-            .fold(Cost::default(), |total, s| total.then(s.cost));
-        // The stage that dominates a measure of the estimate is the one whose key is named.
-        let dominant = |measure: fn(&Cost) -> f64| {
-            stages
-                .iter()
-                .max_by(|a, b| measure(&a.cost).total_cmp(&measure(&b.cost)))
-        };
-        if total.bytes > limits.memory_gb * 1e9
-            && let Some(s) = dominant(|c| c.bytes)
-        {
-            return Err(self.invalid(
-                s.section,
-                s.key,
-                &s.value,
-                &format!(
-                    "expected a model within [limits] memory_gb = {}: {} need about {} (raise [limits] memory_gb to run it on a larger machine)",
-                    limits.memory_gb,
-                    s.detail,
-                    format_bytes(s.cost.bytes)
-                ),
-            ));
-        }
-        if total.flops > limits.work_gflop * 1e9
-            && let Some(s) = dominant(|c| c.flops)
-        {
-            return Err(self.invalid(
-                s.section,
-                s.key,
-                &s.value,
-                &format!(
-                    "expected a model within [limits] work_gflop = {}: {} need about {:.0} Gflop, {} on 2 cores (raise [limits] work_gflop to run it)",
-                    limits.work_gflop,
-                    s.detail,
-                    s.cost.flops / 1e9,
-                    format_duration(s.cost.flops / MEASURED_FLOP_RATE)
-                ),
-            ));
-        }
-        Ok(())
-    }
-}
-
-/// `45 min`, `3.2 h`, `12 s`.
-fn format_duration(seconds: f64) -> String {
-    if seconds >= 7200.0 {
-        format!("about {:.1} h", seconds / 3600.0)
-    } else if seconds >= 120.0 {
-        format!("about {:.0} min", seconds / 60.0)
-    } else {
-        format!("about {seconds:.0} s")
+        self.limits
+            .check(&self.stage_costs())
+            .map_err(|p| self.located(p))
     }
 }
 
