@@ -52,7 +52,7 @@
 //! ([`super::methods`]). Piston theory takes `[aero] order` and `mach_factor`; every method takes
 //! the `[aero]` grid and reduced frequencies.
 
-use super::{ClearanceRequirements, EnvelopeTopology, GainSchedule, Trajectory};
+use super::{ClearanceRequirements, EnvelopeTopology, FlightEnvelope, GainSchedule, Trajectory};
 use asefin_aero::AeroMethod;
 use asefin_core::{KeyProblem, Source};
 use serde::{Deserialize, Serialize};
@@ -390,6 +390,33 @@ impl EnvelopeSection {
             }
         }
         Ok(())
+    }
+
+    /// The flight envelope of the section, clipped to the grid's Mach range.
+    pub fn flight_envelope(&self) -> FlightEnvelope {
+        let machs = self.machs();
+        FlightEnvelope {
+            points: self.points.clone(),
+            dynamic_pressure_limit: self.dynamic_pressure_limit,
+            mach_span: (
+                machs.first().copied().unwrap_or(0.0),
+                machs.last().copied().unwrap_or(0.0),
+            ),
+        }
+    }
+
+    /// The flutter sweep of a point flying at `flight_speed` \[m/s\]: `velocity_points` even
+    /// steps up to `speed_factor`·U, with U itself inserted (the damping requirement is read
+    /// there) \[m/s\].
+    pub fn sweep_velocities(&self, flight_speed: f64) -> Vec<f64> {
+        let n = self.velocity_points;
+        let end = self.speed_factor * flight_speed;
+        let mut v: Vec<f64> = (1..=n).map(|k| end * k as f64 / n as f64).collect();
+        if !v.iter().any(|&x| (x / flight_speed - 1.0).abs() < 1e-9) {
+            v.push(flight_speed);
+            v.sort_by(f64::total_cmp);
+        }
+        v
     }
 
     /// The loop models checked: `topologies`, or the locked fin with AEM1 and AEM2 when the

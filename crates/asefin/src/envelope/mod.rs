@@ -40,7 +40,7 @@
 pub mod output;
 mod points;
 
-use crate::model::{EnvelopeSection, MachAerodynamics, ModelFile};
+use crate::model::{MachAerodynamics, ModelFile};
 use crate::pipeline::{Pipeline, PipelineError};
 use asefin_aero::AeroMethod;
 use asefin_analysis::envelope::{ClearanceSetup, clear_envelope};
@@ -124,7 +124,7 @@ impl EnvelopeRun {
             .model()
             .envelope_section()
             .map_err(PipelineError::from)?;
-        let velocities = points::sweep_velocities(section, p.velocity);
+        let velocities = section.sweep_velocities(p.velocity);
         crate::analyses::flutter_at_altitude(
             pipeline,
             self.result.flutter_method,
@@ -140,19 +140,6 @@ fn point_error(mach: f64, altitude: f64, e: PipelineError) -> EnvelopeError {
         mach,
         altitude,
         source: Box::new(e),
-    }
-}
-
-/// The flight envelope of `[envelope]`, clipped to the grid's Mach range.
-pub fn flight_envelope(section: &EnvelopeSection) -> FlightEnvelope {
-    let machs = section.machs();
-    FlightEnvelope {
-        points: section.points.clone(),
-        dynamic_pressure_limit: section.dynamic_pressure_limit,
-        mach_span: (
-            machs.first().copied().unwrap_or(0.0),
-            machs.last().copied().unwrap_or(0.0),
-        ),
     }
 }
 
@@ -267,7 +254,7 @@ pub fn run_envelope(pipeline: &Pipeline, threads: usize) -> Result<EnvelopeRun, 
     times.mach_stage_wall_seconds = start.elapsed().as_secs_f64();
 
     // Stage 2: every grid point, in parallel.
-    let envelope = flight_envelope(section);
+    let envelope = section.flight_envelope();
     let start = Instant::now();
     let nh = altitudes.len();
     let indices: Vec<usize> = (0..machs.len() * nh).collect();

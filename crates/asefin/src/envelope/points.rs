@@ -40,19 +40,6 @@ pub(super) struct PointRequest<'a> {
     pub topologies: &'a [EnvelopeTopology],
 }
 
-/// The sweep of a point flying at `flight_speed` \[m/s\]: `velocity_points` even steps up to
-/// `speed_factor`·U, with U itself inserted (the damping requirement is read there).
-pub(super) fn sweep_velocities(section: &EnvelopeSection, flight_speed: f64) -> Vec<f64> {
-    let n = section.velocity_points;
-    let end = section.speed_factor * flight_speed;
-    let mut v: Vec<f64> = (1..=n).map(|k| end * k as f64 / n as f64).collect();
-    if !v.iter().any(|&x| (x / flight_speed - 1.0).abs() < 1e-9) {
-        v.push(flight_speed);
-        v.sort_by(f64::total_cmp);
-    }
-    v
-}
-
 /// The closed loop of `topology` flown with `params` at the point: margins at the flight speed,
 /// and its own flutter speed and least damping along the point's sweep.
 fn loop_margin(
@@ -134,7 +121,7 @@ pub(super) fn analyse_point(
     let atm = Atmosphere::at_clamped_altitude(altitude);
     let velocity = mach * atm.speed_of_sound;
     let t0 = Instant::now();
-    let velocities = sweep_velocities(request.section, velocity);
+    let velocities = request.section.sweep_velocities(velocity);
     let sweep_end = velocities.last().copied().unwrap_or(velocity);
     // Only the lowest crossing and the damping up to the flight speed are read here: the sweep
     // stops after the first onset beyond the flight speed (the worst point's plots sweep again).
