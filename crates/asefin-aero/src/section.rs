@@ -11,7 +11,8 @@
 //! assert!(aero.root_reflection && !aero.is_computed_doublet_lattice());
 //! ```
 
-use asefin_core::Source;
+use crate::AeroError;
+use asefin_core::{KeyProblem, Source};
 use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
 
@@ -123,6 +124,64 @@ impl AeroSection {
             mach_factor: self.mach_factor,
             min_mach: self.piston_theory_min_mach,
             ..crate::piston::PistonTheory::default()
+        }
+    }
+
+    /// Checks piston theory's settings (`order`, `piston_theory_min_mach`) and the section's
+    /// Mach number against its range (the transonic gap named as such).
+    ///
+    /// # Errors
+    /// The bad key, with its value and what is expected.
+    pub fn check_piston_theory(&self) -> Result<(), KeyProblem> {
+        let a = self;
+        let theory = a.piston_theory();
+        match theory.check() {
+            Err(AeroError::InvalidPistonTheory {
+                setting,
+                value,
+                expected,
+            }) => {
+                let key = match setting {
+                    "order" => "order",
+                    "lowest Mach number" => "piston_theory_min_mach",
+                    _ => "method",
+                };
+                return Err(KeyProblem::new(
+                    "aero",
+                    key,
+                    value,
+                    format!("expected {expected}"),
+                ));
+            }
+            Err(e) => {
+                return Err(KeyProblem::new(
+                    "aero",
+                    "method",
+                    "piston-theory",
+                    e.to_string(),
+                ));
+            }
+            Ok(()) => {}
+        }
+        match theory.check_mach(a.mach) {
+            Ok(()) => Ok(()),
+            Err(AeroError::TransonicGap { min_mach, .. }) => Err(KeyProblem::new(
+                "aero",
+                "mach",
+                a.mach,
+                format!(
+                    "expected M >= {min_mach} for method = \"piston-theory\": 1 <= M < {min_mach} is its transonic gap (M < 1 for \"doublet-lattice\", M >= 1.05 for \"supersonic-lifting-surface\"); piston_theory_min_mach lowers the limit (not below 1)"
+                ),
+            )),
+            Err(_) => Err(KeyProblem::new(
+                "aero",
+                "mach",
+                a.mach,
+                format!(
+                    "expected M >= {} for method = \"piston-theory\" (use method = \"doublet-lattice\" below M = 1)",
+                    theory.min_mach
+                ),
+            )),
         }
     }
 }

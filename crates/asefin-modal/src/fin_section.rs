@@ -77,6 +77,12 @@ pub struct FinSection {
 }
 
 impl FinSection {
+    /// Mean aerodynamic chord of the trapezoid, c̄ = ⅔(c_r + c_t − c_r c_t/(c_r + c_t)) \[m\].
+    pub fn mean_aerodynamic_chord(&self) -> f64 {
+        let (cr, ct) = (self.root_chord, self.tip_chord);
+        2.0 / 3.0 * (cr + ct - cr * ct / (cr + ct))
+    }
+
     /// The fin's smallest dimension (root chord, tip chord, span) \[m\].
     pub fn shortest_dimension(&self) -> f64 {
         self.root_chord.min(self.tip_chord).min(self.span)

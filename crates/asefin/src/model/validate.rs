@@ -156,7 +156,7 @@ impl ModelFile {
             } else if a.method() == asefin_aero::AeroMethod::PistonTheory
                 && a.source == Source::Compute
             {
-                self.check_piston_theory(a)?;
+                a.check_piston_theory().map_err(|p| self.located(p))?;
             } else if let Err(asefin_aero::AeroError::TransonicGap { min_mach, .. }) =
                 a.method().check_mach(a.mach)
             {
@@ -355,53 +355,9 @@ impl ModelFile {
         }
     }
 
-    /// Mean aerodynamic chord of the trapezoid, c̄ = ⅔(c_r + c_t − c_r c_t/(c_r + c_t)) \[m\].
+    /// Mean aerodynamic chord of the trapezoid \[m\] ([`super::FinSection::mean_aerodynamic_chord`]).
     pub fn mean_aerodynamic_chord(&self) -> f64 {
-        let (cr, ct) = (self.fin.root_chord, self.fin.tip_chord);
-        2.0 / 3.0 * (cr + ct - cr * ct / (cr + ct))
-    }
-
-    /// Piston theory's settings and Mach range; the error names the key (the transonic gap as
-    /// such).
-    fn check_piston_theory(&self, a: &super::AeroSection) -> Result<(), ModelError> {
-        use asefin_aero::AeroError;
-        let theory = a.piston_theory();
-        match theory.check() {
-            Err(AeroError::InvalidPistonTheory {
-                setting,
-                value,
-                expected,
-            }) => {
-                let key = match setting {
-                    "order" => "order",
-                    "lowest Mach number" => "piston_theory_min_mach",
-                    _ => "method",
-                };
-                return Err(self.invalid("aero", key, value, &format!("expected {expected}")));
-            }
-            Err(e) => return Err(self.invalid("aero", "method", "piston-theory", &e.to_string())),
-            Ok(()) => {}
-        }
-        match theory.check_mach(a.mach) {
-            Ok(()) => Ok(()),
-            Err(AeroError::TransonicGap { min_mach, .. }) => Err(self.invalid(
-                "aero",
-                "mach",
-                a.mach,
-                &format!(
-                    "expected M >= {min_mach} for method = \"piston-theory\": 1 <= M < {min_mach} is its transonic gap (M < 1 for \"doublet-lattice\", M >= 1.05 for \"supersonic-lifting-surface\"); piston_theory_min_mach lowers the limit (not below 1)"
-                ),
-            )),
-            Err(_) => Err(self.invalid(
-                "aero",
-                "mach",
-                a.mach,
-                &format!(
-                    "expected M >= {} for method = \"piston-theory\" (use method = \"doublet-lattice\" below M = 1)",
-                    theory.min_mach
-                ),
-            )),
-        }
+        self.fin.mean_aerodynamic_chord()
     }
 
     /// Values that are legal but probably not what was meant (run after [`Self::validate`]).
