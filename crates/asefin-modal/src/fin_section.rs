@@ -88,6 +88,60 @@ impl FinSection {
         self.root_chord.min(self.tip_chord).min(self.span)
     }
 
+    /// `profile`: its keys ([`crate::SectionProfile::validate`]) and no second thickness
+    /// beside a profile that gives one.
+    ///
+    /// # Errors
+    /// The bad key of `fin.profile` or the second thickness, with its value.
+    pub fn check_profile(&self) -> Result<(), KeyProblem> {
+        let f = self;
+        let Some(profile) = &f.profile else {
+            return Ok(());
+        };
+        profile.validate().map_err(|e| {
+            use crate::ModalError;
+            let (field, value, expected) = match e {
+                ModalError::InvalidParameter {
+                    field,
+                    value,
+                    expected,
+                } => (field, value.to_string(), format!("expected {expected}")),
+                ModalError::MissingParameter { field, expected } => (
+                    field,
+                    "(absent)".to_string(),
+                    format!("expected {expected}"),
+                ),
+                other => ("fin.profile.kind".into(), "?".into(), other.to_string()),
+            };
+            let (section, key) = field.rsplit_once('.').unwrap_or(("fin.profile", &field));
+            KeyProblem::new(section, key, value, expected)
+        })?;
+        if profile.gives_thickness() {
+            let kind = profile.kind.name();
+            for (key, given) in [
+                ("thickness", f.thickness.map(|t| t.to_string())),
+                (
+                    "thickness_per_element",
+                    f.thickness_per_element
+                        .as_ref()
+                        .map(|ts| format!("[{} values]", ts.len())),
+                ),
+            ] {
+                if let Some(value) = given {
+                    return Err(KeyProblem::new(
+                        "fin",
+                        key,
+                        value,
+                        format!(
+                            "fin.{key} and fin.profile (kind = \"{kind}\" with thickness ratios) both give the thickness: remove one of them"
+                        ),
+                    ));
+                }
+            }
+        }
+        Ok(())
+    }
+
     /// Checks the planform, the hinge axis and the plate thickness, for a mesh of
     /// `element_count` elements (the length of `thickness_per_element`).
     ///

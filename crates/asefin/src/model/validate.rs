@@ -513,51 +513,6 @@ impl ModelFile {
     /// `[fin] profile`: its keys (checked by asefin-modal, the error located at the key), and
     /// no second thickness beside a profile that gives one.
     fn validate_profile(&self) -> Result<(), ModelError> {
-        let f = &self.fin;
-        let Some(profile) = &f.profile else {
-            return Ok(());
-        };
-        profile.validate().map_err(|e| {
-            use asefin_modal::ModalError;
-            let (field, value, expected) = match e {
-                ModalError::InvalidParameter {
-                    field,
-                    value,
-                    expected,
-                } => (field, value.to_string(), format!("expected {expected}")),
-                ModalError::MissingParameter { field, expected } => (
-                    field,
-                    "(absent)".to_string(),
-                    format!("expected {expected}"),
-                ),
-                other => ("fin.profile.kind".into(), "?".into(), other.to_string()),
-            };
-            let (section, key) = field.rsplit_once('.').unwrap_or(("fin.profile", &field));
-            self.invalid(section, key, value, &expected)
-        })?;
-        if profile.gives_thickness() {
-            let kind = profile.kind.name();
-            for (key, given) in [
-                ("thickness", f.thickness.map(|t| t.to_string())),
-                (
-                    "thickness_per_element",
-                    f.thickness_per_element
-                        .as_ref()
-                        .map(|ts| format!("[{} values]", ts.len())),
-                ),
-            ] {
-                if let Some(value) = given {
-                    return Err(self.invalid(
-                        "fin",
-                        key,
-                        value,
-                        &format!(
-                            "fin.{key} and fin.profile (kind = \"{kind}\" with thickness ratios) both give the thickness: remove one of them"
-                        ),
-                    ));
-                }
-            }
-        }
-        Ok(())
+        self.fin.check_profile().map_err(|p| self.located(p))
     }
 }
