@@ -15,7 +15,7 @@
 //! assert_eq!(bad.check().unwrap_err().key, "inertia");
 //! ```
 
-use crate::{RootAttachment, Shaft};
+use crate::{MeshSpec, ModalError, PointMass, RootAttachment, Shaft};
 use asefin_core::{KeyProblem, Source, check};
 use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
@@ -330,6 +330,23 @@ pub struct ModesSection {
 }
 
 impl ModesSection {
+    /// `damping_ratio` in [0, 1).
+    ///
+    /// # Errors
+    /// Any other value.
+    pub fn check_damping_ratio(&self) -> Result<(), KeyProblem> {
+        let z = self.damping_ratio;
+        if !(z.is_finite() && (0.0..1.0).contains(&z)) {
+            return Err(KeyProblem::new(
+                "modes",
+                "damping_ratio",
+                z,
+                "expected 0 <= damping_ratio < 1",
+            ));
+        }
+        Ok(())
+    }
+
     /// Default number of elastic modes computed when `count` is absent.
     pub const DEFAULT_COUNT: usize = 5;
 
@@ -346,4 +363,49 @@ fn unset_hinge_x() -> f64 {
 
 fn default_damping_ratio() -> f64 {
     0.02
+}
+
+/// `[mesh]`: at least one element along the chord and the span.
+///
+/// # Errors
+/// `mesh.chordwise` or `mesh.spanwise` = 0.
+pub fn check_mesh(mesh: &MeshSpec) -> Result<(), KeyProblem> {
+    for (key, n) in [("chordwise", mesh.chordwise), ("spanwise", mesh.spanwise)] {
+        if n == 0 {
+            return Err(KeyProblem::new(
+                "mesh",
+                key,
+                0,
+                "expected at least one element",
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// `[[point_masses]]`: each entry's mass and inertias ([`PointMass::validate`]; a pure rotary
+/// inertia may have mass = 0).
+///
+/// # Errors
+/// The bad key of the entry, `point_masses[i].mass`, `.ixx` or `.iyy`.
+pub fn check_point_masses(masses: &[PointMass]) -> Result<(), KeyProblem> {
+    for (i, pm) in masses.iter().enumerate() {
+        pm.validate(i).map_err(|e| match e {
+            ModalError::InvalidParameter {
+                field,
+                value,
+                expected,
+            } => {
+                let (section, key) = field.rsplit_once('.').unwrap_or(("point_masses", &field));
+                KeyProblem::new(section, key, value, format!("expected {expected}"))
+            }
+            other => KeyProblem::new(
+                &format!("point_masses[{i}]"),
+                "mass",
+                "?",
+                other.to_string(),
+            ),
+        })?;
+    }
+    Ok(())
 }

@@ -75,42 +75,11 @@ impl ModelFile {
         if let Some(s) = &self.shaft {
             s.check().map_err(|p| self.located(p))?;
         }
-        if self.mesh.chordwise == 0 {
-            return Err(self.invalid("mesh", "chordwise", 0, "expected at least one element"));
-        }
-        if self.mesh.spanwise == 0 {
-            return Err(self.invalid("mesh", "spanwise", 0, "expected at least one element"));
-        }
-        // asefin-modal checks each point mass (a pure rotary inertia may have mass = 0); the
-        // error names `point_masses[i].mass`, `.ixx` or `.iyy`.
-        for (i, pm) in self.point_masses.iter().enumerate() {
-            pm.validate(i).map_err(|e| match e {
-                asefin_modal::ModalError::InvalidParameter {
-                    field,
-                    value,
-                    expected,
-                } => {
-                    // `point_masses[i].mass`: located at that entry's key in the file.
-                    let (section, key) = field.rsplit_once('.').unwrap_or(("point_masses", &field));
-                    self.invalid(section, key, value, &format!("expected {expected}"))
-                }
-                other => self.invalid(
-                    &format!("point_masses[{i}]"),
-                    "mass",
-                    "?",
-                    &other.to_string(),
-                ),
-            })?;
-        }
+        asefin_modal::fin_section::check_mesh(&self.mesh).map_err(|p| self.located(p))?;
+        asefin_modal::fin_section::check_point_masses(&self.point_masses)
+            .map_err(|p| self.located(p))?;
         let modes = &self.modes;
-        if !(modes.damping_ratio.is_finite() && (0.0..1.0).contains(&modes.damping_ratio)) {
-            return Err(self.invalid(
-                "modes",
-                "damping_ratio",
-                modes.damping_ratio,
-                "expected 0 <= damping_ratio < 1",
-            ));
-        }
+        modes.check_damping_ratio().map_err(|p| self.located(p))?;
         match modes.source {
             Source::Compute => {
                 if self.material.is_none() && !self.is_laminate() {
