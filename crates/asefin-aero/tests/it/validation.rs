@@ -229,23 +229,14 @@ fn rotated_planar_wing_is_invariant_and_reflected_v_equals_explicit_v() {
     let g = 40f64.to_radians();
     let flat = LiftingSurface::trapezoid(0.2, 0.1, 0.15, 0.4, 0.0, 3, 4);
     let tilted = LiftingSurface::trapezoid(0.2, 0.1, 0.15, 0.4, g, 3, 4);
-    let ks = [0.0, 0.8];
-    let a = rigid_coefficients(
-        &AeroModel::new(vec![flat], false).unwrap(),
-        0.5,
-        0.1,
-        0.05,
-        &ks,
-    )
-    .unwrap();
-    let b = rigid_coefficients(
-        &AeroModel::new(vec![tilted.clone()], false).unwrap(),
-        0.5,
-        0.1,
-        0.05,
-        &ks,
-    )
-    .unwrap();
+    // Rigid coefficients of the surfaces (mirrored in the root plane or not) at M = 0.5,
+    // about a hinge 0.1 m aft, b = 0.05 m, k = 0 and 0.8.
+    let coefficients = |surfaces: Vec<LiftingSurface>, mirror: bool| {
+        let model = AeroModel::new(surfaces, mirror).unwrap();
+        rigid_coefficients(&model, 0.5, 0.1, 0.05, &[0.0, 0.8]).unwrap()
+    };
+    let a = coefficients(vec![flat], false);
+    let b = coefficients(vec![tilted.clone()], false);
     for l in 0..2 {
         assert!(
             (a.points[l].cl_pitch - b.points[l].cl_pitch).norm() < 1e-10,
@@ -265,22 +256,8 @@ fn rotated_planar_wing_is_invariant_and_reflected_v_equals_explicit_v() {
         chordwise: Divisions::Uniform(3),
         spanwise: Divisions::Uniform(4),
     };
-    let half = rigid_coefficients(
-        &AeroModel::new(vec![tilted.clone()], true).unwrap(),
-        0.5,
-        0.1,
-        0.05,
-        &ks,
-    )
-    .unwrap();
-    let full = rigid_coefficients(
-        &AeroModel::new(vec![tilted, left], false).unwrap(),
-        0.5,
-        0.1,
-        0.05,
-        &ks,
-    )
-    .unwrap();
+    let half = coefficients(vec![tilted.clone()], true);
+    let full = coefficients(vec![tilted, left], false);
     for l in 0..2 {
         let (h, f) = (half.points[l], full.points[l]);
         assert!(

@@ -400,7 +400,8 @@ fn harmonic_balance_onset(sec: &Section, delta: f64, march_fold: f64, march: &[(
         let cycles = multi_harmonic_at_velocity(&family, &br, u, &opts).unwrap();
         cycles.last().cloned().unwrap()
     };
-    let largest = |u: f64| {
+    // The Floquet multipliers of the cycle at u and the plant they belong to.
+    let orbit_at = |u: f64| {
         let sys = plant(sec, u);
         let ch = FreeplayChannels {
             system: &sys,
@@ -409,6 +410,10 @@ fn harmonic_balance_onset(sec: &Section, delta: f64, march_fold: f64, march: &[(
             freeplay: freeplay(sec, delta),
         };
         let orbit = floquet_multipliers(&ch, &cycle_at(u), &FloquetOptions::default()).unwrap();
+        (orbit, sys)
+    };
+    let largest = |u: f64| {
+        let (orbit, _) = orbit_at(u);
         assert!(orbit.closure < 1e-9, "{u}: {}", orbit.closure);
         orbit.multipliers[0].norm()
     };
@@ -416,15 +421,7 @@ fn harmonic_balance_onset(sec: &Section, delta: f64, march_fold: f64, march: &[(
     // monodromy determinant is exp(∮ tr A dt) = exp(tr A · T) (the regions differ in
     // stiffness only); with the trivial multiplier 1 it is the product of the others.
     {
-        let u = 30.0;
-        let sys = plant(sec, u);
-        let ch = FreeplayChannels {
-            system: &sys,
-            torque_input: 0,
-            twist_output: 0,
-            freeplay: freeplay(sec, delta),
-        };
-        let orbit = floquet_multipliers(&ch, &cycle_at(u), &FloquetOptions::default()).unwrap();
+        let (orbit, sys) = orbit_at(30.0);
         let trace: f64 = (0..4).map(|i| sys.a[(i, i)]).sum();
         let product = orbit
             .multipliers

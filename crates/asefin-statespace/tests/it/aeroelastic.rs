@@ -5,23 +5,10 @@
 //! (so the in-vacuo poles are known exactly), full modal mass positive definite.
 #![allow(clippy::unwrap_used)]
 
+use crate::support::Lcg;
 use asefin_core::{Mat, StateSpace, c64, linalg};
 use asefin_rfa::{MinimumStateFit, RfaModel, RogerFit};
 use asefin_statespace::*;
-
-struct Lcg(u64);
-impl Lcg {
-    fn next(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        ((self.0 >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
-    }
-    fn mat(&mut self, r: usize, c: usize, scale: f64) -> Mat<f64> {
-        Mat::from_fn(r, c, |_, _| scale * self.next())
-    }
-}
 
 const OMEGA: [f64; 4] = [310.0, 720.0, 1340.0, 2100.0];
 const ZETA: [f64; 4] = [0.02, 0.035, 0.015, 0.05];
@@ -63,6 +50,13 @@ fn roger(rng: &mut Lcg, ns: usize) -> RogerFit {
             .collect(),
     )
     .unwrap()
+}
+
+/// A random structure of `ns` elastic modes and its Roger fit, drawn from the seed `seed`.
+fn random_model(seed: u64, ns: usize) -> (StructuralPartition, RogerFit) {
+    let mut rng = Lcg(seed);
+    let st = structure(&mut rng, ns);
+    (st, roger(&mut rng, ns))
 }
 
 /// The state space of `st` with the Roger model `rfa` of reference semichord `b` \[m\].
@@ -191,10 +185,8 @@ fn max_rel(model: &[c64], direct: &[c64]) -> f64 {
 /// evaluated with the model's own ζ_s.
 #[test]
 fn roger_model_matches_direct_solution_of_eqs_5_6() {
-    let mut rng = Lcg(11);
     let ns = 4;
-    let st = structure(&mut rng, ns);
-    let rfa = roger(&mut rng, ns);
+    let (st, rfa) = random_model(11, ns);
     let mut worst = 0.0_f64;
     let mut worst_eq5 = 0.0_f64;
     for flight in flights() {
@@ -313,10 +305,8 @@ fn roger_as_minimum_state_gives_the_same_model() {
 /// decoupled lag poles −(U/b)βₙ (each n_s + 1 times).
 #[test]
 fn zero_dynamic_pressure_gives_in_vacuo_poles() {
-    let mut rng = Lcg(23);
     let ns = 4;
-    let st = structure(&mut rng, ns);
-    let rfa = roger(&mut rng, ns);
+    let (st, rfa) = random_model(23, ns);
     let flight = FlightCondition::new(0.0, 200.0).unwrap();
     let g = roger_ss(&st, &rfa, SEMICHORD, &flight).unwrap();
     let mut p = poles(&g).unwrap();
@@ -606,10 +596,8 @@ proptest::proptest! {
 /// duplicate (uncontrollable-by-difference) copy is reduced back to the original order.
 #[test]
 fn aeroelastic_model_minimal_realization() {
-    let mut rng = Lcg(77);
     let ns = 3;
-    let st = structure(&mut rng, ns);
-    let rfa = roger(&mut rng, ns);
+    let (st, rfa) = random_model(77, ns);
     let flight = FlightCondition::from_altitude_mach(0.0, 0.6).unwrap();
     let g = roger_ss(&st, &rfa, SEMICHORD, &flight).unwrap();
     let min = minimal_realization(&g, 1e-10).unwrap();

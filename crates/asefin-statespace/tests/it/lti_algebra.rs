@@ -5,24 +5,10 @@
 //! independently of the crate's Hessenberg evaluator.
 #![allow(clippy::unwrap_used)]
 
+use crate::support::Lcg;
 use asefin_core::{Mat, StateSpace, c64, linalg};
 use asefin_statespace::*;
 use proptest::prelude::*;
-
-/// Deterministic pseudo-random numbers in (−1, 1).
-struct Lcg(u64);
-impl Lcg {
-    fn next(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        ((self.0 >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
-    }
-    fn mat(&mut self, r: usize, c: usize, scale: f64) -> Mat<f64> {
-        Mat::from_fn(r, c, |_, _| scale * self.next())
-    }
-}
 
 /// Random stable system: A = R − (‖R‖_F + 0.5) I has every eigenvalue left of −0.5.
 fn random_stable(rng: &mut Lcg, n: usize, m: usize, p: usize, d_scale: f64) -> StateSpace {

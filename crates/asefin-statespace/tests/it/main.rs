@@ -2,3 +2,4 @@
 
 mod aeroelastic;
 mod lti_algebra;
+mod support;

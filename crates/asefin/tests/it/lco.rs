@@ -81,24 +81,15 @@ fn locked_fin_json_and_time_march() {
     assert!((v["freeplay_deg"].as_f64().unwrap() - 0.1).abs() < 1e-12);
     let b = v["branches"].as_array().unwrap();
     let m = v["time_march"].as_array().unwrap();
-    let bkeys: Vec<&str> = b[0]
-        .as_object()
-        .unwrap()
-        .keys()
-        .map(String::as_str)
-        .collect();
+    let keys = |row: &serde_json::Value| -> Vec<String> {
+        row.as_object().unwrap().keys().cloned().collect()
+    };
     assert_eq!(
-        bkeys,
+        keys(&b[0]),
         ["amplitude_deg", "frequency_hz", "stable", "velocity"]
     );
-    let mkeys: Vec<&str> = m[0]
-        .as_object()
-        .unwrap()
-        .keys()
-        .map(String::as_str)
-        .collect();
     assert_eq!(
-        mkeys,
+        keys(&m[0]),
         [
             "amplitude_deg",
             "duration",

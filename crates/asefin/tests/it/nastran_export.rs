@@ -493,18 +493,15 @@ fn command_line_export_and_nastran_format() {
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
     let model = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/reference-fin.toml");
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_asefin"))
-        .args(["export", "nastran"])
-        .arg(&model)
-        .arg("--out")
-        .arg(dir.join("decks"))
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let os = std::ffi::OsStr::new;
+    let decks = dir.join("decks");
+    crate::support::asefin_ok(&[
+        os("export"),
+        os("nastran"),
+        model.as_os_str(),
+        os("--out"),
+        decks.as_os_str(),
+    ]);
     for f in ["sol103.bdf", "sol145.bdf", "manifest.json"] {
         assert!(dir.join("decks").join(f).is_file(), "{f}");
     }
@@ -515,18 +512,13 @@ fn command_line_export_and_nastran_format() {
         + "\n[flutter]\ndensity_ratios = [1.0, 0.5]\nvelocities = [150.0, 250.0, 300.0]\n";
     let scheduled = dir.join("scheduled.toml");
     std::fs::write(&scheduled, text).unwrap();
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_asefin"))
-        .arg("flutter")
-        .arg(&scheduled)
-        .args(["--format", "nastran"])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let f06 = asefin_nastran::F06::parse(&String::from_utf8_lossy(&out.stdout), "out.f06").unwrap();
+    let stdout = crate::support::asefin_ok(&[
+        std::ffi::OsStr::new("flutter"),
+        scheduled.as_os_str(),
+        std::ffi::OsStr::new("--format"),
+        std::ffi::OsStr::new("nastran"),
+    ]);
+    let f06 = asefin_nastran::F06::parse(&stdout, "out.f06").unwrap();
     assert_eq!(f06.flutter_summaries.len(), 2 * 5);
     assert_eq!(f06.flutter_summaries[9].point, 10);
     assert!((f06.flutter_summaries[5].density_ratio - 0.5).abs() < 1e-12);
