@@ -46,18 +46,24 @@ fn crossing_labels() -> ModeLabels {
     }
 }
 
-/// Source: analytic — the branches are ω₁(U) and ω₂(U) exactly; after the crossing the
-/// "bending" branch has the higher frequency (sorting would swap the labels), and flutter is
-/// in "torsion" at U = 80 m/s with ω = 12 rad/s.
-#[test]
-fn mode_tracking_survives_frequency_crossing() {
+/// The state-space flutter analysis of [`crossing_system`] at ρ = 1 kg/m³, U = 0 … 100 m/s in
+/// 5 m/s steps.
+fn crossing_flutter() -> asefin_analysis::FlutterAnalysis {
     let schedule = FlightSchedule::Fixed {
         density: 1.0,
         mach: 0.0,
     };
     let velocities: Vec<f64> = (0..=20).map(|i| 5.0 * i as f64).collect();
     let options = StateSpaceFlutterOptions::new(0..2, crossing_labels());
-    let r = state_space_flutter(crossing_system, &schedule, &velocities, &options).unwrap();
+    state_space_flutter(crossing_system, &schedule, &velocities, &options).unwrap()
+}
+
+/// Source: analytic — the branches are ω₁(U) and ω₂(U) exactly; after the crossing the
+/// "bending" branch has the higher frequency (sorting would swap the labels), and flutter is
+/// in "torsion" at U = 80 m/s with ω = 12 rad/s.
+#[test]
+fn mode_tracking_survives_frequency_crossing() {
+    let r = crossing_flutter();
     let bending = &r.branches[0];
     let torsion = &r.branches[1];
     assert_eq!(bending.mode, "bending");
@@ -261,13 +267,7 @@ fn bad_input_gives_clear_errors() {
 /// tables of the same data are tested in `asefin`'s `report_csv`).
 #[test]
 fn json_fields_and_outputs() {
-    let schedule = FlightSchedule::Fixed {
-        density: 1.0,
-        mach: 0.0,
-    };
-    let velocities: Vec<f64> = (0..=20).map(|i| 5.0 * i as f64).collect();
-    let options = StateSpaceFlutterOptions::new(0..2, crossing_labels());
-    let r = state_space_flutter(crossing_system, &schedule, &velocities, &options).unwrap();
+    let r = crossing_flutter();
     let json: serde_json::Value = serde_json::to_value(&r.report).unwrap();
     assert_eq!(json["method"], "state-space");
     let f = &json["flutter"][0];

@@ -174,40 +174,29 @@ fn bad_point_mass_grid() {
         "{err:?}"
     );
     assert!(err.to_string().contains("point_masses[1].grid"));
-    let pm = [PointMass {
-        grid: 0,
-        mass: 0.1,
-        ixx: 0.0,
-        iyy: 0.0,
-    }];
-    expect_key(
-        build(
-            reference_planform(),
-            aluminium(),
-            t.clone(),
-            MeshSpec::default(),
-            None,
-            &pm,
-        ),
-        "point_masses[0].grid",
-    );
-    let pm = [PointMass {
-        grid: 3,
-        mass: -0.1,
-        ixx: 0.0,
-        iyy: 0.0,
-    }];
-    expect_key(
-        build(
-            reference_planform(),
-            aluminium(),
-            t,
-            MeshSpec::default(),
-            None,
-            &pm,
-        ),
-        "point_masses[0].mass",
-    );
+    // One bad point mass (grid, mass) on the reference fin: the error names its key.
+    for (grid, mass, key) in [
+        (0, 0.1, "point_masses[0].grid"),
+        (3, -0.1, "point_masses[0].mass"),
+    ] {
+        let pm = [PointMass {
+            grid,
+            mass,
+            ixx: 0.0,
+            iyy: 0.0,
+        }];
+        expect_key(
+            build(
+                reference_planform(),
+                aluminium(),
+                t.clone(),
+                MeshSpec::default(),
+                None,
+                &pm,
+            ),
+            key,
+        );
+    }
 }
 
 /// Shaft parameters and the attachment name `shaft.*`.

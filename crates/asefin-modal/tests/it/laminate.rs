@@ -228,6 +228,22 @@ fn mirrored(half: &[(f64, f64)]) -> Vec<(f64, f64)> {
     half.iter().chain(half.iter().rev()).copied().collect()
 }
 
+/// Whether the plate sections agree: D and H to 1e-12, m to 1e-13 and I to 1e-12, relative.
+fn same_section(s: &PlateSection, reference: &PlateSection) -> bool {
+    max_rel3(&s.bending, &reference.bending) < 1e-12
+        && max_rel2(&s.shear, &reference.shear) < 1e-12
+        && rel(
+            s.mass_per_area,
+            reference.mass_per_area,
+            reference.mass_per_area,
+        ) < 1e-13
+        && rel(
+            s.rotary_inertia,
+            reference.rotary_inertia,
+            reference.rotary_inertia,
+        ) < 1e-12
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(64))]
 
@@ -306,10 +322,7 @@ proptest! {
         let h = 2.0 * (t0 + t90);
         let reference = PlateSection::homogeneous(&iso.plate_material().unwrap(), h);
         let s = lam.section();
-        prop_assert!(max_rel3(&s.bending, &reference.bending) < 1e-12);
-        prop_assert!(max_rel2(&s.shear, &reference.shear) < 1e-12);
-        prop_assert!(rel(s.mass_per_area, reference.mass_per_area, reference.mass_per_area) < 1e-13);
-        prop_assert!(rel(s.rotary_inertia, reference.rotary_inertia, reference.rotary_inertia) < 1e-12);
+        prop_assert!(same_section(&s, &reference), "{s:?} vs {reference:?}");
     }
 
     /// One ply of thickness t is the homogeneous lamina plate D = Q̄ t³/12, H = k t Ḡ, m = ρt,
@@ -322,10 +335,7 @@ proptest! {
     ) {
         let s = laminate(l, &[(t, angle)]).unwrap().section();
         let reference = PlateSection::homogeneous(&l.plate_material(angle), t);
-        prop_assert!(max_rel3(&s.bending, &reference.bending) < 1e-12);
-        prop_assert!(max_rel2(&s.shear, &reference.shear) < 1e-12);
-        prop_assert!(rel(s.mass_per_area, reference.mass_per_area, reference.mass_per_area) < 1e-13);
-        prop_assert!(rel(s.rotary_inertia, reference.rotary_inertia, reference.rotary_inertia) < 1e-12);
+        prop_assert!(same_section(&s, &reference), "{s:?} vs {reference:?}");
     }
 
     /// Every unsymmetric two-ply [θ1/θ2] with θ1 ≠ θ2 (mod 180°) of an anisotropic lamina has

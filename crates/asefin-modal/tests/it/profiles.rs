@@ -152,20 +152,26 @@ fn tapered_strip_first_bending_matches_the_tapered_beam() {
                 },
             )
             .unwrap();
-            let centroid: Vec<f64> = (0..mesh.element_count())
-                .map(|e| {
-                    let g = mesh.elements()[e].map(|n| mesh.grids()[n]);
-                    let x = g.iter().map(|p| p[0]).sum::<f64>() / 4.0;
-                    let y = g.iter().map(|p| p[1]).sum::<f64>() / 4.0;
-                    profile.thickness(x, y)
-                })
-                .collect();
+            let centroid = centroid_thickness(&mesh, |x, y| profile.thickness(x, y));
             let fe = strip_frequency(c, l, Thickness::PerElement(centroid), nc, ns);
             let err = fe / beam - 1.0;
             eprintln!("centroid: FE {fe:.4} Hz, error {:+.2} %", 100.0 * err);
             assert!(err < -0.2, "centroid thickness: error {:.1} %", 100.0 * err);
         }
     }
+}
+
+/// Each element's thickness at its centroid (the mean of its four corners) \[m\], of the
+/// thickness field `thickness(x, y)` \[m\].
+fn centroid_thickness(mesh: &asefin_modal::Mesh, thickness: impl Fn(f64, f64) -> f64) -> Vec<f64> {
+    (0..mesh.element_count())
+        .map(|e| {
+            let g = mesh.elements()[e].map(|n| mesh.grids()[n]);
+            let x = g.iter().map(|p| p[0]).sum::<f64>() / 4.0;
+            let y = g.iter().map(|p| p[1]).sum::<f64>() / 4.0;
+            thickness(x, y)
+        })
+        .collect()
 }
 
 /// f1..f3 \[Hz\] of the double-wedge reference fin (t/c 0.04 → 0.03, root clamped) on an
@@ -187,14 +193,7 @@ fn double_wedge_frequencies(nc: usize, ns: usize) -> (Vec<f64>, Vec<f64>) {
         spanwise: ns,
     };
     let mesh = asefin_modal::Mesh::trapezoid(&planform, spec).unwrap();
-    let centroid: Vec<f64> = (0..mesh.element_count())
-        .map(|e| {
-            let g = mesh.elements()[e].map(|n| mesh.grids()[n]);
-            let x = g.iter().map(|p| p[0]).sum::<f64>() / 4.0;
-            let y = g.iter().map(|p| p[1]).sum::<f64>() / 4.0;
-            profile.thickness(x, y)
-        })
-        .collect();
+    let centroid = centroid_thickness(&mesh, |x, y| profile.thickness(x, y));
     let run = |thickness| {
         let fin = FinStructure::new(
             planform,

@@ -36,22 +36,33 @@ fn reference_with(mass: MassMatrix) -> ModalModel {
     reference_on(mass, false)
 }
 
-/// The same fin from its parameters, each plate quadrilateral [a, b, c, d] cut into the
-/// triangles [a, b, c] and [a, c, d] when `triangles`.
-fn reference_on(mass: MassMatrix, triangles: bool) -> ModalModel {
-    let planform = Planform {
+/// The reference fin's planform (the tiny deck's CAERO1).
+fn reference_planform() -> Planform {
+    Planform {
         root_chord: 0.20,
         tip_chord: 0.10,
         span: 0.1422845,
         le_sweep: 30f64.to_radians(),
-    };
-    let shaft = Shaft {
+    }
+}
+
+/// The tiny deck's shaft: CELAS2 300 in torsion, the bending and plunge springs, J_s of the
+/// model file.
+fn reference_shaft() -> Shaft {
+    Shaft {
         torsional_stiffness: 187.7094,
         bending_stiffness: Some(2.0e4),
         translational_stiffness: Some(1.0e7),
         inertia: 1e-5,
         attachment: RootAttachment::WholeRootChord,
-    };
+    }
+}
+
+/// The same fin from its parameters, each plate quadrilateral [a, b, c, d] cut into the
+/// triangles [a, b, c] and [a, c, d] when `triangles`.
+fn reference_on(mass: MassMatrix, triangles: bool) -> ModalModel {
+    let planform = reference_planform();
+    let shaft = reference_shaft();
     let material = Material {
         youngs_modulus: 55.0e9,
         poisson: 0.30,
@@ -666,19 +677,8 @@ fn pcomp_laminate_and_hinge_grid() {
         })
         .collect();
     let laminate = Laminate::new([("mat8_8".to_string(), lamina)].into(), plies).unwrap();
-    let planform = Planform {
-        root_chord: 0.2,
-        tip_chord: 0.1,
-        span: 0.1422845,
-        le_sweep: 30f64.to_radians(),
-    };
-    let shaft = Shaft {
-        torsional_stiffness: 187.7094,
-        bending_stiffness: Some(2.0e4),
-        translational_stiffness: Some(1.0e7),
-        inertia: 1e-5,
-        attachment: RootAttachment::WholeRootChord,
-    };
+    let planform = reference_planform();
+    let shaft = reference_shaft();
     let mesh = MeshSpec {
         chordwise: 3,
         spanwise: 3,

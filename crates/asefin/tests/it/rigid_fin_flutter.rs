@@ -189,6 +189,25 @@ fn independent_flutter(pipeline: &Pipeline) -> (f64, f64) {
     best.expect("the typical section flutters below 400 m/s")
 }
 
+/// The first flutter crossing of `pipeline` by `method` on `grid`, and its relative errors in
+/// speed and frequency against `reference` (U_F \[m/s\], f \[Hz\]).
+fn first_flutter_against(
+    pipeline: &asefin::Pipeline,
+    method: FlutterMethod,
+    grid: &asefin::analyses::VelocityGrid,
+    (u_ref, f_ref): (f64, f64),
+) -> (asefin_analysis::FlutterCrossing, f64, f64) {
+    let result = asefin::analyses::flutter(pipeline, method, grid).unwrap();
+    let first = result
+        .report
+        .first_flutter()
+        .expect("flutter found")
+        .clone();
+    let du = (first.velocity - u_ref) / u_ref;
+    let df = (first.frequency_hz - f_ref) / f_ref;
+    (first, du, df)
+}
+
 /// The rigid fin's elastic modes are the typical section's in-vacuo frequencies exactly.
 #[test]
 fn rigid_fin_modes_are_the_typical_section_frequencies() {
@@ -224,12 +243,7 @@ fn rigid_fin_flutter_matches_an_independent_typical_section() {
         (FlutterMethod::Pk, 3e-4),
         (FlutterMethod::StateSpace, 4.5e-3),
     ] {
-        let result = asefin::analyses::flutter(&pipeline, method, &grid).unwrap();
-        let first = result.report.first_flutter().expect("flutter found");
-        let (du, df) = (
-            (first.velocity - u_ref) / u_ref,
-            (first.frequency_hz - f_ref) / f_ref,
-        );
+        let (first, du, df) = first_flutter_against(&pipeline, method, &grid, (u_ref, f_ref));
         eprintln!(
             "{method:?}: U_F {:.3} m/s, f {:.3} Hz; independent {u_ref:.3} m/s, {f_ref:.3} Hz",
             first.velocity, first.frequency_hz
@@ -329,12 +343,7 @@ fn rigid_fin_piston_theory_flutter_matches_the_closed_form_section() {
         count: 41,
     };
     for method in [FlutterMethod::Pk, FlutterMethod::StateSpace] {
-        let result = asefin::analyses::flutter(&pipeline, method, &grid).unwrap();
-        let first = result.report.first_flutter().expect("flutter found");
-        let (du, df) = (
-            (first.velocity - u_ref) / u_ref,
-            (first.frequency_hz - f_ref) / f_ref,
-        );
+        let (first, du, df) = first_flutter_against(&pipeline, method, &grid, (u_ref, f_ref));
         eprintln!(
             "piston theory {method:?}: U_F {:.4} m/s, f {:.4} Hz; closed form {u_ref:.4} m/s, {f_ref:.4} Hz ({du:+.1e}, {df:+.1e})",
             first.velocity, first.frequency_hz
