@@ -107,14 +107,20 @@ fn freeplay(sec: &Section, delta: f64) -> Freeplay {
     }
 }
 
-fn balance(sec: &Section, u: f64, delta: f64) -> Vec<LcoSolution> {
-    let sys = plant(sec, u);
-    let ch = FreeplayChannels {
-        system: &sys,
+/// The freeplay of half gap `delta` \[rad\] in the typical section's pitch spring, on `sys`'s
+/// torque input and twist output 0.
+fn channels<'a>(sys: &'a StateSpace, sec: &Section, delta: f64) -> FreeplayChannels<'a> {
+    FreeplayChannels {
+        system: sys,
         torque_input: 0,
         twist_output: 0,
         freeplay: freeplay(sec, delta),
-    };
+    }
+}
+
+fn balance(sec: &Section, u: f64, delta: f64) -> Vec<LcoSolution> {
+    let sys = plant(sec, u);
+    let ch = channels(&sys, sec, delta);
     let opts = HarmonicBalanceOptions {
         min_frequency_hz: 0.2,
         max_frequency_hz: 50.0,
@@ -403,12 +409,7 @@ fn harmonic_balance_onset(sec: &Section, delta: f64, march_fold: f64, march: &[(
     // The Floquet multipliers of the cycle at u and the plant they belong to.
     let orbit_at = |u: f64| {
         let sys = plant(sec, u);
-        let ch = FreeplayChannels {
-            system: &sys,
-            torque_input: 0,
-            twist_output: 0,
-            freeplay: freeplay(sec, delta),
-        };
+        let ch = channels(&sys, sec, delta);
         let orbit = floquet_multipliers(&ch, &cycle_at(u), &FloquetOptions::default()).unwrap();
         (orbit, sys)
     };

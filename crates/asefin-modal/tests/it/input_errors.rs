@@ -104,35 +104,22 @@ fn poisson_out_of_range() {
 /// Zero elements names `mesh.chordwise` / `mesh.spanwise`.
 #[test]
 fn zero_elements() {
-    let t = || Thickness::Uniform(0.006);
-    expect_key(
-        build(
-            reference_planform(),
-            aluminium(),
-            t(),
-            MeshSpec {
-                chordwise: 0,
-                spanwise: 3,
-            },
-            None,
-            &[],
-        ),
-        "mesh.chordwise",
-    );
-    expect_key(
-        build(
-            reference_planform(),
-            aluminium(),
-            t(),
-            MeshSpec {
-                chordwise: 3,
-                spanwise: 0,
-            },
-            None,
-            &[],
-        ),
-        "mesh.spanwise",
-    );
+    for (chordwise, spanwise, key) in [(0, 3, "mesh.chordwise"), (3, 0, "mesh.spanwise")] {
+        expect_key(
+            build(
+                reference_planform(),
+                aluminium(),
+                Thickness::Uniform(0.006),
+                MeshSpec {
+                    chordwise,
+                    spanwise,
+                },
+                None,
+                &[],
+            ),
+            key,
+        );
+    }
 }
 
 /// A point mass on a grid that does not exist names `point_masses[i].grid`.
