@@ -149,16 +149,7 @@ pub fn plate_law(
             ));
         }
         (_, Some(_)) => {
-            let need = |key: &str, v: Option<f64>| {
-                v.ok_or_else(|| {
-                    KeyProblem::new(
-                        "material",
-                        key,
-                        "(absent)",
-                        "expected e1, e2, g12 and nu12 for an orthotropic [material]",
-                    )
-                })
-            };
+            let need = |key, v| required(key, v, ORTHOTROPIC_KEYS);
             PlateLaw::Orthotropic {
                 lamina: Lamina {
                     e1: need("e1", m.e1)?,
@@ -174,16 +165,7 @@ pub fn plate_law(
             }
         }
         _ => {
-            let need = |key: &str, v: Option<f64>| {
-                v.ok_or_else(|| {
-                    KeyProblem::new(
-                        "material",
-                        key,
-                        "(absent)",
-                        "expected youngs_modulus and poisson (isotropic) or e1, e2, g12, nu12 (orthotropic)",
-                    )
-                })
-            };
+            let need = |key, v| required(key, v, ISOTROPIC_KEYS);
             PlateLaw::Isotropic(crate::Material {
                 youngs_modulus: need("youngs_modulus", m.youngs_modulus)?,
                 poisson: need("poisson", m.poisson)?,
@@ -239,4 +221,15 @@ fn key_problem(e: ModalError, plies: &[Ply]) -> KeyProblem {
         }
         other => KeyProblem::new("material", "?", "?", other.to_string()),
     }
+}
+
+/// What a missing key of an orthotropic `[material]` is expected to be.
+const ORTHOTROPIC_KEYS: &str = "expected e1, e2, g12 and nu12 for an orthotropic [material]";
+/// What a missing key of a `[material]` without orthotropic keys is expected to be.
+const ISOTROPIC_KEYS: &str =
+    "expected youngs_modulus and poisson (isotropic) or e1, e2, g12, nu12 (orthotropic)";
+
+/// The value of the required `[material]` key `key`, or its refusal as missing.
+fn required(key: &str, value: Option<f64>, expected: &str) -> Result<f64, KeyProblem> {
+    value.ok_or_else(|| KeyProblem::new("material", key, "(absent)", expected))
 }
