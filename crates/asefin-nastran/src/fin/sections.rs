@@ -241,7 +241,8 @@ pub struct DeckSections {
     pub aero: Option<DeckAeroKeys>,
 }
 
-/// The `[aero]` keys a deck's panel gives (see [`aero_keys`]).
+/// The `[aero]` keys a deck's panel gives: its box counts, mirror, Mach number, reduced
+/// frequencies and reference semichord.
 #[derive(Debug, Clone)]
 pub struct DeckAeroKeys {
     /// Boxes along the chord (CAERO1 NCHORD).
