@@ -18,7 +18,8 @@
 //! ```
 //!
 //! With `gains = "given"` (the default) `kp` and `kd` are required and used as written. With
-//! `gains = "designed"` they must be absent: the command line designs them once, at the model's
+//! `gains = "designed"` they must be absent: the caller (the facade's `Pipeline`) designs them
+//! once, at the model's
 //! nominal `[flight]` condition (the rigid fin with its steady aerodynamic hinge stiffness, the
 //! design model of FWTF1), and every loop at every flight condition then flies those gains —
 //! the controller is designed once, not rescheduled. A study point that changes `[flight]` or

@@ -99,7 +99,6 @@ impl FinSection {
             return Ok(());
         };
         profile.validate().map_err(|e| {
-            use crate::ModalError;
             let (field, value, expected) = match e {
                 ModalError::InvalidParameter {
                     field,

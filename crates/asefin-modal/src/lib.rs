@@ -29,6 +29,9 @@
 //! - [`panel`]: a rectangular plate with each edge free, simply supported or clamped and its
 //!   lowest modes ([`panel::PanelModes`]): the structure of panel flutter, for the published
 //!   piston-theory panel checks.
+//! - [`fin_section`], [`material_section`]: the model file's `[fin]`, `[shaft]`, `[modes]`,
+//!   `[mesh]`, `[[point_masses]]` and `[material]`/`[laminae]`/`[[plies]]` sections, each with
+//!   its own checks.
 //! - [`model`]: the reduced [`ModalModel`] (M_cc, M_cs, M_sc, M_ss, K_ss, C_ss, shapes at
 //!   every grid, fin-root rotation per mode) and its JSON file format, which is also the
 //!   import format for modes computed elsewhere (Nastran, …).

@@ -98,7 +98,8 @@ pub struct GeneralizedGaf<'a> {
     /// For each canonical mode, its column in the file's matrices ([`canonical_order`];
     /// `None` for a placeholder hinge, whose row and column are zero).
     pub order: &'a [Option<usize>],
-    /// Reference semichord b of the reduced frequencies \[m\].
+    /// Reference semichord b of the reduced frequencies, in the matrices' length unit
+    /// (Nastran's REFC/2; metres for an SI deck).
     pub reference_semichord: f64,
     /// The modal model's mode names, canonical order.
     pub mode_names: Vec<String>,

@@ -18,6 +18,7 @@
 //! - [`RationalApproximation`] (evaluate, state count, roots, report) for both fits, and
 //!   [`RfaModel`], either fit with a `"method"`-tagged JSON form;
 //! - [`output`]: the data-vs-fit series of a GAF element (the facade draws and formats them).
+//! - [`section`]: the model file's `[rfa]` section, its checks and its fit.
 //!
 //! The GAF table enters as `reduced_frequencies: &[f64]` and `matrices: &[Mat<c64>]`
 //! (each n_out × n_in), so any source (asefin-aero, Nastran, CFD) can be fitted.

@@ -531,7 +531,7 @@ fn check_grid(
 }
 
 /// The key and value text of element `i` of a grid (`mach[3]`, or the range's `mach_range`).
-pub fn grid_key(is_list: bool, key: &str, i: usize, v: f64) -> (String, String) {
+pub(crate) fn grid_key(is_list: bool, key: &str, i: usize, v: f64) -> (String, String) {
     if is_list {
         (format!("{key}[{i}]"), v.to_string())
     } else {

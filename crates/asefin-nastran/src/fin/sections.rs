@@ -255,7 +255,7 @@ pub struct DeckAeroKeys {
     pub mach: Option<f64>,
     /// Reduced frequencies [-] at that Mach, with k = 0.
     pub reduced_frequencies: Option<Vec<f64>>,
-    /// Reference semichord REFC/2 \\[m\\].
+    /// Reference semichord REFC/2 \[m\].
     pub reference_semichord: Option<f64>,
 }
 

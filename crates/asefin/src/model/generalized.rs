@@ -1,6 +1,8 @@
 //! The keys of a generalized-matrix model: modes and aerodynamics read from Nastran's matrices
 //! (`[modes] source = "op4"` or `"f06"`, `[aero] source = "op4"`), no geometry. This module
-//! checks that the keys fit together (before any file is read); asefin-nastran's
+//! gathers what else the file gives (`GivenKeys`) for asefin-nastran's
+//! [`asefin_nastran::generalized::check_keys`], which checks that the keys fit together before
+//! any file is read, and locates its refusal; asefin-nastran's
 //! [`asefin_nastran::generalized`] reads the matrices and builds the modal model and the GAF table.
 //!
 //! ```toml

@@ -1,9 +1,11 @@
 //! The TOML model file: the public interface of asefin (docs/theory.md §1 for its conventions).
 //!
-//! This module owns the serde types of every section, their defaults, and the checks that
-//! make a bad file a clear error naming the key and its line: unknown keys, missing required
-//! keys and non-physical values (negative thickness, Poisson ratio ≥ 0.5, Mach ≥ 1, lag roots
-//! ≤ 0…) are all refused before any computation starts.
+//! Each section is its owner crate's type, with its defaults and its own checks
+//! (docs/architecture.md lists them); this module gathers them into [`ModelFile`], checks what
+//! spans sections, and makes every refusal a clear error naming the key and its line (a
+//! library's [`asefin_core::KeyProblem`] located by [`ModelFile::located`]): unknown keys,
+//! missing required keys and non-physical values (negative thickness, Poisson ratio ≥ 0.5,
+//! Mach ≥ 1, lag roots ≤ 0…) are all refused before any computation starts.
 //!
 //! Lengths are in metres, angles in degrees only in keys ending `_deg`, everything else SI.
 //!

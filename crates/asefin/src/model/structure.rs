@@ -65,31 +65,30 @@ pub(super) fn read_deck(
 /// Sets the model's sections to the deck's `sections`; a `[modes]` or `[aero]` key the model
 /// file gives (in `table`, the file as parsed) overrides the deck's.
 pub(super) fn apply(sections: DeckSections, model: &mut super::ModelFile, table: &toml::Table) {
-    let this = sections;
     let given = |section: &str, key: &str| {
         table
             .get(section)
             .and_then(toml::Value::as_table)
             .is_some_and(|t| t.contains_key(key))
     };
-    model.fin = this.fin;
-    model.material = this.material;
-    model.laminae = this.laminae;
-    model.plies = this.plies;
-    model.shaft = this.shaft;
-    model.mesh = this.mesh;
+    model.fin = sections.fin;
+    model.material = sections.material;
+    model.laminae = sections.laminae;
+    model.plies = sections.plies;
+    model.shaft = sections.shaft;
+    model.mesh = sections.mesh;
     let modes = &mut model.modes;
-    if !given("modes", "count") && this.mode_count.is_some() {
-        modes.count = this.mode_count;
+    if !given("modes", "count") && sections.mode_count.is_some() {
+        modes.count = sections.mode_count;
     }
-    if let (false, Some(z)) = (given("modes", "damping_ratio"), this.damping_ratio) {
+    if let (false, Some(z)) = (given("modes", "damping_ratio"), sections.damping_ratio) {
         modes.damping_ratio = z;
     }
-    if let Some(path) = this.modes_file {
+    if let Some(path) = sections.modes_file {
         modes.source = super::Source::File;
         modes.path = Some(path);
     }
-    let (Some(keys), Some(aero)) = (this.aero, model.aero.as_mut()) else {
+    let (Some(keys), Some(aero)) = (sections.aero, model.aero.as_mut()) else {
         return;
     };
     if !given("aero", "chordwise_panels") {

@@ -3,6 +3,7 @@
 
 use super::keys::NumericKeys;
 use super::{ModelError, ModelFile, Source};
+use asefin_aero::piston::ACCURATE_MACH as PISTON_THEORY_ACCURATE_MACH;
 
 /// Largest magnitude of any number of a model file (and smallest non-zero one): no SI quantity
 /// of a fin model comes near these, and the arithmetic of the chain overflows beyond them.
@@ -11,8 +12,6 @@ pub(crate) const MAX_MAGNITUDE: f64 = 1e30;
 /// Flight and aerodynamic Mach numbers further apart than this are warned about when the flight
 /// is given by its Mach number [-].
 const MACH_MISMATCH_WARNING: f64 = 0.05;
-
-use asefin_aero::piston::ACCURATE_MACH as PISTON_THEORY_ACCURATE_MACH;
 
 impl ModelFile {
     /// Checks every section (called once by [`ModelFile::from_toml_str`]).
