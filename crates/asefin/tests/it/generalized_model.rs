@@ -25,7 +25,7 @@ use asefin_analysis::{
 };
 use asefin_core::{Mat, c64};
 use asefin_modal::ModalModel;
-use asefin_nastran::{Deck, F06, Op4Data, Op4File, mkaero_pairs, write_op4};
+use asefin_nastran::{F06, Op4Data, write_op4};
 use std::path::{Path, PathBuf};
 
 fn data(name: &str) -> PathBuf {
@@ -83,14 +83,9 @@ fn bah_model_file_gives_the_library_rows() {
     assert!(pipeline.model().is_generalized());
     let ours = scheduled_flutter(&pipeline).unwrap();
 
-    let deck = Deck::read(bah("bah_plane_qhh.bdf")).unwrap();
-    let pairs = mkaero_pairs(&deck).unwrap();
-    let op4 = Op4File::read(bah("bah_plane_qhh.op4")).unwrap();
-    let qhh: Vec<Mat<c64>> = op4.all("QHH").map(|m| m.to_complex()).collect();
-    let f06 = F06::read(bah("bah_plane_qhh.f06")).unwrap();
-    let modes = f06
-        .real_eigen_table("ACTUAL MODES USED", bah("bah_plane_qhh.f06"))
-        .unwrap();
+    let crate::support::BahPlane {
+        pairs, qhh, modes, ..
+    } = crate::support::BahPlane::read();
     let n = modes.rows.len();
     let diag = |v: Vec<f64>| Mat::from_fn(n, n, |i, j| if i == j { v[i] } else { 0.0 });
     let mass = diag(modes.rows.iter().map(|r| r.generalized_mass).collect());

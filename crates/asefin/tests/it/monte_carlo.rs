@@ -24,22 +24,7 @@ fn tmp(name: &str) -> PathBuf {
 
 /// The tiny fin's model file, written into `dir`.
 fn tiny_model(dir: &Path) -> PathBuf {
-    let reference = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/reference-fin.toml");
-    let mut text = std::fs::read_to_string(reference).unwrap();
-    for (from, to) in [
-        ("chordwise = 6 ", "chordwise = 3 "),
-        ("spanwise = 7 ", "spanwise = 3 "),
-        ("count = 5 ", "count = 3 "),
-        ("chordwise_panels = 12", "chordwise_panels = 4"),
-        ("spanwise_panels = 18", "spanwise_panels = 6"),
-        (
-            "reduced_frequencies = [0.0, 0.02, 0.05, 0.1, 0.15, 0.2, 0.3, 0.4, 0.5, 0.7, 1.0, 1.4, 2.0]",
-            "reduced_frequencies = [0.0, 0.1, 0.3, 0.7, 1.4, 2.0]",
-        ),
-    ] {
-        assert!(text.contains(from), "{from}");
-        text = text.replacen(from, to, 1);
-    }
+    let text = crate::support::tiny_reference_fin();
     let path = dir.join("tiny.toml");
     std::fs::write(&path, text).unwrap();
     path

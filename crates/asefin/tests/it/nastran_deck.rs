@@ -29,23 +29,7 @@ fn decks() -> PathBuf {
 /// The reference fin on a 3 × 3 mesh, 3 modes, 4 × 6 boxes, 6 reduced frequencies; with
 /// `shaft = false` its root clamped.
 fn tiny_model(shaft: bool) -> Pipeline {
-    let reference =
-        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/reference-fin.toml");
-    let mut text = std::fs::read_to_string(reference).unwrap();
-    for (from, to) in [
-        ("chordwise = 6 ", "chordwise = 3 "),
-        ("spanwise = 7 ", "spanwise = 3 "),
-        ("count = 5 ", "count = 3 "),
-        ("chordwise_panels = 12", "chordwise_panels = 4"),
-        ("spanwise_panels = 18", "spanwise_panels = 6"),
-        (
-            "reduced_frequencies = [0.0, 0.02, 0.05, 0.1, 0.15, 0.2, 0.3, 0.4, 0.5, 0.7, 1.0, 1.4, 2.0]",
-            "reduced_frequencies = [0.0, 0.1, 0.3, 0.7, 1.4, 2.0]",
-        ),
-    ] {
-        assert!(text.contains(from), "{from}");
-        text = text.replacen(from, to, 1);
-    }
+    let mut text = crate::support::tiny_reference_fin();
     if !shaft {
         let start = text.find("[shaft]").unwrap();
         let end = text.find("[mesh]").unwrap();

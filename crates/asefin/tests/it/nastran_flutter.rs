@@ -17,7 +17,7 @@ use asefin_analysis::{
 };
 use asefin_core::{Mat, c64};
 use asefin_nastran::solution::flutter_schedule;
-use asefin_nastran::{Deck, F06, Op4File, aero, mkaero_pairs, write_flutter_summaries};
+use asefin_nastran::{Deck, F06, aero, write_flutter_summaries};
 use std::path::PathBuf;
 
 fn bah(name: &str) -> PathBuf {
@@ -144,15 +144,14 @@ fn bah_flfact_schedules_give_the_f06_points() {
 /// printed by asefin and read back, against the f06's oscillatory roots (frequency, damping).
 #[test]
 fn bah_schedule_pk_against_the_f06() {
-    let deck = Deck::read(bah("bah_plane_qhh.bdf")).unwrap();
+    let crate::support::BahPlane {
+        deck,
+        pairs,
+        qhh,
+        modes,
+        f06,
+    } = crate::support::BahPlane::read();
     let aero = aero(&deck).unwrap();
-    let pairs = mkaero_pairs(&deck).unwrap();
-    let op4 = Op4File::read(bah("bah_plane_qhh.op4")).unwrap();
-    let qhh: Vec<Mat<c64>> = op4.all("QHH").map(|m| m.to_complex()).collect();
-    let f06 = F06::read(bah("bah_plane_qhh.f06")).unwrap();
-    let modes = f06
-        .real_eigen_table("ACTUAL MODES USED", bah("bah_plane_qhh.f06"))
-        .unwrap();
     let n = modes.rows.len();
     let diag = |v: Vec<f64>| Mat::from_fn(n, n, |i, j| if i == j { v[i] } else { 0.0 });
     let schedule = flutter_schedule(&deck, 502).unwrap();

@@ -1,5 +1,5 @@
 //! What several test modules share: running the command line, the GAF table of a Mach number
-//! from Nastran's QHH matrices.
+//! from Nastran's QHH matrices, the small reference fin.
 #![allow(clippy::unwrap_used)]
 
 use std::process::Command;
@@ -37,5 +37,72 @@ pub fn gaf_at(
         reduced_frequencies: at.iter().map(|a| a.0).collect(),
         mode_names: (1..=qhh[0].nrows()).map(|i| format!("mode {i}")).collect(),
         matrices: at.into_iter().map(|a| a.1).collect(),
+    }
+}
+
+/// The reference fin's model file made small for fast tests: a 3 × 3 plate mesh, 3 elastic
+/// modes, 4 × 6 boxes and 6 reduced frequencies (everything else as in
+/// `fixtures/reference-fin.toml`).
+pub fn tiny_reference_fin() -> String {
+    let reference =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/reference-fin.toml");
+    let mut text = std::fs::read_to_string(reference).unwrap();
+    for (from, to) in [
+        ("chordwise = 6 ", "chordwise = 3 "),
+        ("spanwise = 7 ", "spanwise = 3 "),
+        ("count = 5 ", "count = 3 "),
+        ("chordwise_panels = 12", "chordwise_panels = 4"),
+        ("spanwise_panels = 18", "spanwise_panels = 6"),
+        (
+            "reduced_frequencies = [0.0, 0.02, 0.05, 0.1, 0.15, 0.2, 0.3, 0.4, 0.5, 0.7, 1.0, 1.4, 2.0]",
+            "reduced_frequencies = [0.0, 0.1, 0.3, 0.7, 1.4, 2.0]",
+        ),
+    ] {
+        assert!(text.contains(from), "{from}");
+        text = text.replacen(from, to, 1);
+    }
+    text
+}
+
+/// The BAH wing's Nastran files (asefin-nastran's test data, `bah_plane_qhh.*`): the deck, its
+/// MKAERO (Mach, k) pairs, the OP4's QHH matrices in that order, the f06 and its REAL
+/// EIGENVALUES table (ACTUAL MODES USED).
+pub struct BahPlane {
+    /// The bulk data deck.
+    pub deck: asefin_nastran::Deck,
+    /// The (Mach, k) of each QHH matrix.
+    pub pairs: Vec<(f64, f64)>,
+    /// The QHH matrices.
+    pub qhh: Vec<asefin_core::Mat<asefin_core::c64>>,
+    /// The generalized masses, stiffnesses and frequencies of the modes.
+    pub modes: asefin_nastran::RealEigenTable,
+    /// The whole f06 listing (its FLUTTER SUMMARY tables too).
+    pub f06: asefin_nastran::F06,
+}
+
+impl BahPlane {
+    /// Reads the four files.
+    pub fn read() -> Self {
+        let bah = |name: &str| {
+            std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+                .join("../asefin-nastran/tests/data/bah_plane")
+                .join(name)
+        };
+        let deck = asefin_nastran::Deck::read(bah("bah_plane_qhh.bdf")).unwrap();
+        let pairs = asefin_nastran::mkaero_pairs(&deck).unwrap();
+        let op4 = asefin_nastran::Op4File::read(bah("bah_plane_qhh.op4")).unwrap();
+        let qhh = op4.all("QHH").map(|m| m.to_complex()).collect();
+        let f06 = asefin_nastran::F06::read(bah("bah_plane_qhh.f06")).unwrap();
+        let modes = f06
+            .real_eigen_table("ACTUAL MODES USED", bah("bah_plane_qhh.f06"))
+            .unwrap()
+            .clone();
+        Self {
+            deck,
+            pairs,
+            qhh,
+            modes,
+            f06,
+        }
     }
 }
