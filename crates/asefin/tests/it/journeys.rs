@@ -255,14 +255,7 @@ fn clipped_delta_titanium_fin() {
     // The exported deck of the profiled fin (one PSHELL per element with 12I/T^3 =
     // <t^3>/<t>^3) reads back, as a general structure, to the model file's elastic modes.
     let export = dir.join("nastran");
-    let os = std::ffi::OsStr::new;
-    crate::support::asefin_ok(&[
-        os("export"),
-        os("nastran"),
-        fin.as_os_str(),
-        os("--out"),
-        export.as_os_str(),
-    ]);
+    crate::support::export_nastran(&fin, &export);
     let deck_modes = json("modes", &export.join("sol103.bdf"), &[]);
     let own = numbers(&json("modes", &fin, &[])["elastic_frequencies_hz"]);
     let from_deck: Vec<f64> = deck_modes["modes"]
@@ -341,14 +334,7 @@ fn composite_tail_fin() {
     // with the other sections kept, has the same modes to 1e-9; reading it notes the
     // deck's TABDMP1 damping (justified: the deck carries it).
     let dir = scratch("composite");
-    let os = std::ffi::OsStr::new;
-    crate::support::asefin_ok(&[
-        os("export"),
-        os("nastran"),
-        fin.as_os_str(),
-        os("--out"),
-        dir.as_os_str(),
-    ]);
+    crate::support::export_nastran(&fin, &dir);
     let kept =
         crate::nastran_export::model_on_deck(&std::fs::read_to_string(&fin).unwrap(), "sol145.bdf");
     let deck_fin = dir.join("deck-fin.toml");

@@ -493,15 +493,7 @@ fn command_line_export_and_nastran_format() {
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
     let model = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/reference-fin.toml");
-    let os = std::ffi::OsStr::new;
-    let decks = dir.join("decks");
-    crate::support::asefin_ok(&[
-        os("export"),
-        os("nastran"),
-        model.as_os_str(),
-        os("--out"),
-        decks.as_os_str(),
-    ]);
+    crate::support::export_nastran(&model, &dir.join("decks"));
     for f in ["sol103.bdf", "sol145.bdf", "manifest.json"] {
         assert!(dir.join("decks").join(f).is_file(), "{f}");
     }

@@ -16,6 +16,18 @@ pub fn asefin_ok<S: AsRef<std::ffi::OsStr> + std::fmt::Debug>(args: &[S]) -> Str
     String::from_utf8(out.stdout).unwrap()
 }
 
+/// `asefin export nastran MODEL --out DIR`, which must succeed.
+pub fn export_nastran(model: &std::path::Path, dir: &std::path::Path) {
+    let os = std::ffi::OsStr::new;
+    asefin_ok(&[
+        os("export"),
+        os("nastran"),
+        model.as_os_str(),
+        os("--out"),
+        dir.as_os_str(),
+    ]);
+}
+
 /// The GAF table of Mach `mach` from QHH matrices in MKAERO1 order (`pairs`: their (Mach, k)),
 /// reference semichord `b` \[m\]: the library-API construction of the BAH tests.
 pub fn gaf_at(
