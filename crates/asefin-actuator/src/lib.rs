@@ -70,4 +70,4 @@ pub mod topology;
 
 pub use components::{ActuatorParameters, DcMotor, PdController, PowerLimits, Transmission};
 pub use error::{ActuatorError, Result};
-pub use section::{ActuatorSection, ControllerSection, GainSource, file_key};
+pub use section::{ActuatorSection, ControllerSection, GainSource, Gains, file_key};

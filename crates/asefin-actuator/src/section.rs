@@ -170,6 +170,17 @@ pub enum GainSource {
     Designed,
 }
 
+/// The PD gains of a checked `[controller]` ([`ControllerSection::gains`]): the model file's one
+/// choice between gains it gives and gains designed on the rigid model.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Gains {
+    /// `gains = "given"`: the controller of `kp`, `kd` and `derivative_time_constant`.
+    Given(PdController),
+    /// `gains = "designed"`: what the design of K_P and K_D aims at (the caller designs them,
+    /// [`crate::design::design_pd`]).
+    Designed(PdDesignSpec),
+}
+
 /// `[controller]` of the model file.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -218,20 +229,6 @@ impl ControllerSection {
         }
     }
 
-    /// The controller of given gains; `Ok(None)` for designed gains (the pipeline designs them).
-    ///
-    /// # Errors
-    /// The controller's own check ([`PdController::new`]) of gains that are not finite or a
-    /// filter that is not positive (a model file refuses them first, located at the line).
-    pub fn given_controller(&self) -> Result<Option<PdController>> {
-        match (self.gains, self.kp, self.kd) {
-            (GainSource::Given, Some(kp), Some(kd)) => {
-                PdController::new(kp, kd, self.derivative_time_constant).map(Some)
-            }
-            _ => Ok(None),
-        }
-    }
-
     /// Whether the gains are designed (`gains = "designed"`), not given.
     pub fn is_designed(&self) -> bool {
         self.gains == GainSource::Designed
@@ -249,12 +246,30 @@ impl ControllerSection {
         }
     }
 
-    /// Checks the section, once: the gains and the filter by [`PdController::new`], the
-    /// design's ζ and settling time here.
+    /// Checks the section.
+    ///
+    /// # Errors
+    /// As [`ControllerSection::gains`].
+    pub fn check(&self) -> std::result::Result<(), KeyProblem> {
+        self.gains().map(|_| ())
+    }
+
+    /// The section's gains, checked: the controller of `kp`, `kd` and the filter (each checked
+    /// by [`PdController::new`]) or the spec of the design; the design's ζ and settling time are
+    /// checked here.
     ///
     /// # Errors
     /// The first bad key of `[controller]`, with its value and what is expected.
-    pub fn check(&self) -> std::result::Result<(), KeyProblem> {
+    ///
+    /// ```
+    /// use asefin_actuator::{ControllerSection, Gains};
+    /// let given = ControllerSection::given(1300.0, 10.0, None);
+    /// let Ok(Gains::Given(pd)) = given.gains() else { panic!("given gains") };
+    /// assert_eq!((pd.kp(), pd.kd()), (1300.0, 10.0));
+    /// let e = ControllerSection { kp: Some(f64::NAN), ..given }.gains().unwrap_err();
+    /// assert_eq!(e.key, "kp");
+    /// ```
+    pub fn gains(&self) -> std::result::Result<Gains, KeyProblem> {
         // The gains and the filter are checked by the controller's own constructor, once: its
         // error names the key.
         let checked = |kp: f64, kd: f64| {
@@ -280,7 +295,7 @@ impl ControllerSection {
                 KeyProblem::new(SECTION, key, value, expected)
             })
         };
-        match self.gains {
+        let gains = match self.gains {
             GainSource::Given => {
                 for (key, v) in [("kp", self.kp), ("kd", self.kd)] {
                     if v.is_none() {
@@ -292,7 +307,10 @@ impl ControllerSection {
                         ));
                     }
                 }
-                checked(self.kp.unwrap_or_default(), self.kd.unwrap_or_default())?;
+                Gains::Given(checked(
+                    self.kp.unwrap_or_default(),
+                    self.kd.unwrap_or_default(),
+                )?)
             }
             GainSource::Designed => {
                 for (key, v) in [("kp", self.kp), ("kd", self.kd)] {
@@ -307,8 +325,9 @@ impl ControllerSection {
                 }
                 // The filter of the designed PD (its gains are the design's).
                 checked(0.0, 0.0)?;
+                Gains::Designed(self.design_spec())
             }
-        }
+        };
         let z = self.design_damping_ratio;
         if !(z.is_finite() && z > 0.0 && z < 1.0) {
             return Err(KeyProblem::new(
@@ -327,7 +346,7 @@ impl ControllerSection {
                 "expected a settling time in (0, 10] s",
             ));
         }
-        Ok(())
+        Ok(gains)
     }
 }
 
@@ -343,24 +362,22 @@ mod tests {
     fn given_gains_are_the_files_and_designed_gains_need_none() {
         let c = parse("kp = 1300.0\nkd = 10.0\nderivative_time_constant = 1.3e-3\n");
         assert_eq!(c.gains, GainSource::Given);
-        let pd = c
-            .given_controller()
-            .ok()
-            .flatten()
-            .unwrap_or_else(|| panic!("given"));
+        let Ok(Gains::Given(pd)) = c.gains() else {
+            panic!("given")
+        };
         assert_eq!((pd.kp(), pd.kd()), (1300.0, 10.0));
         assert_eq!(pd.derivative_time_constant(), Some(1.3e-3));
         assert!(c.check().is_ok());
 
         let d = parse("gains = \"designed\"\ndesign_settling_time = 0.02\n");
-        assert!(d.given_controller().is_ok_and(|c| c.is_none()));
-        // Bad gains set on the typed model (not through the file's check) stay an error, not a
-        // design.
+        // Bad gains set on the typed model (not through the file) stay an error, not a design.
         let mut bad = c;
         bad.kp = Some(f64::NAN);
-        assert!(bad.given_controller().is_err());
-        assert!(d.check().is_ok());
-        let spec = d.design_spec();
+        assert!(bad.gains().is_err());
+        let Ok(Gains::Designed(spec)) = d.gains() else {
+            panic!("designed")
+        };
+        assert_eq!(spec, d.design_spec());
         assert_eq!(spec.settling_time_target, 0.02);
         assert_eq!(spec.damping_ratio, 0.8);
         assert_eq!(spec.derivative_time_constant, None);

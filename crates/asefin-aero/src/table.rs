@@ -450,18 +450,4 @@ impl GafTable {
         })?;
         GafTable::from_json_str(&text)
     }
-
-    /// Writes the table as pretty-printed JSON, atomically ([`asefin_core::io::write_atomic`]).
-    ///
-    /// # Errors
-    /// [`AeroError::Io`] when the file cannot be written.
-    pub fn write_json(&self, path: impl AsRef<std::path::Path>) -> Result<()> {
-        let path = path.as_ref();
-        asefin_core::io::write_atomic(path, self.to_json_string().as_bytes()).map_err(|e| {
-            AeroError::Io {
-                path: path.display().to_string(),
-                message: e.to_string(),
-            }
-        })
-    }
 }

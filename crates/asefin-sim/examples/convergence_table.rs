@@ -176,21 +176,19 @@ fn main() {
         if let Some(dir) = &plot_dir {
             let dir = std::path::Path::new(dir);
             std::fs::create_dir_all(dir).unwrap();
-            lim.history
-                .write_csv_path(&dir.join(format!("limited_{deg}deg.csv")))
-                .unwrap();
-            write_json_path(
-                &StepSummary::new(
-                    &lim.history,
-                    Some(&lim),
-                    "transmission_angle",
-                    amp,
-                    &LimitCycleOptions::default(),
-                )
-                .unwrap(),
-                &dir.join(format!("summary_{deg}deg.json")),
+            let csv = dir.join(format!("limited_{deg}deg.csv"));
+            asefin_core::io::write_atomic_with(&csv, |w| lim.history.write_csv(w)).unwrap();
+            let summary = StepSummary::new(
+                &lim.history,
+                Some(&lim),
+                "transmission_angle",
+                amp,
+                &LimitCycleOptions::default(),
             )
             .unwrap();
+            let json = serde_json::to_vec_pretty(&summary).unwrap();
+            asefin_core::io::write_atomic(&dir.join(format!("summary_{deg}deg.json")), &json)
+                .unwrap();
         }
     }
 }

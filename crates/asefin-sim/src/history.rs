@@ -111,31 +111,6 @@ impl TimeHistory {
         }
         Ok(())
     }
-
-    /// Writes CSV to a file, atomically (see [`TimeHistory::write_csv`] and
-    /// [`asefin_core::io::write_atomic`]).
-    pub fn write_csv_path(&self, path: &std::path::Path) -> Result<()> {
-        let io = |source| SimError::Io {
-            path: path.display().to_string(),
-            source,
-        };
-        asefin_core::io::write_atomic_with(path, |buf| self.write_csv(buf)).map_err(io)
-    }
-
-    /// Writes JSON to a file.
-    pub fn write_json_path(&self, path: &std::path::Path) -> Result<()> {
-        write_json_path(self, path)
-    }
-}
-
-/// Serializes any result (`TimeHistory`, `StepSummary`, …) as pretty JSON to `path`, atomically.
-pub fn write_json_path<T: Serialize>(value: &T, path: &std::path::Path) -> Result<()> {
-    let io = |source| SimError::Io {
-        path: path.display().to_string(),
-        source,
-    };
-    let text = serde_json::to_vec_pretty(value)?;
-    asefin_core::io::write_atomic(path, &text).map_err(io)
 }
 
 /// Interpolated time where `y` (sampled at `time`) crosses `level` between samples k and

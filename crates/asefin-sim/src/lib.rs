@@ -67,7 +67,7 @@ pub mod step;
 
 pub use command::{Command, PiecewiseLinear};
 pub use error::{Result, SimError};
-pub use history::{Signal, TimeHistory, write_json_path};
+pub use history::{Signal, TimeHistory};
 pub use limit_cycle::{
     LimitCycle, LimitCycleOptions, MarchDecision, MarchOutcome, MarchVerdict, Trend,
     detect_limit_cycle, march_until_decided,

@@ -23,8 +23,8 @@ pub struct DeckFlutterPoint {
 pub fn deck_conditions(pipeline: &Pipeline) -> &[FlutterCondition] {
     pipeline
         .model()
-        .deck
-        .as_ref()
+        .structure_model
+        .deck()
         .map_or(&[], |d| d.flutter.as_slice())
 }
 

@@ -11,8 +11,7 @@
 //! - result files are written atomically: no file is created or written in place outside
 //!   `asefin_core::io` (in the non-test code of `crates/*/src` and `xtask/src`);
 //! - libraries return data: no print and no file written in a library crate's non-test code
-//!   (the facade's reports, plots and command line write; [`KNOWN_VIOLATIONS`] lists the two
-//!   writers left);
+//!   (the facade's reports, plots and command line write);
 //! - values stay typed inside the process: no JSON or TOML serialization away from a format
 //!   boundary (the command line, reports, plots, `output` modules, the model file's parser,
 //!   the Python package);
@@ -33,18 +32,7 @@ pub const MAX_LINES: usize = 800;
 
 /// Known violations still to be mended (a ratchet: each entry must still be a violation, so
 /// the list can only shrink). Paths relative to the workspace root.
-pub const KNOWN_VIOLATIONS: &[(&str, &str)] = &[
-    // The GAF table's and the time history's own file writers (their JSON and CSV are the
-    // owners' formats), still called by the facade, the benches and the examples.
-    (
-        "crates/asefin-aero/src/table.rs",
-        "a library prints or writes a file",
-    ),
-    (
-        "crates/asefin-sim/src/history.rs",
-        "a library prints or writes a file",
-    ),
-];
+pub const KNOWN_VIOLATIONS: &[(&str, &str)] = &[];
 
 /// One finding: the file (and line, 1-based, 0 for the whole file) and what is wrong.
 #[derive(Debug, Clone, PartialEq, Eq)]

@@ -221,9 +221,8 @@ pub(super) fn write_figures(
         ("aem2_limited", aem2_lim),
         ("rigid_limited", rigid_lim),
     ] {
-        r.history
-            .write_csv_path(&dir.join(format!("step_{name}.csv")))
-            .map_err(err)?;
+        let path = dir.join(format!("step_{name}.csv"));
+        asefin_core::io::write_atomic_with(&path, |w| r.history.write_csv(w)).map_err(err)?;
     }
     // Flutter (Table 2): V-g, V-f, root locus.
     asefin::plot::plot_vg_svg(

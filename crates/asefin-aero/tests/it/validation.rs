@@ -379,7 +379,7 @@ fn gaf_json_round_trip_and_errors() {
         "{missing}"
     );
     let path = std::env::temp_dir().join(format!("asefin-aero-gaf-{}.json", std::process::id()));
-    t.write_json(&path).unwrap();
+    asefin_core::io::write_atomic(&path, t.to_json_string().as_bytes()).unwrap();
     assert_eq!(GafTable::read_json(&path).unwrap().mode_names, t.mode_names);
     std::fs::remove_file(&path).unwrap();
     assert!(matches!(

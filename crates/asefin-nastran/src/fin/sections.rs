@@ -2,8 +2,8 @@
 //! aerodynamics and flutter conditions) come from a Nastran deck, read here into asefin's fin
 //! ([`FinDeck`], or [`ExternalModesFin`] on Nastran's own modes) and into the sections the
 //! deck gives, as their owners' types ([`DeckSections`]: asefin-modal's `[fin]`, `[material]`,
-//! `[laminae]`, `[[plies]]`, `[shaft]`, `[mesh]`, and the `[modes]` and `[aero]` keys the model
-//! file may override). Each refusal is a [`KeyProblem`] naming the `[structure]` key.
+//! `[laminae]`, `[[plies]]`, `[shaft]`, and the `[modes]` and `[aero]` keys the model
+//! file may override; the deck's mesh is its own, [`FinDeck::mesh`], not a `[mesh]`). Each refusal is a [`KeyProblem`] naming the `[structure]` key.
 //!
 //! ```toml
 //! [structure]
@@ -25,7 +25,7 @@ use crate::NastranError;
 use asefin_core::KeyProblem;
 use asefin_modal::fin_section::{FinSection, ShaftSection};
 use asefin_modal::material_section::MaterialSection;
-use asefin_modal::{Lamina, MeshSpec, Ply};
+use asefin_modal::{Lamina, Ply};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -228,9 +228,6 @@ pub struct DeckSections {
     pub plies: Vec<Ply>,
     /// `[shaft]`: the hinge spring's shaft.
     pub shaft: Option<ShaftSection>,
-    /// `[mesh]`: the element count × 1 (the counts only size the cost estimate and the
-    /// per-element thickness list; the mesh is the deck's own).
-    pub mesh: MeshSpec,
     /// EIGRL/EIGR's count.
     pub mode_count: Option<usize>,
     /// PARAM,G or TABDMP1's ratio.
@@ -279,7 +276,6 @@ impl DeckSections {
             laminae: Default::default(),
             plies: Vec::new(),
             shaft: None,
-            mesh: MeshSpec::default(),
             mode_count: None,
             // The deck's damping ratio is the default; the model file's overrides it.
             damping_ratio: fin.damping_ratio,
@@ -340,11 +336,6 @@ fn plate_sections(deck: &FinDeck) -> DeckSections {
         laminae,
         plies,
         shaft,
-        // The structured-mesh counts only size the cost estimate and the per-element list.
-        mesh: MeshSpec {
-            chordwise: deck.mesh.element_count(),
-            spanwise: 1,
-        },
         mode_count: deck.mode_count,
         damping_ratio: deck.damping_ratio,
         modes_file: None,

@@ -22,9 +22,11 @@ pub fn run(model: &Path, design: bool, output: &Output) -> CliResult {
         return print_json(&report);
     }
     let pd = pipeline.actuator_parameters()?.controller;
-    let source = match pipeline.model().controller.map(|c| c.gains) {
-        Some(asefin::model::GainSource::Designed) => "designed on the rigid model",
-        _ => "from the model file",
+    let designed = pipeline.model().controller.is_some_and(|c| c.is_designed());
+    let source = if designed {
+        "designed on the rigid model"
+    } else {
+        "from the model file"
     };
     say!(
         "PD gains ({source}): kp = {:.5} V/rad, kd = {:.6} V·s/rad, derivative filter {}\n",

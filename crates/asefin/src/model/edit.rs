@@ -36,14 +36,13 @@ impl ModelFile {
             column: None,
         };
         let top = key.split(['.', '[']).next().unwrap_or(key);
-        if (self.deck.is_some() || self.external_modes.is_some())
-            && super::DECK_SECTIONS.contains(&top)
-        {
+        let deck = self.structure_model.is_deck();
+        if deck && super::DECK_SECTIONS.contains(&top) {
             return Err(not_a_key(
                 "the structure comes from the [structure] deck: change the deck instead",
             ));
         }
-        if (self.deck.is_some() || self.external_modes.is_some()) && top == "structure" {
+        if deck && top == "structure" {
             // The deck was read with these keys (shaft inertia, hinge element, mass option):
             // an edit here would leave the fin built from the old values.
             return Err(not_a_key(

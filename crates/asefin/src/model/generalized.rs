@@ -40,7 +40,7 @@ impl ModelFile {
     /// assert_eq!(pipeline.gaf().unwrap().reduced_frequencies.len(), 13); // QHH at Mach 0.75
     /// ```
     pub fn is_generalized(&self) -> bool {
-        self.modes.source.is_nastran()
+        self.structure_model == super::Structure::Generalized
     }
 
     /// The checks of the generalized-matrix keys of `[modes]` and `[aero]`

@@ -18,28 +18,59 @@ impl ModelFile {
             .fold(Cost::default(), |total, s| total.then(s.cost))
     }
 
-    fn stage_costs(&self) -> Vec<StageCost> {
-        let mut stages = Vec::new();
-        if self.modes.source == Source::Compute {
-            let mesh = self.mesh;
-            let (key, value) = if mesh.chordwise >= mesh.spanwise {
-                ("chordwise", mesh.chordwise)
-            } else {
-                ("spanwise", mesh.spanwise)
-            };
-            stages.push(StageCost {
-                cost: mesh.solution_cost(self.modes.computed_count()),
-                section: "mesh",
-                key,
-                value: value.to_string(),
+    /// Estimated peak memory and work of computing this model's modes alone (nothing when they
+    /// are read from a file).
+    pub fn modes_cost(&self) -> Cost {
+        self.modes_stage().map_or(Cost::default(), |s| s.cost)
+    }
+
+    /// The finite-element eigenproblem's stage: on the structured `[mesh]`, or on the
+    /// `[structure]` deck's own mesh (sized by its `bdf`).
+    fn modes_stage(&self) -> Option<StageCost> {
+        if self.modes.source != Source::Compute {
+            return None;
+        }
+        let modes = self.modes.computed_count();
+        if let Some(deck) = self.structure_model.deck() {
+            let mesh = &deck.mesh;
+            return Some(StageCost {
+                cost: mesh.solution_cost(modes),
+                section: "structure",
+                key: "bdf",
+                value: self
+                    .structure
+                    .as_ref()
+                    .map_or_else(|| deck.file.display().to_string(), |s| s.bdf.display().to_string()),
                 detail: format!(
-                    "{} × {} plate elements, {:.0} degrees of freedom, dense stiffness and mass",
-                    mesh.chordwise,
-                    mesh.spanwise,
+                    "the deck's {} plate elements on {} grids, {:.0} degrees of freedom, dense stiffness and mass",
+                    mesh.element_count(),
+                    mesh.grid_count(),
                     mesh.plate_dof_count()
                 ),
             });
         }
+        let mesh = self.mesh;
+        let (key, value) = if mesh.chordwise >= mesh.spanwise {
+            ("chordwise", mesh.chordwise)
+        } else {
+            ("spanwise", mesh.spanwise)
+        };
+        Some(StageCost {
+            cost: mesh.solution_cost(modes),
+            section: "mesh",
+            key,
+            value: value.to_string(),
+            detail: format!(
+                "{} × {} plate elements, {:.0} degrees of freedom, dense stiffness and mass",
+                mesh.chordwise,
+                mesh.spanwise,
+                mesh.plate_dof_count()
+            ),
+        })
+    }
+
+    fn stage_costs(&self) -> Vec<StageCost> {
+        let mut stages: Vec<StageCost> = self.modes_stage().into_iter().collect();
         if let Some(a) = self.aero.as_ref().filter(|a| a.source == Source::Compute) {
             let boxes = a.chordwise_panels.saturating_mul(a.spanwise_panels);
             let k = a.reduced_frequencies.len();

@@ -43,7 +43,7 @@ mod source;
 mod structure;
 mod validate;
 
-pub use asefin_actuator::{ControllerSection, GainSource};
+pub use asefin_actuator::{ControllerSection, GainSource, Gains};
 pub use asefin_aero::section::{AeroSection, default_reduced_frequencies};
 pub use asefin_analysis::envelope::{
     EnvelopeFlutterMethod, EnvelopeSection, GridRange, MachAerodynamics, MethodRange,
@@ -55,7 +55,7 @@ pub use asefin_modal::material_section::MaterialSection;
 pub use flutter::FlutterSection;
 pub use limits::LimitsSection;
 pub use source::TomlSource;
-pub use structure::{DECK_SECTIONS, StructureSection, StructureSource};
+pub use structure::{DECK_SECTIONS, Structure, StructureSection, StructureSource};
 pub(crate) use validate::MAX_MAGNITUDE;
 
 use serde::{Deserialize, Serialize};
@@ -228,14 +228,12 @@ pub struct ModelFile {
     /// `[fin]`, `[material]`, `[shaft]`, `[mesh]` and the defaults of `[modes]` and `[aero]`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub structure: Option<StructureSection>,
-    /// The fin read from the `[structure]` deck (its finite-element model replaces the
-    /// trapezoid of `[fin]` and `[mesh]`).
+    /// The structure the model flies, read with the file: the parametric plate, the
+    /// `[structure]` deck's (whose finite-element model replaces the trapezoid of `[fin]` and
+    /// `[mesh]`, or whose Nastran modes replace asefin's assembly), or Nastran's generalized
+    /// matrices.
     #[serde(skip)]
-    pub deck: Option<std::sync::Arc<asefin_nastran::fin::FinDeck>>,
-    /// The fin on Nastran's own modes (`[structure] modes`): its modal model replaces
-    /// asefin's assembly.
-    #[serde(skip)]
-    pub external_modes: Option<std::sync::Arc<asefin_nastran::fin::ExternalModesFin>>,
+    pub structure_model: Structure,
     /// The FLFACT-style p-k flutter schedule of `asefin flutter` and `asefin export nastran`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub flutter: Option<FlutterSection>,

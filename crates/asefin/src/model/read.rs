@@ -75,11 +75,11 @@ impl ModelFile {
                 "expected this required key (the Mach number of the GAF table)",
             ));
         }
-        match deck.map(|d| d.0) {
-            Some(structure::MergedDeck::Plate(d)) => model.deck = Some(d),
-            Some(structure::MergedDeck::Modes(m)) => model.external_modes = Some(m),
-            None => {}
-        }
+        model.structure_model = match deck {
+            Some((structure, _)) => structure,
+            None if model.modes.source.is_nastran() => structure::Structure::Generalized,
+            None => structure::Structure::Parametric,
+        };
         model.base_dir = base_dir.to_path_buf();
         model.file_name = file_name.into();
         model.source = source;

@@ -12,15 +12,42 @@ pub use asefin_nastran::fin::sections::{
 };
 use asefin_nastran::fin::{ExternalModesFin, FinDeck};
 use std::path::Path;
+use std::sync::Arc;
 
-/// What a `[structure]` deck gives: asefin's own assembly of the plate fin, or a fin on
-/// Nastran's modes.
-#[derive(Debug, Clone)]
-pub(super) enum MergedDeck {
-    /// The plate fin assembled by asefin.
-    Plate(std::sync::Arc<FinDeck>),
-    /// The fin on Nastran's modes (`[structure] modes`).
-    Modes(std::sync::Arc<ExternalModesFin>),
+/// The structure a model flies: the model file's one choice among asefin's parametric plate,
+/// a Nastran deck (asefin's assembly of its plate, or Nastran's own modes) and Nastran's
+/// generalized matrices. Read once, with the file ([`super::ModelFile::structure_model`]);
+/// every question that depends on it (the element count, the modes' cost, the corners of
+/// Figure 8, what a study may edit) asks it.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub enum Structure {
+    /// `[fin]`, `[material]` (or `[laminae]`, `[[plies]]`), `[shaft]`, `[mesh]` and
+    /// `[[point_masses]]`: asefin's plate on its shaft, on the structured `[mesh]`; its modes
+    /// computed, or imported from asefin's modal file (`[modes] source = "file"`).
+    #[default]
+    Parametric,
+    /// `[structure] bdf`: the plate fin of a Nastran deck, on the deck's own mesh, assembled
+    /// by asefin.
+    Deck(Arc<FinDeck>),
+    /// `[structure] bdf` with `modes`: the fin of a deck on Nastran's own modes.
+    DeckModes(Arc<ExternalModesFin>),
+    /// `[modes] source = "op4"` or `"f06"`: Nastran's generalized matrices, no geometry.
+    Generalized,
+}
+
+impl Structure {
+    /// Whether the structure comes from a `[structure]` deck.
+    pub fn is_deck(&self) -> bool {
+        matches!(self, Self::Deck(_) | Self::DeckModes(_))
+    }
+
+    /// The plate fin of a deck asefin assembles (`None` for every other structure).
+    pub fn deck(&self) -> Option<&FinDeck> {
+        match self {
+            Self::Deck(d) => Some(d),
+            _ => None,
+        }
+    }
 }
 
 /// Reads the deck of `table`'s `[structure]` (relative to `base_dir`): what asefin models of
@@ -29,7 +56,7 @@ pub(super) fn read_deck(
     table: &toml::Table,
     source: &TomlSource,
     base_dir: &Path,
-) -> Result<(MergedDeck, DeckSections), ModelError> {
+) -> Result<(Structure, DeckSections), ModelError> {
     let section: StructureSection = table
         .get("structure")
         .cloned()
@@ -55,11 +82,11 @@ pub(super) fn read_deck(
     };
     if let Some(modes) = &section.modes {
         return read_modes(table, source, base_dir, &section, &path, modes)
-            .map(|(m, sections)| (MergedDeck::Modes(std::sync::Arc::new(m)), sections));
+            .map(|(m, sections)| (Structure::DeckModes(Arc::new(m)), sections));
     }
     let deck = section.read_plate(&path).map_err(|p| source.located(p))?;
     let sections = DeckSections::of_plate(&deck);
-    Ok((MergedDeck::Plate(std::sync::Arc::new(deck)), sections))
+    Ok((Structure::Deck(Arc::new(deck)), sections))
 }
 
 /// Sets the model's sections to the deck's `sections`; a `[modes]` or `[aero]` key the model
@@ -76,7 +103,6 @@ pub(super) fn apply(sections: DeckSections, model: &mut super::ModelFile, table:
     model.laminae = sections.laminae;
     model.plies = sections.plies;
     model.shaft = sections.shaft;
-    model.mesh = sections.mesh;
     let modes = &mut model.modes;
     if !given("modes", "count") && sections.mode_count.is_some() {
         modes.count = sections.mode_count;
@@ -167,12 +193,21 @@ pub(super) fn deck_warnings(file: &Path, ignored: &[String], notes: &[String]) -
 }
 
 impl super::ModelFile {
+    /// The number of plate elements: the `[structure]` deck's, else `[mesh]`'s
+    /// chordwise × spanwise (the length `[fin] thickness_per_element` must have).
+    pub fn element_count(&self) -> usize {
+        match self.structure_model.deck() {
+            Some(deck) => deck.mesh.element_count(),
+            None => self.mesh.chordwise * self.mesh.spanwise,
+        }
+    }
+
     /// The `[structure]` deck's ignored cards and notes, one line each, for the warnings.
     pub(super) fn deck_warnings(&self) -> Vec<String> {
-        match (&self.deck, &self.external_modes) {
-            (Some(d), _) => deck_warnings(&d.file, &d.ignored, &d.notes),
-            (None, Some(m)) => deck_warnings(&m.file, &m.ignored, &m.notes),
-            (None, None) => Vec::new(),
+        match &self.structure_model {
+            Structure::Deck(d) => deck_warnings(&d.file, &d.ignored, &d.notes),
+            Structure::DeckModes(m) => deck_warnings(&m.file, &m.ignored, &m.notes),
+            Structure::Parametric | Structure::Generalized => Vec::new(),
         }
     }
 }

@@ -29,8 +29,7 @@ impl ModelFile {
         };
         let f = &self.fin;
         self.check_magnitudes()?;
-        f.check(self.mesh.chordwise * self.mesh.spanwise)
-            .map_err(|p| self.located(p))?;
+        f.check(self.element_count()).map_err(|p| self.located(p))?;
         let shortest = f.shortest_dimension();
         self.validate_profile()?;
         // asefin-modal checks the material or laminate (once); the error names the key.
@@ -438,19 +437,38 @@ impl ModelFile {
             stations.push(("plies", "at the tip", t, tip));
         }
         if let Some(ts) = &f.thickness_per_element {
-            // Elements run root to tip in spanwise strips of `chordwise` elements.
-            let per_strip = self.mesh.chordwise.max(1);
-            let strips = self.mesh.spanwise.max(1);
-            for (strip, row) in ts.chunks(per_strip).enumerate() {
-                let eta = (strip as f64 + 0.5) / strips as f64;
-                let chord = f.root_chord + eta * (f.tip_chord - f.root_chord);
-                let thickest = row.iter().copied().fold(0.0, f64::max);
-                stations.push((
-                    "thickness_per_element",
-                    "in its thickest strip",
-                    thickest,
-                    chord.min(f.span),
-                ));
+            let chord_at = |eta: f64| f.root_chord + eta * (f.tip_chord - f.root_chord);
+            if let Some(deck) = self.structure_model.deck() {
+                // A deck's elements, each at its centroid's spanwise station.
+                let mesh = &deck.mesh;
+                let grids = mesh.grids();
+                let y0 = mesh.root_grids().first().map_or(0.0, |&g| grids[g][1]);
+                for (e, &t) in ts.iter().enumerate().take(mesh.element_count()) {
+                    let corners = mesh.corners(e);
+                    let y = corners.iter().map(|&g| grids[g][1]).sum::<f64>()
+                        / corners.len().max(1) as f64;
+                    let eta = ((y - y0) / f.span).clamp(0.0, 1.0);
+                    stations.push((
+                        "thickness_per_element",
+                        "in its thickest element",
+                        t,
+                        chord_at(eta).min(f.span),
+                    ));
+                }
+            } else {
+                // Elements run root to tip in spanwise strips of `chordwise` elements.
+                let per_strip = self.mesh.chordwise.max(1);
+                let strips = self.mesh.spanwise.max(1);
+                for (strip, row) in ts.chunks(per_strip).enumerate() {
+                    let eta = (strip as f64 + 0.5) / strips as f64;
+                    let thickest = row.iter().copied().fold(0.0, f64::max);
+                    stations.push((
+                        "thickness_per_element",
+                        "in its thickest strip",
+                        thickest,
+                        chord_at(eta).min(f.span),
+                    ));
+                }
             }
         }
         if let Some((key, where_, t, dimension)) = stations

@@ -179,7 +179,7 @@ impl Pipeline {
     /// `[shaft]`, `[mesh]` and `[[point_masses]]`; or of the `[structure]` deck.
     pub fn structure(&self) -> Result<FinStructure> {
         let m = &self.model;
-        if let Some(deck) = &m.deck {
+        if let Some(deck) = m.structure_model.deck() {
             return Ok(deck.structure()?);
         }
         let material = m
@@ -221,9 +221,9 @@ impl Pipeline {
         #[cfg(test)]
         tests::MODAL_BUILDS.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
         let modes = &self.model.modes;
-        let modal = match (&self.model.external_modes, modes.source) {
+        let modal = match (&self.model.structure_model, modes.source) {
             // `[structure] modes`: Nastran's modes in asefin's partition, built with the model.
-            (Some(fin), _) => {
+            (crate::model::Structure::DeckModes(fin), _) => {
                 let file = fin.modal_model_file(modes.damping_ratio);
                 let modal = ModalModel::try_from(file).map_err(|e| {
                     PipelineError::Inconsistent(format!(
@@ -234,21 +234,21 @@ impl Pipeline {
                 self.check_imported_mode_count(&modal)?;
                 modal
             }
-            (None, Source::Compute) => self.guard_allocation("structure/modes", || {
+            (_, Source::Compute) => self.guard_allocation("structure/modes", || {
                 let structure = self.structure()?;
                 let _ = self.summary.set(structure.summary());
                 structure
                     .modal_model(modes.computed_count(), modes.damping_ratio)
                     .map_err(|e| self.modal_input_error(e))
             })?,
-            (None, Source::File) => {
+            (_, Source::File) => {
                 let path = self.file_of("modes", modes.path.as_deref())?;
                 let text = read_imported_json(&path)?;
                 let modal = ModalModel::from_json_str(&text).map_err(|e| import_error(&path, e))?;
                 self.check_imported_mode_count(&modal)?;
                 modal
             }
-            (None, Source::Op4 | Source::F06) => {
+            (_, Source::Op4 | Source::F06) => {
                 let modal = self.generalized_modal()?;
                 self.check_imported_mode_count(&modal)?;
                 modal
@@ -458,7 +458,7 @@ impl Pipeline {
         if self.model.modes.source != Source::Compute {
             return Ok(Vec::new());
         }
-        let mesh = match &self.model.deck {
+        let mesh = match self.model.structure_model.deck() {
             Some(deck) => deck.mesh.clone(),
             None => asefin_modal::Mesh::trapezoid(&self.planform(), self.model.mesh)?,
         };

@@ -6,7 +6,8 @@
 
 use super::{Pipeline, Result};
 use asefin_actuator::{
-    ActuatorParameters,
+    ActuatorParameters, Gains,
+    design::PdDesignSpec,
     topology::{
         ActuatorLoop, FinModel, RigidFin, Topology, build_topology, closed_loop_matrix,
         closed_loop_poles,
@@ -23,9 +24,9 @@ impl Pipeline {
             return Ok(*p);
         }
         let (a, c) = self.servo_sections()?;
-        let params = match c.given_controller()? {
-            Some(pd) => a.parameters(pd)?,
-            None => self.designed_actuator(c)?,
+        let params = match c.gains().map_err(|p| self.model.located(p))? {
+            Gains::Given(pd) => a.parameters(pd)?,
+            Gains::Designed(spec) => self.designed_actuator(&spec)?,
         };
         Ok(*self.actuator.get_or_init(|| params))
     }
@@ -33,8 +34,8 @@ impl Pipeline {
     /// `[controller] gains = "designed"`: the actuator with K_P, K_D placed on the rigid fin
     /// at the nominal flight condition by asefin-actuator's `design_pd` (the design of
     /// `asefin actuator --design`), from the section's design spec.
-    fn designed_actuator(&self, c: &crate::model::ControllerSection) -> Result<ActuatorParameters> {
-        self.design_actuator(c, &self.flight()?).map_err(|e| {
+    fn designed_actuator(&self, spec: &PdDesignSpec) -> Result<ActuatorParameters> {
+        self.design_actuator(spec, &self.flight()?).map_err(|e| {
             self.model
                 .invalid(
                     "controller",
@@ -54,7 +55,7 @@ impl Pipeline {
     /// was required, what was reached).
     pub fn actuator_designed_at(&self, flight: &FlightCondition) -> Result<ActuatorParameters> {
         let (_, c) = self.servo_sections()?;
-        self.design_actuator(c, flight)
+        self.design_actuator(&c.design_spec(), flight)
     }
 
     /// The actuator of `[actuator]` with the design's trial gains (K_P = 1, K_D = 0, the
@@ -94,12 +95,12 @@ impl Pipeline {
 
     fn design_actuator(
         &self,
-        c: &crate::model::ControllerSection,
+        spec: &PdDesignSpec,
         flight: &FlightCondition,
     ) -> Result<ActuatorParameters> {
         let trial = self.actuator_with_trial_gains()?;
         let rigid = self.rigid_fin_at(flight)?;
-        let design = asefin_actuator::design::design_pd(&trial, &rigid, &c.design_spec())?;
+        let design = asefin_actuator::design::design_pd(&trial, &rigid, spec)?;
         Ok(ActuatorParameters {
             controller: design.controller,
             ..trial

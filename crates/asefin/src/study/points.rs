@@ -122,7 +122,7 @@ impl Study {
             |&i| {
                 let m = mc.sample_model(&self.model, &mc.sample(i))?;
                 Ok::<f64, PipelineError>(if shared {
-                    m.mesh.solution_cost(m.modes.computed_count()).flops
+                    m.modes_cost().flops
                 } else {
                     m.cost().flops
                 })

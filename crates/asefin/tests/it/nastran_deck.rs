@@ -164,7 +164,7 @@ fn pure_flutter_deck_runs_asefin_flutter_json() {
         assert!((200.0..=600.0).contains(&u) && f > 0.0, "{c}");
     }
     let deck = Pipeline::from_path(&decks().join("wing.toml")).unwrap();
-    assert!(!deck.model().deck.as_ref().unwrap().has_hinge());
+    assert!(!deck.model().structure_model.deck().unwrap().has_hinge());
     let model = tiny_model(false);
     let n = compare_flutter(&deck, &model, FlutterMethod::Pk);
     assert_eq!(n, crossings.len());
@@ -241,8 +241,40 @@ fn deck_model_errors_name_the_key() {
     assert!(
         ok.with_value("flight.velocity", 200.0)
             .unwrap()
-            .deck
+            .structure_model
+            .deck()
             .is_some()
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// A deck's modes are sized by the deck's own mesh, not by a `[mesh]`: tiny_fin.bdf's 9 CQUAD4
+/// on 16 plate grids are n = 3 · 16 + 3 = 51 degrees of freedom (with the shaft's), so the
+/// dense eigensolver's estimate is 10 n³ flop and 3 n² doubles; a `[limits]` below it is
+/// refused at `[structure] bdf`, the key that sizes it.
+#[test]
+fn deck_modes_are_costed_on_the_decks_own_grids() {
+    let model = ModelFile::from_path(&decks().join("tiny_fin.toml")).unwrap();
+    assert_eq!(model.element_count(), 9);
+    let n = 51.0_f64;
+    let cost = model.modes_cost();
+    assert_eq!((cost.flops, cost.bytes), (10.0 * n.powi(3), 3.0 * n * n * 8.0));
+    let dir = std::env::temp_dir().join(format!("asefin-deck-cost-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("m.toml");
+    // One aerodynamic box, so the modes are the larger stage.
+    std::fs::write(
+        &path,
+        format!(
+            "[structure]\nsource = \"nastran\"\nbdf = {:?}\nhinge_spring = 300\n[aero]\nchordwise_panels = 1\nspanwise_panels = 1\n[limits]\nwork_gflop = 1e-4\n",
+            decks().join("tiny_fin.bdf").display().to_string()
+        ),
+    )
+    .unwrap();
+    let e = ModelFile::from_path(&path).unwrap_err().to_string();
+    assert!(
+        e.contains(":3:7: structure.bdf: got ") && e.contains("the deck's 9 plate elements on 16 grids"),
+        "{e}"
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
