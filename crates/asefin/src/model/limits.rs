@@ -37,10 +37,10 @@ impl ModelFile {
                 cost: mesh.solution_cost(modes),
                 section: "structure",
                 key: "bdf",
-                value: self
-                    .structure
-                    .as_ref()
-                    .map_or_else(|| deck.file.display().to_string(), |s| s.bdf.display().to_string()),
+                value: self.structure.as_ref().map_or_else(
+                    || deck.file.display().to_string(),
+                    |s| s.bdf.display().to_string(),
+                ),
                 detail: format!(
                     "the deck's {} plate elements on {} grids, {:.0} degrees of freedom, dense stiffness and mass",
                     mesh.element_count(),

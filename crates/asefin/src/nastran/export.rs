@@ -48,7 +48,10 @@ pub fn export_schedule(pipeline: &Pipeline) -> Result<FlutterSchedule> {
 pub fn export_decks(pipeline: &Pipeline, format: FieldFormat) -> Result<NastranDecks> {
     let m = pipeline.model();
     let fin = pipeline.structure()?;
-    if m.structure_model.deck().is_some_and(|d| d.spindle.is_some()) {
+    if m.structure_model
+        .deck()
+        .is_some_and(|d| d.spindle.is_some())
+    {
         return Err(unsupported(
             "a deck's CBAR spindle (its plunge-roll coupling and mass) has no card in the export's mapping",
         ));

@@ -258,7 +258,10 @@ fn deck_modes_are_costed_on_the_decks_own_grids() {
     assert_eq!(model.element_count(), 9);
     let n = 51.0_f64;
     let cost = model.modes_cost();
-    assert_eq!((cost.flops, cost.bytes), (10.0 * n.powi(3), 3.0 * n * n * 8.0));
+    assert_eq!(
+        (cost.flops, cost.bytes),
+        (10.0 * n.powi(3), 3.0 * n * n * 8.0)
+    );
     let dir = std::env::temp_dir().join(format!("asefin-deck-cost-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join("m.toml");
@@ -273,8 +276,48 @@ fn deck_modes_are_costed_on_the_decks_own_grids() {
     .unwrap();
     let e = ModelFile::from_path(&path).unwrap_err().to_string();
     assert!(
-        e.contains(":3:7: structure.bdf: got ") && e.contains("the deck's 9 plate elements on 16 grids"),
+        e.contains(":3:7: structure.bdf: got ")
+            && e.contains("the deck's 9 plate elements on 16 grids"),
         "{e}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// A fin with its thickness given per element, exported as a SOL 145 deck and read back through
+/// `[structure]`, is the deck's own 4 × 3 mesh (12 CQUAD4 on 20 grids, not a `[mesh]`), and the
+/// thin-plate warning is about its thickest element: 15 mm at the tip strip, whose centroid
+/// stands at 5/6 of the span, where the chord is 0.3 − 0.2 · 5/6 = 0.133 m and the span 0.12 m
+/// the smaller dimension.
+#[test]
+fn a_decks_thickness_per_element_is_judged_element_by_element() {
+    let tip = "0.015, 0.015, 0.015, 0.015";
+    let fin = format!(
+        "[fin]\nroot_chord = 0.30\ntip_chord = 0.10\nspan = 0.12\nle_sweep_deg = 40.0\nhinge_x = 0.12\nthickness_per_element = [0.004, 0.004, 0.004, 0.004, 0.005, 0.005, 0.005, 0.005, {tip}]\n[material]\nyoungs_modulus = 71.7e9\npoisson = 0.33\ndensity = 2810.0\n[shaft]\ntorsional_stiffness = 500.0\nbending_stiffness = 2000.0\n[mesh]\nchordwise = 4\nspanwise = 3\n[modes]\ncount = 4\n[aero]\nmach = 0.6\n"
+    );
+    let model = ModelFile::from_toml_str(&fin, "fin.toml").unwrap();
+    let decks =
+        asefin::nastran::export_decks(&Pipeline::new(model), asefin_nastran::FieldFormat::Large)
+            .unwrap();
+    let dir = std::env::temp_dir().join(format!("asefin-deck-thick-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("fin.bdf"), &decks.sol145).unwrap();
+    let text = "[structure]\nsource = \"nastran\"\nbdf = \"fin.bdf\"\nhinge_spring = 800001\n";
+    std::fs::write(dir.join("deck.toml"), text).unwrap();
+    let deck = ModelFile::from_path(&dir.join("deck.toml")).unwrap();
+    assert_eq!(deck.element_count(), 12);
+    assert_eq!(deck.structure_model.deck().unwrap().mesh.grid_count(), 20);
+    let thin_plate: Vec<&String> = deck
+        .warnings()
+        .iter()
+        .filter(|w| w.contains("plate theory assumes a thin fin"))
+        .collect();
+    assert_eq!(thin_plate.len(), 1, "{:?}", deck.warnings());
+    assert!(
+        thin_plate[0].contains(
+            "fin.thickness_per_element: got 0.015: 0.015 m thick in its thickest element"
+        ) && thin_plate[0].contains("(0.12 m)"),
+        "{}",
+        thin_plate[0]
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
