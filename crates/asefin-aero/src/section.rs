@@ -16,6 +16,33 @@ use asefin_core::{KeyProblem, Source};
 use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
 
+/// The aerodynamics of an `[aero]` section ([`AeroSection::aerodynamics`]): the model file's one
+/// choice among the methods asefin computes (the doublet lattice, the supersonic lifting
+/// surface, piston theory) and a table it imports.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Aerodynamics {
+    /// `source = "compute"`: the table computed by this method (`[aero] method`, or the one
+    /// [`crate::AeroMethod::for_mach`] picks).
+    Computed(crate::AeroMethod),
+    /// `source = "file"` (asefin's GAF table) or `"op4"` (Nastran's QHH): the table as read.
+    Imported(Source),
+}
+
+impl Aerodynamics {
+    /// The method that computes the table; `None` for an imported one.
+    pub fn computed(self) -> Option<crate::AeroMethod> {
+        match self {
+            Self::Computed(method) => Some(method),
+            Self::Imported(_) => None,
+        }
+    }
+
+    /// Whether the table is computed by `method`.
+    pub fn computes(self, method: crate::AeroMethod) -> bool {
+        self == Self::Computed(method)
+    }
+}
+
 /// `[aero]`: the aerodynamic method and its grid (or an imported GAF table).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -103,11 +130,32 @@ impl AeroSection {
             .unwrap_or_else(|| crate::AeroMethod::for_mach(self.mach))
     }
 
+    /// The aerodynamics of the section: the method asefin computes the table by
+    /// (`source = "compute"`), or the table imported from a file.
+    ///
+    /// ```
+    /// use asefin_aero::section::{AeroSection, Aerodynamics};
+    /// use asefin_aero::AeroMethod;
+    /// let json = r#"{"mach": 2.0, "method": "piston-theory"}"#;
+    /// let mut aero: AeroSection = serde_json::from_str(json).unwrap();
+    /// assert_eq!(aero.aerodynamics(), Aerodynamics::Computed(AeroMethod::PistonTheory));
+    /// aero.source = asefin_core::Source::Op4;
+    /// assert_eq!(aero.aerodynamics(), Aerodynamics::Imported(asefin_core::Source::Op4));
+    /// assert_eq!(aero.aerodynamics().computed(), None);
+    /// ```
+    pub fn aerodynamics(&self) -> Aerodynamics {
+        match self.source {
+            Source::Compute => Aerodynamics::Computed(self.method()),
+            imported => Aerodynamics::Imported(imported),
+        }
+    }
+
     /// Whether asefin computes this table by the doublet lattice (`source = "compute"` and the
     /// doublet-lattice method): the tables whose factors a study shares and whose Mach number
     /// the transonic warning reads.
     pub fn is_computed_doublet_lattice(&self) -> bool {
-        self.source == Source::Compute && self.method() == crate::AeroMethod::DoubletLattice
+        self.aerodynamics()
+            .computes(crate::AeroMethod::DoubletLattice)
     }
 
     /// The supersonic lifting surface with `supersonic_chordwise_boxes`.

@@ -399,23 +399,14 @@ pub fn matched_point_flutter(
 ) -> Result<Option<MatchedPoint>> {
     let air = pipeline.flight_atmosphere()?;
     // Each iteration recomputes the GAF at its Mach number: an imported table cannot follow.
-    if pipeline
-        .model()
-        .aero
-        .as_ref()
-        .is_some_and(|a| a.source != crate::model::Source::Compute)
-    {
-        let source = pipeline
-            .model()
-            .aero
-            .as_ref()
-            .map_or("file", |a| a.source.name());
+    let aero = pipeline.model().aero.as_ref().map(|a| a.aerodynamics());
+    if let Some(crate::model::Aerodynamics::Imported(source)) = aero {
         return Err(pipeline
             .model()
             .invalid(
                 "aero",
                 "source",
-                source,
+                source.name(),
                 "expected source = \"compute\" (matched-point flutter recomputes the GAF at each Mach number)",
             )
             .into());

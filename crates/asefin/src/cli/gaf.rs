@@ -23,10 +23,12 @@ pub fn run(model: &Path, output: &Output) -> CliResult {
         }
         // Chordwise ΔCp of the mid-span strip for the hinge mode and the first elastic mode,
         // at the highest tabulated reduced frequency (computed GAF only).
-        if pipeline.model().aero.as_ref().is_some_and(|a| {
-            a.source == asefin::model::Source::Compute
-                && a.method() != asefin_aero::AeroMethod::PistonTheory
-        }) {
+        let computed = pipeline
+            .model()
+            .aero
+            .as_ref()
+            .and_then(|a| a.aerodynamics().computed());
+        if computed.is_some_and(|m| m != asefin_aero::AeroMethod::PistonTheory) {
             let k = table.reduced_frequencies.last().copied().unwrap_or(0.0);
             let (model, delta_cp) = pipeline.pressure_distribution(k)?;
             let strip = pipeline

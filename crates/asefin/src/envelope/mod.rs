@@ -181,16 +181,13 @@ fn grid_methods(
 pub fn run_envelope(pipeline: &Pipeline, threads: usize) -> Result<EnvelopeRun, EnvelopeError> {
     let model = pipeline.model();
     let section = model.envelope_section().map_err(PipelineError::from)?;
-    if model
-        .aero
-        .as_ref()
-        .is_some_and(|a| a.source != crate::model::Source::Compute)
+    if let Some(crate::model::Aerodynamics::Imported(source)) =
+        model.aero.as_ref().map(|a| a.aerodynamics())
     {
-        let source = model.aero.as_ref().map_or("file", |a| a.source.name());
         return Err(PipelineError::from(model.invalid(
             "aero",
             "source",
-            source,
+            source.name(),
             "expected source = \"compute\" (the envelope computes a GAF table per Mach number)",
         ))
         .into());

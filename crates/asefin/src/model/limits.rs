@@ -71,15 +71,19 @@ impl ModelFile {
 
     fn stage_costs(&self) -> Vec<StageCost> {
         let mut stages: Vec<StageCost> = self.modes_stage().into_iter().collect();
-        if let Some(a) = self.aero.as_ref().filter(|a| a.source == Source::Compute) {
+        let computed = self
+            .aero
+            .as_ref()
+            .and_then(|a| Some((a, a.aerodynamics().computed()?)));
+        if let Some((a, method)) = computed {
             let boxes = a.chordwise_panels.saturating_mul(a.spanwise_panels);
             let k = a.reduced_frequencies.len();
             let modes = self.modes.computed_count() + 1;
-            let cost = if a.method() == asefin_aero::AeroMethod::SupersonicLiftingSurface {
+            let cost = if method == asefin_aero::AeroMethod::SupersonicLiftingSurface {
                 // Its cost follows its own grid, not the boxes.
                 a.supersonic_lifting_surface().gaf_cost(modes, k)
             } else {
-                a.method().gaf_cost(boxes, modes, k, threads())
+                method.gaf_cost(boxes, modes, k, threads())
             };
             let by_frequencies = k > 200;
             let (key, value) = if by_frequencies {

@@ -44,7 +44,7 @@ mod structure;
 mod validate;
 
 pub use asefin_actuator::{ControllerSection, GainSource, Gains};
-pub use asefin_aero::section::{AeroSection, default_reduced_frequencies};
+pub use asefin_aero::section::{AeroSection, Aerodynamics, default_reduced_frequencies};
 pub use asefin_analysis::envelope::{
     EnvelopeFlutterMethod, EnvelopeSection, GridRange, MachAerodynamics, MethodRange,
     TRANSONIC_GAP_END,

@@ -3,6 +3,7 @@
 
 use super::keys::NumericKeys;
 use super::{ModelError, ModelFile, Source};
+use asefin_aero::AeroMethod;
 use asefin_aero::piston::ACCURATE_MACH as PISTON_THEORY_ACCURATE_MACH;
 
 /// Largest magnitude of any number of a model file (and smallest non-zero one): no SI quantity
@@ -120,9 +121,7 @@ impl ModelFile {
             if a.source == Source::Op4 {
                 // An imported QHH is valid at the Mach numbers of its own table.
                 non_negative("aero", "mach", a.mach)?;
-            } else if a.method() == asefin_aero::AeroMethod::PistonTheory
-                && a.source == Source::Compute
-            {
+            } else if a.aerodynamics().computes(AeroMethod::PistonTheory) {
                 a.check_piston_theory().map_err(|p| self.located(p))?;
             } else if let Err(asefin_aero::AeroError::TransonicGap { min_mach, .. }) =
                 a.method().check_mach(a.mach)
@@ -159,8 +158,8 @@ impl ModelFile {
                     ),
                 ));
             }
-            if a.method() == asefin_aero::AeroMethod::SupersonicLiftingSurface
-                && a.source == Source::Compute
+            if a.aerodynamics()
+                .computes(AeroMethod::SupersonicLiftingSurface)
             {
                 // The fin's edges at this Mach number, before any grid is built.
                 let surface = self.fin_planform(1, 1);

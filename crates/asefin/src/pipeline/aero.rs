@@ -6,6 +6,7 @@ use super::error::import_error;
 use super::{MACH_TOLERANCE, Pipeline, PipelineError, Result, read_imported_json};
 use crate::model::Source;
 use asefin_aero::dlm::RigidCoefficientTable;
+use asefin_aero::section::Aerodynamics;
 use asefin_aero::{AeroMethod, AeroModel, GafTable, LiftingSurface};
 use asefin_core::Mat;
 use asefin_modal::ModalModel;
@@ -55,14 +56,16 @@ impl Pipeline {
     /// Which aerodynamics the model uses, in words for the outputs: the method's model-file
     /// name and why (`[aero] method`, or chosen by the Mach number), or the imported table.
     pub fn aero_method_label(&self) -> String {
-        match self.model.aero.as_ref() {
-            None => "no [aero] section".into(),
-            Some(a) if a.source != Source::Compute => {
-                format!("imported GAF table (source = \"{}\")", a.source.name())
+        let Some(a) = self.model.aero.as_ref() else {
+            return "no [aero] section".into();
+        };
+        match a.aerodynamics() {
+            Aerodynamics::Imported(source) => {
+                format!("imported GAF table (source = \"{}\")", source.name())
             }
-            Some(a) => format!(
+            Aerodynamics::Computed(method) => format!(
                 "{} at Mach {} ({})",
-                a.method().name(),
+                method.name(),
                 a.mach,
                 if a.method.is_some() {
                     "[aero] method"
@@ -126,16 +129,16 @@ impl Pipeline {
                 )
                 .into());
         }
-        let table = match a.source {
-            Source::Compute if a.method() == AeroMethod::PistonTheory => {
+        let table = match a.aerodynamics() {
+            Aerodynamics::Computed(AeroMethod::PistonTheory) => {
                 self.guard_allocation("aerodynamics", || self.piston_theory_gaf(modal))?
             }
-            Source::Compute => self.guard_allocation("aerodynamics", || {
+            Aerodynamics::Computed(method) => self.guard_allocation("aerodynamics", || {
                 let names: Vec<String> = modal.mode_names().iter().map(|s| s.to_string()).collect();
                 let model = self.aero_model()?;
                 let b = self.reference_semichord()?;
                 if let Some(f) = self.dlm_factors.as_ref().filter(|f| {
-                    a.method() == AeroMethod::DoubletLattice
+                    method == AeroMethod::DoubletLattice
                         && f.matches(&model, a.mach, b, &a.reduced_frequencies)
                 }) {
                     // Factors reduced to this grid: Q = Φᵀ R(k) Φ, no spline, no solve.
@@ -148,7 +151,7 @@ impl Pipeline {
                     return Ok(f.compute_gaf(&self.box_shapes(&model)?, &names)?);
                 }
                 let shapes = self.box_shapes(&model)?;
-                if a.method() == AeroMethod::SupersonicLiftingSurface {
+                if method == AeroMethod::SupersonicLiftingSurface {
                     return Ok(a.supersonic_lifting_surface().compute_gaf(
                         &model,
                         &shapes,
@@ -158,7 +161,7 @@ impl Pipeline {
                         &a.reduced_frequencies,
                     )?);
                 }
-                Ok(a.method().compute_gaf(
+                Ok(method.compute_gaf(
                     &model,
                     &shapes,
                     &names,
@@ -167,7 +170,7 @@ impl Pipeline {
                     &a.reduced_frequencies,
                 )?)
             })?,
-            Source::File => {
+            Aerodynamics::Imported(Source::File) => {
                 let path = self.file_of("aero", a.path.as_deref())?;
                 let text = read_imported_json(&path)?;
                 let table = GafTable::from_json_str(&text).map_err(|e| import_error(&path, e))?;
@@ -188,14 +191,14 @@ impl Pipeline {
                 }
                 table
             }
-            Source::Op4 => self.op4_gaf(modal)?,
-            Source::F06 => {
+            Aerodynamics::Imported(Source::Op4) => self.op4_gaf(modal)?,
+            Aerodynamics::Imported(source) => {
                 return Err(self
                     .model
                     .invalid(
                         "aero",
                         "source",
-                        "f06",
+                        source.name(),
                         "expected \"compute\", \"file\" or \"op4\"",
                     )
                     .into());

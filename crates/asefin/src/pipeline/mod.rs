@@ -441,9 +441,11 @@ impl Pipeline {
                 .into());
         }
         if self.model.rfa.is_none()
-            && self.model.aero.as_ref().is_some_and(|a| {
-                a.method() == AeroMethod::PistonTheory && a.source == Source::Compute
-            })
+            && self
+                .model
+                .aero
+                .as_ref()
+                .is_some_and(|a| a.aerodynamics().computes(AeroMethod::PistonTheory))
         {
             // Piston theory's Q = A0 + ik A1 is exact without lag terms.
             section.lag_count = 0;
