@@ -20,11 +20,8 @@ fn reference_text() -> String {
 }
 
 /// A fresh scratch directory for one test.
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("asefin-bad-input-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+fn scratch(name: &str) -> crate::support::Scratch {
+    crate::support::Scratch::new(&format!("bad-input-{name}"))
 }
 
 /// The reference fin with the line starting `key =` replaced by `line`, written to `dir`.

@@ -205,8 +205,7 @@ fn modes_reports_the_centre_of_gravity_and_plots_the_thickness() {
         1,
     );
     assert_ne!(profiled, text);
-    let dir = std::env::temp_dir().join(format!("asefin-cli-profile-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = crate::support::Scratch::new("cli-profile");
     let model = dir.join("fin.toml");
     std::fs::write(&model, profiled).unwrap();
     let out_dir = dir.join("out");
@@ -225,7 +224,6 @@ fn modes_reports_the_centre_of_gravity_and_plots_the_thickness() {
     assert!(svg.contains("t [mm]"));
     let manifest = std::fs::read_to_string(out_dir.join("manifest.json")).unwrap();
     assert!(manifest.contains("thickness.svg"), "{manifest}");
-    std::fs::remove_dir_all(&dir).unwrap();
 }
 
 /// `modes --out` on the laminated reference fin draws its ply layup: one band per ply of the
@@ -234,8 +232,7 @@ fn modes_reports_the_centre_of_gravity_and_plots_the_thickness() {
 fn modes_of_a_laminate_draw_the_layup() {
     let model = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
         .join("../../fixtures/reference-fin-laminate.toml");
-    let dir = std::env::temp_dir().join(format!("asefin-cli-layup-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
+    let dir = crate::support::Scratch::new("cli-layup");
     let out = asefin()
         .arg("modes")
         .arg(&model)

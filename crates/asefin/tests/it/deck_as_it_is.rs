@@ -170,7 +170,7 @@ fn a_deck_flutter_prints_one_schema_and_lists_ignored_cards_once() {
 /// method and condition.
 #[test]
 fn a_deck_flutter_draws_v_g_and_v_f_in_the_decks_units() {
-    let dir = std::env::temp_dir().join(format!("asefin-deck-vg-{}", std::process::id()));
+    let dir = crate::support::Scratch::new("deck-vg");
     // `asefin flutter OPTIONS --out DIR` on the plate deck, which must succeed.
     let flutter_into = |options: &[&str], dir: &std::path::Path| {
         let mut args: Vec<std::ffi::OsString> = vec!["flutter".into()];
@@ -211,8 +211,7 @@ fn a_deck_flutter_draws_v_g_and_v_f_in_the_decks_units() {
 /// MKAERO Mach's reduced frequencies).
 #[test]
 fn a_decks_implicit_choices_are_noted() {
-    let dir = std::env::temp_dir().join(format!("asefin-deck-notes-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = crate::support::Scratch::new("deck-notes");
     let text = std::fs::read_to_string(plate_deck()).unwrap();
     assert!(
         text.contains("FMETHOD") && text.contains("FLFACT"),
@@ -262,8 +261,7 @@ fn nastrans_own_modes_from_a_punch_or_f06_file_fly_the_same_flutter() {
     let n = solved.modes.eigenvalues.len();
     // Generalized masses of 2 in the f06 (its vectors then √2 larger): read back mass-normalized.
     let modes = NastranModes::from_grid_modes(&solved.structure.grid_ids, &solved.modes);
-    let dir = std::env::temp_dir().join(format!("asefin-deck-modes-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = crate::support::Scratch::new("deck-modes");
     let punch = dir.join("bah_sol103.pch");
     std::fs::write(&punch, write_punch(&modes, "BAH WING")).unwrap();
     let mut doubled = modes.clone();
@@ -321,8 +319,7 @@ fn a_k_method_card_is_answered_by_p_k_with_the_same_crossings() {
         "FLUTTER 30      K       1       2       4\nFLFACT  4       0.05    0.1     0.2     0.5     1.0",
     );
     assert!(text.contains("FLFACT  4"));
-    let dir = std::env::temp_dir().join(format!("asefin-k-method-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = crate::support::Scratch::new("k-method");
     let path = dir.join("plate_k.bdf");
     std::fs::write(&path, text).unwrap();
     let k = GeneralDeck::read(&path).unwrap().flutter().unwrap();
@@ -410,8 +407,7 @@ fn typical_section_deck(span: f64, spanwise_boxes: usize) -> String {
 /// the 3-D lift loss of a finite wing raises it by a few per cent at aspect ratio 20.
 #[test]
 fn a_rigid_wing_on_springs_flutters_as_the_typical_section_when_long() {
-    let dir = std::env::temp_dir().join(format!("asefin-typical-deck-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = crate::support::Scratch::new("typical-deck");
     let flutter = |span: f64, boxes: usize| {
         let path = dir.join(format!("section_{span}.bdf"));
         std::fs::write(&path, typical_section_deck(span, boxes)).unwrap();
@@ -445,8 +441,7 @@ fn sdamp_flies_each_mode_with_the_damping_of_its_frequency() {
             "FLFACT  3       0.01    0.02\nTABDMP1 5       G\n        0.0     0.0     50.0    0.10    ENDT",
         );
     assert!(text.contains("TABDMP1") && text.contains("SDAMP"));
-    let dir = std::env::temp_dir().join(format!("asefin-sdamp-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = crate::support::Scratch::new("sdamp");
     let path = dir.join("plate_sdamp.bdf");
     std::fs::write(&path, text).unwrap();
     let runs = GeneralDeck::read(&path).unwrap().flutter().unwrap();
@@ -479,7 +474,7 @@ fn sdamp_flies_each_mode_with_the_damping_of_its_frequency() {
 /// as the deck's own assembly (to the punch file's ten digits).
 #[test]
 fn deck_modes_written_by_modes_fly_again_through_flutter_modes() {
-    let dir = std::env::temp_dir().join(format!("asefin-deck-pch-{}", std::process::id()));
+    let dir = crate::support::Scratch::new("deck-pch");
     // The plate on springs: its METHOD's modes are the ones its flutter flies (no LMODES).
     let deck = plate_deck();
     asefin_ok(&[

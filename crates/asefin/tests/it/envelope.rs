@@ -324,8 +324,7 @@ fn reference_envelope_fixture_parses_and_a_reduced_version_runs() {
     }
     assert!(!r.constant_altitude.is_empty() && !r.constant_mach.is_empty());
     // The figures and tables: SVG documents with their curves, one CSV row per point.
-    let dir = std::env::temp_dir().join(format!("asefin-envelope-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = crate::support::Scratch::new("envelope");
     asefin::plot::write_envelope_svg(&dir.join("e.svg"), r).unwrap();
     asefin::plot::write_margin_map_svg(&dir.join("m.svg"), r).unwrap();
     let svg = std::fs::read_to_string(dir.join("e.svg")).unwrap();
@@ -449,8 +448,7 @@ fn supersonic_points_match_direct_runs_and_pk() {
 /// and writes its files with a manifest.
 #[test]
 fn command_line_outputs_and_exit_codes() {
-    let dir = std::env::temp_dir().join(format!("asefin-envelope-cli-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = crate::support::Scratch::new("envelope-cli");
     let bin = env!("CARGO_BIN_EXE_asefin");
     let bad = dir.join("bad.toml");
     std::fs::write(
@@ -631,8 +629,7 @@ fn an_unsampled_transonic_band_inside_the_envelope_is_not_cleared() {
 /// Mach 1.0 — plumbing, not physics. Bad entries are refused by key.
 #[test]
 fn an_imported_transonic_table_fills_the_band() {
-    let dir = std::env::temp_dir().join(format!("asefin-transonic-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = crate::support::Scratch::new("transonic");
     let base = small_fin(GRID);
     let at_095 = Pipeline::new(parse(&base).unwrap()).at_mach(0.95);
     let mut table = at_095.gaf().unwrap().clone();

@@ -152,8 +152,7 @@ fn the_actuator_holds_the_hand_calculated_hinge_moment_or_is_flagged() {
 #[test]
 fn table_csv_map_and_summary_agree() {
     let model = fixture("clipped-delta-fin.toml");
-    let dir = std::env::temp_dir().join(format!("asefin-clearance-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
+    let dir = crate::support::Scratch::new("clearance");
     let table = asefin(&[
         "envelope",
         model.to_str().unwrap(),

@@ -169,8 +169,7 @@ proptest! {
             fixtures().join("reference-fin.toml").display()
         );
         let text = apply(&base, &mutations);
-        let dir = std::env::temp_dir().join(format!("asefin-fuzz-study-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
+        let dir = crate::support::Scratch::new("fuzz-study");
         let path = dir.join("study.toml");
         std::fs::write(&path, &text).unwrap();
         if let Err(e) = asefin::study::Study::from_path(&path) {

@@ -624,8 +624,7 @@ fn modes_without_grids_refuse_computed_aerodynamics() {
         total_mass: 0.0,
     })
     .unwrap();
-    let dir = std::env::temp_dir().join(format!("asefin-gridless-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = crate::support::Scratch::new("gridless");
     std::fs::write(dir.join("modes.json"), modes.to_json_string().unwrap()).unwrap();
     let fin = std::fs::read_to_string(
         Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/reference-fin.toml"),
@@ -644,5 +643,4 @@ fn modes_without_grids_refuse_computed_aerodynamics() {
         message.contains("aero.source") && message.contains("no grids"),
         "{message}"
     );
-    std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -27,11 +27,8 @@ fn journey(name: &str) -> PathBuf {
         .join(name)
 }
 
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("asefin-journey-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+fn scratch(name: &str) -> crate::support::Scratch {
+    crate::support::Scratch::new(&format!("journey-{name}"))
 }
 
 /// Runs `asefin COMMAND MODEL ARGS`, asserts exit 0 and no warning on stderr, returns stdout.

@@ -14,15 +14,14 @@ fn fixtures() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../fixtures")
 }
 
-/// The reference fin plus `[nonlinearities]` with `lines`, written to a scratch directory.
-fn model(name: &str, lines: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("asefin-lco-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
+/// The reference fin plus `[nonlinearities]` with `lines`, written to a scratch directory (kept
+/// while the first of the pair lives).
+fn model(name: &str, lines: &str) -> (crate::support::Scratch, PathBuf) {
+    let dir = crate::support::Scratch::new(&format!("lco-{name}"));
     let text = std::fs::read_to_string(fixtures().join("reference-fin-hand-gains.toml")).unwrap();
     let path = dir.join("fin.toml");
     std::fs::write(&path, format!("{text}\n[nonlinearities]\n{lines}\n")).unwrap();
-    path
+    (dir, path)
 }
 
 fn run(path: &Path, args: &[&str]) -> Output {
@@ -40,7 +39,7 @@ fn run(path: &Path, args: &[&str]) -> Output {
 /// of the issue, and `harmonics` (1 by default: the describing function).
 #[test]
 fn locked_fin_json_and_time_march() {
-    let path = model(
+    let (_dir, path) = model(
         "json",
         "freeplay_deg = 0.1\ntime_step = 1e-4\nmarch_duration = 1.0",
     );
@@ -135,7 +134,7 @@ fn locked_fin_json_and_time_march() {
 fn amplitude_over_gap_is_independent_of_the_gap() {
     let mut ratios = Vec::new();
     for d in [0.05, 0.1, 0.25] {
-        let path = model(&format!("h{d}"), &format!("freeplay_deg = {d}"));
+        let (_dir, path) = model(&format!("h{d}"), &format!("freeplay_deg = {d}"));
         let pipeline = asefin::Pipeline::from_path(&path).unwrap();
         let req = LcoRequest {
             topology: LcoTopology::Aem1,
@@ -181,14 +180,14 @@ fn bad_nonlinearities_are_refused() {
         ),
     ];
     for (name, lines, key) in cases {
-        let out = run(&model(name, lines), &["--v-min", "100", "--v-max", "200"]);
+        let out = run(&model(name, lines).1, &["--v-min", "100", "--v-max", "200"]);
         let err = String::from_utf8(out.stderr).unwrap();
         assert_eq!(out.status.code(), Some(2), "{err}");
         assert_eq!(err.lines().count(), 1, "{err}");
         assert!(err.contains(key), "{err}");
     }
     // Friction with no viscous part: the reference fin with viscous_damping = 0.
-    let path = model("visc", "coulomb_friction = 0.01");
+    let (_dir, path) = model("visc", "coulomb_friction = 0.01");
     let text = std::fs::read_to_string(&path)
         .unwrap()
         .replace("viscous_damping = 1.0e-5", "viscous_damping = 0.0");
@@ -201,7 +200,7 @@ fn bad_nonlinearities_are_refused() {
         "{err}"
     );
     // A current loop of finite bandwidth is not modelled with freeplay: refused by its key.
-    let path = model("loop", "freeplay_deg = 0.1");
+    let (_dir, path) = model("loop", "freeplay_deg = 0.1");
     let text = std::fs::read_to_string(&path).unwrap().replace(
         "current_limit = 10.0",
         "current_loop_bandwidth_hz = 500.0\ncurrent_limit = 10.0",
@@ -224,7 +223,7 @@ fn bad_nonlinearities_are_refused() {
     assert!(err.contains("current_loop_bandwidth_hz"), "{err}");
     // No harmonics.
     let out = run(
-        &model("harm", "freeplay_deg = 0.1"),
+        &model("harm", "freeplay_deg = 0.1").1,
         &["--v-min", "100", "--v-max", "200", "--harmonics", "0"],
     );
     let err = String::from_utf8(out.stderr).unwrap();
@@ -242,8 +241,7 @@ fn shaft_torque_input_statics() {
         .replace("density = 1600.0", "density = 1600.0\nrigid = true")
         .replace("count = 5 ", "count = 3 ");
     assert!(text.contains("rigid = true") && text.contains("count = 3 "));
-    let dir = std::env::temp_dir().join(format!("asefin-lco-rigid-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = crate::support::Scratch::new("lco-rigid");
     let path = dir.join("fin.toml");
     std::fs::write(&path, text).unwrap();
     let pipeline = asefin::Pipeline::from_path(&path).unwrap();
@@ -271,7 +269,7 @@ fn shaft_torque_input_statics() {
 #[test]
 fn stuck_motor_gives_the_locked_limit_cycle() {
     let amplitude = |topology: LcoTopology, lines: &str| {
-        let path = model(&format!("stuck{topology:?}"), lines);
+        let (_dir, path) = model(&format!("stuck{topology:?}"), lines);
         let pipeline = asefin::Pipeline::from_path(&path).unwrap();
         let req = LcoRequest {
             topology,
@@ -313,7 +311,7 @@ fn stuck_motor_gives_the_locked_limit_cycle() {
 fn aem2_has_no_stable_freeplay_limit_cycle() {
     use asefin_analysis::describing::{FreeplayChannels, closed_matrix};
     use asefin_statespace::{SHAFT_TORQUE, SHAFT_TWIST};
-    let path = model("aem2", "freeplay_deg = 0.1");
+    let (_dir, path) = model("aem2", "freeplay_deg = 0.1");
     let pipeline = asefin::Pipeline::from_path(&path).unwrap();
     let k0 = pipeline.model().shaft.as_ref().unwrap().torsional_stiffness;
     let schedule =
@@ -378,7 +376,7 @@ fn reference_fin_onset_by_continuation() {
         detect_limit_cycle, simulate_nonlinear,
     };
     use asefin_statespace::{FIN_ROOT_ANGLE, SHAFT_TORQUE, SHAFT_TWIST};
-    let path = model("onset", "freeplay_deg = 0.1");
+    let (_dir, path) = model("onset", "freeplay_deg = 0.1");
     let pipeline = asefin::Pipeline::from_path(&path).unwrap();
     let k0 = pipeline.model().shaft.as_ref().unwrap().torsional_stiffness;
     let delta = 0.1f64.to_radians();
@@ -569,7 +567,7 @@ fn reference_fin_onset_by_continuation() {
 /// held by the power limits; without freeplay the paper's step run gives 0.174° at 96.7 Hz).
 #[test]
 fn power_limits_bound_the_aem2_freeplay_march() {
-    let path = model(
+    let (_dir, path) = model(
         "aem2lim",
         "freeplay_deg = 0.1\ntime_step = 1e-4\nmarch_duration = 0.6",
     );
@@ -687,8 +685,7 @@ fn a_slow_freeplay_cycle_is_marched_until_it_is_counted() {
 #[test]
 fn decayed_and_diverged_marches_are_labelled_in_json_table_csv_and_plot() {
     let path = rigid_canard();
-    let dir = std::env::temp_dir().join(format!("asefin-lco-outcomes-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
+    let dir = crate::support::Scratch::new("lco-outcomes");
     let range = [
         "--v-min",
         "10",

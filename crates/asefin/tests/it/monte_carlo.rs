@@ -15,11 +15,8 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("asefin-mc-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+fn tmp(name: &str) -> crate::support::Scratch {
+    crate::support::Scratch::new(&format!("mc-{name}"))
 }
 
 /// The tiny fin's model file, written into `dir`.

@@ -178,8 +178,7 @@ fn pure_flutter_deck_runs_asefin_flutter_json() {
 
 #[test]
 fn deck_model_errors_name_the_key() {
-    let dir = std::env::temp_dir().join(format!("asefin-deck-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = crate::support::Scratch::new("deck");
     let bdf = decks().join("tiny_fin.bdf");
     let model = |extra: &str| {
         let path = dir.join("m.toml");
@@ -245,7 +244,6 @@ fn deck_model_errors_name_the_key() {
             .deck()
             .is_some()
     );
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 /// A deck's modes are sized by the deck's own mesh, not by a `[mesh]`: tiny_fin.bdf's 9 CQUAD4
@@ -262,8 +260,7 @@ fn deck_modes_are_costed_on_the_decks_own_grids() {
         (cost.flops, cost.bytes),
         (10.0 * n.powi(3), 3.0 * n * n * 8.0)
     );
-    let dir = std::env::temp_dir().join(format!("asefin-deck-cost-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = crate::support::Scratch::new("deck-cost");
     let path = dir.join("m.toml");
     // One aerodynamic box, so the modes are the larger stage.
     std::fs::write(
@@ -280,7 +277,6 @@ fn deck_modes_are_costed_on_the_decks_own_grids() {
             && e.contains("the deck's 9 plate elements on 16 grids"),
         "{e}"
     );
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 /// A fin with its thickness given per element, exported as a SOL 145 deck and read back through
@@ -298,8 +294,7 @@ fn a_decks_thickness_per_element_is_judged_element_by_element() {
     let decks =
         asefin::nastran::export_decks(&Pipeline::new(model), asefin_nastran::FieldFormat::Large)
             .unwrap();
-    let dir = std::env::temp_dir().join(format!("asefin-deck-thick-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = crate::support::Scratch::new("deck-thick");
     std::fs::write(dir.join("fin.bdf"), &decks.sol145).unwrap();
     let text = "[structure]\nsource = \"nastran\"\nbdf = \"fin.bdf\"\nhinge_spring = 800001\n";
     std::fs::write(dir.join("deck.toml"), text).unwrap();
@@ -319,5 +314,4 @@ fn a_decks_thickness_per_element_is_judged_element_by_element() {
         "{}",
         thin_plate[0]
     );
-    let _ = std::fs::remove_dir_all(&dir);
 }

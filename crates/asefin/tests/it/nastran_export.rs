@@ -489,9 +489,7 @@ fn laminate_fin_deck_reads_back_as_a_general_structure() {
 /// f06 reader reads, one POINT per elastic mode and group, the schedule's velocities as rows.
 #[test]
 fn command_line_export_and_nastran_format() {
-    let dir = std::env::temp_dir().join(format!("asefin-export-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = crate::support::Scratch::new("export");
     let model = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/reference-fin.toml");
     crate::support::export_nastran(&model, &dir.join("decks"));
     for f in ["sol103.bdf", "sol145.bdf", "manifest.json"] {
@@ -529,7 +527,6 @@ fn command_line_export_and_nastran_format() {
         .output()
         .unwrap();
     assert_eq!(refused.status.code(), Some(2));
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 /// The model-level round trip: the reference fin exported as a SOL 145 deck and read back as a
@@ -541,8 +538,7 @@ fn reference_fin_exported_and_read_back_is_the_same_model() {
     let text = fixture("reference-fin.toml");
     let original = pipeline(&text);
     let decks = export_decks(&original, FieldFormat::Large).unwrap();
-    let dir = std::env::temp_dir().join(format!("asefin-roundtrip-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = crate::support::Scratch::new("roundtrip");
     std::fs::write(dir.join("sol145.bdf"), &decks.sol145).unwrap();
     let model = model_on_deck(&text, "sol145.bdf");
     std::fs::write(dir.join("fin.toml"), &model).unwrap();

@@ -49,7 +49,7 @@ fn export_and_read_back(dir: &std::path::Path, deck: &str) -> (Pipeline, String,
 
 #[test]
 fn lumped_deck_exports_lumped_and_reads_back() {
-    let dir = std::env::temp_dir().join(format!("asefin-lumped-{}", std::process::id()));
+    let dir = crate::support::Scratch::new("lumped");
     let text = std::fs::read_to_string(decks().join("tiny_fin.bdf")).unwrap();
     let (p, sol103, back) = export_and_read_back(&dir, &text.replace("PARAM,COUPMASS,1\n", ""));
     assert_eq!(p.structure().unwrap().plate_mass(), MassMatrix::Lumped);
@@ -79,12 +79,11 @@ fn lumped_deck_exports_lumped_and_reads_back() {
         .unwrap_err()
         .to_string();
     assert!(e.contains("CBAR spindle"), "{e}");
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]
 fn triangles_export_as_ctria3_and_read_back() {
-    let dir = std::env::temp_dir().join(format!("asefin-tria-{}", std::process::id()));
+    let dir = crate::support::Scratch::new("tria");
     let text = std::fs::read_to_string(decks().join("tiny_fin.bdf")).unwrap();
     let quad = "CQUAD4,5,1,6,7,11,10\n";
     assert!(text.contains(quad));
@@ -95,5 +94,4 @@ fn triangles_export_as_ctria3_and_read_back() {
     assert_eq!(parsed.cards_named("CTRIA3").count(), 2);
     assert_eq!(parsed.cards_named("CQUAD4").count(), 8);
     assert_eq!(back.mesh.element_count(), 10);
-    let _ = std::fs::remove_dir_all(&dir);
 }

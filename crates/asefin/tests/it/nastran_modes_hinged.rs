@@ -121,9 +121,7 @@ fn reference_fin_on_its_own_sol103_modes_flies_the_model_files_flutter_and_loops
 
 fn one_damping(zeta: f64) {
     let (text, p) = reference(zeta);
-    let dir =
-        std::env::temp_dir().join(format!("asefin-hinged-modes-{}-{zeta}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = crate::support::Scratch::new(&format!("hinged-modes-{zeta}"));
     std::fs::write(
         dir.join("fin.bdf"),
         export_decks(&p, FieldFormat::Large).unwrap().sol145,
@@ -232,8 +230,7 @@ const FITTING: &str = "CORD2R,1,,0.,0.,0.,0.,0.,1.\n,0.,1.,0.\nGRID,999999,,0.5,
 #[test]
 fn solid_skins_merge_and_bad_modal_solutions_are_refused() {
     let (text, p) = reference(0.0);
-    let dir = std::env::temp_dir().join(format!("asefin-hinged-bad-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = crate::support::Scratch::new("hinged-bad");
     let deck = export_decks(&p, FieldFormat::Large).unwrap().sol145;
     let modes = free_hinge_modes(&p);
     let modal = p.modal().unwrap();
@@ -357,8 +354,7 @@ fn solid_skins_merge_and_bad_modal_solutions_are_refused() {
 #[test]
 fn the_exports_hinge_free_deck_solved_and_read_back_flies_as_the_model_file() {
     let (text, p) = reference(0.0);
-    let dir = std::env::temp_dir().join(format!("asefin-hinged-export-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = crate::support::Scratch::new("hinged-export");
     let decks = export_decks(&p, FieldFormat::Large).unwrap();
     std::fs::write(dir.join("fin.bdf"), &decks.sol145).unwrap();
     let free = dir.join("sol103_hinge_free.bdf");
