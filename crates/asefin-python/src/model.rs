@@ -97,10 +97,10 @@ impl NativeModel {
         self.factors
             .get_or_init(|| {
                 let model = self.pipeline.model();
-                let dlm = model.aero.as_ref().is_some_and(|a| {
-                    a.source == asefin::model::Source::Compute
-                        && a.method() == asefin_aero::AeroMethod::DoubletLattice
-                });
+                let dlm = model
+                    .aero
+                    .as_ref()
+                    .is_some_and(asefin::model::AeroSection::is_computed_doublet_lattice);
                 dlm.then(|| self.pipeline.dlm_factors().ok().map(Arc::new))
                     .flatten()
             })

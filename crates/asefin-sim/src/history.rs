@@ -1,4 +1,5 @@
-//! Time histories on a uniform output grid and their CSV and JSON writers.
+//! Time histories on a uniform output grid, written as CSV into any `Write` (JSON by serde; the
+//! facade writes the files).
 
 use crate::error::{Result, SimError};
 use serde::{Deserialize, Serialize};

@@ -21,7 +21,8 @@
 //!   ([`StepMetrics::exact`], the PD design and Table 1 checks of asefin-actuator) or from a
 //!   simulated history ([`StepMetrics::from_history`], [`StepMetrics::from_limited`]);
 //! - [`detect_limit_cycle`] ([`LimitCycle`]), [`StepSummary`] (the JSON of `asefin step`),
-//!   CSV/JSON writers on [`TimeHistory`] (the `asefin` facade draws the plots).
+//!   a CSV writer into any `Write` on [`TimeHistory`], JSON by serde (the `asefin` facade writes
+//!   the files and draws the plots).
 //!
 //! The power limit of the paper is 24 V / 10 A ([`PowerLimits::PAPER`]; this crate owns the
 //! type, asefin-actuator re-exports it).

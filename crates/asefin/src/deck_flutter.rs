@@ -24,7 +24,7 @@ pub fn deck_conditions(pipeline: &Pipeline) -> &[FlutterCondition] {
     pipeline
         .model()
         .structure_model
-        .deck()
+        .plate_deck()
         .map_or(&[], |d| d.flutter.as_slice())
 }
 

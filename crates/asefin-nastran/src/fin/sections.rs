@@ -2,8 +2,9 @@
 //! aerodynamics and flutter conditions) come from a Nastran deck, read here into asefin's fin
 //! ([`FinDeck`], or [`ExternalModesFin`] on Nastran's own modes) and into the sections the
 //! deck gives, as their owners' types ([`DeckSections`]: asefin-modal's `[fin]`, `[material]`,
-//! `[laminae]`, `[[plies]]`, `[shaft]`, and the `[modes]` and `[aero]` keys the model
-//! file may override; the deck's mesh is its own, [`FinDeck::mesh`], not a `[mesh]`). Each refusal is a [`KeyProblem`] naming the `[structure]` key.
+//! `[laminae]`, `[[plies]]`, `[shaft]`, and the `[modes]` and `[aero]` keys the model file may
+//! override; the deck's mesh is its own, [`FinDeck::mesh`], not a `[mesh]`). Each refusal is a
+//! [`KeyProblem`] naming the `[structure]` key.
 //!
 //! ```toml
 //! [structure]

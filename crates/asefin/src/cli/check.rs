@@ -15,7 +15,7 @@ pub fn run(model: &Path) -> CliResult {
     // A deck's model, re-keyed (alphabetically: a JSON object of serde_json's).
     let mut sections = serde_json::to_value(&m).map_err(err)?;
     if let Some(map) = sections.as_object_mut() {
-        match m.structure_model.deck() {
+        match m.structure_model.plate_deck() {
             Some(deck) => {
                 let counts = serde_json::json!({
                     "elements": deck.mesh.element_count(),

@@ -678,7 +678,7 @@ fn structural_damping(pipeline: &asefin::Pipeline) -> Result<String, super::CliE
             (a.min(z), b.max(z))
         });
     let modes = &pipeline.model().modes;
-    let from_deck = pipeline.model().structure_model.deck().and_then(|d| {
+    let from_deck = pipeline.model().structure_model.plate_deck().and_then(|d| {
         d.damping_source
             .as_ref()
             .filter(|_| d.damping_ratio == Some(modes.damping_ratio))

@@ -31,7 +31,7 @@ impl ModelFile {
             return None;
         }
         let modes = self.modes.computed_count();
-        if let Some(deck) = self.structure_model.deck() {
+        if let Some(deck) = self.structure_model.plate_deck() {
             let mesh = &deck.mesh;
             return Some(StageCost {
                 cost: mesh.solution_cost(modes),

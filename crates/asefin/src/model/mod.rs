@@ -225,7 +225,8 @@ pub struct ModelFile {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub envelope: Option<EnvelopeSection>,
     /// The Nastran deck of the structure (`[structure] source = "nastran"`), which then gives
-    /// `[fin]`, `[material]`, `[shaft]`, `[mesh]` and the defaults of `[modes]` and `[aero]`.
+    /// `[fin]`, `[material]`, `[shaft]` and the defaults of `[modes]` and `[aero]`; its mesh is
+    /// the deck's own ([`ModelFile::structure_model`]), and `mesh` is unused.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub structure: Option<StructureSection>,
     /// The structure the model flies, read with the file: the parametric plate, the

@@ -41,8 +41,9 @@ impl Structure {
         matches!(self, Self::Deck(_) | Self::DeckModes(_))
     }
 
-    /// The plate fin of a deck asefin assembles (`None` for every other structure).
-    pub fn deck(&self) -> Option<&FinDeck> {
+    /// The plate fin of a deck asefin assembles (`None` for every other structure, a deck on
+    /// Nastran's modes included).
+    pub fn plate_deck(&self) -> Option<&FinDeck> {
         match self {
             Self::Deck(d) => Some(d),
             _ => None,
@@ -83,6 +84,18 @@ pub(super) fn read_deck(
     if let Some(modes) = &section.modes {
         return read_modes(table, source, base_dir, &section, &path, modes)
             .map(|(m, sections)| (Structure::DeckModes(Arc::new(m)), sections));
+    }
+    let modes_source = table
+        .get("modes")
+        .and_then(|m| m.get("source"))
+        .and_then(toml::Value::as_str);
+    if let Some(nastran @ ("op4" | "f06")) = modes_source {
+        return Err(source.invalid(
+            "modes",
+            "source",
+            nastran,
+            "expected \"compute\" (the default) or \"file\": with [structure] bdf the modes are the deck's plate fin's (Nastran's generalized matrices need no [structure])",
+        ));
     }
     let deck = section.read_plate(&path).map_err(|p| source.located(p))?;
     let sections = DeckSections::of_plate(&deck);
@@ -196,7 +209,7 @@ impl super::ModelFile {
     /// The number of plate elements: the `[structure]` deck's, else `[mesh]`'s
     /// chordwise × spanwise (the length `[fin] thickness_per_element` must have).
     pub fn element_count(&self) -> usize {
-        match self.structure_model.deck() {
+        match self.structure_model.plate_deck() {
             Some(deck) => deck.mesh.element_count(),
             None => self.mesh.chordwise * self.mesh.spanwise,
         }

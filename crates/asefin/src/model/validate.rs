@@ -418,7 +418,7 @@ impl ModelFile {
         // (and the span), under the key the user wrote.
         let f = &self.fin;
         let (root, tip) = (f.root_chord.min(f.span), f.tip_chord.min(f.span));
-        let mut stations: Vec<(&str, &str, f64, f64)> = Vec::new();
+        let mut stations: Vec<(&str, String, f64, f64)> = Vec::new();
         if let Some(p) = &f.profile
             && (p.thickness_ratio_root.is_some() || p.thickness_ratio_tip.is_some())
         {
@@ -426,18 +426,18 @@ impl ModelFile {
                 p.thickness_ratio_root.unwrap_or(0.0),
                 p.thickness_ratio_tip.unwrap_or(0.0),
             );
-            stations.push(("profile", "at the root", f.root_chord * r, root));
-            stations.push(("profile", "at the tip", f.tip_chord * t, tip));
+            stations.push(("profile", "at the root".into(), f.root_chord * r, root));
+            stations.push(("profile", "at the tip".into(), f.tip_chord * t, tip));
         }
         if let Some(t) = f.thickness {
-            stations.push(("thickness", "at the tip", t, tip));
+            stations.push(("thickness", "at the tip".into(), t, tip));
         }
         if let Some(t) = self.laminate_thickness() {
-            stations.push(("plies", "at the tip", t, tip));
+            stations.push(("plies", "at the tip".into(), t, tip));
         }
         if let Some(ts) = &f.thickness_per_element {
             let chord_at = |eta: f64| f.root_chord + eta * (f.tip_chord - f.root_chord);
-            if let Some(deck) = self.structure_model.deck() {
+            if let Some(deck) = self.structure_model.plate_deck() {
                 // A deck's elements, each at its centroid's spanwise station.
                 let mesh = &deck.mesh;
                 let grids = mesh.grids();
@@ -449,7 +449,11 @@ impl ModelFile {
                     let eta = ((y - y0) / f.span).clamp(0.0, 1.0);
                     stations.push((
                         "thickness_per_element",
-                        "in its thickest element",
+                        match deck.element_ids.get(e) {
+                            Some(id) if mesh.is_triangle(e) => format!("in CTRIA3 {id}"),
+                            Some(id) => format!("in CQUAD4 {id}"),
+                            None => format!("in element {} of the deck", e + 1),
+                        },
                         t,
                         chord_at(eta).min(f.span),
                     ));
@@ -463,7 +467,7 @@ impl ModelFile {
                     let thickest = row.iter().copied().fold(0.0, f64::max);
                     stations.push((
                         "thickness_per_element",
-                        "in its thickest strip",
+                        "in its thickest strip".into(),
                         thickest,
                         chord_at(eta).min(f.span),
                     ));

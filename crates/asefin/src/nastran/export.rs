@@ -49,7 +49,7 @@ pub fn export_decks(pipeline: &Pipeline, format: FieldFormat) -> Result<NastranD
     let m = pipeline.model();
     let fin = pipeline.structure()?;
     if m.structure_model
-        .deck()
+        .plate_deck()
         .is_some_and(|d| d.spindle.is_some())
     {
         return Err(unsupported(

@@ -179,7 +179,7 @@ impl Pipeline {
     /// `[shaft]`, `[mesh]` and `[[point_masses]]`; or of the `[structure]` deck.
     pub fn structure(&self) -> Result<FinStructure> {
         let m = &self.model;
-        if let Some(deck) = m.structure_model.deck() {
+        if let Some(deck) = m.structure_model.plate_deck() {
             return Ok(deck.structure()?);
         }
         let material = m
@@ -460,7 +460,7 @@ impl Pipeline {
         if self.model.modes.source != Source::Compute {
             return Ok(Vec::new());
         }
-        let mesh = match self.model.structure_model.deck() {
+        let mesh = match self.model.structure_model.plate_deck() {
             Some(deck) => deck.mesh.clone(),
             None => asefin_modal::Mesh::trapezoid(&self.planform(), self.model.mesh)?,
         };

@@ -202,7 +202,6 @@ fn a_deck_flutter_draws_v_g_and_v_f_in_the_decks_units() {
     let nastran_vg = std::fs::read_to_string(nastran_dir.join("vg.svg")).unwrap();
     assert!(nastran_vg.contains("(Nastran)") && !asefin_vg.contains("(Nastran)"));
     assert_ne!(asefin_vg, nastran_vg);
-    std::fs::remove_dir_all(&dir).ok();
     std::fs::remove_dir_all(&nastran_dir).ok();
 }
 
@@ -245,7 +244,6 @@ fn a_decks_implicit_choices_are_noted() {
             .any(|n| n.contains("Mach 0.6") && n.contains("not an MKAERO")),
         "{notes:?}"
     );
-    std::fs::remove_dir_all(&dir).ok();
 }
 
 /// The ZAERO way: the BAH wing's modes written as a SOL 103 punch file and as f06 pages
@@ -307,7 +305,6 @@ fn nastrans_own_modes_from_a_punch_or_f06_file_fly_the_same_flutter() {
             runs[0].modes.notes
         );
     }
-    std::fs::remove_dir_all(&dir).ok();
 }
 
 /// A K-method FLUTTER card (its third FLFACT lists reduced frequencies) is answered by p-k over
@@ -351,7 +348,6 @@ fn a_k_method_card_is_answered_by_p_k_with_the_same_crossings() {
     }
     assert_eq!((a.flutter.len(), a.divergence.len()), (1, 1));
     assert_eq!((b.flutter.len(), b.divergence.len()), (1, 1));
-    std::fs::remove_dir_all(&dir).ok();
 }
 
 /// The deck of a rigid rectangular wing of chord 2b and half span `span` (SYMXZ mirrors it)
@@ -425,7 +421,6 @@ fn a_rigid_wing_on_springs_flutters_as_the_typical_section_when_long() {
     // above the 2-D value, the finite wing's lift loss.
     assert!(short > long && long > 2.18, "{short}, {long}");
     assert!(long / 2.18 - 1.0 < 0.02, "{long}");
-    std::fs::remove_dir_all(&dir).ok();
 }
 
 /// SDAMP's TABDMP1 (G, varying with frequency) flown as viscous modal damping: at a speed
@@ -465,7 +460,6 @@ fn sdamp_flies_each_mode_with_the_damping_of_its_frequency() {
             branch.mode
         );
     }
-    std::fs::remove_dir_all(&dir).ok();
 }
 
 /// A user's round trip at the command line: `asefin modes DECK --out DIR` writes the modes'
@@ -521,5 +515,4 @@ fn deck_modes_written_by_modes_fly_again_through_flutter_modes() {
     for (x, y) in a.iter().zip(&b) {
         assert!((x / y - 1.0).abs() < 1e-6, "{a:?} vs {b:?}");
     }
-    std::fs::remove_dir_all(&dir).ok();
 }

@@ -334,7 +334,6 @@ fn reference_envelope_fixture_parses_and_a_reduced_version_runs() {
     );
     let map = std::fs::read_to_string(dir.join("m.svg")).unwrap();
     assert!(map.matches("<rect").count() >= r.points.len());
-    std::fs::remove_dir_all(&dir).ok();
     let csv = asefin::envelope::output::points_csv(r);
     assert_eq!(csv.lines().count(), 1 + r.points.len());
     // The loop margins at (M 0.6, sea level) are `asefin margins` of that flight condition
@@ -504,7 +503,6 @@ fn command_line_outputs_and_exit_codes() {
         .lines()
         .count();
     assert_eq!(rows, 1 + 2);
-    std::fs::remove_dir_all(&dir).ok();
 }
 
 /// The transonic band: without `[aero] method` the envelope's Machs follow the Mach number
@@ -684,5 +682,4 @@ fn an_imported_transonic_table_fills_the_band() {
     assert!(e.contains("envelope.methods[1].path: missing"), "{e}");
     let e = bad("method = \"doublet-lattice\"\n", "");
     assert!(e.contains("envelope.methods[0].method: missing"), "{e}");
-    std::fs::remove_dir_all(&dir).ok();
 }

@@ -284,7 +284,6 @@ fn table_csv_map_and_summary_agree() {
         }
     }
     check_no_cell_green_with_a_failure(&result, &cells);
-    std::fs::remove_dir_all(&dir).ok();
 }
 
 fn check_no_cell_green_with_a_failure(

@@ -164,7 +164,14 @@ fn pure_flutter_deck_runs_asefin_flutter_json() {
         assert!((200.0..=600.0).contains(&u) && f > 0.0, "{c}");
     }
     let deck = Pipeline::from_path(&decks().join("wing.toml")).unwrap();
-    assert!(!deck.model().structure_model.deck().unwrap().has_hinge());
+    assert!(
+        !deck
+            .model()
+            .structure_model
+            .plate_deck()
+            .unwrap()
+            .has_hinge()
+    );
     let model = tiny_model(false);
     let n = compare_flutter(&deck, &model, FlutterMethod::Pk);
     assert_eq!(n, crossings.len());
@@ -241,7 +248,7 @@ fn deck_model_errors_name_the_key() {
         ok.with_value("flight.velocity", 200.0)
             .unwrap()
             .structure_model
-            .deck()
+            .plate_deck()
             .is_some()
     );
 }
@@ -281,9 +288,10 @@ fn deck_modes_are_costed_on_the_decks_own_grids() {
 
 /// A fin with its thickness given per element, exported as a SOL 145 deck and read back through
 /// `[structure]`, is the deck's own 4 × 3 mesh (12 CQUAD4 on 20 grids, not a `[mesh]`), and the
-/// thin-plate warning is about its thickest element: 15 mm at the tip strip, whose centroid
-/// stands at 5/6 of the span, where the chord is 0.3 − 0.2 · 5/6 = 0.133 m and the span 0.12 m
-/// the smaller dimension.
+/// thin-plate warning names the element of the largest thickness-to-dimension ratio: 15 mm in
+/// the tip strip (the last of its four equal ones, CQUAD4 12), whose centroid stands at 5/6 of
+/// the span, where the chord is 0.3 − 0.2 · 5/6 = 0.133 m and the span, 0.12 m, the smaller
+/// dimension. `asefin check` prints that mesh by its counts.
 #[test]
 fn a_decks_thickness_per_element_is_judged_element_by_element() {
     let tip = "0.015, 0.015, 0.015, 0.015";
@@ -300,7 +308,10 @@ fn a_decks_thickness_per_element_is_judged_element_by_element() {
     std::fs::write(dir.join("deck.toml"), text).unwrap();
     let deck = ModelFile::from_path(&dir.join("deck.toml")).unwrap();
     assert_eq!(deck.element_count(), 12);
-    assert_eq!(deck.structure_model.deck().unwrap().mesh.grid_count(), 20);
+    assert_eq!(
+        deck.structure_model.plate_deck().unwrap().mesh.grid_count(),
+        20
+    );
     let thin_plate: Vec<&String> = deck
         .warnings()
         .iter()
@@ -308,10 +319,26 @@ fn a_decks_thickness_per_element_is_judged_element_by_element() {
         .collect();
     assert_eq!(thin_plate.len(), 1, "{:?}", deck.warnings());
     assert!(
-        thin_plate[0].contains(
-            "fin.thickness_per_element: got 0.015: 0.015 m thick in its thickest element"
-        ) && thin_plate[0].contains("(0.12 m)"),
+        thin_plate[0].contains("fin.thickness_per_element: got 0.015: 0.015 m thick in CQUAD4 12,")
+            && thin_plate[0].contains("(0.12 m)"),
         "{}",
         thin_plate[0]
     );
+    let os = std::ffi::OsStr::new;
+    let check = crate::support::asefin_ok(&[os("check"), dir.join("deck.toml").as_os_str()]);
+    let sections: serde_json::Value = serde_json::from_str(&check).unwrap();
+    assert_eq!(
+        sections["mesh"],
+        serde_json::json!({"elements": 12, "grids": 20})
+    );
+    // Nastran's generalized matrices are no modes of a plate deck.
+    std::fs::write(
+        dir.join("op4.toml"),
+        format!("{text}[modes]\nsource = \"op4\"\n"),
+    )
+    .unwrap();
+    let e = ModelFile::from_path(&dir.join("op4.toml"))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains(":6:10: modes.source: got op4"), "{e}");
 }

@@ -120,8 +120,9 @@ impl BahPlane {
 }
 
 /// A scratch directory for one test, `asefin-NAME-PID` below the system's temporary directory:
-/// empty when made, removed when dropped at the test's end; a failing test keeps it, with what
-/// it wrote.
+/// empty when made, removed when dropped at the test's end; a test that fails by panicking
+/// keeps it, with what it wrote (a proptest case failing by `prop_assert!` returns instead, and
+/// its directory goes).
 pub struct Scratch(std::path::PathBuf);
 
 impl Scratch {
