@@ -13,6 +13,9 @@
 
 use crate::AeroError;
 use asefin_core::{KeyProblem, Source};
+
+/// The model file's section of [`AeroSection`], named in its [`KeyProblem`]s.
+const SECTION: &str = "aero";
 use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
 
@@ -195,7 +198,7 @@ impl AeroSection {
                     _ => "method",
                 };
                 return Err(KeyProblem::new(
-                    "aero",
+                    SECTION,
                     key,
                     value,
                     format!("expected {expected}"),
@@ -203,7 +206,7 @@ impl AeroSection {
             }
             Err(e) => {
                 return Err(KeyProblem::new(
-                    "aero",
+                    SECTION,
                     "method",
                     "piston-theory",
                     e.to_string(),
@@ -214,7 +217,7 @@ impl AeroSection {
         match theory.check_mach(a.mach) {
             Ok(()) => Ok(()),
             Err(AeroError::TransonicGap { min_mach, .. }) => Err(KeyProblem::new(
-                "aero",
+                SECTION,
                 "mach",
                 a.mach,
                 format!(
@@ -222,7 +225,7 @@ impl AeroSection {
                 ),
             )),
             Err(_) => Err(KeyProblem::new(
-                "aero",
+                SECTION,
                 "mach",
                 a.mach,
                 format!(
@@ -231,6 +234,82 @@ impl AeroSection {
                 ),
             )),
         }
+    }
+
+    /// The section's values that are legal but probably not what was meant, each a
+    /// [`KeyProblem`] to show as a warning: piston theory below its accurate Mach number
+    /// ([`crate::piston::ACCURATE_MACH`]) or its lowest one, its thickness orders on a fin
+    /// without a thickness profile (`fin_has_thickness_profile`), the doublet lattice in the
+    /// transonic range ([`crate::method::TRANSONIC_START`]), and a reference semichord far
+    /// from `half_mean_aerodynamic_chord` \[m\] (`None`: no planform to compare with).
+    ///
+    /// ```
+    /// use asefin_aero::section::AeroSection;
+    /// let aero: AeroSection = serde_json::from_str(r#"{"mach": 0.97, "reference_semichord": 0.3}"#).unwrap();
+    /// let keys: Vec<String> = aero.warnings(false, Some(0.05)).into_iter().map(|w| w.key).collect();
+    /// assert_eq!(keys, ["mach", "reference_semichord"]); // transonic; 6 × the half chord
+    /// ```
+    pub fn warnings(
+        &self,
+        fin_has_thickness_profile: bool,
+        half_mean_aerodynamic_chord: Option<f64>,
+    ) -> Vec<KeyProblem> {
+        use crate::piston::{ACCURATE_MACH, DEFAULT_MIN_MACH};
+        let mut warnings = Vec::new();
+        let mut warn = |key: &str, value: String, why: String| {
+            warnings.push(KeyProblem::new(SECTION, key, value, why));
+        };
+        if self.method() == crate::AeroMethod::PistonTheory {
+            if self.piston_theory_min_mach < DEFAULT_MIN_MACH {
+                warn(
+                    "piston_theory_min_mach",
+                    self.piston_theory_min_mach.to_string(),
+                    format!(
+                        "below {DEFAULT_MIN_MACH}: piston theory loses accuracy towards M = 1 (it neglects the flow's memory, which grows as M -> 1)"
+                    ),
+                );
+            }
+            if self.mach < ACCURATE_MACH && self.source == Source::Compute {
+                warn(
+                    "method",
+                    "piston-theory".into(),
+                    format!(
+                        "at M = {} piston theory is inaccurate: it needs M² ≫ 1 (Ashley & Zartarian 1956); on the typical section of docs/validation.md its flutter speed is 35 % (ackeret) to 65 % (classical) above linear supersonic theory at M = 1.3, unconservative; use method = \"supersonic-lifting-surface\" below M = {ACCURATE_MACH} (or leave method out)",
+                        self.mach
+                    ),
+                );
+            }
+            if self.order > 1 && !fin_has_thickness_profile {
+                warn(
+                    "order",
+                    self.order.to_string(),
+                    "the fin has no section profile ([fin] profile with thickness ratios), so the thickness terms of orders 2 and 3 vanish".into(),
+                );
+            }
+        }
+        if self.is_computed_doublet_lattice() && self.mach >= crate::method::TRANSONIC_START {
+            warn(
+                "mach",
+                self.mach.to_string(),
+                format!(
+                    "transonic: the doublet lattice is linear subsonic theory, and from M = {} to 1.05 shocks and thickness govern the pressures (asefin's flight envelope marks this range not analysed); bring a transonic GAF table with source = \"file\" where it matters",
+                    crate::method::TRANSONIC_START
+                ),
+            );
+        }
+        if let (Some(b), Some(half_mac)) = (self.reference_semichord, half_mean_aerodynamic_chord) {
+            let ratio = b / half_mac;
+            if !(0.5..=2.0).contains(&ratio) {
+                warn(
+                    "reference_semichord",
+                    b.to_string(),
+                    format!(
+                        "{ratio:.2} times the half mean aerodynamic chord {half_mac:.4} m: reduced frequencies k = ωb/U and the RFA lag roots scale with it"
+                    ),
+                );
+            }
+        }
+        warnings
     }
 }
 

@@ -15,7 +15,7 @@
 //! assert_eq!(bad.check().unwrap_err().key, "inertia");
 //! ```
 
-use crate::{MeshSpec, ModalError, PointMass, RootAttachment, Shaft};
+use crate::{Mesh, MeshSpec, ModalError, PointMass, RootAttachment, Shaft};
 use asefin_core::{KeyProblem, Source, check};
 use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
@@ -226,6 +226,124 @@ impl FinSection {
             }
         }
         Ok(())
+    }
+}
+
+/// Where the elements of `[fin] thickness_per_element` stand, for
+/// [`FinSection::thin_plate_warning`].
+#[derive(Debug, Clone, Copy)]
+pub enum ElementLayout<'a> {
+    /// The structured `[mesh]`: spanwise strips of `chordwise` elements, root to tip.
+    Structured(MeshSpec),
+    /// A general mesh (a Nastran deck's), its elements named by their card and `ids`
+    /// (index = element index).
+    General {
+        /// The mesh.
+        mesh: &'a Mesh,
+        /// The deck's id of each element.
+        ids: &'a [i64],
+    },
+}
+
+impl FinSection {
+    /// The thin-plate check, station by station: each thickness the section gives (uniform at
+    /// the tip, of the profile at root and tip, of the laminate's `laminate_thickness` \[m\],
+    /// per element where `layout` puts it) against the local chord or the span, whichever is
+    /// shorter; the station of the largest ratio above 1/10 as a [`KeyProblem`] under the key
+    /// the user wrote (a warning: plate theory assumes a thin fin).
+    ///
+    /// ```
+    /// use asefin_modal::fin_section::{ElementLayout, FinSection};
+    /// let fin = FinSection {
+    ///     root_chord: 0.2, tip_chord: 0.1, span: 0.15, le_sweep_deg: 30.0, thickness: Some(0.012),
+    ///     thickness_per_element: None, profile: None, hinge_x: 0.08,
+    ///     allow_hinge_outside_root_chord: false,
+    /// };
+    /// let layout = ElementLayout::Structured(asefin_modal::MeshSpec::default());
+    /// // 12 mm against the 0.1 m tip chord.
+    /// assert_eq!(fin.thin_plate_warning(layout, None).unwrap().key, "thickness");
+    /// let thin = FinSection { thickness: Some(0.006), ..fin };
+    /// assert!(thin.thin_plate_warning(layout, None).is_none());
+    /// ```
+    pub fn thin_plate_warning(
+        &self,
+        layout: ElementLayout<'_>,
+        laminate_thickness: Option<f64>,
+    ) -> Option<KeyProblem> {
+        let f = self;
+        let (root, tip) = (f.root_chord.min(f.span), f.tip_chord.min(f.span));
+        // (key, where, thickness [m], the dimension it is judged against [m])
+        let mut stations: Vec<(&str, String, f64, f64)> = Vec::new();
+        if let Some(p) = &f.profile
+            && (p.thickness_ratio_root.is_some() || p.thickness_ratio_tip.is_some())
+        {
+            let (r, t) = (
+                p.thickness_ratio_root.unwrap_or(0.0),
+                p.thickness_ratio_tip.unwrap_or(0.0),
+            );
+            stations.push(("profile", "at the root".into(), f.root_chord * r, root));
+            stations.push(("profile", "at the tip".into(), f.tip_chord * t, tip));
+        }
+        if let Some(t) = f.thickness {
+            stations.push(("thickness", "at the tip".into(), t, tip));
+        }
+        if let Some(t) = laminate_thickness {
+            stations.push(("plies", "at the tip".into(), t, tip));
+        }
+        if let Some(ts) = &f.thickness_per_element {
+            let chord_at = |eta: f64| f.root_chord + eta * (f.tip_chord - f.root_chord);
+            match layout {
+                ElementLayout::General { mesh, ids } => {
+                    // Each element at its centroid's spanwise station.
+                    let grids = mesh.grids();
+                    let y0 = mesh.root_grids().first().map_or(0.0, |&g| grids[g][1]);
+                    for (e, &t) in ts.iter().enumerate().take(mesh.element_count()) {
+                        let corners = mesh.corners(e);
+                        let y = corners.iter().map(|&g| grids[g][1]).sum::<f64>()
+                            / corners.len().max(1) as f64;
+                        let eta = ((y - y0) / f.span).clamp(0.0, 1.0);
+                        let name = match ids.get(e) {
+                            Some(id) if mesh.is_triangle(e) => format!("in CTRIA3 {id}"),
+                            Some(id) => format!("in CQUAD4 {id}"),
+                            None => format!("in element {} of the deck", e + 1),
+                        };
+                        stations.push((
+                            "thickness_per_element",
+                            name,
+                            t,
+                            chord_at(eta).min(f.span),
+                        ));
+                    }
+                }
+                ElementLayout::Structured(spec) => {
+                    // Elements run root to tip in spanwise strips of `chordwise` elements.
+                    let per_strip = spec.chordwise.max(1);
+                    let strips = spec.spanwise.max(1);
+                    for (strip, row) in ts.chunks(per_strip).enumerate() {
+                        let eta = (strip as f64 + 0.5) / strips as f64;
+                        let thickest = row.iter().copied().fold(0.0, f64::max);
+                        stations.push((
+                            "thickness_per_element",
+                            "in its thickest strip".into(),
+                            thickest,
+                            chord_at(eta).min(f.span),
+                        ));
+                    }
+                }
+            }
+        }
+        let (key, where_, t, dimension) = stations
+            .into_iter()
+            .filter(|(_, _, t, d)| *t > 0.1 * d)
+            .max_by(|a, b| (a.2 / a.3).total_cmp(&(b.2 / b.3)))?;
+        Some(KeyProblem::new(
+            "fin",
+            key,
+            t,
+            format!(
+                "{t} m thick {where_}, more than a tenth of the local chord or the span there ({dimension} m): plate theory assumes a thin fin"
+            ),
+        ))
     }
 }
 

@@ -4,7 +4,7 @@
 use super::keys::NumericKeys;
 use super::{ModelError, ModelFile, Source};
 use asefin_aero::AeroMethod;
-use asefin_aero::piston::ACCURATE_MACH as PISTON_THEORY_ACCURATE_MACH;
+use asefin_modal::fin_section::ElementLayout;
 
 /// Largest magnitude of any number of a model file (and smallest non-zero one): no SI quantity
 /// of a fin model comes near these, and the arithmetic of the chain overflows beyond them.
@@ -329,164 +329,36 @@ impl ModelFile {
     /// Values that are legal but probably not what was meant (run after [`Self::validate`]).
     pub(super) fn plausibility_warnings(&self) -> Vec<String> {
         let mut warnings = Vec::new();
-        let mut warn = |section: &str, key: &str, value: String, why: String| {
-            warnings.push(self.invalid(section, key, value, &why).to_string());
-        };
-        if let Some(a) = self
-            .aero
-            .as_ref()
-            .filter(|a| a.method() == asefin_aero::AeroMethod::PistonTheory)
-        {
-            if a.piston_theory_min_mach < asefin_aero::piston::DEFAULT_MIN_MACH {
-                warn(
-                    "aero",
-                    "piston_theory_min_mach",
-                    a.piston_theory_min_mach.to_string(),
-                    format!(
-                        "below {}: piston theory loses accuracy towards M = 1 (it neglects the flow's memory, which grows as M -> 1)",
-                        asefin_aero::piston::DEFAULT_MIN_MACH
-                    ),
-                );
-            }
-            if a.mach < PISTON_THEORY_ACCURATE_MACH && a.source == Source::Compute {
-                warn(
-                    "aero",
-                    "method",
-                    "piston-theory".into(),
-                    format!(
-                        "at M = {} piston theory is inaccurate: it needs M² ≫ 1 (Ashley & Zartarian 1956); on the typical section of docs/validation.md its flutter speed is 35 % (ackeret) to 65 % (classical) above linear supersonic theory at M = 1.3, unconservative; use method = \"supersonic-lifting-surface\" below M = {PISTON_THEORY_ACCURATE_MACH} (or leave method out)",
-                        a.mach
-                    ),
-                );
-            }
-            if a.order > 1 && self.fin.profile.is_none_or(|p| !p.gives_thickness()) {
-                warn(
-                    "aero",
-                    "order",
-                    a.order.to_string(),
-                    "the fin has no section profile ([fin] profile with thickness ratios), so the thickness terms of orders 2 and 3 vanish".into(),
-                );
-            }
-        }
-        if let Some(a) = self.aero.as_ref().filter(|a| {
-            a.is_computed_doublet_lattice() && a.mach >= asefin_aero::method::TRANSONIC_START
-        }) {
-            warn(
-                "aero",
-                "mach",
-                a.mach.to_string(),
-                format!(
-                    "transonic: the doublet lattice is linear subsonic theory, and from M = {} to 1.05 shocks and thickness govern the pressures (asefin's flight envelope marks this range not analysed); bring a transonic GAF table with source = \"file\" where it matters",
-                    asefin_aero::method::TRANSONIC_START
-                ),
-            );
-        }
-        if let Some(b) = self
-            .aero
-            .as_ref()
-            .and_then(|a| a.reference_semichord)
-            .filter(|_| !self.modes.source.is_nastran())
-        {
-            let half_mac = 0.5 * self.mean_aerodynamic_chord();
-            let ratio = b / half_mac;
-            if !(0.5..=2.0).contains(&ratio) {
-                warn(
-                    "aero",
-                    "reference_semichord",
-                    b.to_string(),
-                    format!(
-                        "{ratio:.2} times the half mean aerodynamic chord {half_mac:.4} m: reduced frequencies k = ωb/U and the RFA lag roots scale with it"
-                    ),
-                );
-            }
+        if let Some(a) = &self.aero {
+            let profile = self.fin.profile.is_some_and(|p| p.gives_thickness());
+            // A generalized-matrix model's planform is a placeholder.
+            let half_mac =
+                (!self.modes.source.is_nastran()).then(|| 0.5 * self.mean_aerodynamic_chord());
+            let located = a.warnings(profile, half_mac).into_iter();
+            warnings.extend(located.map(|p| self.located(p).to_string()));
         }
         if let (Some(a), Some(fl)) = (&self.aero, &self.flight)
             && let Some(m) = fl.mach
             && (m - a.mach).abs() > MACH_MISMATCH_WARNING
         {
-            warn(
-                "flight",
-                "mach",
-                m.to_string(),
-                format!(
-                    "the aerodynamics are at [aero] mach = {}: the state space at this flight point uses GAFs of another Mach number (not a matched point; set [aero] mach = {m} or use flutter --matched)",
-                    a.mach
-                ),
+            let why = format!(
+                "the aerodynamics are at [aero] mach = {}: the state space at this flight point uses GAFs of another Mach number (not a matched point; set [aero] mach = {m} or use flutter --matched)",
+                a.mach
             );
+            warnings.push(self.invalid("flight", "mach", m, &why).to_string());
         }
-        // Thin-plate check, station by station: a thickness against the chord where it sits
-        // (and the span), under the key the user wrote.
-        let f = &self.fin;
-        let (root, tip) = (f.root_chord.min(f.span), f.tip_chord.min(f.span));
-        let mut stations: Vec<(&str, String, f64, f64)> = Vec::new();
-        if let Some(p) = &f.profile
-            && (p.thickness_ratio_root.is_some() || p.thickness_ratio_tip.is_some())
+        let layout = match self.structure_model.plate_deck() {
+            Some(deck) => ElementLayout::General {
+                mesh: &deck.mesh,
+                ids: &deck.element_ids,
+            },
+            None => ElementLayout::Structured(self.mesh),
+        };
+        if let Some(p) = self
+            .fin
+            .thin_plate_warning(layout, self.laminate_thickness())
         {
-            let (r, t) = (
-                p.thickness_ratio_root.unwrap_or(0.0),
-                p.thickness_ratio_tip.unwrap_or(0.0),
-            );
-            stations.push(("profile", "at the root".into(), f.root_chord * r, root));
-            stations.push(("profile", "at the tip".into(), f.tip_chord * t, tip));
-        }
-        if let Some(t) = f.thickness {
-            stations.push(("thickness", "at the tip".into(), t, tip));
-        }
-        if let Some(t) = self.laminate_thickness() {
-            stations.push(("plies", "at the tip".into(), t, tip));
-        }
-        if let Some(ts) = &f.thickness_per_element {
-            let chord_at = |eta: f64| f.root_chord + eta * (f.tip_chord - f.root_chord);
-            if let Some(deck) = self.structure_model.plate_deck() {
-                // A deck's elements, each at its centroid's spanwise station.
-                let mesh = &deck.mesh;
-                let grids = mesh.grids();
-                let y0 = mesh.root_grids().first().map_or(0.0, |&g| grids[g][1]);
-                for (e, &t) in ts.iter().enumerate().take(mesh.element_count()) {
-                    let corners = mesh.corners(e);
-                    let y = corners.iter().map(|&g| grids[g][1]).sum::<f64>()
-                        / corners.len().max(1) as f64;
-                    let eta = ((y - y0) / f.span).clamp(0.0, 1.0);
-                    stations.push((
-                        "thickness_per_element",
-                        match deck.element_ids.get(e) {
-                            Some(id) if mesh.is_triangle(e) => format!("in CTRIA3 {id}"),
-                            Some(id) => format!("in CQUAD4 {id}"),
-                            None => format!("in element {} of the deck", e + 1),
-                        },
-                        t,
-                        chord_at(eta).min(f.span),
-                    ));
-                }
-            } else {
-                // Elements run root to tip in spanwise strips of `chordwise` elements.
-                let per_strip = self.mesh.chordwise.max(1);
-                let strips = self.mesh.spanwise.max(1);
-                for (strip, row) in ts.chunks(per_strip).enumerate() {
-                    let eta = (strip as f64 + 0.5) / strips as f64;
-                    let thickest = row.iter().copied().fold(0.0, f64::max);
-                    stations.push((
-                        "thickness_per_element",
-                        "in its thickest strip".into(),
-                        thickest,
-                        chord_at(eta).min(f.span),
-                    ));
-                }
-            }
-        }
-        if let Some((key, where_, t, dimension)) = stations
-            .into_iter()
-            .filter(|(_, _, t, d)| *t > 0.1 * d)
-            .max_by(|a, b| (a.2 / a.3).total_cmp(&(b.2 / b.3)))
-        {
-            warn(
-                "fin",
-                key,
-                t.to_string(),
-                format!(
-                    "{t} m thick {where_}, more than a tenth of the local chord or the span there ({dimension} m): plate theory assumes a thin fin"
-                ),
-            );
+            warnings.push(self.located(p).to_string());
         }
         warnings.extend(
             self.envelope_methods()
