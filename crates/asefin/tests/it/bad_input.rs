@@ -4,6 +4,7 @@
 //! and failed; nothing is half-written; large jobs are refused before they allocate.
 #![allow(clippy::unwrap_used)]
 
+use crate::support::one_line_error;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
@@ -75,13 +76,9 @@ fn run_capped(args: &[&str]) -> Output {
         .unwrap()
 }
 
-/// The single stderr line of a failed run with exit code `code`.
-fn one_line_error(out: &Output, code: i32) -> String {
-    let stderr = String::from_utf8(out.stderr.clone()).unwrap();
-    assert_eq!(out.status.code(), Some(code), "{stderr}");
-    assert_eq!(stderr.lines().count(), 1, "not one line: {stderr}");
-    assert!(stderr.starts_with("error: "), "{stderr}");
-    stderr.trim_end().to_string()
+/// The one `error: ` line of `asefin COMMAND FILE`, which must exit 2 (bad input).
+fn refusal(command: &str, file: &Path) -> String {
+    one_line_error(&run(&[command, path_str(file)]), 2)
 }
 
 fn path_str(p: &Path) -> &str {
@@ -162,7 +159,7 @@ fn huge_aerodynamic_grids_and_studies_are_refused() {
 fn implausible_geometry_is_refused_with_the_numbers() {
     let dir = scratch("geometry");
     let fin = edited(&dir, "hinge_x", "hinge_x = -1.0");
-    let e = one_line_error(&run(&["check", path_str(&fin)]), 2);
+    let e = refusal("check", &fin);
     assert!(e.contains("fin.hinge_x: got -1 (expected a hinge within the root chord, 0 <= hinge_x <= root_chord = 0.2 m"), "{e}");
     let text = std::fs::read_to_string(&fin).unwrap().replace(
         "hinge_x = -1.0",
@@ -172,7 +169,7 @@ fn implausible_geometry_is_refused_with_the_numbers() {
     assert_eq!(run(&["check", path_str(&fin)]).status.code(), Some(0));
 
     let fin = edited(&dir, "mach", "mach = 0.75\nreference_semichord = 77.8");
-    let e = one_line_error(&run(&["rfa", path_str(&fin)]), 2);
+    let e = refusal("rfa", &fin);
     assert!(e.contains("aero.reference_semichord: got 77.8 (expected a length comparable with the planform's half mean aerodynamic chord 0.0778 m"), "{e}");
 
     // A semichord twice and a half the planform's is legal but warned about, in one line.
@@ -195,7 +192,7 @@ fn implausible_geometry_is_refused_with_the_numbers() {
     );
     let fin = dir.join("imported.toml");
     std::fs::write(&fin, text).unwrap();
-    let e = one_line_error(&run(&["modes", path_str(&fin)]), 2);
+    let e = refusal("modes", &fin);
     assert!(
         e.contains("modes.count: got 3 (expected 5 (the elastic modes of the imported file"),
         "{e}"
@@ -220,7 +217,7 @@ fn a_bad_study_point_is_an_input_error_at_the_users_lines() {
         ),
     )
     .unwrap();
-    let e = one_line_error(&run(&["sweep", path_str(&study)]), 2);
+    let e = refusal("sweep", &study);
     assert!(
         e.contains("study.toml:4:19: study.values[1]: point 2 of 2 (fin.thickness = -0.001)"),
         "{e}"
@@ -319,11 +316,11 @@ fn messages_name_the_key_or_option() {
         .replace("spanwise_panels = 18 ", "spanwise_panels = 1 ");
     let fin = dir.join("boxes.toml");
     std::fs::write(&fin, text).unwrap();
-    let e = one_line_error(&run(&["gaf", path_str(&fin)]), 2);
+    let e = refusal("gaf", &fin);
     assert!(e.contains("aero.spanwise_panels: got 1 (expected boxes of aspect ratio (width/chord) between 0.04 and 25, these have 37.943"), "{e}");
 
     let fin = edited(&dir, "velocity", "velocity = 1.0e6");
-    let e = one_line_error(&run(&["margins", path_str(&fin)]), 2);
+    let e = refusal("margins", &fin);
     assert!(
         e.contains("flight.velocity: got 1000000 (expected a flight speed up to Mach 10"),
         "{e}"
@@ -351,7 +348,7 @@ fn toml_errors_are_one_located_line() {
     let fin = dir.join("syntax.toml");
     std::fs::write(&fin, reference_text() + "\n[broken\n").unwrap();
     let line = line_of(&fin, "[broken");
-    let e = one_line_error(&run(&["check", path_str(&fin)]), 2);
+    let e = refusal("check", &fin);
     assert!(
         e.starts_with(&format!("error: {}:{line}:", fin.display())),
         "{e}"
@@ -359,7 +356,7 @@ fn toml_errors_are_one_located_line() {
 
     let fin = edited(&dir, "span", "span = \"wide\"");
     let line = line_of(&fin, "span = ");
-    let e = one_line_error(&run(&["check", path_str(&fin)]), 2);
+    let e = refusal("check", &fin);
     assert!(
         e.ends_with(&format!(
             ":{line}:8: fin.span: invalid type: string \"wide\" (expected a number)"
@@ -368,7 +365,7 @@ fn toml_errors_are_one_located_line() {
     );
 
     let fin = edited(&dir, "span", "spam = 0.14");
-    let e = one_line_error(&run(&["check", path_str(&fin)]), 2);
+    let e = refusal("check", &fin);
     assert!(
         e.contains(&format!(
             ":{line}:1: fin.spam: unknown key (expected one of root_chord"
@@ -377,7 +374,7 @@ fn toml_errors_are_one_located_line() {
     );
 
     let fin = edited(&dir, "span", "");
-    let e = one_line_error(&run(&["check", path_str(&fin)]), 2);
+    let e = refusal("check", &fin);
     assert!(
         e.contains("fin.span: missing (expected this required key)"),
         "{e}"
@@ -398,7 +395,7 @@ fn toml_errors_are_one_located_line() {
         .unwrap()
         + 1;
     let first = line_of(&fin, "[flight]");
-    let e = one_line_error(&run(&["check", path_str(&fin)]), 2);
+    let e = refusal("check", &fin);
     assert!(
         e.ends_with(&format!(
             ":{second}:2: flight: the table [flight] is written twice, at lines {first} and {second}: give its keys under one [flight]"
@@ -407,14 +404,14 @@ fn toml_errors_are_one_located_line() {
     );
     // `hinge_x` may be left out of a clamped fin, not of one on a spindle.
     let fin = edited(&dir, "hinge_x", "");
-    let e = one_line_error(&run(&["check", path_str(&fin)]), 2);
+    let e = refusal("check", &fin);
     assert!(
         e.contains("fin.hinge_x: missing (expected the spindle axis x aft of the root leading edge [m]: a [shaft] turns about it)"),
         "{e}"
     );
     let fin = edited(&dir, "span", "span = 0.14\nspan = 0.15");
     let line = line_of(&fin, "span = ");
-    let e = one_line_error(&run(&["check", path_str(&fin)]), 2);
+    let e = refusal("check", &fin);
     assert!(
         e.ends_with(&format!(
             ":{}:1: fin.span: given twice, at lines {line} and {}: keep one",
@@ -637,7 +634,7 @@ fn rotary_inertias_stiff_plates_and_rigid_fins_run() {
         reference_text().replace("density = 1600.0 ", "rigid = true\ndensity = 1600.0 "),
     )
     .unwrap();
-    let e = one_line_error(&run(&["modes", path_str(&rigid)]), 2);
+    let e = refusal("modes", &rigid);
     assert!(
         e.contains("modes.count: got 5 (expected at most 3: a rigid plate"),
         "{e}"
@@ -677,7 +674,7 @@ fn a_laminate_with_a_profile_is_refused_at_the_key() {
     let fin = dir.join("fin.toml");
     std::fs::write(&fin, text).unwrap();
     let line = line_of(&fin, "profile = ");
-    let e = one_line_error(&run(&["check", path_str(&fin)]), 2);
+    let e = refusal("check", &fin);
     assert!(
         e.contains(&format!("fin.toml:{line}:11: fin.profile:")),
         "{e}"
@@ -703,7 +700,7 @@ fn an_absurd_number_in_an_imported_modal_file_is_refused() {
     );
     let fin = dir.join("fin.toml");
     std::fs::write(&fin, text).unwrap();
-    let e = one_line_error(&run(&["modes", path_str(&fin)]), 2);
+    let e = refusal("modes", &fin);
     assert!(
         e.contains("modes.json: mass[1][1]: got 1e308 (expected a magnitude up to 1e30)"),
         "{e}"

@@ -2,6 +2,7 @@
 //! 1 an analysis ran and failed, 2 bad input (arguments, a model file that does not exist).
 #![allow(clippy::unwrap_used)]
 
+use crate::support::one_line_error;
 use std::path::PathBuf;
 use std::process::Command;
 
@@ -30,13 +31,11 @@ fn a_missing_model_file_exits_2() {
         .args(["modes", "/nonexistent/fin.toml", "--json"])
         .output()
         .unwrap();
-    assert_eq!(out.status.code(), Some(2));
-    let stderr = String::from_utf8(out.stderr).unwrap();
+    let e = one_line_error(&out, 2);
     assert!(
-        stderr.starts_with("error: /nonexistent/fin.toml: cannot read the file"),
-        "{stderr}"
+        e.starts_with("error: /nonexistent/fin.toml: cannot read the file"),
+        "{e}"
     );
-    assert_eq!(stderr.lines().count(), 1, "{stderr}");
 }
 
 /// An analysis that runs and fails exits 1: the linear AEM2 loop is unstable (claim 9), so
@@ -57,13 +56,11 @@ fn a_failed_analysis_exits_1() {
         ])
         .output()
         .unwrap();
-    assert_eq!(out.status.code(), Some(1));
-    let stderr = String::from_utf8(out.stderr).unwrap();
+    let e = one_line_error(&out, 1);
     assert!(
-        stderr.starts_with("error: simulation: the simulation diverged"),
-        "{stderr}"
+        e.starts_with("error: simulation: the simulation diverged"),
+        "{e}"
     );
-    assert_eq!(stderr.lines().count(), 1, "{stderr}");
 }
 
 /// An unknown subcommand or a bad flag value exits 2 (clap's usage error).

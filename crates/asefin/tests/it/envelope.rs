@@ -41,6 +41,21 @@ fn parse(text: &str) -> Result<ModelFile, String> {
     ModelFile::from_toml_str(text, "fin.toml").map_err(|e| e.to_string())
 }
 
+/// The lowest state-space flutter speed \[m/s\] of `pipeline` at `altitude` \[m\] over the
+/// velocity grid (start, stop \[m/s\], count), a direct run beside the envelope's.
+fn first_state_space_flutter(
+    pipeline: &Pipeline,
+    altitude: f64,
+    (start, stop, count): (f64, f64, usize),
+) -> Option<f64> {
+    let grid = VelocityGrid { start, stop, count };
+    let velocities = grid.velocities().unwrap();
+    let f =
+        analyses::flutter_at_altitude(pipeline, FlutterMethod::StateSpace, altitude, &velocities)
+            .unwrap();
+    f.report.flutter.iter().map(|c| c.velocity).reduce(f64::min)
+}
+
 const GRID: &str = "[envelope]\nmach = [0.5, 0.65, 0.8]\naltitude = [0.0, 4000.0, 8000.0]\npoints = [[0.3, 0.0], [0.8, 0.0], [0.8, 10000.0], [0.3, 10000.0]]\nvelocity_points = 30\nloop_margins = false\n";
 
 /// Plumbing, not validation: at Mach 0.8 the envelope's flutter speed at each altitude is a
@@ -63,19 +78,7 @@ fn points_match_direct_flutter_runs_and_the_matched_point() {
         let mut direct = model.clone();
         direct.aero.as_mut().unwrap().mach = 0.8;
         let direct = Pipeline::new(direct);
-        let grid = VelocityGrid {
-            start: 10.0,
-            stop: p.sweep_end,
-            count: 400,
-        };
-        let f = analyses::flutter_at_altitude(
-            &direct,
-            FlutterMethod::StateSpace,
-            h,
-            &grid.velocities().unwrap(),
-        )
-        .unwrap();
-        let u = f.report.flutter.iter().map(|c| c.velocity).reduce(f64::min);
+        let u = first_state_space_flutter(&direct, h, (10.0, p.sweep_end, 400));
         match (u, p.flutter_velocity) {
             (Some(a), Some(b)) => {
                 eprintln!("M 0.8, h = {h} m: direct {a:.4} m/s, envelope {b:.4} m/s");
@@ -181,40 +184,52 @@ fn bad_envelopes_are_located_errors() {
         )),
         "{warning}"
     );
-    let e = err(&base.replace("mach = [0.5, 0.8]", "mach = [0.5, 6.0]"));
-    assert!(
-        e.contains("envelope.mach[1]: got 6: outside the range of method = \"supersonic-lifting-surface\" (1.05 <= M <= 5)"),
-        "{e}"
-    );
-
-    let e = err(&base.replace("points = [[0.3, 0.0], [0.8, 0.0], [0.8, 9000.0]]\n", ""));
-    assert!(
-        e.contains("envelope.points: missing: the vehicle's flight envelope has no points"),
-        "{e}"
-    );
-    let e = err(&base.replace(
-        "points = [[0.3, 0.0], [0.8, 0.0], [0.8, 9000.0]]",
-        "points = []",
-    ));
-    assert!(
-        e.contains("envelope.points: got (0 points): an envelope with fewer than 3 points"),
-        "{e}"
-    );
-
-    let no_method = format!("{base}[[envelope.methods]]\nmach_min = 0.3\nmach_max = 0.9\n");
-    let e = err(&no_method);
-    assert!(e.contains("envelope.methods[0].method: missing"), "{e}");
-
-    let uncovered = format!(
-        "{base}[[envelope.methods]]\nmach_min = 0.6\nmach_max = 0.9\nmethod = \"doublet-lattice\"\n"
-    );
-    let e = err(&uncovered);
-    assert!(
-        e.contains(
-            "envelope.mach[0]: got 0.5: no [[envelope.methods]] range holds this Mach number"
+    let points = "points = [[0.3, 0.0], [0.8, 0.0], [0.8, 9000.0]]";
+    let methods = "[[envelope.methods]]\nmach_min = 0.3\nmach_max";
+    // (the envelope, what its error must say)
+    let cases = [
+        (
+            base.replace("mach = [0.5, 0.8]", "mach = [0.5, 6.0]"),
+            "envelope.mach[1]: got 6: outside the range of method = \"supersonic-lifting-surface\" (1.05 <= M <= 5)",
         ),
-        "{e}"
-    );
+        (
+            base.replace(&format!("{points}\n"), ""),
+            "envelope.points: missing: the vehicle's flight envelope has no points",
+        ),
+        (
+            base.replace(points, "points = []"),
+            "envelope.points: got (0 points): an envelope with fewer than 3 points",
+        ),
+        (
+            format!("{base}{methods} = 0.9\n"),
+            "envelope.methods[0].method: missing",
+        ),
+        (
+            format!(
+                "{base}[[envelope.methods]]\nmach_min = 0.6\nmach_max = 0.9\nmethod = \"doublet-lattice\"\n"
+            ),
+            "envelope.mach[0]: got 0.5: no [[envelope.methods]] range holds this Mach number",
+        ),
+        (
+            format!("{base}{methods} = 1.0\nmethod = \"doublet-lattice\"\n"),
+            "envelope.methods[0].mach_max: got 1: M = 1 is sonic",
+        ),
+        (
+            base.replace(
+                "altitude = [0.0, 5000.0]",
+                "altitude = [0.0, 5000.0]\naltitude_range = { start = 0.0, stop = 1.0, count = 2 }",
+            ),
+            "both given",
+        ),
+        (
+            base.replace("altitude = [0.0, 5000.0]", "altitude = [5000.0, 0.0]"),
+            "envelope.altitude[1]: got 0 (expected values in increasing order",
+        ),
+    ];
+    for (envelope, expected) in &cases {
+        let e = err(envelope);
+        assert!(e.contains(expected), "{envelope}: {e}");
+    }
 
     let overlap = format!(
         "{base}[[envelope.methods]]\nmach_min = 0.3\nmach_max = 0.7\nmethod = \"doublet-lattice\"\n[[envelope.methods]]\nmach_min = 0.6\nmach_max = 0.9\nmethod = \"doublet-lattice\"\n"
@@ -229,11 +244,6 @@ fn bad_envelopes_are_located_errors() {
         .0
         + 1;
     assert!(e.starts_with(&format!("fin.toml:{line}:12: envelope.methods[1].mach_min: got 0.6: the range 0.6–0.9 overlaps envelope.methods[0]")), "{e}");
-
-    let sonic_range = format!(
-        "{base}[[envelope.methods]]\nmach_min = 0.3\nmach_max = 1.0\nmethod = \"doublet-lattice\"\n"
-    );
-    assert!(err(&sonic_range).contains("envelope.methods[0].mach_max: got 1: M = 1 is sonic"));
 
     // Piston theory below its lowest Mach: the gap named; lowered by [aero], accepted.
     let low_piston = format!(
@@ -255,15 +265,6 @@ fn bad_envelopes_are_located_errors() {
     assert_eq!(
         m.envelope_methods().method(1.1),
         Some(asefin_aero::AeroMethod::PistonTheory)
-    );
-    let both = base.replace(
-        "altitude = [0.0, 5000.0]",
-        "altitude = [0.0, 5000.0]\naltitude_range = { start = 0.0, stop = 1.0, count = 2 }",
-    );
-    assert!(err(&both).contains("both given"));
-    let down = base.replace("altitude = [0.0, 5000.0]", "altitude = [5000.0, 0.0]");
-    assert!(
-        err(&down).contains("envelope.altitude[1]: got 0 (expected values in increasing order")
     );
     // Loop margins without an actuator.
     let without_actuator = small_fin("")
@@ -406,25 +407,7 @@ fn supersonic_points_match_direct_runs_and_pk() {
     for j in 0..2 {
         let (p, q) = (&ss.points[2 + j], &pk.points[2 + j]);
         assert_eq!(p.mach, 2.0);
-        let grid = VelocityGrid {
-            start: 20.0,
-            stop: p.sweep_end,
-            count: 300,
-        };
-        let f = analyses::flutter_at_altitude(
-            &direct,
-            FlutterMethod::StateSpace,
-            p.altitude,
-            &grid.velocities().unwrap(),
-        )
-        .unwrap();
-        let u = f
-            .report
-            .flutter
-            .iter()
-            .map(|c| c.velocity)
-            .reduce(f64::min)
-            .unwrap();
+        let u = first_state_space_flutter(&direct, p.altitude, (20.0, p.sweep_end, 300)).unwrap();
         let (a, b) = (p.flutter_velocity.unwrap(), q.flutter_velocity.unwrap());
         eprintln!(
             "M 2.0, h = {} m: envelope {a:.4}, direct {u:.4}, p-k {b:.4} m/s",

@@ -103,8 +103,8 @@ fn check_modes(model: &Path, hand_mass: f64, tolerance: f64) -> serde_json::Valu
     modes
 }
 
-/// Every number in the SVG's text labels is finite and its axes carry labels.
-fn check_svg(path: &Path) {
+/// Every number in the SVG's text labels is finite and its axes carry labels; the SVG text.
+fn check_svg(path: &Path) -> String {
     let svg = std::fs::read_to_string(path).unwrap();
     assert!(svg.starts_with("<svg"), "{}", path.display());
     for bad in ["NaN", "inf", "e30", "e+"] {
@@ -114,6 +114,7 @@ fn check_svg(path: &Path) {
             path.display()
         );
     }
+    svg
 }
 
 /// The flutter speeds \[m/s\] of `flutter --json` by `method` (`state-space` or `pk`).
@@ -184,8 +185,7 @@ fn clipped_delta_titanium_fin() {
         // The Nyquist figure of the loop marks the phase margin the table printed (there was
         // no Nyquist figure).
         let file = nyquist.join(format!("nyquist_{}.svg", l.to_lowercase()));
-        check_svg(&file);
-        let svg = std::fs::read_to_string(&file).unwrap();
+        let svg = check_svg(&file);
         let pm = margins_json[k]["stability"]["margins"]["phase_margin_deg"]
             .as_f64()
             .unwrap();
@@ -213,8 +213,7 @@ fn clipped_delta_titanium_fin() {
         "step_voltage.svg",
         "step_hinge_moment.svg",
     ] {
-        check_svg(&dir.join(f));
-        let svg = std::fs::read_to_string(dir.join(f)).unwrap();
+        let svg = check_svg(&dir.join(f));
         assert!(
             svg.contains("AEM1, power-limited 15° step, Mach 0.80")
                 && svg.contains("altitude 3000 m"),
@@ -248,7 +247,7 @@ fn clipped_delta_titanium_fin() {
         "step_hinge_moment.svg"
     );
     run("bode", &fin, &["--out", dir.join("bode").to_str().unwrap()]);
-    check_svg(&dir.join("bode/bode.svg"));
+    let _ = check_svg(&dir.join("bode/bode.svg"));
     // The exported deck of the profiled fin (one PSHELL per element with 12I/T^3 =
     // <t^3>/<t>^3) reads back, as a general structure, to the model file's elastic modes.
     let export = dir.join("nastran");
@@ -296,7 +295,7 @@ fn clipped_delta_dynamic_pressure_study() {
         assert!(value(r, "aem2_max_real") < 0.0, "{r:?}");
     }
     for f in ["study_margins.svg", "study_stability.svg"] {
-        check_svg(&dir.join(f));
+        let _ = check_svg(&dir.join(f));
     }
 }
 
@@ -316,8 +315,7 @@ fn composite_tail_fin() {
     let count = numbers(&modes["elastic_frequencies_hz"]).len() + 1;
     for mode in 0..count {
         let file = figures.join(format!("mode_{mode}.svg"));
-        check_svg(&file);
-        let svg = std::fs::read_to_string(&file).unwrap();
+        let svg = check_svg(&file);
         for part in [
             "nodal lines w = 0",
             "hinge axis x = ",
@@ -408,8 +406,7 @@ fn thin_clamped_wing_flutters_subsonically() {
             "Root locus (p-k, doublet-lattice at Mach 0.50, altitude 0 m)",
         ),
     ] {
-        check_svg(&dir.join(file));
-        let svg = std::fs::read_to_string(dir.join(file)).unwrap();
+        let svg = check_svg(&dir.join(file));
         assert!(svg.contains(title), "{file}: no `{title}`");
         if file != "root_locus.svg" {
             // The crossing is marked and labelled (it was not).

@@ -181,9 +181,7 @@ fn bad_nonlinearities_are_refused() {
     ];
     for (name, lines, key) in cases {
         let out = run(&model(name, lines).1, &["--v-min", "100", "--v-max", "200"]);
-        let err = String::from_utf8(out.stderr).unwrap();
-        assert_eq!(out.status.code(), Some(2), "{err}");
-        assert_eq!(err.lines().count(), 1, "{err}");
+        let err = crate::support::one_line_error(&out, 2);
         assert!(err.contains(key), "{err}");
     }
     // Friction with no viscous part: the reference fin with viscous_damping = 0.

@@ -210,56 +210,59 @@ fn study_error(body: &str) -> String {
 /// The Monte Carlo keys' input errors name the key and its line in the study file.
 #[test]
 fn bad_monte_carlo_keys_are_located() {
-    let e = study_error(&MONTE_CARLO.replace("std = 10.0", "std = 0.0"));
-    assert!(
-        e.contains("bad.toml:14:7: study.parameters[0].std: got 0"),
-        "{e}"
-    );
-    let e = study_error(&MONTE_CARLO.replace("max = 1700.0", "max = 1400.0"));
-    assert!(
-        e.contains("study.parameters[1].max: got 1400 (expected a bound above min"),
-        "{e}"
-    );
-    let e = study_error(&MONTE_CARLO.replace("shaft.torsional_stiffness", "shaft.stiffness"));
-    assert!(
-        e.contains("study.parameters[0].key: got shaft.stiffness (expected a numeric"),
-        "{e}"
-    );
-    let e = study_error(&MONTE_CARLO.replace("0.3], [0.3", "1.0], [1.0"));
-    assert!(
-        e.contains("study.correlation: got (matrix) (expected a positive-definite"),
-        "{e}"
-    );
-    let e = study_error(&MONTE_CARLO.replace("samples = 15", "samples = 0"));
-    assert!(e.contains("bad.toml:4:11: study.samples: got 0"), "{e}");
-    let e = study_error(&MONTE_CARLO.replace("mean = 187.7\n", ""));
-    assert!(
-        e.contains("study.parameters[0].mean: missing (expected `mean`"),
-        "{e}"
-    );
-    let e = study_error(&MONTE_CARLO.replace("std = 10.0\n", "std = 10.0\nmin = 1.0\n"));
-    assert!(
-        e.contains("study.parameters[0].min: got 1 (expected no `min`"),
-        "{e}"
-    );
-    let e = study_error(&MONTE_CARLO.replace(
-        "kind = \"monte-carlo\"\n",
-        "parameter = \"velocity\"\nvalues = [1.0]\n",
-    ));
-    assert!(
-        e.contains("study.samples: got (given) (expected `samples` only with kind"),
-        "{e}"
-    );
-    let e = study_error(&MONTE_CARLO.replace(
-        "analyses = [\"flutter\"]\n",
-        "analyses = [\"flutter\"]\nflutter_velocities = { start = 300.0, stop = 200.0, count = 10 }\n",
-    ));
-    assert!(
-        e.contains(
-            "study.flutter_velocities.stop: got 200 (expected a finite velocity above start"
+    // (text replaced in the study, its replacement, what the error must say)
+    let cases = [
+        (
+            "std = 10.0",
+            "std = 0.0",
+            "bad.toml:14:7: study.parameters[0].std: got 0",
         ),
-        "{e}"
-    );
+        (
+            "max = 1700.0",
+            "max = 1400.0",
+            "study.parameters[1].max: got 1400 (expected a bound above min",
+        ),
+        (
+            "shaft.torsional_stiffness",
+            "shaft.stiffness",
+            "study.parameters[0].key: got shaft.stiffness (expected a numeric",
+        ),
+        (
+            "0.3], [0.3",
+            "1.0], [1.0",
+            "study.correlation: got (matrix) (expected a positive-definite",
+        ),
+        (
+            "samples = 15",
+            "samples = 0",
+            "bad.toml:4:11: study.samples: got 0",
+        ),
+        (
+            "mean = 187.7\n",
+            "",
+            "study.parameters[0].mean: missing (expected `mean`",
+        ),
+        (
+            "std = 10.0\n",
+            "std = 10.0\nmin = 1.0\n",
+            "study.parameters[0].min: got 1 (expected no `min`",
+        ),
+        (
+            "kind = \"monte-carlo\"\n",
+            "parameter = \"velocity\"\nvalues = [1.0]\n",
+            "study.samples: got (given) (expected `samples` only with kind",
+        ),
+        (
+            "analyses = [\"flutter\"]\n",
+            "analyses = [\"flutter\"]\nflutter_velocities = { start = 300.0, stop = 200.0, count = 10 }\n",
+            "study.flutter_velocities.stop: got 200 (expected a finite velocity above start",
+        ),
+    ];
+    for (from, to, expected) in cases {
+        assert!(MONTE_CARLO.contains(from), "{from}");
+        let e = study_error(&MONTE_CARLO.replace(from, to));
+        assert!(e.contains(expected), "{from} -> {to}: {e}");
+    }
 }
 
 /// Structural and actuator keys share the base model's doublet-lattice factors; a planform
