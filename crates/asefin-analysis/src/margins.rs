@@ -203,18 +203,17 @@ where
             unwrapped.push(prev + wrap_deg(ph - prev));
         }
     }
+    // The root ω of `f(ω)` between `wa` and `wb`, found in ln ω, and the response there.
+    let crossing = |f: &dyn Fn(c64) -> f64, wa: f64, wb: f64| -> Result<(f64, c64)> {
+        let x = brent(|x| Ok(f(response(x.exp())?)), wa.ln(), wb.ln(), tol)?;
+        let w = x.exp();
+        Ok((w, response(w)?))
+    };
     for i in 0..grid.len() - 1 {
         let (wa, wb) = (grid[i], grid[i + 1]);
         let (la, lb) = (values[i].norm().ln(), values[i + 1].norm().ln());
         if la.is_finite() && lb.is_finite() && la.signum() != lb.signum() {
-            let x = brent(
-                |x| Ok(response(x.exp())?.norm().ln()),
-                wa.ln(),
-                wb.ln(),
-                tol,
-            )?;
-            let w = x.exp();
-            let v = response(w)?;
+            let (w, v) = crossing(&|v| v.norm().ln(), wa, wb)?;
             gain_crossovers.push(GainCrossover {
                 omega: w,
                 frequency_hz: w / (2.0 * PI),
@@ -230,17 +229,7 @@ where
             if line <= lo || line >= hi {
                 continue;
             }
-            let x = brent(
-                |x| {
-                    let v = response(x.exp())?;
-                    Ok(wrap_deg(v.im.atan2(v.re).to_degrees() - line))
-                },
-                wa.ln(),
-                wb.ln(),
-                tol,
-            )?;
-            let w = x.exp();
-            let v = response(w)?;
+            let (w, v) = crossing(&|v| wrap_deg(v.im.atan2(v.re).to_degrees() - line), wa, wb)?;
             phase_crossovers.push(PhaseCrossover {
                 omega: w,
                 frequency_hz: w / (2.0 * PI),

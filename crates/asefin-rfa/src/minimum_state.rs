@@ -461,15 +461,23 @@ pub fn fit_minimum_state(
     let mut h: Vec<Mat<f64>> = Vec::with_capacity(n_el);
     let mut c: Vec<Vec<f64>> = Vec::with_capacity(n_el);
     let mut poly_rcond = 1.0_f64;
-    for e_idx in 0..n_el {
-        let (i, j) = (e_idx % rows, e_idx / rows);
+    // The weighted polynomial basis P_ij of element (i, j): rows 2r and 2r + 1 hold the real and
+    // imaginary parts at fit sample r.
+    let fill_basis = |basis: &mut Mat<f64>, i: usize, j: usize| {
         for (r, &l) in fit_samples.iter().enumerate() {
             let w = weights[l][(i, j)];
             for t in 0..n_poly {
                 let f = w * phi[l][poly_first + t];
-                basis_poly[(2 * r, t)] = f.re;
-                basis_poly[(2 * r + 1, t)] = f.im;
+                basis[(2 * r, t)] = f.re;
+                basis[(2 * r + 1, t)] = f.im;
             }
+        }
+    };
+    for e_idx in 0..n_el {
+        let (i, j) = (e_idx % rows, e_idx / rows);
+        fill_basis(&mut basis_poly, i, j);
+        for (r, &l) in fit_samples.iter().enumerate() {
+            let w = weights[l][(i, j)];
             for s in 0..states {
                 let f = w * g[l][s];
                 rhs[(2 * r, s)] = f.re;
@@ -610,13 +618,9 @@ pub fn fit_minimum_state(
     let mut b = Mat::<f64>::zeros(m2, 1);
     for e_idx in 0..n_el {
         let (i, j) = (e_idx % rows, e_idx / rows);
+        fill_basis(&mut basis_poly, i, j);
         for (r, &l) in fit_samples.iter().enumerate() {
             let w = weights[l][(i, j)];
-            for t in 0..n_poly {
-                let f = w * phi[l][poly_first + t];
-                basis_poly[(2 * r, t)] = f.re;
-                basis_poly[(2 * r + 1, t)] = f.im;
-            }
             let lag: c64 = (0..states).map(|s| g[l][s] * (d[(i, s)] * e[(s, j)])).sum();
             let t = w * (target(l, i, j) - lag);
             b[(2 * r, 0)] = t.re;

@@ -64,24 +64,8 @@ pub(super) fn write_figures(
             .collect();
         plot_time_histories(h, &present, &dir.join(file), &options).map_err(err)
     };
-    // Figure 7: AEM1 transmission output, linear and limited (two files, same axes).
-    plot(
-        &aem1_lin.history,
-        "fig07a_aem1_linear.svg",
-        "AEM1 unit step, linear",
-        "angle [deg]",
-        deg,
-        &["theta_com", "transmission_output"],
-    )?;
-    plot(
-        &aem1_lim.history,
-        "fig07b_aem1_limited.svg",
-        "AEM1 unit step, power limited",
-        "angle [deg]",
-        deg,
-        &["theta_com", "transmission_output"],
-    )?;
-    // Figure 8: elastic DOF (corner rotations and displacements) of AEM1 and the rigid fin.
+    // The signals of figures 8 (corner rotations and displacements), 10 and 17 (generalized
+    // coordinates).
     let mut rotation_names: Vec<String> = vec!["transmission_output".into()];
     rotation_names.extend(
         pipeline
@@ -91,14 +75,6 @@ pub(super) fn write_figures(
             .map(|(e, _)| asefin::pipeline::corner_pitch_output_name(*e)),
     );
     let rotation_refs: Vec<&str> = rotation_names.iter().map(String::as_str).collect();
-    plot(
-        &aem1_lim.history,
-        "fig08_aem1_corner_rotations.svg",
-        "AEM1 limited: local pitch rotation at the corners of elements 1 and 42",
-        "angle [deg]",
-        deg,
-        &rotation_refs,
-    )?;
     let corner_names: Vec<String> = pipeline
         .corner_grids()
         .map_err(err)?
@@ -106,112 +82,144 @@ pub(super) fn write_figures(
         .map(|(e, _)| asefin::pipeline::corner_output_name(*e))
         .collect();
     let refs: Vec<&str> = corner_names.iter().map(String::as_str).collect();
-    plot(
-        &aem1_lim.history,
-        "fig08_aem1_corner_displacements.svg",
-        "AEM1 limited: corner displacements",
-        "w [m]",
-        1.0,
-        &refs,
-    )?;
-    plot(
-        &rigid_lim.history,
-        "fig08_rigid_transmission_output.svg",
-        "Rigid fin limited: transmission output",
-        "angle [deg]",
-        deg,
-        &["theta_com", "transmission_output"],
-    )?;
-    // Figure 10: AEM1 generalized coordinates.
     let z1 = zeta_names(&aem1_lim.history);
     let z1r: Vec<&str> = z1.iter().map(String::as_str).collect();
-    plot(
-        &aem1_lim.history,
-        "fig10_aem1_generalized_coordinates.svg",
-        "AEM1 limited: elastic generalized coordinates",
-        "zeta_s",
-        1.0,
-        &z1r,
-    )?;
-    // Figure 11: hinge moment.
-    plot(
-        &aem1_lim.history,
-        "fig11_aem1_hinge_moment.svg",
-        "AEM1 limited: hinge moment",
-        "moment [N.m]",
-        1.0,
-        &["hinge_moment", analyses::HINGE_MOMENT_STEADY],
-    )?;
-    // Figure 12: +15 deg.
-    plot(
-        &aem1_15.history,
-        "fig12_aem1_15deg.svg",
-        "AEM1 +15 deg, power limited",
-        "angle [deg]",
-        deg,
-        &["theta_com", "transmission_output"],
-    )?;
-    // Figures 13, 14: voltage and current, unit and 15 deg steps.
-    plot(
-        &aem1_lim.history,
-        "fig13a_aem1_voltage_1deg.svg",
-        "AEM1 1 deg: voltage",
-        "voltage [V]",
-        1.0,
-        &["voltage_applied", "voltage_demand"],
-    )?;
-    plot(
-        &aem1_15.history,
-        "fig13b_aem1_voltage_15deg.svg",
-        "AEM1 15 deg: voltage",
-        "voltage [V]",
-        1.0,
-        &["voltage_applied", "voltage_demand"],
-    )?;
-    plot(
-        &aem1_lim.history,
-        "fig14a_aem1_current_1deg.svg",
-        "AEM1 1 deg: current",
-        "current [A]",
-        1.0,
-        &["current"],
-    )?;
-    plot(
-        &aem1_15.history,
-        "fig14b_aem1_current_15deg.svg",
-        "AEM1 15 deg: current",
-        "current [A]",
-        1.0,
-        &["current"],
-    )?;
-    // Figures 15, 16: AEM2 fin root, linear and limited.
-    plot(
-        &aem2_lin.history,
-        "fig15_aem2_linear.svg",
-        "AEM2 unit step, linear",
-        "angle [deg]",
-        deg,
-        &["theta_com", "fin_root_angle"],
-    )?;
-    plot(
-        &aem2_lim.history,
-        "fig16_aem2_limited.svg",
-        "AEM2 unit step, power limited",
-        "angle [deg]",
-        deg,
-        &["theta_com", "fin_root_angle"],
-    )?;
-    // Figure 17: AEM2 generalized coordinates.
     let z2 = zeta_names(&aem2_lim.history);
     let z2r: Vec<&str> = z2.iter().map(String::as_str).collect();
-    plot(
-        &aem2_lim.history,
-        "fig17_aem2_generalized_coordinates.svg",
-        "AEM2 limited: elastic generalized coordinates",
-        "zeta_s",
-        1.0,
-        &z2r,
-    )?;
+    // (history, file, title, y label, scale, signals) of each time-history figure.
+    let figures: [(&TimeHistory, &str, &str, &str, f64, &[&str]); 15] = [
+        // Figure 7: AEM1 transmission output, linear and limited (two files, same axes).
+        (
+            &aem1_lin.history,
+            "fig07a_aem1_linear.svg",
+            "AEM1 unit step, linear",
+            "angle [deg]",
+            deg,
+            &["theta_com", "transmission_output"],
+        ),
+        (
+            &aem1_lim.history,
+            "fig07b_aem1_limited.svg",
+            "AEM1 unit step, power limited",
+            "angle [deg]",
+            deg,
+            &["theta_com", "transmission_output"],
+        ),
+        // Figure 8: elastic DOF of AEM1 and the rigid fin.
+        (
+            &aem1_lim.history,
+            "fig08_aem1_corner_rotations.svg",
+            "AEM1 limited: local pitch rotation at the corners of elements 1 and 42",
+            "angle [deg]",
+            deg,
+            &rotation_refs,
+        ),
+        (
+            &aem1_lim.history,
+            "fig08_aem1_corner_displacements.svg",
+            "AEM1 limited: corner displacements",
+            "w [m]",
+            1.0,
+            &refs,
+        ),
+        (
+            &rigid_lim.history,
+            "fig08_rigid_transmission_output.svg",
+            "Rigid fin limited: transmission output",
+            "angle [deg]",
+            deg,
+            &["theta_com", "transmission_output"],
+        ),
+        // Figure 10: AEM1 generalized coordinates.
+        (
+            &aem1_lim.history,
+            "fig10_aem1_generalized_coordinates.svg",
+            "AEM1 limited: elastic generalized coordinates",
+            "zeta_s",
+            1.0,
+            &z1r,
+        ),
+        // Figure 11: hinge moment.
+        (
+            &aem1_lim.history,
+            "fig11_aem1_hinge_moment.svg",
+            "AEM1 limited: hinge moment",
+            "moment [N.m]",
+            1.0,
+            &["hinge_moment", analyses::HINGE_MOMENT_STEADY],
+        ),
+        // Figure 12: +15 deg.
+        (
+            &aem1_15.history,
+            "fig12_aem1_15deg.svg",
+            "AEM1 +15 deg, power limited",
+            "angle [deg]",
+            deg,
+            &["theta_com", "transmission_output"],
+        ),
+        // Figures 13, 14: voltage and current, unit and 15 deg steps.
+        (
+            &aem1_lim.history,
+            "fig13a_aem1_voltage_1deg.svg",
+            "AEM1 1 deg: voltage",
+            "voltage [V]",
+            1.0,
+            &["voltage_applied", "voltage_demand"],
+        ),
+        (
+            &aem1_15.history,
+            "fig13b_aem1_voltage_15deg.svg",
+            "AEM1 15 deg: voltage",
+            "voltage [V]",
+            1.0,
+            &["voltage_applied", "voltage_demand"],
+        ),
+        (
+            &aem1_lim.history,
+            "fig14a_aem1_current_1deg.svg",
+            "AEM1 1 deg: current",
+            "current [A]",
+            1.0,
+            &["current"],
+        ),
+        (
+            &aem1_15.history,
+            "fig14b_aem1_current_15deg.svg",
+            "AEM1 15 deg: current",
+            "current [A]",
+            1.0,
+            &["current"],
+        ),
+        // Figures 15, 16: AEM2 fin root, linear and limited.
+        (
+            &aem2_lin.history,
+            "fig15_aem2_linear.svg",
+            "AEM2 unit step, linear",
+            "angle [deg]",
+            deg,
+            &["theta_com", "fin_root_angle"],
+        ),
+        (
+            &aem2_lim.history,
+            "fig16_aem2_limited.svg",
+            "AEM2 unit step, power limited",
+            "angle [deg]",
+            deg,
+            &["theta_com", "fin_root_angle"],
+        ),
+        // Figure 17: AEM2 generalized coordinates.
+        (
+            &aem2_lim.history,
+            "fig17_aem2_generalized_coordinates.svg",
+            "AEM2 limited: elastic generalized coordinates",
+            "zeta_s",
+            1.0,
+            &z2r,
+        ),
+    ];
+    for (history, file, title, y_label, scale, signals) in figures {
+        plot(history, file, title, y_label, scale, signals)?;
+    }
     // The numbers behind the time-history figures.
     for (name, r) in [
         ("aem1_linear", aem1_lin),
