@@ -11,6 +11,16 @@ use asefin_sim::TimeHistory;
 use std::fmt::Write as _;
 use std::path::Path;
 
+/// A time-history figure: (history, file, title, y label, scale, signals).
+type Figure<'a> = (
+    &'a TimeHistory,
+    &'a str,
+    &'a str,
+    &'a str,
+    f64,
+    &'a [&'a str],
+);
+
 /// Writes the figures of the paper's Figures 6–17 and Table 2 (SVG) and the numbers behind
 /// them (CSV) into `dir`.
 pub(super) fn write_figures(
@@ -86,8 +96,7 @@ pub(super) fn write_figures(
     let z1r: Vec<&str> = z1.iter().map(String::as_str).collect();
     let z2 = zeta_names(&aem2_lim.history);
     let z2r: Vec<&str> = z2.iter().map(String::as_str).collect();
-    // (history, file, title, y label, scale, signals) of each time-history figure.
-    let figures: [(&TimeHistory, &str, &str, &str, f64, &[&str]); 15] = [
+    let figures: [Figure<'_>; 15] = [
         // Figure 7: AEM1 transmission output, linear and limited (two files, same axes).
         (
             &aem1_lin.history,
