@@ -14,34 +14,9 @@ use asefin_core::{Mat, StateSpace, c64};
 use asefin_statespace::TransferFunction;
 use proptest::prelude::*;
 
-const J_FIN: f64 = 2e-4;
-
-/// Horner evaluation, coefficients highest power first.
-fn poly_eval(p: &[f64], s: c64) -> c64 {
-    p.iter().fold(c64::new(0.0, 0.0), |acc, &a| acc * s + a)
-}
-
-/// Eq (24) coefficients (ascending powers), normalized to a monic denominator.
-fn eq24(p: &ActuatorParameters, j_total: f64) -> (Vec<f64>, Vec<f64>) {
-    let (m, n) = (&p.motor, p.transmission.gear_ratio);
-    let (kp, kd) = (p.controller.kp(), p.controller.kd());
-    let (r, l, kt, kb, c) = (
-        m.resistance,
-        m.inductance,
-        m.torque_constant,
-        m.back_emf_constant,
-        m.viscous_damping,
-    );
-    let a3 = n * j_total * l;
-    let den = vec![
-        kp * kt / a3,
-        (n * (kb * kt + c * r) + kt * kd) / a3,
-        n * (j_total * r + c * l) / a3,
-        1.0,
-    ];
-    let num = vec![kp * kt / a3, kd * kt / a3, 0.0, 0.0];
-    (num, den)
-}
+use crate::support::{
+    J_FIN, eq24, eq24_at, poly_eval, rigid_in_vacuum, sprung_fin, transmission_tf,
+};
 
 /// Compares the (highest-power-first) coefficients of `tf` with ascending `num`, `den`.
 fn assert_coefficients(tf: &TransferFunction, num: &[f64], den: &[f64], rel: f64) {
@@ -86,10 +61,8 @@ fn aero_rigid_vacuum(m_cc: f64) -> StateSpace {
 #[test]
 fn rigid_topology_is_eq_24() {
     let p = ActuatorParameters::catalogue_example();
-    let lp = topology::rigid(&p, &RigidFin::in_vacuum(J_FIN)).unwrap();
-    let tf = lp
-        .closed_loop_transfer_function("transmission_output")
-        .unwrap();
+    let lp = rigid_in_vacuum(&p);
+    let tf = transmission_tf(&lp);
     let (num, den) = eq24(&p, p.total_inertia_at_motor(J_FIN));
     assert_coefficients(&tf, &num, &den, 1e-10);
 }
@@ -101,7 +74,7 @@ fn forward_path_and_motor_are_eq_22() {
     let p = ActuatorParameters::catalogue_example();
     let (m, n) = (&p.motor, p.transmission.gear_ratio);
     let j = p.total_inertia_at_motor(J_FIN);
-    let lp = topology::rigid(&p, &RigidFin::in_vacuum(J_FIN)).unwrap();
+    let lp = rigid_in_vacuum(&p);
     let motor = m.state_space(j).unwrap();
     let omegas = [0.3, 10.0, 150.0, 2000.0, 3e4];
     let fw = lp.forward_path_frequency_response(&omegas).unwrap();
@@ -149,10 +122,7 @@ fn aem1_without_elastic_modes_is_eq_24() {
         topology::aem1(&p, &aero).unwrap(),
         topology::aem2(&p, &aero).unwrap(),
     ] {
-        let tf = lp
-            .closed_loop_transfer_function("transmission_output")
-            .unwrap();
-        assert_coefficients(&tf, &num, &den, 1e-10);
+        assert_coefficients(&transmission_tf(&lp), &num, &den, 1e-10);
         let tf = lp.closed_loop_transfer_function("fin_root_angle").unwrap();
         assert_coefficients(&tf, &num, &den, 1e-10);
     }
@@ -368,10 +338,7 @@ fn designed_gains_meet_table_1() {
 #[test]
 fn steady_state_error_with_aerodynamic_spring() {
     let p = ActuatorParameters::catalogue_example();
-    let fin = RigidFin {
-        hinge_inertia: J_FIN,
-        steady_hinge_stiffness: -40.0,
-    };
+    let fin = sprung_fin(-40.0);
     let (_, m) = rigid_step_metrics(&p, &fin, &[0.1], 0.02).unwrap();
     let kappa = -40.0 / (50.0 * 50.0 * 0.85);
     let exact = 0.04 * p.controller.kp() / (0.04 * p.controller.kp() - 50.0 * 1.0 * kappa);
@@ -434,10 +401,8 @@ fn ill_posed_algebraic_loop_is_refused() {
 #[test]
 fn step_metrics_agree_with_partial_fractions() {
     let p = ActuatorParameters::catalogue_example();
-    let lp = topology::rigid(&p, &RigidFin::in_vacuum(J_FIN)).unwrap();
-    let tf = lp
-        .closed_loop_transfer_function("transmission_output")
-        .unwrap();
+    let lp = rigid_in_vacuum(&p);
+    let tf = transmission_tf(&lp);
     let poles = lp.closed_loop_poles().unwrap();
     // residues of N(s)/(s D(s)) at s = 0 and at each pole
     let dden = |s: c64| -> c64 {
@@ -489,7 +454,7 @@ fn step_metrics_agree_with_partial_fractions() {
 #[test]
 fn bode_of_fwtf1_and_svg() {
     let p = ActuatorParameters::catalogue_example();
-    let lp = topology::rigid(&p, &RigidFin::in_vacuum(J_FIN)).unwrap();
+    let lp = rigid_in_vacuum(&p);
     let grid = log_frequency_grid(1.0, 1e5, 200).unwrap();
     let bode = forward_path_bode(&lp, &grid).unwrap();
     assert_eq!(bode.name, "FWTF1");
@@ -543,10 +508,7 @@ fn design_never_returns_a_negative_derivative_gain() {
 #[test]
 fn pole_placement_formula_is_exact() {
     let p = ActuatorParameters::catalogue_example();
-    let fin = RigidFin {
-        hinge_inertia: J_FIN,
-        steady_hinge_stiffness: -25.0,
-    };
+    let fin = sprung_fin(-25.0);
     let (kp, kd) = place_dominant_pair(&p, &fin, 200.0, 0.7).unwrap();
     let q = ActuatorParameters {
         controller: PdController::new(kp, kd, None).unwrap(),
@@ -578,11 +540,10 @@ proptest! {
         p.transmission.gear_ratio = n;
         p.transmission.efficiency = eta;
         p.controller = p.controller.with_gains(kp, kd).unwrap();
-        let lp = topology::rigid(&p, &RigidFin::in_vacuum(J_FIN)).unwrap();
+        let lp = rigid_in_vacuum(&p);
         let j = p.total_inertia_at_motor(J_FIN);
         let s = c64::new(0.0, w);
-        let (c, kb) = (p.motor.viscous_damping, p.motor.back_emf_constant);
-        let exact = (s * kd * kt + kp * kt) / (s * s * s * (n * j * l) + s * s * (n * (j * r + c * l)) + s * (n * (kb * kt + c * r) + kt * kd) + kp * kt);
+        let exact = eq24_at(&p, j, s);
         let cl = &lp.closed_loop;
         let got = frequency_point(cl, 0, cl.output_index("transmission_output").unwrap(), w);
         prop_assert!((got - exact).norm() < 1e-9 * exact.norm());
@@ -634,13 +595,7 @@ fn power_limited_plant_closes_to_the_topology() {
         p.controller = p.controller.with_derivative_time_constant(tau).unwrap();
         let cases = [
             (Topology::Aem2, FinModel::Aeroelastic(&aero)),
-            (
-                Topology::Rigid,
-                FinModel::Rigid(RigidFin {
-                    hinge_inertia: J_FIN,
-                    steady_hinge_stiffness: -30.0,
-                }),
-            ),
+            (Topology::Rigid, FinModel::Rigid(sprung_fin(-30.0))),
         ];
         for (topo, fin) in cases {
             let plant = power_limited_plant(&p, topo, fin).unwrap();
@@ -724,10 +679,7 @@ fn unreachable_design_is_reported() {
 #[test]
 fn a_design_held_off_by_the_hinge_stiffness_names_the_steady_state_error() {
     let p = ActuatorParameters::catalogue_example();
-    let fin = RigidFin {
-        hinge_inertia: J_FIN,
-        steady_hinge_stiffness: -2000.0,
-    };
+    let fin = sprung_fin(-2000.0);
     let err = design_pd(&p, &fin, &PdDesignSpec::default()).unwrap_err();
     let text = err.to_string();
     assert!(

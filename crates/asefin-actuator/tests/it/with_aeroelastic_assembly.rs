@@ -6,11 +6,11 @@
 
 use asefin_actuator::ActuatorParameters;
 use asefin_actuator::topology::{self, RigidFin};
-use asefin_core::{Mat, c64};
+use asefin_core::{Mat, StateSpace, c64};
 use asefin_rfa::RfaModel;
 use asefin_statespace::{FlightCondition, StructuralPartition, aeroelastic_state_space};
 
-const J_FIN: f64 = 2e-4;
+use crate::support::{J_FIN, eq24_at, rigid_in_vacuum, transmission_tf};
 
 fn structure(ns: usize) -> StructuralPartition {
     StructuralPartition {
@@ -51,23 +51,16 @@ fn quasi_steady_rfa(ns: usize, a0_cc: f64) -> RfaModel {
     .unwrap()
 }
 
-/// Eq (24) value at s, J = J_total@motor (eq 20).
-fn eq24(p: &ActuatorParameters, s: c64) -> c64 {
-    let (m, n) = (&p.motor, p.transmission.gear_ratio);
-    let j = p.total_inertia_at_motor(J_FIN);
-    let (kp, kd) = (p.controller.kp(), p.controller.kd());
-    let (r, l, kt, kb, c) = (
-        m.resistance,
-        m.inductance,
-        m.torque_constant,
-        m.back_emf_constant,
-        m.viscous_damping,
-    );
-    (s * kd * kt + kp * kt)
-        / (s * s * s * (n * j * l)
-            + s * s * (n * (j * r + c * l))
-            + s * (n * (kb * kt + c * r) + kt * kd)
-            + kp * kt)
+/// The assembled aeroelastic state space of [`structure`]`(ns)` with [`quasi_steady_rfa`]
+/// `(ns, a0_cc)` at `flight`.
+fn assembled(ns: usize, a0_cc: f64, flight: &FlightCondition) -> StateSpace {
+    aeroelastic_state_space(
+        &structure(ns),
+        &quasi_steady_rfa(ns, a0_cc),
+        SEMICHORD,
+        flight,
+    )
+    .unwrap()
 }
 
 /// AEM1 on the assembled aeroelastic model with no elastic modes, in vacuo
@@ -75,21 +68,9 @@ fn eq24(p: &ActuatorParameters, s: c64) -> c64 {
 #[test]
 fn assembled_aem1_without_elastic_modes_in_vacuo_is_eq_24() {
     let p = ActuatorParameters::catalogue_example();
-    let aero = aeroelastic_state_space(
-        &structure(0),
-        &quasi_steady_rfa(0, 0.0),
-        SEMICHORD,
-        &FlightCondition::vacuum(),
-    )
-    .unwrap();
-    let lp = topology::aem1(&p, &aero).unwrap();
-    let tf = lp
-        .closed_loop_transfer_function("transmission_output")
-        .unwrap();
-    let rigid = topology::rigid(&p, &RigidFin::in_vacuum(J_FIN)).unwrap();
-    let tf_rigid = rigid
-        .closed_loop_transfer_function("transmission_output")
-        .unwrap();
+    let aero = assembled(0, 0.0, &FlightCondition::vacuum());
+    let tf = transmission_tf(&topology::aem1(&p, &aero).unwrap());
+    let tf_rigid = transmission_tf(&rigid_in_vacuum(&p));
     assert_eq!(tf.den.len(), 4);
     for (a, b) in tf.den.iter().zip(&tf_rigid.den) {
         assert!((a - b).abs() <= 1e-10 * b.abs(), "{a} vs {b}");
@@ -101,7 +82,8 @@ fn assembled_aem1_without_elastic_modes_in_vacuo_is_eq_24() {
         let s = c64::new(0.0, w);
         let got = asefin_statespace::polynomial_eval(&tf.num, s)
             / asefin_statespace::polynomial_eval(&tf.den, s);
-        assert!((got - eq24(&p, s)).norm() < 1e-10 * eq24(&p, s).norm());
+        let exact = eq24_at(&p, p.total_inertia_at_motor(J_FIN), s);
+        assert!((got - exact).norm() < 1e-10 * exact.norm());
     }
 }
 
@@ -114,13 +96,7 @@ fn rigid_model_equals_aem1_with_quasi_steady_aero_and_no_elastic_modes() {
     let flight = FlightCondition::new(1.225, 250.0).unwrap();
     let q = 0.5 * 1.225 * 250.0 * 250.0;
     let a0_cc = -1.2e-3; // restoring: Q_cc(0) < 0 [N·m/rad per Pa]
-    let aero = aeroelastic_state_space(
-        &structure(0),
-        &quasi_steady_rfa(0, a0_cc),
-        SEMICHORD,
-        &flight,
-    )
-    .unwrap();
+    let aero = assembled(0, a0_cc, &flight);
     let aem1 = topology::aem1(&p, &aero).unwrap();
     let rigid = topology::rigid(&p, &RigidFin::from_gaf(J_FIN, q, a0_cc)).unwrap();
     let fr = |lp: &topology::ActuatorLoop, name: &str, w: f64| -> c64 {
@@ -154,13 +130,7 @@ fn rigid_model_equals_aem1_with_quasi_steady_aero_and_no_elastic_modes() {
 fn elastic_topologies_on_the_assembled_model() {
     let p = ActuatorParameters::catalogue_example();
     let flight = FlightCondition::new(1.225, 250.0).unwrap();
-    let aero = aeroelastic_state_space(
-        &structure(3),
-        &quasi_steady_rfa(3, -1.2e-3),
-        SEMICHORD,
-        &flight,
-    )
-    .unwrap();
+    let aero = assembled(3, -1.2e-3, &flight);
     let a1 = topology::aem1(&p, &aero).unwrap();
     let a2 = topology::aem2(&p, &aero).unwrap();
     for name in &aero.output_names {

@@ -151,30 +151,27 @@ fn each_malformed_category_names_its_field() {
     }
     // Unknown and duplicated fields, text that is not JSON.
     let text = valid_text();
-    let extra = text.replacen('{', "{\"stiffness\": 1,", 1);
-    assert!(
-        error_of(&extra).contains("`stiffness`: unknown field"),
-        "{}",
-        error_of(&extra)
-    );
-    let first_wrong = text.replacen('{', "{\"matrices\": 0,", 1);
-    assert!(
-        error_of(&first_wrong).contains("duplicate field `matrices`"),
-        "{}",
-        error_of(&first_wrong)
-    );
-    let twice = text.replacen('{', "{\"mach\": 0.3,", 1);
-    assert!(
-        error_of(&twice).contains("duplicate field `mach`"),
-        "{}",
-        error_of(&twice)
-    );
-    let huge = text.replacen("0.5,", "1e999,", 1);
-    assert!(
-        error_of(&huge).contains("number out of range at line"),
-        "{}",
-        error_of(&huge)
-    );
+    for (bad, expected) in [
+        (
+            text.replacen('{', "{\"stiffness\": 1,", 1),
+            "`stiffness`: unknown field",
+        ),
+        (
+            text.replacen('{', "{\"matrices\": 0,", 1),
+            "duplicate field `matrices`",
+        ),
+        (
+            text.replacen('{', "{\"mach\": 0.3,", 1),
+            "duplicate field `mach`",
+        ),
+        (
+            text.replacen("0.5,", "1e999,", 1),
+            "number out of range at line",
+        ),
+    ] {
+        let e = error_of(&bad);
+        assert!(e.contains(expected), "{e}");
+    }
     let nan = text.replacen("0.5,", "NaN,", 1);
     assert!(
         names_field_or_position(&error_of(&nan)),

@@ -20,9 +20,15 @@ use asefin_aero::supersonic::SupersonicLiftingSurface;
 use asefin_aero::{AeroError, AeroModel, BoxShapes, Divisions, LiftingSurface};
 use asefin_core::c64;
 
+/// The model of the one lifting surface `surface` with its mirror image in y = 0 (root
+/// reflection).
+fn one_surface(surface: LiftingSurface) -> AeroModel {
+    AeroModel::new(vec![surface], true).unwrap()
+}
+
 /// C_Lα [1/rad] of `surface` at Mach `mach` on a grid of `n` chordwise boxes.
 fn lift_slope(surface: LiftingSurface, mach: f64, n: usize) -> f64 {
-    let model = AeroModel::new(vec![surface], true).unwrap();
+    let model = one_surface(surface);
     let t = SupersonicLiftingSurface { chordwise_boxes: n }
         .rigid_coefficients(&model, mach, 0.5, 0.0, &[0.0])
         .unwrap();
@@ -190,7 +196,7 @@ fn lifting_surface_strip(s: Section, mach: f64, k: f64, boxes: usize) -> [[c64; 
     let b = s.semichord();
     let q = |span: f64| {
         let surface = LiftingSurface::trapezoid(s.chord, s.chord, span, 0.0, 0.0, 8, 8);
-        let model = AeroModel::new(vec![surface], true).unwrap();
+        let model = one_surface(surface);
         let shapes = BoxShapes::rigid_plunge_pitch(&model, b, s.elastic_axis);
         let names = ["plunge".to_string(), "pitch".to_string()];
         SupersonicLiftingSurface {
@@ -235,7 +241,7 @@ fn pressure_strip(s: Section, mach: f64, k: f64, boxes: usize) -> [[c64; 2]; 2] 
             Divisions::Fractions(f)
         },
     };
-    let model = AeroModel::new(vec![surface], true).unwrap();
+    let model = one_surface(surface);
     let b = s.semichord();
     let shapes = BoxShapes::rigid_plunge_pitch(&model, b, s.elastic_axis);
     let cp = SupersonicLiftingSurface {
@@ -487,11 +493,7 @@ fn typical_section_flutter_against_exact_and_piston_theory() {
 #[test]
 fn bad_inputs_are_refused_by_name() {
     let method = SupersonicLiftingSurface::default();
-    let rect = AeroModel::new(
-        vec![LiftingSurface::trapezoid(1.0, 1.0, 1.0, 0.0, 0.0, 4, 4)],
-        true,
-    )
-    .unwrap();
+    let rect = one_surface(LiftingSurface::trapezoid(1.0, 1.0, 1.0, 0.0, 0.0, 4, 4));
     let rigid = |m: &AeroModel| BoxShapes::rigid_plunge_pitch(m, 0.5, 0.0);
     let names = ["plunge".to_string(), "pitch".to_string()];
     let gaf =
@@ -503,42 +505,30 @@ fn bad_inputs_are_refused_by_name() {
     let e = gaf(&rect, 6.0).unwrap_err().to_string();
     assert!(e.contains("1.05 <= M <= 5"), "{e}");
     // Mach 2: the Mach lines are swept 60°; a 60° leading edge is sonic.
-    let sonic = AeroModel::new(
-        vec![LiftingSurface::trapezoid(
-            1.0,
-            0.5,
-            1.0,
-            60f64.to_radians(),
-            0.0,
-            4,
-            4,
-        )],
-        true,
-    )
-    .unwrap();
+    let sonic = one_surface(LiftingSurface::trapezoid(
+        1.0,
+        0.5,
+        1.0,
+        60f64.to_radians(),
+        0.0,
+        4,
+        4,
+    ));
     let e = gaf(&sonic, 2.0).unwrap_err().to_string();
     assert!(e.contains("leading edge") && e.contains("sonic"), "{e}");
     // A trailing edge swept 45° is subsonic at Mach 1.2 (Mach lines swept 33.6°).
-    let swept = AeroModel::new(
-        vec![LiftingSurface::trapezoid(
-            1.0,
-            1.0,
-            1.0,
-            45f64.to_radians(),
-            0.0,
-            4,
-            4,
-        )],
-        true,
-    )
-    .unwrap();
+    let swept = one_surface(LiftingSurface::trapezoid(
+        1.0,
+        1.0,
+        1.0,
+        45f64.to_radians(),
+        0.0,
+        4,
+        4,
+    ));
     let e = gaf(&swept, 1.2).unwrap_err().to_string();
     assert!(e.contains("trailing edge") && e.contains("subsonic"), "{e}");
-    let bent = AeroModel::new(
-        vec![LiftingSurface::trapezoid(1.0, 1.0, 1.0, 0.0, 0.2, 4, 4)],
-        true,
-    )
-    .unwrap();
+    let bent = one_surface(LiftingSurface::trapezoid(1.0, 1.0, 1.0, 0.0, 0.2, 4, 4));
     let e = gaf(&bent, 2.0).unwrap_err().to_string();
     assert!(e.contains("planar"), "{e}");
     // A surface in another's wake (tandem), and one spanning −y (normal −z).
@@ -650,7 +640,7 @@ fn a_cambering_mode_through_the_box_shapes() {
         chordwise: Divisions::Uniform(n_c),
         spanwise: Divisions::Fractions(fractions),
     };
-    let model = AeroModel::new(vec![surface], true).unwrap();
+    let model = one_surface(surface);
     let boxes = model.boxes();
     let at = |m: usize, x: f64| CHORD_MODES[m](x);
     let shapes = BoxShapes {

@@ -340,14 +340,22 @@ fn spline_exactness_and_gaf_linearity() {
     }
 }
 
-/// GAF JSON round trip and validation errors naming the field.
-#[test]
-fn gaf_json_round_trip_and_errors() {
-    let fin = LiftingSurface::trapezoid(0.2, 0.1, 0.15, 0.5, 0.0, 2, 2);
+/// The small fin (0.2/0.1 m chords, 0.15 m span, 0.5 rad sweep) on `chordwise` × `spanwise`
+/// boxes, its rigid plunge and hinge pitch (b = 0.1 m, x_h = 0.05 m) and their GAF table at
+/// M = 0.75, k = 0, 0.2, 1.
+fn small_fin_gaf(chordwise: usize, spanwise: usize) -> (AeroModel, BoxShapes, GafTable) {
+    let fin = LiftingSurface::trapezoid(0.2, 0.1, 0.15, 0.5, 0.0, chordwise, spanwise);
     let m = AeroModel::new(vec![fin], true).unwrap();
     let shapes = BoxShapes::rigid_plunge_pitch(&m, 0.1, 0.05);
     let names = vec!["plunge".to_string(), "hinge".to_string()];
     let t = compute_gaf_from_box_shapes(&m, &shapes, &names, 0.75, 0.1, &[0.0, 0.2, 1.0]).unwrap();
+    (m, shapes, t)
+}
+
+/// GAF JSON round trip and validation errors naming the field.
+#[test]
+fn gaf_json_round_trip_and_errors() {
+    let (_, _, t) = small_fin_gaf(2, 2);
     let text = t.to_json_string();
     let back = GafTable::from_json_str(&text).unwrap();
     assert_eq!(back.mode_names, t.mode_names);
@@ -448,11 +456,7 @@ fn bad_input_errors() {
 /// chordwise ΔCp of a strip, x/c inside (0, 1) and increasing (a strip that does not exist refused).
 #[test]
 fn figure_series() {
-    let fin = LiftingSurface::trapezoid(0.2, 0.1, 0.15, 0.5, 0.0, 4, 2);
-    let m = AeroModel::new(vec![fin], true).unwrap();
-    let shapes = BoxShapes::rigid_plunge_pitch(&m, 0.1, 0.05);
-    let names = vec!["plunge".to_string(), "hinge".to_string()];
-    let t = compute_gaf_from_box_shapes(&m, &shapes, &names, 0.75, 0.1, &[0.0, 0.2, 1.0]).unwrap();
+    let (m, shapes, t) = small_fin_gaf(4, 2);
     let q11 = gaf_element(&t, 1, 1).unwrap();
     assert_eq!(q11.len(), 3);
     assert_eq!(q11[2], t.matrices[2][(1, 1)]);

@@ -7,11 +7,11 @@ use crate::support;
 
 use asefin_analysis::{
     DampingConvention, FlightCondition, FlightSchedule, FlutterAnalysis, ModeLabels, PkOptions,
-    PkProblem, SEA_LEVEL_DENSITY, StateSpaceFlutterOptions, pk_flutter, state_space_flutter,
+    SEA_LEVEL_DENSITY, StateSpaceFlutterOptions, pk_flutter, state_space_flutter,
 };
 use asefin_core::Mat;
 use asefin_core::atmosphere::Atmosphere;
-use support::{TypicalSection, imported_table, partition};
+use support::{TypicalSection, pk_problem};
 
 /// One mode ẍ + c(U)ẋ + ω²x = 0, c(U) = 2ζω(1 − U/100): flutter at U = 100 m/s exactly.
 fn one_mode(p: &FlightCondition) -> Result<Mat<f64>, String> {
@@ -130,15 +130,13 @@ fn conventions_give_the_same_state_space_crossings() {
 #[test]
 fn conventions_give_the_same_pk_crossings() {
     let s = TypicalSection::hodges_pierce();
-    let problem = PkProblem::hinge_held(&partition(&s), &imported_table(&s)).unwrap();
-    let schedule = FlightSchedule::Fixed {
-        density: s.rho,
-        mach: 0.0,
-    };
-    let velocities: Vec<f64> = (1..=56)
-        .map(|i| (0.05 * i as f64 + 0.1) * s.b * s.omega_theta)
-        .collect();
-    let asefin = pk_flutter(&problem, &schedule, &velocities, &PkOptions::default()).unwrap();
+    let asefin = pk_flutter(
+        &pk_problem(&s),
+        &s.fixed_schedule(),
+        &s.velocities(),
+        &PkOptions::default(),
+    )
+    .unwrap();
     let nastran = asefin
         .clone()
         .with_damping_convention(DampingConvention::Nastran, Some(s.b));

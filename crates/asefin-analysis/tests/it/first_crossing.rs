@@ -8,12 +8,10 @@ use crate::support;
 
 use asefin_analysis::{
     FirstCrossingOptions, FlightCondition, FlightSchedule, ModeLabels, StateSpaceFlutterOptions,
-    elastic_mode_labels, first_flutter_crossing, state_space_flutter,
+    first_flutter_crossing, state_space_flutter,
 };
 use asefin_core::Mat;
-use asefin_rfa::{RfaModel, RogerOptions, fit_roger};
-use asefin_statespace::AeroelasticModel;
-use support::{TypicalSection, exact_flutter, imported_table, partition};
+use support::{TypicalSection, exact_flutter, roger_model};
 
 const SCHEDULE: FlightSchedule = FlightSchedule::Fixed {
     density: 1.225,
@@ -145,28 +143,9 @@ fn a_sweep_stopped_after_the_first_onset_keeps_the_lowest_crossing() {
 #[test]
 fn typical_section_first_crossing_matches_the_tracked_locus() {
     let s = TypicalSection::hodges_pierce();
-    let table = imported_table(&s);
-    let fit = fit_roger(
-        &table.reduced_frequencies,
-        &table.matrices,
-        &RogerOptions::with_lags(vec![0.05, 0.2, 0.5, 1.0]),
-    )
-    .unwrap();
-    let structure = partition(&s);
-    let labels = elastic_mode_labels(&structure, &table.mode_names[1..]).unwrap();
-    let model = AeroelasticModel::new(
-        structure,
-        RfaModel::Roger(Box::new(fit)),
-        table.reference_semichord,
-    )
-    .unwrap();
-    let schedule = FlightSchedule::Fixed {
-        density: s.rho,
-        mach: 0.0,
-    };
-    let velocities: Vec<f64> = (1..=56)
-        .map(|i| (0.05 * i as f64 + 0.1) * s.b * s.omega_theta)
-        .collect();
+    let (model, labels) = roger_model(&s, vec![0.05, 0.2, 0.5, 1.0]);
+    let schedule = s.fixed_schedule();
+    let velocities = s.velocities();
     let system =
         |p: &FlightCondition| -> Result<Mat<f64>, String> { Ok(model.state_space(p).unwrap().a) };
     let ns = model.structure().n_elastic();

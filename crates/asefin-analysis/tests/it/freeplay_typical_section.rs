@@ -118,6 +118,21 @@ fn channels<'a>(sys: &'a StateSpace, sec: &Section, delta: f64) -> FreeplayChann
     }
 }
 
+/// The same freeplay on the plant family `build` (the section's [`plant`] at each velocity),
+/// for the multi-harmonic balance.
+fn family<'a>(
+    build: &'a dyn Fn(f64) -> asefin_analysis::Result<StateSpace>,
+    sec: &Section,
+    delta: f64,
+) -> FreeplayFamily<'a> {
+    FreeplayFamily {
+        system: build,
+        torque_input: 0,
+        twist_output: 0,
+        freeplay: freeplay(sec, delta),
+    }
+}
+
 fn balance(sec: &Section, u: f64, delta: f64) -> Vec<LcoSolution> {
     let sys = plant(sec, u);
     let ch = channels(&sys, sec, delta);
@@ -394,12 +409,7 @@ fn harmonic_balance_onset(sec: &Section, delta: f64, march_fold: f64, march: &[(
     let m = 4096;
     let br = harmonic_branch(sec, delta, n, m, 60);
     let build = |u: f64| Ok(plant(sec, u));
-    let family = FreeplayFamily {
-        system: &build,
-        torque_input: 0,
-        twist_output: 0,
-        freeplay: freeplay(sec, delta),
-    };
+    let family = family(&build, sec, delta);
     let opts = family_options(n, m);
     // The stable-side cycle at u (the largest amplitude) and its largest Floquet multiplier.
     let cycle_at = |u: f64| {
@@ -503,27 +513,11 @@ fn harmonic_branch(sec: &Section, delta: f64, n: usize, m: usize, points: usize)
     let u0 = 0.8 * uf;
     let seed = balance(sec, u0, delta)[0];
     let build = |u: f64| Ok(plant(sec, u));
-    let family = FreeplayFamily {
-        system: &build,
-        torque_input: 0,
-        twist_output: 0,
-        freeplay: freeplay(sec, delta),
-    };
+    let family = family(&build, sec, delta);
     let amps: Vec<f64> = (0..=points)
         .map(|k| delta * (1.0 + 1e-3 * (3e4f64).powf(k as f64 / points as f64)))
         .collect();
-    multi_harmonic_branch(
-        &family,
-        u0,
-        &seed,
-        &amps,
-        &MultiHarmonicOptions {
-            harmonics: n,
-            time_points: m,
-            ..Default::default()
-        },
-    )
-    .unwrap()
+    multi_harmonic_branch(&family, u0, &seed, &amps, &family_options(n, m)).unwrap()
 }
 
 fn family_options(n: usize, m: usize) -> MultiHarmonicOptions {
@@ -548,12 +542,7 @@ fn one_harmonic_is_the_describing_function() {
     let m = 1 << 16;
     let br = harmonic_branch(&sec, delta, 1, m, 60);
     let build = |u: f64| Ok(plant(&sec, u));
-    let family = FreeplayFamily {
-        system: &build,
-        torque_input: 0,
-        twist_output: 0,
-        freeplay: freeplay(&sec, delta),
-    };
+    let family = family(&build, &sec, delta);
     let mut worst: f64 = 0.0;
     for frac in [0.6, 0.7, 0.8, 0.9, 0.95] {
         let u = frac * uf;

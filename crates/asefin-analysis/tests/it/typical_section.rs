@@ -10,16 +10,13 @@
 use crate::support;
 
 use asefin_analysis::{
-    FlightCondition, FlightSchedule, GafInterpolant, ModeLabels, PkOptions, PkProblem,
-    StateSpaceFlutterOptions, elastic_mode_labels, fin_state_space_flutter, pk_flutter,
+    FlightCondition, FlutterAnalysis, FlutterCrossing, FlutterReport, GafInterpolant, ModeLabels,
+    PkOptions, PkProblem, StateSpaceFlutterOptions, fin_state_space_flutter, pk_flutter,
     state_space_flutter,
 };
 use asefin_core::Mat;
-use asefin_rfa::RfaModel;
-use asefin_rfa::{RogerOptions, fit_roger};
-use asefin_statespace::AeroelasticModel;
 use support::{
-    TypicalSection, bessel, exact_flutter, imported_table, karpel_matrix, partition, roger_fit,
+    TypicalSection, bessel, exact_flutter, karpel_matrix, pk_problem, roger_fit, roger_model,
     table_k, theodorsen,
 };
 
@@ -60,10 +57,6 @@ fn theodorsen_function_matches_tables() {
     }
 }
 
-fn pk_problem(s: &TypicalSection) -> PkProblem {
-    PkProblem::hinge_held(&partition(s), &imported_table(s)).unwrap()
-}
-
 /// The same problem built directly from Q(k) (no GAF import), for the own-assembly test.
 fn direct_pk_problem(s: &TypicalSection) -> PkProblem {
     let k = table_k();
@@ -91,6 +84,67 @@ fn velocity_grid(s: &TypicalSection) -> Vec<f64> {
         .collect()
 }
 
+/// The p-k analysis of `problem` on the section's schedule and [`velocity_grid`].
+fn pk(s: &TypicalSection, problem: &PkProblem) -> FlutterAnalysis {
+    pk_flutter(
+        problem,
+        &s.fixed_schedule(),
+        &velocity_grid(s),
+        &PkOptions::default(),
+    )
+    .unwrap()
+}
+
+/// Asserts the first flutter point `f` of the method `label` against the published
+/// U/(bω_θ) within 0.4 % and the exact flutter determinant within `speed_tol` in speed and
+/// `frequency_tol` in frequency (relative).
+fn assert_published_and_exact(
+    s: &TypicalSection,
+    f: &FlutterCrossing,
+    label: &str,
+    speed_tol: f64,
+    frequency_tol: f64,
+) {
+    let (u_exact, w_exact) = exact_flutter(s);
+    let v = s.reduced_velocity(f.velocity);
+    let w = f.frequency_hz * 2.0 * std::f64::consts::PI;
+    eprintln!(
+        "{label}: U/(b w_theta) = {v:.5}, w/w_theta = {:.5}, mode {}",
+        w / s.omega_theta,
+        f.mode
+    );
+    eprintln!(
+        "{label} against the exact determinant: U {:.2e}, ω {:.2e}",
+        f.velocity / u_exact - 1.0,
+        w / w_exact - 1.0
+    );
+    assert!((v / PUBLISHED_FLUTTER_SPEED - 1.0).abs() < 0.004, "{v}");
+    assert!(
+        (f.velocity / u_exact - 1.0).abs() < speed_tol,
+        "{} vs {u_exact}",
+        f.velocity
+    );
+    assert!(
+        (w / w_exact - 1.0).abs() < frequency_tol,
+        "{w} vs {w_exact}"
+    );
+}
+
+/// Asserts the first static divergence of `report` at the analytic U_D/(bω_θ) = √8 (within
+/// 0.01 m/s) and returns it.
+fn assert_divergence_at_sqrt_8<'r>(
+    s: &TypicalSection,
+    report: &'r FlutterReport,
+) -> &'r FlutterCrossing {
+    let d = report.first_divergence().unwrap();
+    assert!(
+        (d.velocity - 8f64.sqrt() * s.b * s.omega_theta).abs() < 0.01,
+        "{}",
+        d.velocity
+    );
+    d
+}
+
 /// Source: the k-method at g = 0 with exact C(k) is the flutter determinant itself; it must
 /// agree with the published U/(bω_θ) ≈ 2.18 (Hodges & Pierce): measured +0.18 %, asserted within
 /// 0.4 % (the published value has three digits, ±0.23 %).
@@ -113,43 +167,12 @@ fn exact_flutter_determinant_matches_published_speed() {
 #[test]
 fn pk_flutter_speed_and_frequency() {
     let s = TypicalSection::hodges_pierce();
-    let problem = pk_problem(&s);
-    let schedule = FlightSchedule::Fixed {
-        density: s.rho,
-        mach: 0.0,
-    };
-    let result = pk_flutter(
-        &problem,
-        &schedule,
-        &velocity_grid(&s),
-        &PkOptions::default(),
-    )
-    .unwrap();
+    let result = pk(&s, &pk_problem(&s));
     let f = result.report.first_flutter().unwrap();
-    let (u_exact, w_exact) = exact_flutter(&s);
-    let v = s.reduced_velocity(f.velocity);
-    let w = f.frequency_hz * 2.0 * std::f64::consts::PI;
-    eprintln!(
-        "p-k: U/(b w_theta) = {v:.5}, w/w_theta = {:.5}, mode {}",
-        w / s.omega_theta,
-        f.mode
-    );
-    eprintln!(
-        "p-k against the exact determinant: U {:.2e}, ω {:.2e}",
-        f.velocity / u_exact - 1.0,
-        w / w_exact - 1.0
-    );
-    assert!((v / PUBLISHED_FLUTTER_SPEED - 1.0).abs() < 0.004, "{v}");
-    assert!((f.velocity / u_exact - 1.0).abs() < 1e-5);
-    assert!((w / w_exact - 1.0).abs() < 1e-5, "{w} vs {w_exact}");
+    assert_published_and_exact(&s, f, "p-k", 1e-5, 1e-5);
     assert!((f.dynamic_pressure - 0.5 * s.rho * f.velocity * f.velocity).abs() < 1e-9);
     // Static divergence, analytic: det(K − q Q_R(0)) = 0 ⇒ U_D/(bω_θ) = √(μ r² / (1 + 2a)) = √8.
-    let d = result.report.first_divergence().unwrap();
-    assert!(
-        (d.velocity - 8f64.sqrt() * s.b * s.omega_theta).abs() < 0.01,
-        "{}",
-        d.velocity
-    );
+    let d = assert_divergence_at_sqrt_8(&s, &result.report);
     // The null vector of K − q Q_R(0) is h/b = −5θ (lift-induced plunge): best correlated
     // with the plunge mode.
     assert_eq!(d.mode, "plunge");
@@ -166,57 +189,18 @@ fn lags() -> Vec<f64> {
 #[test]
 fn state_space_flutter_speed_and_frequency() {
     let s = TypicalSection::hodges_pierce();
-    let table = imported_table(&s);
-    let fit = fit_roger(
-        &table.reduced_frequencies,
-        &table.matrices,
-        &RogerOptions::with_lags(lags()),
-    )
-    .unwrap();
-
-    let structure = partition(&s);
-    let labels = elastic_mode_labels(&structure, &table.mode_names[1..]).unwrap();
-    let model = AeroelasticModel::new(
-        structure.clone(),
-        RfaModel::Roger(Box::new(fit)),
-        table.reference_semichord,
-    )
-    .unwrap();
-    let schedule = FlightSchedule::Fixed {
-        density: s.rho,
-        mach: 0.0,
-    };
-    let result = fin_state_space_flutter(&model, &schedule, &velocity_grid(&s), labels).unwrap();
+    let (model, labels) = roger_model(&s, lags());
+    let result =
+        fin_state_space_flutter(&model, &s.fixed_schedule(), &velocity_grid(&s), labels).unwrap();
     let f = result.report.first_flutter().unwrap();
-    let (u_exact, w_exact) = exact_flutter(&s);
-    let v = s.reduced_velocity(f.velocity);
-    let w = f.frequency_hz * 2.0 * std::f64::consts::PI;
-    eprintln!(
-        "ss (rfa+statespace): U/(b w_theta) = {v:.5}, w/w_theta = {:.5}, mode {}",
-        w / s.omega_theta,
-        f.mode
-    );
-    assert!((v / PUBLISHED_FLUTTER_SPEED - 1.0).abs() < 0.004, "{v}");
-    assert!((f.velocity / u_exact - 1.0).abs() < 1.5e-3);
-    assert!((w / w_exact - 1.0).abs() < 1.5e-3);
-    let pk = pk_flutter(
-        &pk_problem(&s),
-        &schedule,
-        &velocity_grid(&s),
-        &PkOptions::default(),
-    )
-    .unwrap();
+    assert_published_and_exact(&s, f, "ss (rfa+statespace)", 1.5e-3, 1.5e-3);
+    let pk = pk(&s, &pk_problem(&s));
     let fp = pk.report.first_flutter().unwrap();
     assert!((f.velocity / fp.velocity - 1.0).abs() < 1.5e-3);
     assert!((f.frequency_hz / fp.frequency_hz - 1.0).abs() < 1.5e-3);
     assert_eq!(f.mode, fp.mode);
     // Divergence U_D/(bω_θ) = √8 (analytic; the RFA is exact at k = 0, so A0 = Q_R(0)).
-    let d = result.report.first_divergence().unwrap();
-    assert!(
-        (d.velocity - 8f64.sqrt() * s.b * s.omega_theta).abs() < 0.01,
-        "{}",
-        d.velocity
-    );
+    assert_divergence_at_sqrt_8(&s, &result.report);
 }
 
 /// Source: same references, second state-space path: the test's own least-squares Roger fit
@@ -233,10 +217,6 @@ fn state_space_flutter_own_assembly() {
     let system = |p: &FlightCondition| -> Result<Mat<f64>, String> {
         Ok(karpel_matrix(&s, &rfa, &lags, p.velocity))
     };
-    let schedule = FlightSchedule::Fixed {
-        density: s.rho,
-        mach: 0.0,
-    };
     let labels = ModeLabels::from_structure(
         s.mass().as_ref(),
         s.stiffness().as_ref(),
@@ -244,27 +224,12 @@ fn state_space_flutter_own_assembly() {
     )
     .unwrap();
     let options = StateSpaceFlutterOptions::new(0..2, labels);
-    let result = state_space_flutter(system, &schedule, &velocity_grid(&s), &options).unwrap();
+    let result =
+        state_space_flutter(system, &s.fixed_schedule(), &velocity_grid(&s), &options).unwrap();
     let f = result.report.first_flutter().unwrap();
-    let (u_exact, w_exact) = exact_flutter(&s);
-    let v = s.reduced_velocity(f.velocity);
-    let w = f.frequency_hz * 2.0 * std::f64::consts::PI;
-    eprintln!(
-        "ss: U/(b w_theta) = {v:.5}, w/w_theta = {:.5}, mode {}",
-        w / s.omega_theta,
-        f.mode
-    );
-    assert!((v / PUBLISHED_FLUTTER_SPEED - 1.0).abs() < 0.004, "{v}");
-    assert!((f.velocity / u_exact - 1.0).abs() < 5e-4);
-    assert!((w / w_exact - 1.0).abs() < 1.2e-3);
+    assert_published_and_exact(&s, f, "ss", 5e-4, 1.2e-3);
 
-    let pk = pk_flutter(
-        &direct_pk_problem(&s),
-        &schedule,
-        &velocity_grid(&s),
-        &PkOptions::default(),
-    )
-    .unwrap();
+    let pk = pk(&s, &direct_pk_problem(&s));
     let fp = pk.report.first_flutter().unwrap();
     assert!((f.velocity / fp.velocity - 1.0).abs() < 5e-4);
     assert_eq!(f.mode, fp.mode);

@@ -165,32 +165,19 @@ fn shear_factors_add_the_timoshenko_deflection() {
     let (l, e, g, a) = (0.15, s.youngs_modulus, s.shear_modulus, s.area);
     let b = [l, 0.0, 0.0];
     let v = [0.0, 1.0, 0.0];
-    let u = tip(
-        &s,
-        &BeamEnds::default(),
-        b,
-        v,
-        [0.0, 1.0, 0.0, 0.0, 0.0, 0.0],
-    );
-    let want = l.powi(3) / (3.0 * e * s.i1) + l / (0.6 * g * a);
-    assert!(
-        (u[1] / want - 1.0).abs() < 1e-9,
-        "plane 1: {} vs {want}",
-        u[1]
-    );
-    let u = tip(
-        &s,
-        &BeamEnds::default(),
-        b,
-        v,
-        [0.0, 0.0, 1.0, 0.0, 0.0, 0.0],
-    );
-    let want = l.powi(3) / (3.0 * e * s.i2) + l / (0.85 * g * a);
-    assert!(
-        (u[2] / want - 1.0).abs() < 1e-9,
-        "plane 2: {} vs {want}",
-        u[2]
-    );
+    // A unit tip force along component `k` (1: plane 1, 2: plane 2) bends with I_k and
+    // shears with its factor.
+    for (k, inertia, factor) in [(1, s.i1, 0.6), (2, s.i2, 0.85)] {
+        let mut load = [0.0; 6];
+        load[k] = 1.0;
+        let u = tip(&s, &BeamEnds::default(), b, v, load);
+        let want = l.powi(3) / (3.0 * e * inertia) + l / (factor * g * a);
+        assert!(
+            (u[k] / want - 1.0).abs() < 1e-9,
+            "plane {k}: {} vs {want}",
+            u[k]
+        );
+    }
     let coupled = BeamSection {
         product_of_inertia: 1e-12,
         ..s

@@ -43,14 +43,14 @@ fn lambdas(t_over_a: f64, n: usize) -> Vec<f64> {
     omega2.iter().map(|w2| w2.sqrt() * scale).collect()
 }
 
-/// Modes 1–5 within 1.5 % on a 16 × 16 mesh (t/a = 0.01).
-#[test]
-fn cantilever_square_plate_modes_1_to_5_within_1_5_percent() {
-    let l = lambdas(0.01, 16);
+/// Asserts that λ of modes 1–5 at t/a = `t_over_a` on an `n` × `n` mesh is within
+/// `tolerance` (relative) of the reference values.
+fn assert_lambdas_within(t_over_a: f64, n: usize, tolerance: f64) {
+    let l = lambdas(t_over_a, n);
     for (i, (x, r)) in l.iter().zip(REFERENCE).enumerate() {
         let err = (x / r - 1.0).abs();
         assert!(
-            err < 0.015,
+            err < tolerance,
             "mode {}: λ = {x:.4}, reference {r}, error {:.2} %",
             i + 1,
             100.0 * err
@@ -58,18 +58,15 @@ fn cantilever_square_plate_modes_1_to_5_within_1_5_percent() {
     }
 }
 
+/// Modes 1–5 within 1.5 % on a 16 × 16 mesh (t/a = 0.01).
+#[test]
+fn cantilever_square_plate_modes_1_to_5_within_1_5_percent() {
+    assert_lambdas_within(0.01, 16, 0.015);
+}
+
 /// Thin limit t/a = 0.001: still within 2 % (no shear locking: a locking element would be
 /// far too stiff here).
 #[test]
 fn cantilever_square_plate_thin_limit_does_not_lock() {
-    let l = lambdas(0.001, 16);
-    for (i, (x, r)) in l.iter().zip(REFERENCE).enumerate() {
-        let err = (x / r - 1.0).abs();
-        assert!(
-            err < 0.02,
-            "mode {}: λ = {x:.4}, reference {r}, error {:.2} %",
-            i + 1,
-            100.0 * err
-        );
-    }
+    assert_lambdas_within(0.001, 16, 0.02);
 }

@@ -125,30 +125,23 @@ fn zero_elements() {
 /// A point mass on a grid that does not exist names `point_masses[i].grid`.
 #[test]
 fn bad_point_mass_grid() {
-    let t = Thickness::Uniform(0.006);
-    let pm = [
-        PointMass {
-            grid: 1,
-            mass: 0.1,
-            ixx: 0.0,
-            iyy: 0.0,
-        },
-        PointMass {
-            grid: 57,
-            mass: 0.1,
-            ixx: 0.0,
-            iyy: 0.0,
-        },
-    ];
-    let err = build(
-        reference_planform(),
-        aluminium(),
-        t.clone(),
-        MeshSpec::default(),
-        None,
-        &pm,
-    )
-    .unwrap_err();
+    let point = |grid: usize, mass: f64| PointMass {
+        grid,
+        mass,
+        ixx: 0.0,
+        iyy: 0.0,
+    };
+    let with_masses = |pm: &[PointMass]| {
+        build(
+            reference_planform(),
+            aluminium(),
+            Thickness::Uniform(0.006),
+            MeshSpec::default(),
+            None,
+            pm,
+        )
+    };
+    let err = with_masses(&[point(1, 0.1), point(57, 0.1)]).unwrap_err();
     assert!(
         matches!(
             err,
@@ -166,23 +159,7 @@ fn bad_point_mass_grid() {
         (0, 0.1, "point_masses[0].grid"),
         (3, -0.1, "point_masses[0].mass"),
     ] {
-        let pm = [PointMass {
-            grid,
-            mass,
-            ixx: 0.0,
-            iyy: 0.0,
-        }];
-        expect_key(
-            build(
-                reference_planform(),
-                aluminium(),
-                t.clone(),
-                MeshSpec::default(),
-                None,
-                &pm,
-            ),
-            key,
-        );
+        expect_key(with_masses(&[point(grid, mass)]), key);
     }
 }
 

@@ -7,25 +7,20 @@
 
 #![allow(clippy::unwrap_used)]
 
-use asefin_nastran::Deck;
-use asefin_nastran::bulk::BulkData;
-use asefin_nastran::structure::DeckStructure;
 use std::f64::consts::PI;
 
+use crate::support::{structure, structure_error};
+
 fn frequencies(text: &str, count: usize) -> Vec<f64> {
-    let deck = Deck::parse(text, "beam.bdf").unwrap();
-    let s = DeckStructure::from_bulk(&BulkData::from_deck(&deck).unwrap(), "beam.bdf".as_ref())
-        .unwrap();
-    s.model.modes(count).unwrap().frequencies_hz()
+    structure(text, "beam.bdf")
+        .model
+        .modes(count)
+        .unwrap()
+        .frequencies_hz()
 }
 
 fn error(text: &str) -> String {
-    let deck = Deck::parse(text, "beam.bdf").unwrap();
-    BulkData::from_deck(&deck)
-        .and_then(|b| DeckStructure::from_bulk(&b, "beam.bdf".as_ref()))
-        .map(|_| ())
-        .unwrap_err()
-        .to_string()
+    structure_error(text, "beam.bdf")
 }
 
 /// A line of `n` elements along x (length `l`), every element `element` ("CBAR" or "CBEAM")
@@ -192,39 +187,39 @@ fn cbar_offsets_are_rigid_bars_to_the_grids() {
 #[test]
 fn beams_asefin_does_not_read_are_named() {
     let grids = "MAT1,1,2.1e11,,0.3,7850.\nGRID,1,,0.,0.,0.\nGRID,2,,1.,0.,0.\n";
-    let e = error(&format!(
-        "{grids}PBEAM,1,1,2.e-4,1.e-9,1.e-9,,2.e-9\n,NO,1.0,3.e-4\nCBEAM,1,1,1,2,0.,0.,1.\n"
-    ));
-    assert!(
-        e.contains("beam.bdf:4") && e.contains("PBEAM 1") && e.contains("tapered"),
-        "{e}"
-    );
-    let e = error(&format!("{grids}PBARL,1,1,,HAT\n,1.,1.,.1,.2\n"));
-    assert!(e.contains("PBARL 1") && e.contains("\"HAT\""), "{e}");
-    let e = error(&format!(
-        "{grids}PBAR,1,1,2.e-4,1.e-9,1.e-9,2.e-9\nCBAR,1,1,1,2,0.,0.,1.,GOO\n,,,0.,0.,0.1\n"
-    ));
-    assert!(e.contains("CBAR 1") && e.contains("element system"), "{e}");
-    let e = error(&format!(
-        "{grids}PBAR,1,1,2.e-4,1.e-9,1.e-9,2.e-9\nCBAR,1,1,1,2,0.,0.,1.\n,4,4\n"
-    ));
-    assert!(e.contains("CBAR 1") && e.contains("pin flags"), "{e}");
-    // An OFFT letter that is neither G nor O, even without offsets.
-    let e = error(&format!(
-        "{grids}PBAR,1,1,2.e-4,1.e-9,1.e-9,2.e-9\nCBAR,1,1,1,2,0.,0.,1.,GXX\n"
-    ));
-    assert!(e.contains("CBAR 1") && e.contains("OFFT"), "{e}");
-    // A CBAR takes a PBAR or PBARL, a CBEAM a PBEAM or PBEAML.
-    let e = error(&format!(
-        "{grids}PBEAM,1,1,2.e-4,1.e-9,1.e-9,,2.e-9\nCBAR,1,1,1,2,0.,0.,1.\n"
-    ));
-    assert!(e.contains("CBAR 1") && e.contains("PBAR or PBARL"), "{e}");
-    // PBEAML end B with a blank SO (YES) and another radius: tapered, refused.
-    let e = error(&format!(
-        "{grids}PBEAML,1,1,,ROD\n,0.01,0.,,1.0,0.02\nCBEAM,1,1,1,2,0.,0.,1.\n"
-    ));
-    assert!(e.contains("PBEAML 1") && e.contains("tapered"), "{e}");
-    // Fields past a PBARL's NSM are no part of its layout.
-    let e = error(&format!("{grids}PBARL,1,1,,ROD\n,0.01,0.,7.\n"));
-    assert!(e.contains("PBARL 1") && e.contains("past what"), "{e}");
+    for (cards, wants) in [
+        (
+            "PBEAM,1,1,2.e-4,1.e-9,1.e-9,,2.e-9\n,NO,1.0,3.e-4\nCBEAM,1,1,1,2,0.,0.,1.\n",
+            &["beam.bdf:4", "PBEAM 1", "tapered"][..],
+        ),
+        ("PBARL,1,1,,HAT\n,1.,1.,.1,.2\n", &["PBARL 1", "\"HAT\""]),
+        (
+            "PBAR,1,1,2.e-4,1.e-9,1.e-9,2.e-9\nCBAR,1,1,1,2,0.,0.,1.,GOO\n,,,0.,0.,0.1\n",
+            &["CBAR 1", "element system"],
+        ),
+        (
+            "PBAR,1,1,2.e-4,1.e-9,1.e-9,2.e-9\nCBAR,1,1,1,2,0.,0.,1.\n,4,4\n",
+            &["CBAR 1", "pin flags"],
+        ),
+        // An OFFT letter that is neither G nor O, even without offsets.
+        (
+            "PBAR,1,1,2.e-4,1.e-9,1.e-9,2.e-9\nCBAR,1,1,1,2,0.,0.,1.,GXX\n",
+            &["CBAR 1", "OFFT"],
+        ),
+        // A CBAR takes a PBAR or PBARL, a CBEAM a PBEAM or PBEAML.
+        (
+            "PBEAM,1,1,2.e-4,1.e-9,1.e-9,,2.e-9\nCBAR,1,1,1,2,0.,0.,1.\n",
+            &["CBAR 1", "PBAR or PBARL"],
+        ),
+        // PBEAML end B with a blank SO (YES) and another radius: tapered, refused.
+        (
+            "PBEAML,1,1,,ROD\n,0.01,0.,,1.0,0.02\nCBEAM,1,1,1,2,0.,0.,1.\n",
+            &["PBEAML 1", "tapered"],
+        ),
+        // Fields past a PBARL's NSM are no part of its layout.
+        ("PBARL,1,1,,ROD\n,0.01,0.,7.\n", &["PBARL 1", "past what"]),
+    ] {
+        let e = error(&format!("{grids}{cards}"));
+        assert!(wants.iter().all(|w| e.contains(w)), "{cards}: {e}");
+    }
 }

@@ -8,23 +8,15 @@
 #![allow(clippy::unwrap_used)]
 
 use asefin_modal::{
-    FinStructure, MassMatrix, Material, Mesh, MeshSpec, ModalModel, Planform, RootAttachment,
-    Shaft, Thickness,
+    FinStructure, MassMatrix, Mesh, ModalModel, PlateLaw, RootAttachment, Shaft, Thickness,
 };
 use asefin_nastran::fin::{DeckOptions, FinDeck, HingeSource};
-use std::path::PathBuf;
 
-fn deck_path() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data/decks/tiny_fin.bdf")
-}
-
-fn options() -> DeckOptions {
-    DeckOptions {
-        hinge_spring: Some(300),
-        shaft_inertia: 1e-5,
-        ..DeckOptions::default()
-    }
-}
+use crate::support::{
+    REFERENCE_MESH, assert_same_modes, fin_error, fin_frequencies, reference_material,
+    reference_mesh, reference_planform, reference_structure, rel, tiny_fin, tiny_fin_options,
+    tiny_fin_path, with_cquad4_mcid_0,
+};
 
 /// The same fin from its parameters (the reference fin's, 3 × 3 mesh), consistent mass.
 fn reference() -> ModalModel {
@@ -34,16 +26,6 @@ fn reference() -> ModalModel {
 /// The same fin from its parameters with the plate mass `mass`.
 fn reference_with(mass: MassMatrix) -> ModalModel {
     reference_on(mass, false)
-}
-
-/// The reference fin's planform (the tiny deck's CAERO1).
-fn reference_planform() -> Planform {
-    Planform {
-        root_chord: 0.20,
-        tip_chord: 0.10,
-        span: 0.1422845,
-        le_sweep: 30f64.to_radians(),
-    }
 }
 
 /// The tiny deck's shaft: CELAS2 300 in torsion, the bending and plunge springs, J_s of the
@@ -61,19 +43,7 @@ fn reference_shaft() -> Shaft {
 /// The same fin from its parameters, each plate quadrilateral [a, b, c, d] cut into the
 /// triangles [a, b, c] and [a, c, d] when `triangles`.
 fn reference_on(mass: MassMatrix, triangles: bool) -> ModalModel {
-    let planform = reference_planform();
-    let shaft = reference_shaft();
-    let material = Material {
-        youngs_modulus: 55.0e9,
-        poisson: 0.30,
-        density: 1600.0,
-        rigid: false,
-    };
-    let mesh = MeshSpec {
-        chordwise: 3,
-        spanwise: 3,
-    };
-    let mut mesh = Mesh::trapezoid(&planform, mesh).unwrap();
+    let mut mesh = reference_mesh();
     if triangles {
         let elements = mesh
             .elements()
@@ -82,27 +52,14 @@ fn reference_on(mass: MassMatrix, triangles: bool) -> ModalModel {
             .collect();
         mesh = Mesh::general(mesh.grids().to_vec(), elements, mesh.root_grids().to_vec()).unwrap();
     }
-    FinStructure::from_mesh_with_mass(
-        mesh,
-        material,
-        &Thickness::Uniform(2.128384e-3),
-        Some(shaft),
-        &[],
-        0.07,
-        mass,
-    )
-    .unwrap()
-    .modal_model(3, 0.02)
-    .unwrap()
-}
-
-fn rel(a: f64, b: f64) -> f64 {
-    (a - b).abs() / b.abs().max(1e-300)
+    reference_structure(mesh, Some(reference_shaft()), mass)
+        .modal_model(3, 0.02)
+        .unwrap()
 }
 
 #[test]
 fn deck_gives_the_modes_of_the_model_parameters() {
-    let fin = FinDeck::read(deck_path(), &options()).unwrap();
+    let fin = FinDeck::read(tiny_fin_path(), &tiny_fin_options()).unwrap();
     assert_eq!(
         fin.hinge,
         HingeSource::Spring {
@@ -126,14 +83,7 @@ fn deck_gives_the_modes_of_the_model_parameters() {
     );
     let deck = fin.structure().unwrap().modal_model(3, 0.02).unwrap();
     let want = reference();
-    for (f, w) in deck
-        .elastic_frequencies_hz()
-        .iter()
-        .zip(want.elastic_frequencies_hz())
-    {
-        assert!(rel(*f, *w) < 1e-9, "{f} Hz vs {w} Hz");
-    }
-    assert!(rel(deck.m_cc(), want.m_cc()) < 1e-9);
+    assert_same_modes(&deck, &want);
     let (a, b) = (deck.m_cs(), want.m_cs());
     let scale = (0..b.ncols()).map(|j| b[(0, j)].abs()).fold(0.0, f64::max);
     for j in 0..b.ncols() {
@@ -160,7 +110,7 @@ fn deck_gives_the_modes_of_the_model_parameters() {
 
 #[test]
 fn deck_aerodynamics_and_flutter_conditions() {
-    let fin = FinDeck::read(deck_path(), &options()).unwrap();
+    let fin = FinDeck::read(tiny_fin_path(), &tiny_fin_options()).unwrap();
     let a = fin.aero.as_ref().unwrap();
     assert_eq!((a.chordwise, a.spanwise, a.root_reflection), (4, 6, true));
     assert!((a.span - 0.1422845).abs() < 1e-15 && (a.le_sweep_deg - 30.0).abs() < 1e-10);
@@ -177,8 +127,7 @@ fn deck_aerodynamics_and_flutter_conditions() {
 }
 
 fn without(line_start: &str) -> String {
-    std::fs::read_to_string(deck_path())
-        .unwrap()
+    tiny_fin()
         .lines()
         .filter(|l| !l.starts_with(line_start))
         .collect::<Vec<_>>()
@@ -194,11 +143,9 @@ fn deck_without_coupmass_takes_the_lumped_mass() {
     let consistent = reference();
     for text in [
         without("PARAM,COUPMASS"),
-        std::fs::read_to_string(deck_path())
-            .unwrap()
-            .replace("PARAM,COUPMASS,1", "PARAM,COUPMASS,-1"),
+        tiny_fin().replace("PARAM,COUPMASS,1", "PARAM,COUPMASS,-1"),
     ] {
-        let fin = FinDeck::parse(&text, "fin.bdf", &options()).unwrap();
+        let fin = FinDeck::parse(&text, "fin.bdf", &tiny_fin_options()).unwrap();
         assert_eq!(fin.mass, MassMatrix::Lumped);
         assert!(
             fin.notes.iter().any(|n| n.contains("lumped")),
@@ -219,7 +166,7 @@ fn deck_without_coupmass_takes_the_lumped_mass() {
     }
     let accepted = DeckOptions {
         consistent_mass: true,
-        ..options()
+        ..tiny_fin_options()
     };
     let fin = FinDeck::parse(&without("PARAM,COUPMASS"), "fin.bdf", &accepted).unwrap();
     assert_eq!(fin.mass, MassMatrix::Consistent);
@@ -228,15 +175,10 @@ fn deck_without_coupmass_takes_the_lumped_mass() {
         "{:?}",
         fin.notes
     );
-    let e = FinDeck::parse(
-        &std::fs::read_to_string(deck_path())
-            .unwrap()
-            .replace("PARAM,COUPMASS,1", "PARAM,COUPMASS,YES"),
-        "fin.bdf",
-        &options(),
-    )
-    .unwrap_err()
-    .to_string();
+    let e = fin_error(
+        &tiny_fin().replace("PARAM,COUPMASS,1", "PARAM,COUPMASS,YES"),
+        &tiny_fin_options(),
+    );
     assert!(e.contains("PARAM COUPMASS"), "{e}");
 }
 
@@ -245,14 +187,14 @@ fn deck_without_coupmass_takes_the_lumped_mass() {
 /// body named in the notes; a SPLINE1 attaching the body is refused, naming spline and body.
 #[test]
 fn a_missile_body_is_named_and_a_splined_one_refused() {
-    let text = std::fs::read_to_string(deck_path()).unwrap();
+    let text = tiny_fin();
     let body = "CAERO2,3001,3000,0,6,3,,,1\n,-0.5,0.,0.,1.5\nPAERO2,3000,ZY,0.05,1.\n";
     let with = |extra: &str| {
         text.replace("PAERO1         1", "PAERO1,1,3001")
             .replace("ENDDATA", &format!("{extra}ENDDATA"))
     };
-    let plain = FinDeck::parse(&text, "fin.bdf", &options()).unwrap();
-    let fin = FinDeck::parse(&with(body), "fin.bdf", &options()).unwrap();
+    let plain = FinDeck::parse(&text, "fin.bdf", &tiny_fin_options()).unwrap();
+    let fin = FinDeck::parse(&with(body), "fin.bdf", &tiny_fin_options()).unwrap();
     assert_eq!(fin.mesh, plain.mesh);
     assert_eq!(fin.aero, plain.aero);
     let named: Vec<&String> = fin
@@ -269,9 +211,7 @@ fn a_missile_body_is_named_and_a_splined_one_refused() {
         fin.ignored
     );
     let splined = format!("{body}SPLINE1,3100,3001,3001,3006,10\n");
-    let e = FinDeck::parse(&with(&splined), "fin.bdf", &options())
-        .unwrap_err()
-        .to_string();
+    let e = fin_error(&with(&splined), &tiny_fin_options());
     assert!(
         e.contains("SPLINE1 3100") && e.contains("CAERO2 3001"),
         "{e}"
@@ -280,7 +220,7 @@ fn a_missile_body_is_named_and_a_splined_one_refused() {
 
 #[test]
 fn unsupported_cards_name_card_file_and_line() {
-    let text = std::fs::read_to_string(deck_path()).unwrap();
+    let text = tiny_fin();
     let with = |extra: &str| text.replace("ENDDATA", &format!("{extra}\nENDDATA"));
     let line = text.lines().position(|l| l.starts_with("ENDDATA")).unwrap() + 1;
     for (extra, want) in [
@@ -300,32 +240,23 @@ fn unsupported_cards_name_card_file_and_line() {
         ("CONM2,53,100,,0.1", "card CONM2 53: grid 100"),
         ("SPC1,1,3,16", "plate grid 16 is constrained"),
     ] {
-        let e = FinDeck::parse(&with(extra), "fin.bdf", &options())
-            .unwrap_err()
-            .to_string();
+        let e = fin_error(&with(extra), &tiny_fin_options());
         assert!(e.contains(want), "{extra}: {e}");
         if !want.starts_with("plate") {
             assert!(e.starts_with(&format!("fin.bdf:{line}:")), "{e}");
         }
     }
-    let e = FinDeck::parse(&text.replace("GRID    100", "$"), "fin.bdf", &options())
-        .unwrap_err()
-        .to_string();
+    let e = fin_error(&text.replace("GRID    100", "$"), &tiny_fin_options());
     assert!(e.contains("GRID 100") && e.contains("not a GRID"), "{e}");
-    let e = FinDeck::parse(&text, "fin.bdf", &DeckOptions::default())
-        .unwrap_err()
-        .to_string();
+    let e = fin_error(&text, &DeckOptions::default());
     assert!(
         e.contains("springs and rigid elements need the hinge"),
         "{e}"
     );
-    let e = FinDeck::parse(
+    let e = fin_error(
         &text.replace("PSHELL,1,1,2.128384-3,1,,1", "PSHELL,1,1,2.128384-3"),
-        "fin.bdf",
-        &options(),
-    )
-    .unwrap_err()
-    .to_string();
+        &tiny_fin_options(),
+    );
     assert!(e.contains("PSHELL 1: MID2 is blank"), "{e}");
 }
 
@@ -334,7 +265,7 @@ fn unsupported_cards_name_card_file_and_line() {
 /// the collapsed-MITC4 triangles are stiffer than the quadrilaterals they replace.
 #[test]
 fn ctria3_deck_gives_the_modes_of_the_triangulated_fin() {
-    let text = std::fs::read_to_string(deck_path()).unwrap();
+    let text = tiny_fin();
     let mut cut = 0;
     let triangles: String = text
         .lines()
@@ -359,7 +290,7 @@ fn ctria3_deck_gives_the_modes_of_the_triangulated_fin() {
         })
         .collect();
     assert_eq!(cut, 9);
-    let fin = FinDeck::parse(&triangles, "fin.bdf", &options()).unwrap();
+    let fin = FinDeck::parse(&triangles, "fin.bdf", &tiny_fin_options()).unwrap();
     assert_eq!(fin.mesh.element_count(), 18);
     assert!((0..18).all(|e| fin.mesh.is_triangle(e)));
     let got = fin
@@ -386,14 +317,12 @@ fn ctria3_deck_gives_the_modes_of_the_triangulated_fin() {
 /// WTMASS scales every mass: frequencies by 1/√WTMASS.
 #[test]
 fn wtmass_scales_the_mass() {
-    let text = std::fs::read_to_string(deck_path())
-        .unwrap()
-        .replace("PARAM,POST,-1", "PARAM,WTMASS,4.0");
+    let text = tiny_fin().replace("PARAM,POST,-1", "PARAM,WTMASS,4.0");
     let opts = DeckOptions {
         shaft_inertia: 0.0,
-        ..options()
+        ..tiny_fin_options()
     };
-    let plain = std::fs::read_to_string(deck_path()).unwrap();
+    let plain = tiny_fin();
     let f = |t: &str| {
         FinDeck::parse(t, "fin.bdf", &opts)
             .unwrap()
@@ -413,15 +342,9 @@ fn wtmass_scales_the_mass() {
 /// several SPC sets, PARAM,LMODES) are stated as notes, one each; the plain deck has none.
 #[test]
 fn deck_choices_not_applied_are_noted() {
-    let plain = FinDeck::parse(
-        &std::fs::read_to_string(deck_path()).unwrap(),
-        "fin.bdf",
-        &options(),
-    )
-    .unwrap();
+    let plain = FinDeck::parse(&tiny_fin(), "fin.bdf", &tiny_fin_options()).unwrap();
     assert!(plain.notes.is_empty(), "{:?}", plain.notes);
-    let text = std::fs::read_to_string(deck_path())
-        .unwrap()
+    let text = tiny_fin()
         .replace(
             "PARAM,POST,-1",
             "PARAM,WTMASS,4.0\nPARAM,LMODES,2\nSPC1,2,3,101",
@@ -430,7 +353,7 @@ fn deck_choices_not_applied_are_noted() {
             "EIGRL          1                       3",
             "EIGRL          1     10.   2000.       3",
         );
-    let fin = FinDeck::parse(&text, "fin.bdf", &options()).unwrap();
+    let fin = FinDeck::parse(&text, "fin.bdf", &tiny_fin_options()).unwrap();
     for part in ["EIGRL 1", "WTMASS,4", "SPC sets {1, 2}", "PARAM,LMODES,2"] {
         assert_eq!(
             fin.notes.iter().filter(|n| n.contains(part)).count(),
@@ -449,12 +372,8 @@ fn aero_flow_system_and_in_plane_image_are_refused() {
         ("AERO,2,,0.15555555555556,1.225,1", "ACSID = 2"),
         ("AERO,0,,0.15555555555556,1.225,1,1", "SYMXY = 1"),
     ] {
-        let text = std::fs::read_to_string(deck_path())
-            .unwrap()
-            .replace("AERO,0,,0.15555555555556,1.225,1", card);
-        let e = FinDeck::parse(&text, "fin.bdf", &options())
-            .unwrap_err()
-            .to_string();
+        let text = tiny_fin().replace("AERO,0,,0.15555555555556,1.225,1", card);
+        let e = fin_error(&text, &tiny_fin_options());
         assert!(e.contains("AERO") && e.contains(part), "{e}");
     }
 }
@@ -466,9 +385,9 @@ fn aero_flow_system_and_in_plane_image_are_refused() {
 #[test]
 fn typed_cards_agree_with_pynastran() {
     use asefin_nastran::{Deck, bulk::BulkData};
-    let b = BulkData::from_deck(&Deck::read(deck_path()).unwrap()).unwrap();
+    let b = BulkData::from_deck(&Deck::read(tiny_fin_path()).unwrap()).unwrap();
     let text =
-        std::fs::read_to_string(deck_path().with_file_name("pynastran_tiny_fin.csv")).unwrap();
+        std::fs::read_to_string(tiny_fin_path().with_file_name("pynastran_tiny_fin.csv")).unwrap();
     let num = |s: &str| -> Vec<f64> { s.split(';').map(|v| v.parse().unwrap()).collect() };
     let ints = |s: &str| -> Vec<i64> { s.split(';').map(|v| v.parse().unwrap()).collect() };
     let mut spc = 0;
@@ -557,7 +476,7 @@ fn typed_cards_agree_with_pynastran() {
                 assert_eq!(b.mkaero[0].pairs, pairs);
             }
             "AERO" => {
-                let deck = Deck::read(deck_path()).unwrap();
+                let deck = Deck::read(tiny_fin_path()).unwrap();
                 let a = asefin_nastran::aero(&deck).unwrap();
                 let v = num(f[2]);
                 assert_eq!((a.refc, a.rhoref), (v[0], v[1]));
@@ -576,17 +495,6 @@ fn typed_cards_agree_with_pynastran() {
     assert_eq!((checked, spc), (45, 3));
 }
 
-fn freqs(text: &str, opts: &DeckOptions) -> Vec<f64> {
-    FinDeck::parse(text, "fin.bdf", opts)
-        .unwrap()
-        .structure()
-        .unwrap()
-        .modal_model(3, 0.02)
-        .unwrap()
-        .elastic_frequencies_hz()
-        .to_vec()
-}
-
 fn same(a: &[f64], b: &[f64]) {
     assert_eq!(a.len(), b.len());
     for (x, y) in a.iter().zip(b) {
@@ -594,12 +502,35 @@ fn same(a: &[f64], b: &[f64]) {
     }
 }
 
+/// The three elastic frequencies \[Hz\] (ζ = 0.02) of the fin built from the reference planform
+/// and mesh, hinge at x = 0.07 m, of plate law `law`, uniform `thickness` \[m\] and `shaft`.
+fn planform_frequencies(
+    law: impl Into<PlateLaw>,
+    thickness: f64,
+    shaft: Option<Shaft>,
+) -> Vec<f64> {
+    FinStructure::new(
+        reference_planform(),
+        law,
+        Thickness::Uniform(thickness),
+        REFERENCE_MESH,
+        shaft,
+        &[],
+        0.07,
+    )
+    .unwrap()
+    .modal_model(3, 0.02)
+    .unwrap()
+    .elastic_frequencies_hz()
+    .to_vec()
+}
+
 /// A CBUSH with K3, K4, K5 in place of the three CELAS2 springs is the same shaft; grids given
 /// in a CORD2R system (moved and turned about z by 90°) are the same grids.
 #[test]
 fn cbush_hinge_and_cord2r_grids_give_the_same_fin() {
-    let text = std::fs::read_to_string(deck_path()).unwrap();
-    let want = freqs(&text, &options());
+    let text = tiny_fin();
+    let want = fin_frequencies(&text, &tiny_fin_options());
     let bush: String = text
         .lines()
         .filter(|l| !l.starts_with("CELAS2"))
@@ -609,7 +540,7 @@ fn cbush_hinge_and_cord2r_grids_give_the_same_fin() {
             "ENDDATA",
             "CBUSH,300,310,100,101,,,,0\nPBUSH,310,K,,,1.+7,2.+4,187.7094\nENDDATA",
         );
-    same(&freqs(&bush, &options()), &want);
+    same(&fin_frequencies(&bush, &tiny_fin_options()), &want);
     // System 7: origin (1, 2, 0), x along basic y, y along basic -x; a basic point (x, y)
     // has system coordinates (y - 2, 1 - x).
     let mut moved = String::new();
@@ -628,9 +559,9 @@ fn cbush_hinge_and_cord2r_grids_give_the_same_fin() {
             moved += "\n";
         }
     }
-    let a = FinDeck::parse(&moved, "fin.bdf", &options()).unwrap();
+    let a = FinDeck::parse(&moved, "fin.bdf", &tiny_fin_options()).unwrap();
     assert!((a.mesh.grids()[15][0] - (0.1422845 * 30f64.to_radians().tan() + 0.1)).abs() < 1e-12);
-    same(&freqs(&moved, &options()), &want);
+    same(&fin_frequencies(&moved, &tiny_fin_options()), &want);
 }
 
 /// PCOMP of MAT8 plies (symmetric, MCID = 0) gives the laminate asefin-modal builds from the
@@ -639,7 +570,7 @@ fn cbush_hinge_and_cord2r_grids_give_the_same_fin() {
 #[test]
 fn pcomp_laminate_and_hinge_grid() {
     use asefin_modal::{Lamina, Laminate, Ply};
-    let text = std::fs::read_to_string(deck_path()).unwrap();
+    let text = tiny_fin();
     let laminate_deck = text
         .replace(
             "PSHELL,1,1,2.128384-3,1,,1",
@@ -648,17 +579,8 @@ fn pcomp_laminate_and_hinge_grid() {
         .replace(
             "MAT1           1   55.+9             .30   1600.",
             "MAT8,8,130.+9,9.+9,.3,5.+9,4.+9,3.+9,1600.",
-        )
-        .lines()
-        .map(|l| {
-            if l.starts_with("CQUAD4") {
-                format!("{l},0")
-            } else {
-                l.to_string()
-            }
-        })
-        .collect::<Vec<_>>()
-        .join("\n");
+        );
+    let laminate_deck = with_cquad4_mcid_0(&laminate_deck);
     let lamina = Lamina {
         e1: 130e9,
         e2: 9e9,
@@ -677,27 +599,9 @@ fn pcomp_laminate_and_hinge_grid() {
         })
         .collect();
     let laminate = Laminate::new([("mat8_8".to_string(), lamina)].into(), plies).unwrap();
-    let planform = reference_planform();
-    let shaft = reference_shaft();
-    let mesh = MeshSpec {
-        chordwise: 3,
-        spanwise: 3,
-    };
-    let want = FinStructure::new(
-        planform,
-        laminate,
-        Thickness::Uniform(3e-3),
-        mesh,
-        Some(shaft),
-        &[],
-        0.07,
-    )
-    .unwrap()
-    .modal_model(3, 0.02)
-    .unwrap();
     same(
-        &freqs(&laminate_deck, &options()),
-        want.elastic_frequencies_hz(),
+        &fin_frequencies(&laminate_deck, &tiny_fin_options()),
+        &planform_frequencies(laminate, 3e-3, Some(reference_shaft())),
     );
     // No spring: the RBE2 ties the root to grid 101 itself.
     let tied: String = text
@@ -716,31 +620,16 @@ fn pcomp_laminate_and_hinge_grid() {
     };
     let fin = FinDeck::parse(&tied, "fin.bdf", &opts).unwrap();
     assert_eq!((fin.shaft, fin.hinge), (None, HingeSource::Grid(101)));
-    let material = Material {
-        youngs_modulus: 55e9,
-        poisson: 0.3,
-        density: 1600.0,
-        rigid: false,
-    };
-    let clamped = FinStructure::new(
-        planform,
-        material,
-        Thickness::Uniform(2.128384e-3),
-        mesh,
-        None,
-        &[],
-        0.07,
-    )
-    .unwrap()
-    .modal_model(3, 0.02)
-    .unwrap();
-    same(&freqs(&tied, &opts), clamped.elastic_frequencies_hz());
+    same(
+        &fin_frequencies(&tied, &opts),
+        &planform_frequencies(reference_material(), 2.128384e-3, None),
+    );
 }
 
 /// PKNL's matched triples grouped by (density, Mach); PK's every pair.
 #[test]
 fn flutter_conditions_pk_and_pknl() {
-    let text = std::fs::read_to_string(deck_path()).unwrap();
+    let text = tiny_fin();
     let pknl = text
         .replace("FLUTTER       30      PK", "FLUTTER       30    PKNL")
         .replace("FLFACT         1      1.", "FLFACT,1,1.,1.,.5")
@@ -749,7 +638,7 @@ fn flutter_conditions_pk_and_pknl() {
             "FLFACT         3    150.    THRU    350.      41",
             "FLFACT,3,300.,-200.,250.",
         );
-    let fin = FinDeck::parse(&pknl, "fin.bdf", &options()).unwrap();
+    let fin = FinDeck::parse(&pknl, "fin.bdf", &tiny_fin_options()).unwrap();
     let got: Vec<(f64, Vec<f64>)> = fin
         .flutter
         .iter()
@@ -760,7 +649,7 @@ fn flutter_conditions_pk_and_pknl() {
         vec![(1.225, vec![200.0, 300.0]), (0.6125, vec![250.0])]
     );
     let pk = pknl.replace("PKNL", "  PK");
-    let fin = FinDeck::parse(&pk, "fin.bdf", &options()).unwrap();
+    let fin = FinDeck::parse(&pk, "fin.bdf", &tiny_fin_options()).unwrap();
     // Repeated values of the lists are one condition.
     assert_eq!(fin.flutter.len(), 2);
     assert!(
@@ -769,9 +658,7 @@ fn flutter_conditions_pk_and_pknl() {
             .all(|c| c.velocities == vec![200.0, 250.0, 300.0])
     );
     let bad = pknl.replace("FLFACT,3,300.,-200.,250.", "FLFACT,3,300.,200.");
-    let e = FinDeck::parse(&bad, "fin.bdf", &options())
-        .unwrap_err()
-        .to_string();
+    let e = fin_error(&bad, &tiny_fin_options());
     assert!(
         e.contains("FLUTTER 30") && e.contains("matched lists"),
         "{e}"

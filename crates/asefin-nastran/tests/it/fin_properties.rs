@@ -6,33 +6,15 @@
 
 #![allow(clippy::unwrap_used)]
 
-use asefin_nastran::fin::{DeckOptions, FinDeck};
-use std::path::PathBuf;
+use asefin_nastran::fin::FinDeck;
+
+use crate::support::{fin_error, fin_frequencies, tiny_fin, tiny_fin_options, with_cquad4_mcid_0};
 
 const PSHELL: &str = "PSHELL,1,1,2.128384-3,1,,1";
 const MAT1: &str = "MAT1           1   55.+9             .30   1600.";
 
-fn tiny_fin() -> String {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data/decks/tiny_fin.bdf");
-    std::fs::read_to_string(path).unwrap()
-}
-
-fn options() -> DeckOptions {
-    DeckOptions {
-        hinge_spring: Some(300),
-        shaft_inertia: 1e-5,
-        ..DeckOptions::default()
-    }
-}
-
 fn frequencies(text: &str) -> Vec<f64> {
-    let fin = FinDeck::parse(text, "fin.bdf", &options()).unwrap();
-    fin.structure()
-        .unwrap()
-        .modal_model(3, 0.02)
-        .unwrap()
-        .elastic_frequencies_hz()
-        .to_vec()
+    fin_frequencies(text, &tiny_fin_options())
 }
 
 #[test]
@@ -42,7 +24,7 @@ fn membrane_material_gives_the_mass_bending_material_the_stiffness() {
     let split = text
         .replace(PSHELL, "PSHELL,1,5,2.128384-3,1,,1")
         .replace(MAT1, &format!("{MAT1}\nMAT1,5,70.+9,,.33,2000."));
-    let fin = FinDeck::parse(&split, "fin.bdf", &options()).unwrap();
+    let fin = FinDeck::parse(&split, "fin.bdf", &tiny_fin_options()).unwrap();
     assert!(
         fin.notes.iter().any(|n| n.contains("MID1 = 5")),
         "{:?}",
@@ -61,7 +43,7 @@ fn membrane_material_gives_the_mass_bending_material_the_stiffness() {
 fn transverse_shear_material() {
     let text = tiny_fin();
     let blank = text.replace(PSHELL, "PSHELL,1,1,2.128384-3,1");
-    let fin = FinDeck::parse(&blank, "fin.bdf", &options()).unwrap();
+    let fin = FinDeck::parse(&blank, "fin.bdf", &tiny_fin_options()).unwrap();
     assert!(
         fin.notes.iter().any(|n| n.contains("MID3 is blank")),
         "{:?}",
@@ -78,9 +60,7 @@ fn transverse_shear_material() {
     let other = text
         .replace(PSHELL, "PSHELL,1,1,2.128384-3,1,,6")
         .replace(MAT1, &format!("{MAT1}\nMAT1,6,,{},.25,1600.", 0.5 * g));
-    let e = FinDeck::parse(&other, "fin.bdf", &options())
-        .unwrap_err()
-        .to_string();
+    let e = fin_error(&other, &tiny_fin_options());
     assert!(e.contains("PSHELL 1") && e.contains("MID3 = 6"), "{e}");
 }
 
@@ -89,7 +69,7 @@ fn material_damping_ge() {
     let text = tiny_fin();
     let with_ge = text.replace(MAT1, &format!("{MAT1}                .06"));
     // With PARAM,G = 0.04: ζ = G/2, GE noted as not added.
-    let fin = FinDeck::parse(&with_ge, "fin.bdf", &options()).unwrap();
+    let fin = FinDeck::parse(&with_ge, "fin.bdf", &tiny_fin_options()).unwrap();
     assert_eq!(fin.damping_ratio, Some(0.02));
     assert!(
         fin.notes
@@ -98,7 +78,7 @@ fn material_damping_ge() {
     );
     // Without PARAM,G: ζ = GE/2.
     let alone = with_ge.replace("PARAM,G,0.04\n", "");
-    let fin = FinDeck::parse(&alone, "fin.bdf", &options()).unwrap();
+    let fin = FinDeck::parse(&alone, "fin.bdf", &tiny_fin_options()).unwrap();
     assert_eq!(fin.damping_ratio, Some(0.03));
     assert!(
         fin.notes.iter().any(|n| n.contains("ζ = GE/2")),
@@ -108,7 +88,7 @@ fn material_damping_ge() {
     // Neither: none.
     let none = text.replace("PARAM,G,0.04\n", "");
     assert_eq!(
-        FinDeck::parse(&none, "fin.bdf", &options())
+        FinDeck::parse(&none, "fin.bdf", &tiny_fin_options())
             .unwrap()
             .damping_ratio,
         None
@@ -117,20 +97,12 @@ fn material_damping_ge() {
 
 #[test]
 fn mat8_without_transverse_shear_moduli_is_noted() {
-    let text = tiny_fin()
-        .replace(PSHELL, "PCOMP,1,,,,,,,SYM,+P\n+P,8,.5-3,0.,,8,.5-3,90.")
-        .replace(MAT1, "MAT8,8,130.+9,9.+9,.3,5.+9,,,1600.")
-        .lines()
-        .map(|l| {
-            if l.starts_with("CQUAD4") {
-                format!("{l},0")
-            } else {
-                l.to_string()
-            }
-        })
-        .collect::<Vec<_>>()
-        .join("\n");
-    let fin = FinDeck::parse(&text, "fin.bdf", &options()).unwrap();
+    let text = with_cquad4_mcid_0(
+        &tiny_fin()
+            .replace(PSHELL, "PCOMP,1,,,,,,,SYM,+P\n+P,8,.5-3,0.,,8,.5-3,90.")
+            .replace(MAT1, "MAT8,8,130.+9,9.+9,.3,5.+9,,,1600."),
+    );
+    let fin = FinDeck::parse(&text, "fin.bdf", &tiny_fin_options()).unwrap();
     assert!(
         fin.notes
             .iter()

@@ -7,12 +7,12 @@
 
 #![allow(clippy::unwrap_used)]
 
-use asefin_modal::{
-    FinStructure, MassMatrix, Material, Mesh, MeshSpec, Planform, RootAttachment, Shaft,
-    ShaftMatrices, Thickness,
-};
+use asefin_modal::{MassMatrix, RootAttachment, Shaft, ShaftMatrices};
 use asefin_nastran::fin::{DeckOptions, FinDeck};
-use std::path::PathBuf;
+
+use crate::support::{
+    assert_same_modes, fin_error, reference_mesh, reference_structure, rel, tiny_fin,
+};
 
 const L: f64 = 0.04;
 const E: f64 = 200e9;
@@ -22,11 +22,6 @@ const A: f64 = 7.0e-5;
 const I1: f64 = 4.0e-10;
 const I2: f64 = 3.0e-10;
 const J: f64 = 7.0e-10;
-
-fn tiny_fin() -> String {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data/decks/tiny_fin.bdf");
-    std::fs::read_to_string(path).unwrap()
-}
 
 /// The deck with the bar (orientation `orient`, extra bar fields `tail`) and S's in-plane
 /// constraint `spc_s` (the deck's `SPC1,1,126,100` line replaced).
@@ -62,10 +57,6 @@ fn options() -> DeckOptions {
         hinge_spring: Some(300),
         ..DeckOptions::default()
     }
-}
-
-fn rel(a: f64, b: f64) -> f64 {
-    (a - b).abs() / b.abs()
 }
 
 #[test]
@@ -138,48 +129,12 @@ fn bar_spindle_modes_equal_the_fin_from_parameters() {
         [0.0, 0.0, jp / 3.0, jp / 6.0],
         [0.0, 0.0, jp / 6.0, jp / 3.0],
     ];
-    let planform = Planform {
-        root_chord: 0.20,
-        tip_chord: 0.10,
-        span: 0.1422845,
-        le_sweep: 30f64.to_radians(),
-    };
-    let mesh = Mesh::trapezoid(
-        &planform,
-        MeshSpec {
-            chordwise: 3,
-            spanwise: 3,
-        },
-    )
-    .unwrap();
-    let material = Material {
-        youngs_modulus: 55.0e9,
-        poisson: 0.30,
-        density: 1600.0,
-        rigid: false,
-    };
-    let want = FinStructure::from_mesh_with_mass(
-        mesh,
-        material,
-        &Thickness::Uniform(2.128384e-3),
-        Some(shaft),
-        &[],
-        0.07,
-        MassMatrix::Consistent,
-    )
-    .unwrap()
-    .with_shaft_matrices(&extra)
-    .unwrap()
-    .modal_model(3, 0.02)
-    .unwrap();
-    for (f, w) in modes
-        .elastic_frequencies_hz()
-        .iter()
-        .zip(want.elastic_frequencies_hz())
-    {
-        assert!(rel(*f, *w) < 1e-9, "{f} Hz vs {w} Hz");
-    }
-    assert!(rel(modes.m_cc(), want.m_cc()) < 1e-9);
+    let want = reference_structure(reference_mesh(), Some(shaft), MassMatrix::Consistent)
+        .with_shaft_matrices(&extra)
+        .unwrap()
+        .modal_model(3, 0.02)
+        .unwrap();
+    assert_same_modes(&modes, &want);
     // The coupling matters: without it the modes differ.
     let uncoupled = FinDeck::parse(
         &deck("1.,0.,0.", "", "SPC1,1,126,100"),
@@ -207,9 +162,7 @@ fn bar_refusals_name_card_and_field() {
         ("0.,1.,0.", "", "beam orientation"),
         (",,", "", "orientation X1-X3 or G0"),
     ] {
-        let e = FinDeck::parse(&deck(orient, tail, "SPC1,1,126,100"), "fin.bdf", &opts)
-            .unwrap_err()
-            .to_string();
+        let e = fin_error(&deck(orient, tail, "SPC1,1,126,100"), &opts);
         assert!(
             e.contains("CBAR 300") && e.contains(want),
             "{orient}{tail}: {e}"
@@ -220,27 +173,20 @@ fn bar_refusals_name_card_and_field() {
         &format!("PBAR,7,9,{A},{I1},{I2},{J}"),
         &format!("PBAR,7,9,{A},{I1},{I2},{J}\n,,,,,,,,\n,.8"),
     );
-    let e = FinDeck::parse(&text, "fin.bdf", &opts)
-        .unwrap_err()
-        .to_string();
+    let e = fin_error(&text, &opts);
     assert!(e.contains("PBAR 7") && e.contains("K1, K2"), "{e}");
     // A bar elsewhere than S–B.
     let text =
         deck("1.,0.,0.", "", "SPC1,1,126,100").replace("CBAR,300,7,100,101", "CBAR,300,7,100,16");
-    let e = FinDeck::parse(&text, "fin.bdf", &opts)
-        .unwrap_err()
-        .to_string();
+    let e = fin_error(&text, &opts);
     assert!(e.contains("CBAR 300"), "{e}");
     // A bar without naming it as the hinge.
-    let e = FinDeck::parse(
+    let e = fin_error(
         &deck("1.,0.,0.", "", "SPC1,1,126,100"),
-        "fin.bdf",
         &DeckOptions {
             hinge_grid: Some(101),
             ..DeckOptions::default()
         },
-    )
-    .unwrap_err()
-    .to_string();
+    );
     assert!(e.contains("CBAR 300") && e.contains("hinge_spring"), "{e}");
 }

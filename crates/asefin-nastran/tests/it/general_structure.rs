@@ -11,6 +11,8 @@ use asefin_nastran::structure::DeckStructure;
 use asefin_nastran::{Deck, F06};
 use std::path::PathBuf;
 
+use crate::support;
+
 fn data(name: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
         .join("tests/data")
@@ -70,8 +72,7 @@ fn bah_wing_rewritten_with_beams_conm1_and_cord1r_keeps_nastrans_modes() {
 
 /// The general structure of deck `text`.
 fn structure(text: &str) -> DeckStructure {
-    let deck = Deck::parse(text, "user.bdf").unwrap();
-    DeckStructure::from_bulk(&BulkData::from_deck(&deck).unwrap(), "user.bdf".as_ref()).unwrap()
+    support::structure(text, "user.bdf")
 }
 
 /// A steel cantilever along x written as a user would: `n` CBARs of a 20 × 10 mm solid
@@ -542,9 +543,6 @@ fn spc1_thru_may_span_ids_that_are_not_grids() {
                 SPC1,1,123456,1,THRU,5\nCELAS2,1,400.,9,3\nCMASS2,2,1.,9,3\n";
     let modes = structure(deck).model.modes(1).unwrap();
     assert!((modes.eigenvalues[0] - 400.0).abs() < 1e-9, "{modes:?}");
-    let bad = Deck::parse("GRID,1,,0.,0.,0.\nSPC1,1,3,1,7\n", "user.bdf").unwrap();
-    let e = DeckStructure::from_bulk(&BulkData::from_deck(&bad).unwrap(), "user.bdf".as_ref())
-        .unwrap_err()
-        .to_string();
+    let e = support::from_bulk_error("GRID,1,,0.,0.,0.\nSPC1,1,3,1,7\n", "user.bdf");
     assert!(e.contains("grid 7"), "{e}");
 }

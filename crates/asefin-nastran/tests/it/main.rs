@@ -1,5 +1,7 @@
 //! The integration tests of `asefin-nastran`, linked as one test binary: one module per subject.
 
+mod support;
+
 mod bah_inputs;
 mod bah_wing;
 mod beam_decks;

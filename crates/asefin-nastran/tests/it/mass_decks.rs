@@ -10,9 +10,10 @@ use asefin_nastran::Deck;
 use asefin_nastran::bulk::BulkData;
 use asefin_nastran::structure::DeckStructure;
 
+use crate::support;
+
 fn structure(text: &str) -> DeckStructure {
-    let deck = Deck::parse(text, "mass.bdf").unwrap();
-    DeckStructure::from_bulk(&BulkData::from_deck(&deck).unwrap(), "mass.bdf".as_ref()).unwrap()
+    support::structure(text, "mass.bdf")
 }
 
 fn eigenvalues(text: &str, count: usize) -> Vec<f64> {
@@ -188,14 +189,7 @@ fn scalar_points_carry_springs_and_masses() {
 /// a component: one-line errors naming the card.
 #[test]
 fn scalar_point_mistakes_are_named() {
-    let error = |text: &str| {
-        let deck = Deck::parse(text, "mass.bdf").unwrap();
-        BulkData::from_deck(&deck)
-            .and_then(|b| DeckStructure::from_bulk(&b, "mass.bdf".as_ref()))
-            .map(|_| ())
-            .unwrap_err()
-            .to_string()
-    };
+    let error = |text: &str| support::structure_error(text, "mass.bdf");
     let e = error("GRID,7,,0.,0.,0.\nSPOINT,7\n");
     assert!(e.contains("SPOINT") && e.contains("also a GRID"), "{e}");
     let e = error("GRID,7,,0.,0.,0.\nCELAS2,1,800.,7,0\n");
@@ -246,15 +240,10 @@ fn cbush_between_distinct_grids_acts_at_its_spring_point() {
     );
     same(&eigenvalues(&direct, 6), &eigenvalues(&linked, 6), 1e-12);
     // Without an orientation or CID the element has no y axis: refused by name.
-    let deck = Deck::parse(
+    let e = support::from_bulk_error(
         "GRID,1,,0.,0.,0.\nGRID,2,,0.3,0.4,0.\nCBUSH,7,5,1,2\nPBUSH,5,K,1.e5\n",
         "mass.bdf",
-    )
-    .unwrap();
-    let e = DeckStructure::from_bulk(&BulkData::from_deck(&deck).unwrap(), "mass.bdf".as_ref())
-        .map(|_| ())
-        .unwrap_err()
-        .to_string();
+    );
     assert!(e.contains("CBUSH 7") && e.contains("orientation"), "{e}");
 }
 
@@ -268,11 +257,7 @@ fn masses_and_bushes_in_curvilinear_systems_are_named() {
         ("CBUSH,7,5,1,2,,,,4\n", "CID = 4"),
         ("CBUSH,7,5,1,2,0.,0.,1.\n,,4,0.,0.5\n", "OCID = 4"),
     ] {
-        let deck = Deck::parse(&format!("{base}{card}"), "mass.bdf").unwrap();
-        let e = DeckStructure::from_bulk(&BulkData::from_deck(&deck).unwrap(), "mass.bdf".as_ref())
-            .map(|_| ())
-            .unwrap_err()
-            .to_string();
+        let e = support::from_bulk_error(&format!("{base}{card}"), "mass.bdf");
         let name = card.split(',').next().unwrap();
         assert!(
             e.contains(&format!("{name} 7")) && e.contains(field) && e.contains("rectangular"),

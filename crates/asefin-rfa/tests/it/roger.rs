@@ -6,14 +6,7 @@ use crate::support;
 use asefin_core::{Mat, c64};
 use asefin_rfa::{ElementWeighting, RfaError, RogerFit, RogerOptions, Weighting, fit_roger};
 use proptest::prelude::*;
-use support::{Lcg, max_diff, roger_table, synthetic_gaf};
-
-/// k = 0 plus `m` reduced frequencies spaced geometrically over [0.01, 2].
-fn grid(m: usize) -> Vec<f64> {
-    let mut k = vec![0.0];
-    k.extend((0..m).map(|l| 0.01 * 200f64.powf(l as f64 / (m - 1) as f64)));
-    k
-}
+use support::{Lcg, grid, max_diff, roger_table, synthetic_gaf};
 
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(48))]

@@ -3,7 +3,7 @@
 //! bandwidth limit, and the current that never passes the limit.
 #![allow(clippy::unwrap_used)]
 
-use crate::support::{FIN, MOTOR, Sensor, flexible_plant, rk4_march};
+use crate::support::{LIMITS_24_V_4_A, MOTOR, Sensor, flexible_loop, rk4_differences, rk4_march};
 use asefin_core::{Mat, StateSpace};
 use asefin_sim::{
     Command, LimiterRegime, LoopSignals, PowerLimitedLoop, PowerLimits, SimError, SimOptions,
@@ -152,19 +152,10 @@ fn loop_rk4(
 #[test]
 fn doublet_through_both_limits_agrees_with_rk4() {
     let limits = PowerLimits {
-        voltage_limit: 24.0,
-        current_limit: 4.0,
         current_loop_bandwidth: Some(4.0e4),
+        ..LIMITS_24_V_4_A
     };
-    let lp = PowerLimitedLoop::new(
-        flexible_plant(&MOTOR, &FIN, Sensor::Transmission),
-        &LoopSignals {
-            command_rate: Some("command_rate".into()),
-            ..LoopSignals::default()
-        },
-        limits,
-    )
-    .unwrap();
+    let lp = flexible_loop(Sensor::Transmission, limits);
     let (amplitude, half_period, duration, out_step) = (15f64.to_radians(), 0.02, 0.06, 1e-4);
     let sim = simulate_power_limited(
         &lp,
@@ -205,24 +196,13 @@ fn doublet_through_both_limits_agrees_with_rk4() {
         h,
         (out_step / h).round() as usize,
     );
-    let angle = sim.history.signal("transmission_angle").unwrap();
-    let current = sim.history.signal("current").unwrap();
-    assert_eq!(reference.len(), angle.len());
-    let ea = reference
-        .iter()
-        .zip(angle)
-        .fold(0.0_f64, |m, (r, a)| m.max((r[0] - a).abs()))
-        / amplitude;
-    let ei = reference
-        .iter()
-        .zip(current)
-        .fold(0.0_f64, |m, (r, a)| m.max((r[1] - a).abs()))
-        / limits.current_limit;
+    let (ea, ei) = rk4_differences(&reference, &sim.history, amplitude, limits.current_limit);
     eprintln!(
         "finite loop, doublet: RK4 vs exact: angle {ea:.2e} of the step, current {ei:.2e} of I_lim"
     );
     assert!(ea < 1e-6, "angle error {ea:e}");
     assert!(ei < 1e-5, "current error {ei:e}");
+    let current = sim.history.signal("current").unwrap();
     assert!(current.iter().all(|i| i.abs() <= 4.0 * (1.0 + 1e-9)));
 }
 
@@ -233,15 +213,7 @@ fn doublet_through_both_limits_agrees_with_rk4() {
 /// in 1/ω_c: a charge deficit of order ω_c⁻²), and the current never passes the limit.
 #[test]
 fn infinite_bandwidth_is_the_exact_hold() {
-    let lp = PowerLimitedLoop::new(
-        flexible_plant(&MOTOR, &FIN, Sensor::Transmission),
-        &LoopSignals {
-            command_rate: Some("command_rate".into()),
-            ..LoopSignals::default()
-        },
-        PowerLimits::PAPER,
-    )
-    .unwrap();
+    let lp = flexible_loop(Sensor::Transmission, PowerLimits::PAPER);
     let cmd = Command::Step {
         amplitude: 15f64.to_radians(),
         start_time: 0.0,

@@ -4,7 +4,7 @@
 use crate::support;
 
 use asefin_core::{Mat, StateSpace, c64};
-use asefin_sim::{Command, Hold, SimOptions, simulate_linear};
+use asefin_sim::{Command, Hold, SimOptions, TimeHistory, simulate_linear};
 use support::{MOTOR, rigid_eq24_loop};
 
 /// Roots of a real polynomial (coefficients highest degree first) by Durand–Kerner iteration
@@ -56,6 +56,15 @@ fn poly_eval(coeffs: &[f64], z: c64) -> c64 {
         .fold(c64::new(0.0, 0.0), |acc, &c| acc * z + c)
 }
 
+/// The largest |y(t) − `exact`(t)| of the output `name` of `h` over its samples.
+fn max_error(h: &TimeHistory, name: &str, exact: impl Fn(f64) -> f64) -> f64 {
+    h.time
+        .iter()
+        .zip(h.signal(name).unwrap())
+        .map(|(&t, &v)| (v - exact(t)).abs())
+        .fold(0.0, f64::max)
+}
+
 /// Source: eq 24 of the paper, θ/θ_com = (K_D K_t s + K_P K_t)/(N J L s³ + N(J R + c L) s² +
 /// (N(K_b K_t + c R) + K_t K_D) s + K_P K_t); its unit-step response by partial fractions,
 /// y(t) = N(0)/D(0) + Σ_k N(p_k)/(p_k D'(p_k)) e^{p_k t}, with the poles p_k from the
@@ -100,12 +109,7 @@ fn rigid_loop_step_equals_eq24_partial_fractions() {
         )
         .unwrap();
         let y = h.signal("fin_angle").unwrap();
-        let err = h
-            .time
-            .iter()
-            .zip(y)
-            .map(|(&t, &v)| (v - analytic(t)).abs())
-            .fold(0.0, f64::max);
+        let err = max_error(&h, "fin_angle", analytic);
         eprintln!("eq 24 step, {hold:?}: max |y − y_analytic| = {err:.2e} rad");
         assert!(err < 1e-8, "{hold:?}: max error {err:e}");
         // The response is non-trivial: it overshoots or at least reaches the command.
@@ -136,22 +140,11 @@ fn first_order_hold_is_exact_for_ramps() {
             0.0
         }
     };
-    let y = h.signal("y0").unwrap();
-    let err = h
-        .time
-        .iter()
-        .zip(y)
-        .map(|(&t, &v)| (v - exact(t)).abs())
-        .fold(0.0, f64::max);
+    let err = max_error(&h, "y0", exact);
     assert!(err < 1e-14, "FOH error {err:e}");
     opts.hold = Hold::Zero;
     let hz = simulate_linear(&sys, &[("u0", ramp)], &opts).unwrap();
-    let ez = hz
-        .time
-        .iter()
-        .zip(hz.signal("y0").unwrap())
-        .map(|(&t, &v)| (v - exact(t)).abs())
-        .fold(0.0, f64::max);
+    let ez = max_error(&hz, "y0", exact);
     assert!(ez > 1e-6, "ZOH should not be exact for a ramp: {ez:e}");
 }
 

@@ -10,18 +10,10 @@ use asefin_sim::{
     simulate_power_limited,
 };
 use proptest::prelude::*;
-use support::{FIN, MOTOR, Sensor, flexible_plant};
-
-fn signals() -> LoopSignals {
-    LoopSignals {
-        command_rate: Some("command_rate".into()),
-        ..LoopSignals::default()
-    }
-}
-
-fn flexible_loop(sensor: Sensor, limits: PowerLimits) -> PowerLimitedLoop {
-    PowerLimitedLoop::new(flexible_plant(&MOTOR, &FIN, sensor), &signals(), limits).unwrap()
-}
+use support::{
+    FIN, LIMITS_24_V_4_A, MOTOR, Sensor, flexible_loop, flexible_plant, max_rk4_difference,
+    rate_signals, rk4_differences,
+};
 
 fn max_abs_diff(a: &[f64], b: &[f64]) -> f64 {
     a.iter()
@@ -135,11 +127,7 @@ fn brute_force_rk4(
 /// response scale (angle) and 1e-4 of the current limit.
 #[test]
 fn limited_step_agrees_with_brute_force_rk4() {
-    let limits = PowerLimits {
-        voltage_limit: 24.0,
-        current_limit: 4.0,
-        current_loop_bandwidth: None,
-    };
+    let limits = LIMITS_24_V_4_A;
     let lp = flexible_loop(Sensor::Transmission, limits);
     let amp = 15f64.to_radians();
     let (duration, out_step) = (0.04, 1e-4);
@@ -164,21 +152,7 @@ fn limited_step_agrees_with_brute_force_rk4() {
     );
     let h = 2e-7;
     let reference = brute_force_rk4(&lp, amp, duration, h, (out_step / h).round() as usize);
-    let angle = sim.history.signal("transmission_angle").unwrap();
-    let current = sim.history.signal("current").unwrap();
-    assert_eq!(reference.len(), angle.len());
-    let ea = reference
-        .iter()
-        .zip(angle)
-        .map(|(r, a)| (r[0] - a).abs())
-        .fold(0.0, f64::max)
-        / amp;
-    let ei = reference
-        .iter()
-        .zip(current)
-        .map(|(r, a)| (r[1] - a).abs())
-        .fold(0.0, f64::max)
-        / limits.current_limit;
+    let (ea, ei) = rk4_differences(&reference, &sim.history, amp, limits.current_limit);
     eprintln!(
         "brute-force RK4 (h = 2e-7 s) vs exact: angle {ea:.2e} of the step, current {ei:.2e} of I_lim"
     );
@@ -193,11 +167,7 @@ fn limited_step_agrees_with_brute_force_rk4() {
 /// its step is refined (error falling with h).
 #[test]
 fn results_converge_as_tolerance_tightens() {
-    let limits = PowerLimits {
-        voltage_limit: 24.0,
-        current_limit: 4.0,
-        current_loop_bandwidth: None,
-    };
+    let limits = LIMITS_24_V_4_A;
     let lp = flexible_loop(Sensor::Transmission, limits);
     let amp = 12f64.to_radians();
     let cmd = Command::Step {
@@ -231,11 +201,7 @@ fn results_converge_as_tolerance_tightens() {
         .iter()
         .map(|&h| {
             let rk = brute_force_rk4(&lp, amp, 0.03, h, (1e-4 / h).round() as usize);
-            rk.iter()
-                .zip(&r)
-                .map(|(a, b)| (a[0] - b).abs())
-                .fold(0.0, f64::max)
-                / amp
+            max_rk4_difference(&rk, 0, &r) / amp
         })
         .collect();
     assert!(
@@ -251,11 +217,11 @@ fn results_converge_as_tolerance_tightens() {
 #[test]
 fn malformed_loops_are_refused() {
     let mut plant = flexible_plant(&MOTOR, &FIN, Sensor::Transmission);
-    let good = PowerLimitedLoop::new(plant.clone(), &signals(), PowerLimits::PAPER);
+    let good = PowerLimitedLoop::new(plant.clone(), &rate_signals(), PowerLimits::PAPER);
     assert!(good.is_ok());
     let wrong_name = LoopSignals {
         voltage: "volts".into(),
-        ..signals()
+        ..rate_signals()
     };
     let err = PowerLimitedLoop::new(plant.clone(), &wrong_name, PowerLimits::PAPER).unwrap_err();
     assert!(
@@ -265,7 +231,7 @@ fn malformed_loops_are_refused() {
     assert!(
         PowerLimitedLoop::new(
             plant.clone(),
-            &signals(),
+            &rate_signals(),
             PowerLimits {
                 voltage_limit: -1.0,
                 current_limit: 1.0,
@@ -275,11 +241,12 @@ fn malformed_loops_are_refused() {
         .is_err()
     );
     plant.d[(2, 2)] = 0.5;
-    let err = PowerLimitedLoop::new(plant.clone(), &signals(), PowerLimits::PAPER).unwrap_err();
+    let err =
+        PowerLimitedLoop::new(plant.clone(), &rate_signals(), PowerLimits::PAPER).unwrap_err();
     assert!(err.to_string().contains("feedthrough"), "{err}");
     plant.d[(2, 2)] = 0.0;
     plant.b[(0, 2)] = 0.0;
-    assert!(PowerLimitedLoop::new(plant, &signals(), PowerLimits::PAPER).is_err());
+    assert!(PowerLimitedLoop::new(plant, &rate_signals(), PowerLimits::PAPER).is_err());
     let _ = Mat::<f64>::zeros(1, 1);
 }
 
@@ -323,7 +290,7 @@ fn fin_root_feedback_gives_a_limit_cycle_when_limited() {
     };
     let lp = PowerLimitedLoop::new(
         flexible_plant(&motor, &FIN, Sensor::FinRoot),
-        &signals(),
+        &rate_signals(),
         PowerLimits::PAPER,
     )
     .unwrap();

@@ -40,6 +40,19 @@ fn structure(rng: &mut Lcg, ns: usize) -> StructuralPartition {
     }
 }
 
+/// A rigid fin (no elastic modes, no output shapes) of hinge inertia `m_cc` \[kg·m²\].
+fn rigid_fin(m_cc: f64) -> StructuralPartition {
+    StructuralPartition {
+        m_cc,
+        m_cs: Mat::zeros(1, 0),
+        m_ss: Mat::zeros(0, 0),
+        c_ss: Mat::zeros(0, 0),
+        k_ss: Mat::zeros(0, 0),
+        root_rotation: vec![],
+        output_shapes: None,
+    }
+}
+
 /// A synthetic Roger model (coefficients given, not fitted) of reference semichord [`SEMICHORD`].
 fn roger(rng: &mut Lcg, ns: usize) -> RogerFit {
     let n = ns + 1;
@@ -57,6 +70,17 @@ fn random_model(seed: u64, ns: usize) -> (StructuralPartition, RogerFit) {
     let mut rng = Lcg(seed);
     let st = structure(&mut rng, ns);
     (st, roger(&mut rng, ns))
+}
+
+/// [`random_model`] and its state space (Roger, semichord [`SEMICHORD`]) at `flight`.
+fn random_model_ss(
+    seed: u64,
+    ns: usize,
+    flight: &FlightCondition,
+) -> (StructuralPartition, RogerFit, StateSpace) {
+    let (st, rfa) = random_model(seed, ns);
+    let g = roger_ss(&st, &rfa, SEMICHORD, flight).unwrap();
+    (st, rfa, g)
 }
 
 /// The state space of `st` with the Roger model `rfa` of reference semichord `b` \[m\].
@@ -179,6 +203,35 @@ fn max_rel(model: &[c64], direct: &[c64]) -> f64 {
         .fold(0.0, f64::max)
 }
 
+/// Asserts that the responses of `b` to the three inputs ζ_c, ζ̇_c, ζ̈_c equal `factor` times
+/// those of `a` at every `omega`, each entry to 1e-10 relative (|factor · a| + `floor`);
+/// returns the worst such relative error.
+fn assert_responses_agree(
+    a: &StateSpace,
+    factor: f64,
+    b: &StateSpace,
+    omegas: &[f64],
+    floor: f64,
+) -> f64 {
+    let (fa, fb) = (
+        FrequencyResponse::new(a).unwrap(),
+        FrequencyResponse::new(b).unwrap(),
+    );
+    let mut worst = 0.0_f64;
+    for &omega in omegas {
+        let (ha, hb) = (fa.eval(omega).unwrap(), fb.eval(omega).unwrap());
+        for j in 0..3 {
+            for i in 0..ha.nrows() {
+                let scale = (ha[(i, j)] * factor).norm() + floor;
+                let e = (hb[(i, j)] - ha[(i, j)] * factor).norm();
+                worst = worst.max(e / scale);
+                assert!(e <= 1e-10 * scale, "ω = {omega} ({i},{j}): {e:e}");
+            }
+        }
+    }
+    worst
+}
+
 /// Frequency response ζ_c → every output equals the direct solution of eqs (5)–(7), (12) to
 /// 1e-9 relative, at 240 frequencies (1 to 6300 rad/s, across all four elastic modes) and four
 /// flight conditions (q from 2.2 kPa to 40 kPa); the hinge moment also equals eq (5)
@@ -289,16 +342,13 @@ fn roger_as_minimum_state_gives_the_same_model() {
     )
     .unwrap();
     let flight = FlightCondition::from_altitude_mach(2000.0, 0.7).unwrap();
-    let a = FrequencyResponse::new(&roger_ss(&st, &rfa, SEMICHORD, &flight).unwrap()).unwrap();
-    let b = FrequencyResponse::new(&minimum_state_ss(&st, &ms, &flight).unwrap()).unwrap();
-    for omega in [3.0, 90.0, 700.0, 1500.0, 4000.0] {
-        let (ha, hb) = (a.eval(omega).unwrap(), b.eval(omega).unwrap());
-        for j in 0..3 {
-            for i in 0..ha.nrows() {
-                assert!((ha[(i, j)] - hb[(i, j)]).norm() <= 1e-10 * (ha[(i, j)].norm() + 1e-12));
-            }
-        }
-    }
+    assert_responses_agree(
+        &roger_ss(&st, &rfa, SEMICHORD, &flight).unwrap(),
+        1.0,
+        &minimum_state_ss(&st, &ms, &flight).unwrap(),
+        &[3.0, 90.0, 700.0, 1500.0, 4000.0],
+        1e-12,
+    );
 }
 
 /// q = 0 (ρ = 0): the poles are the in-vacuo elastic poles −ζᵢωᵢ ± iωᵢ√(1 − ζᵢ²) plus the
@@ -306,9 +356,7 @@ fn roger_as_minimum_state_gives_the_same_model() {
 #[test]
 fn zero_dynamic_pressure_gives_in_vacuo_poles() {
     let ns = 4;
-    let (st, rfa) = random_model(23, ns);
-    let flight = FlightCondition::new(0.0, 200.0).unwrap();
-    let g = roger_ss(&st, &rfa, SEMICHORD, &flight).unwrap();
+    let (st, rfa, g) = random_model_ss(23, ns, &FlightCondition::new(0.0, 200.0).unwrap());
     let mut p = poles(&g).unwrap();
     let mut expected = Vec::new();
     for i in 0..ns {
@@ -359,15 +407,7 @@ fn zero_dynamic_pressure_gives_in_vacuo_poles() {
 #[test]
 fn rigid_fin_hinge_moment() {
     let mut rng = Lcg(9);
-    let st = StructuralPartition {
-        m_cc: 2.5e-3,
-        m_cs: Mat::zeros(1, 0),
-        m_ss: Mat::zeros(0, 0),
-        c_ss: Mat::zeros(0, 0),
-        k_ss: Mat::zeros(0, 0),
-        root_rotation: vec![],
-        output_shapes: None,
-    };
+    let st = rigid_fin(2.5e-3);
     let rfa = roger(&mut rng, 0);
     for flight in flights() {
         let q = flight.dynamic_pressure();
@@ -395,15 +435,7 @@ fn rigid_fin_hinge_moment() {
 /// the air pushes the fin back), and accelerating the fin nose-up loads the shaft with −M_cc ζ̈_c.
 #[test]
 fn hinge_moment_sign_worked_example() {
-    let st = StructuralPartition {
-        m_cc: 1.0e-3,
-        m_cs: Mat::zeros(1, 0),
-        m_ss: Mat::zeros(0, 0),
-        c_ss: Mat::zeros(0, 0),
-        k_ss: Mat::zeros(0, 0),
-        root_rotation: vec![],
-        output_shapes: None,
-    };
+    let st = rigid_fin(1.0e-3);
     let mut coefficients = vec![Mat::<f64>::zeros(1, 1); 3];
     coefficients[0][(0, 0)] = -2.0e-4;
     let rfa = RogerFit::from_coefficients(vec![], coefficients).unwrap();
@@ -531,15 +563,7 @@ fn motor_and_rigid_fin_loop_reproduces_eq_22() {
             [ZETA_C, ZETA_C_DOT, ZETA_C_DDOT],
         )
         .unwrap();
-    let st = StructuralPartition {
-        m_cc: j_fin,
-        m_cs: Mat::zeros(1, 0),
-        m_ss: Mat::zeros(0, 0),
-        c_ss: Mat::zeros(0, 0),
-        k_ss: Mat::zeros(0, 0),
-        root_rotation: vec![],
-        output_shapes: None,
-    };
+    let st = rigid_fin(j_fin);
     let rfa = RogerFit::from_coefficients(vec![], vec![Mat::zeros(1, 1); 3]).unwrap();
     let fin = roger_ss(&st, &rfa, 0.05, &FlightCondition::vacuum()).unwrap();
     let plant = connect(&[&motor, &fin], &[], &["voltage"], &[ZETA_C, HINGE_MOMENT]).unwrap();
@@ -596,33 +620,17 @@ proptest::proptest! {
 /// duplicate (uncontrollable-by-difference) copy is reduced back to the original order.
 #[test]
 fn aeroelastic_model_minimal_realization() {
-    let ns = 3;
-    let (st, rfa) = random_model(77, ns);
-    let flight = FlightCondition::from_altitude_mach(0.0, 0.6).unwrap();
-    let g = roger_ss(&st, &rfa, SEMICHORD, &flight).unwrap();
+    let (_, _, g) = random_model_ss(
+        77,
+        3,
+        &FlightCondition::from_altitude_mach(0.0, 0.6).unwrap(),
+    );
     let min = minimal_realization(&g, 1e-10).unwrap();
     assert_eq!(min.nstates(), g.nstates());
     // G + G realized with 2n states has the order-n realization 2G.
     let doubled = parallel(&g, &g).unwrap();
     let red = minimal_realization(&doubled, 1e-9).unwrap();
     assert_eq!(red.nstates(), g.nstates());
-    let (fa, fb) = (
-        FrequencyResponse::new(&g).unwrap(),
-        FrequencyResponse::new(&red).unwrap(),
-    );
-    let mut worst = 0.0_f64;
-    for omega in [1.0, 300.0, 1340.0, 5000.0] {
-        let (a, b) = (fa.eval(omega).unwrap(), fb.eval(omega).unwrap());
-        for j in 0..3 {
-            for i in 0..a.nrows() {
-                let e = (b[(i, j)] - a[(i, j)] * 2.0).norm();
-                worst = worst.max(e / (2.0 * a[(i, j)].norm() + 1e-9));
-                assert!(
-                    e <= 1e-10 * (2.0 * a[(i, j)].norm() + 1e-9),
-                    "ω = {omega} ({i},{j}): {e:e}"
-                );
-            }
-        }
-    }
+    let worst = assert_responses_agree(&g, 2.0, &red, &[1.0, 300.0, 1340.0, 5000.0], 1e-9);
     eprintln!("minimal realization of G + G: worst relative error vs 2G {worst:.2e}");
 }

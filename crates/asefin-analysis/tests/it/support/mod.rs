@@ -15,8 +15,10 @@
 #![allow(dead_code, unused_imports, clippy::unwrap_used)]
 
 use asefin_aero::GafTable;
+use asefin_analysis::{FlightSchedule, ModeLabels, PkProblem, elastic_mode_labels};
 use asefin_core::{Mat, c64, linalg};
-use asefin_statespace::StructuralPartition;
+use asefin_rfa::{RfaModel, RogerOptions, fit_roger};
+use asefin_statespace::{AeroelasticModel, StructuralPartition};
 use std::f64::consts::PI;
 
 /// J0, J1, Y0, Y1 at x > 0 (from the shared `asefin-testing` crate).
@@ -99,6 +101,21 @@ impl TypicalSection {
     /// Dimensionless speed U/(bω_θ).
     pub fn reduced_velocity(&self, u: f64) -> f64 {
         u / (self.b * self.omega_theta)
+    }
+
+    /// The section's density at Mach 0, the same at every speed.
+    pub fn fixed_schedule(&self) -> FlightSchedule {
+        FlightSchedule::Fixed {
+            density: self.rho,
+            mach: 0.0,
+        }
+    }
+
+    /// U/(bω_θ) from 0.15 to 2.9 in steps of 0.05: (0.05 i + 0.1) bω_θ, i = 1…56 [m/s].
+    pub fn velocities(&self) -> Vec<f64> {
+        (1..=56)
+            .map(|i| (0.05 * i as f64 + 0.1) * self.b * self.omega_theta)
+            .collect()
     }
 }
 
@@ -304,4 +321,30 @@ pub fn imported_table(s: &TypicalSection) -> GafTable {
             .collect(),
     };
     GafTable::from_json_str(&table.to_json_string()).unwrap()
+}
+
+/// The p-k problem of the section with the hinge held: [`partition`] and [`imported_table`].
+pub fn pk_problem(s: &TypicalSection) -> PkProblem {
+    PkProblem::hinge_held(&partition(s), &imported_table(s)).unwrap()
+}
+
+/// The Roger fit with `lags` (asefin-rfa) of the [`imported_table`] assembled on the
+/// [`partition`] (asefin-statespace), and the labels of its elastic modes (plunge, pitch).
+pub fn roger_model(s: &TypicalSection, lags: Vec<f64>) -> (AeroelasticModel, ModeLabels) {
+    let table = imported_table(s);
+    let fit = fit_roger(
+        &table.reduced_frequencies,
+        &table.matrices,
+        &RogerOptions::with_lags(lags),
+    )
+    .unwrap();
+    let structure = partition(s);
+    let labels = elastic_mode_labels(&structure, &table.mode_names[1..]).unwrap();
+    let model = AeroelasticModel::new(
+        structure,
+        RfaModel::Roger(Box::new(fit)),
+        table.reference_semichord,
+    )
+    .unwrap();
+    (model, labels)
 }

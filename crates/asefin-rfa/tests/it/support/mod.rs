@@ -6,6 +6,13 @@ use asefin_core::{Mat, c64};
 
 pub use asefin_testing::{j0, j1, jones, theodorsen, y0, y1};
 
+/// k = 0 plus `m` reduced frequencies spaced geometrically over [0.01, 2].
+pub fn grid(m: usize) -> Vec<f64> {
+    let mut k = vec![0.0];
+    k.extend((0..m).map(|l| 0.01 * 200f64.powf(l as f64 / (m - 1) as f64)));
+    k
+}
+
 /// Deterministic pseudo-random numbers in [−1, 1) (64-bit LCG), so tests need no RNG crate.
 pub struct Lcg(pub u64);
 

@@ -5,6 +5,7 @@
 #![allow(dead_code, clippy::unwrap_used)]
 
 use asefin_core::{Mat, StateSpace};
+use asefin_sim::{LoopSignals, PowerLimitedLoop, PowerLimits, TimeHistory};
 
 /// Motor, transmission and controller parameters (SI).
 #[derive(Debug, Clone, Copy)]
@@ -165,6 +166,61 @@ pub fn flexible_plant(m: &Motor, f: &Fin, sensor: Sensor) -> StateSpace {
             ],
         )
         .unwrap()
+}
+
+/// The power-limited loop's signals of [`flexible_plant`]: the default names and its
+/// `command_rate` input.
+pub fn rate_signals() -> LoopSignals {
+    LoopSignals {
+        command_rate: Some("command_rate".into()),
+        ..LoopSignals::default()
+    }
+}
+
+/// The power-limited loop of [`flexible_plant`] with [`MOTOR`], [`FIN`], the PD measuring at
+/// `sensor`, and `limits`.
+pub fn flexible_loop(sensor: Sensor, limits: PowerLimits) -> PowerLimitedLoop {
+    PowerLimitedLoop::new(
+        flexible_plant(&MOTOR, &FIN, sensor),
+        &rate_signals(),
+        limits,
+    )
+    .unwrap()
+}
+
+/// A 24 V rail and a 4 A current limit, held exactly (no current loop).
+pub const LIMITS_24_V_4_A: PowerLimits = PowerLimits {
+    voltage_limit: 24.0,
+    current_limit: 4.0,
+    current_loop_bandwidth: None,
+};
+
+/// The largest |reference\[k\]\[column\] − signal\[k\]| over the samples of a [`rk4_march`]
+/// result (column 0 the transmission angle, 1 the current) against a simulated signal.
+pub fn max_rk4_difference(reference: &[[f64; 2]], column: usize, signal: &[f64]) -> f64 {
+    reference
+        .iter()
+        .zip(signal)
+        .map(|(r, a)| (r[column] - a).abs())
+        .fold(0.0, f64::max)
+}
+
+/// The largest differences of a [`rk4_march`] result from the `transmission_angle` and the
+/// `current` of `history` (checked to have its samples), over `angle_scale` and
+/// `current_scale`.
+pub fn rk4_differences(
+    reference: &[[f64; 2]],
+    history: &TimeHistory,
+    angle_scale: f64,
+    current_scale: f64,
+) -> (f64, f64) {
+    let angle = history.signal("transmission_angle").unwrap();
+    let current = history.signal("current").unwrap();
+    assert_eq!(reference.len(), angle.len());
+    (
+        max_rk4_difference(reference, 0, angle) / angle_scale,
+        max_rk4_difference(reference, 1, current) / current_scale,
+    )
 }
 
 /// Fixed-step classical RK4 on ẋ = A x + B [θ; θ̇; V] of a power-limited loop's plant (the
