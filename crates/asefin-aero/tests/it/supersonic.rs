@@ -505,32 +505,20 @@ fn bad_inputs_are_refused_by_name() {
     let e = gaf(&rect, 6.0).unwrap_err().to_string();
     assert!(e.contains("1.05 <= M <= 5"), "{e}");
     // Mach 2: the Mach lines are swept 60°; a 60° leading edge is sonic.
-    let sonic = one_surface(LiftingSurface::trapezoid(
-        1.0,
-        0.5,
-        1.0,
-        60f64.to_radians(),
-        0.0,
-        4,
-        4,
-    ));
-    let e = gaf(&sonic, 2.0).unwrap_err().to_string();
-    assert!(e.contains("leading edge") && e.contains("sonic"), "{e}");
-    // A trailing edge swept 45° is subsonic at Mach 1.2 (Mach lines swept 33.6°).
-    let swept = one_surface(LiftingSurface::trapezoid(
-        1.0,
-        1.0,
-        1.0,
-        45f64.to_radians(),
-        0.0,
-        4,
-        4,
-    ));
-    let e = gaf(&swept, 1.2).unwrap_err().to_string();
-    assert!(e.contains("trailing edge") && e.contains("subsonic"), "{e}");
-    let bent = one_surface(LiftingSurface::trapezoid(1.0, 1.0, 1.0, 0.0, 0.2, 4, 4));
-    let e = gaf(&bent, 2.0).unwrap_err().to_string();
-    assert!(e.contains("planar"), "{e}");
+    // (tip chord [m], leading-edge sweep [deg], dihedral [rad], Mach, what the error names):
+    // at Mach 2 the Mach lines are swept 60°, so a 60° leading edge is sonic; a trailing edge
+    // swept 45° is subsonic at Mach 1.2 (Mach lines swept 33.6°); a bent surface is not planar.
+    let cases = [
+        (0.5, 60.0, 0.0, 2.0, ["leading edge", "sonic"]),
+        (1.0, 45.0, 0.0, 1.2, ["trailing edge", "subsonic"]),
+        (1.0, 0.0, 0.2, 2.0, ["planar", "planar"]),
+    ];
+    for (tip, sweep_deg, dihedral, mach, names) in cases {
+        let surface =
+            LiftingSurface::trapezoid(1.0, tip, 1.0, f64::to_radians(sweep_deg), dihedral, 4, 4);
+        let e = gaf(&one_surface(surface), mach).unwrap_err().to_string();
+        assert!(names.iter().all(|n| e.contains(n)), "{e}");
+    }
     // A surface in another's wake (tandem), and one spanning −y (normal −z).
     let front = LiftingSurface::trapezoid(1.0, 1.0, 1.0, 0.0, 0.0, 4, 4);
     let mut aft = front.clone();

@@ -169,40 +169,24 @@ fn reflection_equals_explicit_mirror_and_mirrored_surface() {
         spanwise: Divisions::Uniform(4),
     };
     let ks = [0.0, 0.3, 1.5];
-    let half = rigid_coefficients(
-        &AeroModel::new(vec![right.clone()], true).unwrap(),
-        0.6,
-        0.1,
-        0.08,
-        &ks,
-    )
-    .unwrap();
-    let full = rigid_coefficients(
-        &AeroModel::new(vec![right.clone(), left], false).unwrap(),
-        0.6,
-        0.1,
-        0.08,
-        &ks,
-    )
-    .unwrap();
+    // Rigid coefficients of `surfaces` (with their mirror image when `reflect`) at Mach 0.6,
+    // semichord 0.1 m, hinge at x = 0.08 m.
+    let coefficients = |surfaces: Vec<LiftingSurface>, reflect: bool| {
+        rigid_coefficients(
+            &AeroModel::new(surfaces, reflect).unwrap(),
+            0.6,
+            0.1,
+            0.08,
+            &ks,
+        )
+        .unwrap()
+    };
+    let half = coefficients(vec![right.clone()], true);
+    let full = coefficients(vec![right.clone(), left], false);
     let mut mirrored = right.clone();
     mirrored.tip_leading_edge[1] = -mirrored.tip_leading_edge[1];
-    let mir = rigid_coefficients(
-        &AeroModel::new(vec![mirrored], false).unwrap(),
-        0.6,
-        0.1,
-        0.08,
-        &ks,
-    )
-    .unwrap();
-    let own = rigid_coefficients(
-        &AeroModel::new(vec![right], false).unwrap(),
-        0.6,
-        0.1,
-        0.08,
-        &ks,
-    )
-    .unwrap();
+    let mir = coefficients(vec![mirrored], false);
+    let own = coefficients(vec![right], false);
     for l in 0..ks.len() {
         let (h, f, a, b) = (half.points[l], full.points[l], mir.points[l], own.points[l]);
         for (x, y) in [

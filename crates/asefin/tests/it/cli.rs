@@ -3,6 +3,7 @@
 #![allow(clippy::unwrap_used)]
 
 use crate::support::one_line_error;
+use std::ffi::OsStr;
 use std::path::PathBuf;
 use std::process::Command;
 
@@ -27,40 +28,37 @@ fn check_prints_json_and_exits_0() {
 /// file.
 #[test]
 fn a_missing_model_file_exits_2() {
-    let out = asefin()
-        .args(["modes", "/nonexistent/fin.toml", "--json"])
-        .output()
-        .unwrap();
-    let e = one_line_error(&out, 2);
-    assert!(
-        e.starts_with("error: /nonexistent/fin.toml: cannot read the file"),
-        "{e}"
+    let args = ["modes", "/nonexistent/fin.toml", "--json"].map(OsStr::new);
+    assert_error(
+        &args,
+        2,
+        "error: /nonexistent/fin.toml: cannot read the file",
     );
+}
+
+/// `asefin ARGS` exits with `code` and one `error: ` line that starts with `start`.
+fn assert_error(args: &[&OsStr], code: i32, start: &str) {
+    let e = one_line_error(&asefin().args(args).output().unwrap(), code);
+    assert!(e.starts_with(start), "{e}");
 }
 
 /// An analysis that runs and fails exits 1: the linear AEM2 loop is unstable (claim 9), so
 /// its 20 s step response overflows; the error says when.
 #[test]
 fn a_failed_analysis_exits_1() {
-    let out = asefin()
-        .arg("step")
-        .arg(reference_fin())
-        .args([
-            "--topology",
-            "aem2",
-            "--linear",
-            "--duration",
-            "20",
-            "--sample",
-            "1e-3",
-        ])
-        .output()
-        .unwrap();
-    let e = one_line_error(&out, 1);
-    assert!(
-        e.starts_with("error: simulation: the simulation diverged"),
-        "{e}"
-    );
+    let fin = reference_fin();
+    let mut args = vec![OsStr::new("step"), fin.as_os_str()];
+    let options = [
+        "--topology",
+        "aem2",
+        "--linear",
+        "--duration",
+        "20",
+        "--sample",
+        "1e-3",
+    ];
+    args.extend(options.map(OsStr::new));
+    assert_error(&args, 1, "error: simulation: the simulation diverged");
 }
 
 /// An unknown subcommand or a bad flag value exits 2 (clap's usage error).
@@ -206,14 +204,7 @@ fn modes_reports_the_centre_of_gravity_and_plots_the_thickness() {
     let model = dir.join("fin.toml");
     std::fs::write(&model, profiled).unwrap();
     let out_dir = dir.join("out");
-    let stdout = crate::support::asefin_ok(&[
-        "modes".as_ref(),
-        model.as_os_str(),
-        "--json".as_ref(),
-        "--out".as_ref(),
-        out_dir.as_os_str(),
-    ]);
-    let v: serde_json::Value = serde_json::from_str(&stdout).unwrap();
+    let v = crate::support::json_with_out("modes", &model, &out_dir);
     assert!(v["mass"].as_f64().unwrap() > 0.0);
     let xp = v["centre_of_gravity"][0].as_f64().unwrap();
     assert!(xp > 0.0 && xp != x, "{xp} vs {x}");

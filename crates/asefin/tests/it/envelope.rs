@@ -459,14 +459,7 @@ fn command_line_outputs_and_exit_codes() {
         );
     std::fs::write(&good, small_fin(&grid)).unwrap();
     let out_dir = dir.join("out");
-    let stdout = crate::support::asefin_ok(&[
-        "envelope".as_ref(),
-        good.as_os_str(),
-        "--json".as_ref(),
-        "--out".as_ref(),
-        out_dir.as_os_str(),
-    ]);
-    let json: serde_json::Value = serde_json::from_str(&stdout).unwrap();
+    let json = crate::support::json_with_out("envelope", &good, &out_dir);
     assert_eq!(json["points"].as_array().unwrap().len(), 2);
     // Plumbing: every output is written and listed in the manifest; the points CSV has one
     // row per point of the JSON.

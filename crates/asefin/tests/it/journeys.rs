@@ -316,14 +316,13 @@ fn composite_tail_fin() {
     for mode in 0..count {
         let file = figures.join(format!("mode_{mode}.svg"));
         let svg = check_svg(&file);
-        for part in [
+        let parts = [
             "nodal lines w = 0",
             "hinge axis x = ",
             "w/max|w|",
             "deformed view",
-        ] {
-            assert!(svg.contains(part), "mode_{mode}.svg: no `{part}`");
-        }
+        ];
+        crate::support::assert_holds_all(&svg, &parts, &format!("mode_{mode}.svg"));
     }
     // Out to Nastran and back: the SOL 145 deck (one PCOMP), read as the model's structure
     // with the other sections kept, has the same modes to 1e-9; reading it notes the
@@ -516,14 +515,13 @@ fn thin_wing_from_a_users_nastran_deck() {
     // `--format nastran` prints Nastran's FLUTTER SUMMARY for the deck's condition (it printed
     // the table).
     let f06 = run("flutter", &deck, &["--method", "pk", "--format", "nastran"]);
-    for part in [
+    let parts = [
         "FLUTTER  SUMMARY",
         "XZ-SYMMETRY = SYMMETRIC",
         "DENSITY RATIO =  1.0000E+00",
         "METHOD = PK",
-    ] {
-        assert!(f06.contains(part), "no `{part}` in\n{f06}");
-    }
+    ];
+    crate::support::assert_holds_all(&f06, &parts, "--format nastran");
 }
 
 /// The thin wing in a wind tunnel: `[flight]` by density and temperature instead of an

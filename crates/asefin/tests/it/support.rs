@@ -171,3 +171,27 @@ pub fn one_line_error(out: &std::process::Output, code: i32) -> String {
     assert!(stderr.starts_with("error: "), "{stderr}");
     stderr.trim_end().to_string()
 }
+
+/// The JSON of `asefin COMMAND MODEL --json --out DIR`, which must succeed.
+pub fn json_with_out(
+    command: &str,
+    model: &std::path::Path,
+    dir: &std::path::Path,
+) -> serde_json::Value {
+    let os = std::ffi::OsStr::new;
+    let stdout = asefin_ok(&[
+        os(command),
+        model.as_os_str(),
+        os("--json"),
+        os("--out"),
+        dir.as_os_str(),
+    ]);
+    serde_json::from_str(&stdout).unwrap()
+}
+
+/// Asserts that `text` (named `what` in the message) holds every one of `parts`.
+pub fn assert_holds_all(text: &str, parts: &[&str], what: &str) {
+    for part in parts {
+        assert!(text.contains(part), "{what}: no `{part}` in\n{text}");
+    }
+}
