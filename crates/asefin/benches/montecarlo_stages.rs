@@ -65,67 +65,60 @@ fn pipeline(f: &Arc<asefin_aero::dlm::DlmFactors>, built: usize) -> Pipeline {
     p
 }
 
-#[divan::bench(sample_count = 20)]
-fn modes(bencher: divan::Bencher) {
+/// Times `stage` on a fresh pipeline with its first `built` stages built (the pipeline is
+/// dropped inside the timing, the stage's result outside).
+fn bench_stage<O>(bencher: divan::Bencher, built: usize, stage: impl Fn(&Pipeline) -> O + Sync) {
     let f = factors();
     bencher
-        .with_inputs(|| pipeline(&f, 0))
-        .bench_values(|p| p.modal().map(|_| ()).unwrap());
+        .with_inputs(|| pipeline(&f, built))
+        .bench_values(|p| stage(&p));
+}
+
+#[divan::bench(sample_count = 20)]
+fn modes(bencher: divan::Bencher) {
+    bench_stage(bencher, 0, |p| p.modal().map(|_| ()).unwrap());
 }
 
 #[divan::bench(sample_count = 20)]
 fn gaf_reused(bencher: divan::Bencher) {
-    let f = factors();
-    bencher
-        .with_inputs(|| pipeline(&f, 1))
-        .bench_values(|p| p.gaf().map(|_| ()).unwrap());
+    bench_stage(bencher, 1, |p| p.gaf().map(|_| ()).unwrap());
 }
 
 #[divan::bench(sample_count = 20)]
 fn rfa(bencher: divan::Bencher) {
-    let f = factors();
-    bencher
-        .with_inputs(|| pipeline(&f, 2))
-        .bench_values(|p| p.rfa().map(|_| ()).unwrap());
+    bench_stage(bencher, 2, |p| p.rfa().map(|_| ()).unwrap());
 }
 
 #[divan::bench(sample_count = 20)]
 fn aeroelastic_model(bencher: divan::Bencher) {
-    let f = factors();
-    bencher
-        .with_inputs(|| pipeline(&f, 3))
-        .bench_values(|p| p.aeroelastic_model().map(|_| ()).unwrap());
+    bench_stage(bencher, 3, |p| p.aeroelastic_model().map(|_| ()).unwrap());
 }
 
 #[divan::bench(sample_count = 20)]
 fn flutter_tracked(bencher: divan::Bencher) {
-    let f = factors();
-    bencher.with_inputs(|| pipeline(&f, 4)).bench_values(|p| {
-        divan::black_box(analyses::flutter(&p, FlutterMethod::StateSpace, &GRID).unwrap())
+    bench_stage(bencher, 4, |p| {
+        divan::black_box(analyses::flutter(p, FlutterMethod::StateSpace, &GRID).unwrap())
     });
 }
 
 #[divan::bench(sample_count = 20)]
 fn flutter_first_crossing(bencher: divan::Bencher) {
-    let f = factors();
-    bencher
-        .with_inputs(|| pipeline(&f, 4))
-        .bench_values(|p| divan::black_box(analyses::first_flutter(&p, &GRID).unwrap()));
+    bench_stage(bencher, 4, |p| {
+        divan::black_box(analyses::first_flutter(p, &GRID).unwrap())
+    });
 }
 
 #[divan::bench(sample_count = 20)]
 fn sample(bencher: divan::Bencher) {
-    let f = factors();
-    bencher.with_inputs(|| pipeline(&f, 0)).bench_values(|p| {
-        divan::black_box(analyses::first_flutter(&p, &GRID).unwrap());
+    bench_stage(bencher, 0, |p| {
+        divan::black_box(analyses::first_flutter(p, &GRID).unwrap());
     });
 }
 
 #[divan::bench(sample_count = 20)]
 fn margins(bencher: divan::Bencher) {
     use asefin_actuator::topology::Topology;
-    let f = factors();
-    bencher.with_inputs(|| pipeline(&f, 4)).bench_values(|p| {
+    bench_stage(bencher, 4, |p| {
         let flight = p.flight().unwrap();
         let aero = p.aeroelastic_at(&flight).unwrap();
         for t in [Topology::Rigid, Topology::Aem1, Topology::Aem2] {

@@ -135,12 +135,7 @@ fn a_deck_flutter_prints_one_schema_and_lists_ignored_cards_once() {
         .arg(plate_deck())
         .output()
         .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let v = crate::support::success_json(&out);
     for key in [
         "method",
         "damping_convention",

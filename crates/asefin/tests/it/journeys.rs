@@ -125,7 +125,11 @@ fn flutter_speeds(model: &Path, method: &str, extra: &[&str]) -> Vec<f64> {
         &[&["--method", method], extra, &["--json"]].concat(),
         NON_MATCHED,
     );
-    let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    crossing_velocities(&serde_json::from_str(&text).unwrap())
+}
+
+/// The velocities \[m/s\] of the crossings of a `flutter --json` output.
+fn crossing_velocities(v: &serde_json::Value) -> Vec<f64> {
     v["flutter"]
         .as_array()
         .unwrap()
@@ -485,13 +489,7 @@ fn thin_wing_from_a_users_nastran_deck() {
     }
     // Flutter on the deck's own FLUTTER condition, by both methods.
     let deck_speeds = |method: &str| -> Vec<f64> {
-        let v = json("flutter", &deck, &["--method", method]);
-        v["flutter"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|c| c["velocity"].as_f64().unwrap())
-            .collect()
+        crossing_velocities(&json("flutter", &deck, &["--method", method]))
     };
     let (pk, ss) = (deck_speeds("pk"), deck_speeds("state-space"));
     let pk_toml = flutter_speeds(&trapezoid, "pk", &[]);

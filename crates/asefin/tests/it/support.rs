@@ -195,3 +195,14 @@ pub fn assert_holds_all(text: &str, parts: &[&str], what: &str) {
         assert!(text.contains(part), "{what}: no `{part}` in\n{text}");
     }
 }
+
+/// The stdout of `out` as JSON; `out` must have succeeded (its stderr in the message).
+pub fn success_json(out: &std::process::Output) -> serde_json::Value {
+    assert!(
+        out.status.success(),
+        "exit {:?}: {}",
+        out.status.code(),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap()
+}
