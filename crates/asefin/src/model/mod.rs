@@ -232,7 +232,8 @@ pub struct ModelFile {
     /// The structure the model flies, read with the file: the parametric plate, the
     /// `[structure]` deck's (whose finite-element model replaces the trapezoid of `[fin]` and
     /// `[mesh]`, or whose Nastran modes replace asefin's assembly), or Nastran's generalized
-    /// matrices.
+    /// matrices. Set by the readers ([`ModelFile::from_path`], [`ModelFile::from_toml_str`]), not
+    /// by deserializing a `ModelFile` directly.
     #[serde(skip)]
     pub structure_model: Structure,
     /// The FLFACT-style p-k flutter schedule of `asefin flutter` and `asefin export nastran`.
