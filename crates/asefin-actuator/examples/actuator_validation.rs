@@ -60,15 +60,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         max_rel(&tf.den, &den),
         max_rel(&tf.num, &num)
     );
-    let structure = StructuralPartition {
-        m_cc: J_FIN,
-        m_cs: Mat::zeros(1, 0),
-        m_ss: Mat::zeros(0, 0),
-        c_ss: Mat::zeros(0, 0),
-        k_ss: Mat::zeros(0, 0),
-        root_rotation: vec![],
-        output_shapes: None,
-    };
+    let structure = StructuralPartition::rigid(J_FIN);
     let rfa = RfaModel::roger(vec![], vec![Mat::zeros(1, 1); 3])?;
     let aero = aeroelastic_state_space(&structure, &rfa, 0.075, &FlightCondition::vacuum())?;
     let aem1 = topology::aem1(&p, &aero)?;

@@ -31,10 +31,7 @@
 //! use asefin_rfa::RfaModel;
 //! use asefin_statespace::*;
 //! // Rigid fin (no elastic modes), J_fin = 1e-3 kg·m², quasi-steady aerodynamics only.
-//! let structure = StructuralPartition {
-//!     m_cc: 1.0e-3, m_cs: Mat::zeros(1, 0), m_ss: Mat::zeros(0, 0), c_ss: Mat::zeros(0, 0),
-//!     k_ss: Mat::zeros(0, 0), root_rotation: vec![], output_shapes: None,
-//! };
+//! let structure = StructuralPartition::rigid(1.0e-3);
 //! let a0 = Mat::from_fn(1, 1, |_, _| -2.0e-4); // m³/rad: restoring
 //! let rfa = RfaModel::roger(vec![], vec![a0, Mat::zeros(1, 1), Mat::zeros(1, 1)]).unwrap();
 //! let model = AeroelasticModel::new(structure, rfa, 0.05).unwrap(); // b = 0.05 m

@@ -56,6 +56,19 @@ impl StructuralPartition {
         }
     }
 
+    /// The rigid fin: hinge inertia M_cc = `hinge_inertia` \[kg·m²\], no elastic modes.
+    pub fn rigid(hinge_inertia: f64) -> Self {
+        Self {
+            m_cc: hinge_inertia,
+            m_cs: Mat::zeros(1, 0),
+            m_ss: Mat::zeros(0, 0),
+            c_ss: Mat::zeros(0, 0),
+            k_ss: Mat::zeros(0, 0),
+            root_rotation: Vec::new(),
+            output_shapes: None,
+        }
+    }
+
     /// Number of elastic modes n_s.
     pub fn n_elastic(&self) -> usize {
         self.m_ss.nrows()

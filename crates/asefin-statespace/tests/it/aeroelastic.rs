@@ -40,19 +40,6 @@ fn structure(rng: &mut Lcg, ns: usize) -> StructuralPartition {
     }
 }
 
-/// A rigid fin (no elastic modes, no output shapes) of hinge inertia `m_cc` \[kg·m²\].
-fn rigid_fin(m_cc: f64) -> StructuralPartition {
-    StructuralPartition {
-        m_cc,
-        m_cs: Mat::zeros(1, 0),
-        m_ss: Mat::zeros(0, 0),
-        c_ss: Mat::zeros(0, 0),
-        k_ss: Mat::zeros(0, 0),
-        root_rotation: vec![],
-        output_shapes: None,
-    }
-}
-
 /// A synthetic Roger model (coefficients given, not fitted) of reference semichord [`SEMICHORD`].
 fn roger(rng: &mut Lcg, ns: usize) -> RogerFit {
     let n = ns + 1;
@@ -407,7 +394,7 @@ fn zero_dynamic_pressure_gives_in_vacuo_poles() {
 #[test]
 fn rigid_fin_hinge_moment() {
     let mut rng = Lcg(9);
-    let st = rigid_fin(2.5e-3);
+    let st = StructuralPartition::rigid(2.5e-3);
     let rfa = roger(&mut rng, 0);
     for flight in flights() {
         let q = flight.dynamic_pressure();
@@ -435,7 +422,7 @@ fn rigid_fin_hinge_moment() {
 /// the air pushes the fin back), and accelerating the fin nose-up loads the shaft with −M_cc ζ̈_c.
 #[test]
 fn hinge_moment_sign_worked_example() {
-    let st = rigid_fin(1.0e-3);
+    let st = StructuralPartition::rigid(1.0e-3);
     let mut coefficients = vec![Mat::<f64>::zeros(1, 1); 3];
     coefficients[0][(0, 0)] = -2.0e-4;
     let rfa = RogerFit::from_coefficients(vec![], coefficients).unwrap();
@@ -563,7 +550,7 @@ fn motor_and_rigid_fin_loop_reproduces_eq_22() {
             [ZETA_C, ZETA_C_DOT, ZETA_C_DDOT],
         )
         .unwrap();
-    let st = rigid_fin(j_fin);
+    let st = StructuralPartition::rigid(j_fin);
     let rfa = RogerFit::from_coefficients(vec![], vec![Mat::zeros(1, 1); 3]).unwrap();
     let fin = roger_ss(&st, &rfa, 0.05, &FlightCondition::vacuum()).unwrap();
     let plant = connect(&[&motor, &fin], &[], &["voltage"], &[ZETA_C, HINGE_MOMENT]).unwrap();
