@@ -6,24 +6,13 @@
 
 #![allow(clippy::unwrap_used)]
 
-use asefin_modal::{FinStructure, Material, MeshSpec, Planform, Thickness};
+#[path = "../tests/it/common/mod.rs"]
+mod common;
 
-const REFERENCE: [f64; 5] = [3.471, 8.506, 21.28, 27.20, 30.96];
+use common::{CANTILEVER_SQUARE_LAMBDA as REFERENCE, square_cantilever_lambdas};
 
-fn main() -> Result<(), Box<dyn std::error::Error>> {
+fn main() {
     let a = 1.0;
-    let material = Material {
-        youngs_modulus: 70e9,
-        poisson: 0.3,
-        density: 2700.0,
-        rigid: false,
-    };
-    let planform = Planform {
-        root_chord: a,
-        tip_chord: a,
-        span: a,
-        le_sweep: 0.0,
-    };
     let sizes: Vec<usize> = std::env::args()
         .skip(1)
         .filter_map(|s| s.parse().ok())
@@ -35,26 +24,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     };
     for t_over_a in [0.01, 0.001] {
         let t = t_over_a * a;
-        let d = material.bending_rigidity(t);
-        let scale = a * a * (material.density * t / d).sqrt();
         println!("\nt/a = {t_over_a}");
         println!("| mesh | λ1 | λ2 | λ3 | λ4 | λ5 | max |error| % |");
         println!("|---|---|---|---|---|---|---|");
         for &n in &sizes {
-            let fin = FinStructure::new(
-                planform,
-                material,
-                Thickness::Uniform(t),
-                MeshSpec {
-                    chordwise: n,
-                    spanwise: n,
-                },
-                None,
-                &[],
-                0.0,
-            )?;
-            let (lambdas, _) = fin.elastic_modes(5)?;
-            let l: Vec<f64> = lambdas.iter().map(|w2| w2.sqrt() * scale).collect();
+            let l = square_cantilever_lambdas(a, t, n, 0.0);
             let err = l
                 .iter()
                 .zip(REFERENCE)
@@ -66,5 +40,4 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             );
         }
     }
-    Ok(())
 }

@@ -4,7 +4,11 @@
 //!
 //! Run: `cargo run -p asefin-modal --example reference_fin_modes -- [OUT_DIR]`
 
-use asefin_modal::{FinStructure, Material, MeshSpec, Planform, RootAttachment, Shaft, Thickness};
+#[path = "../tests/it/common/mod.rs"]
+mod common;
+
+use asefin_modal::{MeshSpec, Thickness};
+use common::{REFERENCE_THICKNESS, reference_like_fin, reference_shaft};
 use std::path::PathBuf;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -14,28 +18,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             .unwrap_or_else(|| "target/reference-fin-modes".into()),
     );
     std::fs::create_dir_all(&out)?;
-    let planform = Planform {
-        root_chord: 0.20,
-        tip_chord: 0.10,
-        span: 0.15,
-        le_sweep: 30f64.to_radians(),
-    };
-    let shaft = Shaft {
-        torsional_stiffness: 2000.0,
-        bending_stiffness: Some(5000.0),
-        translational_stiffness: None,
-        inertia: 1e-5,
-        attachment: RootAttachment::AroundHinge { length: 0.06 },
-    };
-    let fin = FinStructure::new(
-        planform,
-        Material::aluminium(),
-        Thickness::Uniform(0.006),
+    let fin = reference_like_fin(
+        Thickness::Uniform(REFERENCE_THICKNESS),
         MeshSpec::default(),
-        Some(shaft),
+        Some(reference_shaft(2000.0, 5000.0)),
         &[],
-        0.08,
-    )?;
+    );
     let model = fin.modal_model(5, 0.02)?;
     println!(
         "total mass {:.4} kg, hinge inertia M_cc {:.4e} kg.m2",

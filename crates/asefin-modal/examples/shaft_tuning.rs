@@ -3,15 +3,13 @@
 //!
 //! Run: `cargo run -p asefin-modal --example shaft_tuning`
 
-use asefin_modal::{FinStructure, Material, MeshSpec, Planform, RootAttachment, Shaft, Thickness};
+#[path = "../tests/it/common/mod.rs"]
+mod common;
+
+use asefin_modal::{MeshSpec, Thickness};
+use common::{REFERENCE_THICKNESS, reference_like_fin, reference_shaft};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let planform = Planform {
-        root_chord: 0.20,
-        tip_chord: 0.10,
-        span: 0.15,
-        le_sweep: 30f64.to_radians(),
-    };
     println!("| K_θ [N·m/rad] | K_φ [N·m/rad] | f1 | f2 | f3 | f4 | f5 [Hz] |");
     println!("|---|---|---|---|---|---|---|");
     for (k_theta, k_phi) in [
@@ -21,22 +19,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         (2000.0, 1000.0),
         (2000.0, 20000.0),
     ] {
-        let shaft = Shaft {
-            torsional_stiffness: k_theta,
-            bending_stiffness: Some(k_phi),
-            translational_stiffness: None,
-            inertia: 1e-5,
-            attachment: RootAttachment::AroundHinge { length: 0.06 },
-        };
-        let fin = FinStructure::new(
-            planform,
-            Material::aluminium(),
-            Thickness::Uniform(0.006),
+        let fin = reference_like_fin(
+            Thickness::Uniform(REFERENCE_THICKNESS),
             MeshSpec::default(),
-            Some(shaft),
+            Some(reference_shaft(k_theta, k_phi)),
             &[],
-            0.08,
-        )?;
+        );
         let f = fin.modal_model(5, 0.02)?.elastic_frequencies_hz().to_vec();
         println!(
             "| {k_theta} | {k_phi} | {:.1} | {:.1} | {:.1} | {:.1} | {:.1} |",

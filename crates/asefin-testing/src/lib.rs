@@ -1,10 +1,17 @@
 //! # asefin-testing
 //!
-//! Independent reference solutions for asefin's test suites (a dev-dependency only): the
-//! Bessel functions J₀, J₁, Y₀, Y₁ and Theodorsen's function C(k), used as the exact
-//! unsteady-aerodynamics truth by the doublet-lattice (strip-theory limit), RFA (Theodorsen
-//! fit) and flutter (typical section) validations, so that the three suites share one
-//! implementation.
+//! Independent reference solutions and shared fixtures for asefin's test suites, examples and
+//! benchmarks (a dev-dependency only, on asefin-core): what two crates' tests would otherwise
+//! each write again.
+//!
+//! What it owns:
+//! - here, at the crate root: the Bessel functions J₀, J₁, Y₀, Y₁ and Theodorsen's function
+//!   C(k), used as the exact unsteady-aerodynamics truth by the doublet-lattice (strip-theory
+//!   limit), RFA (Theodorsen fit) and flutter (typical section) validations, and R. T. Jones'
+//!   approximation of C(k);
+//! - [`random`]: [`random::Lcg`], the deterministic pseudo-random test data of every crate;
+//! - [`systems`]: small systems whose flutter point is known in closed form;
+//! - [`tables`]: the entries of one Mach number out of Nastran's (Mach, k) lists.
 //!
 //! Bessel functions of the first and second kind, orders 0 and 1, from their ascending series
 //! (Abramowitz & Stegun 9.1.10, 9.1.11 with ψ(m+1) = −γ + H_m):
@@ -20,6 +27,10 @@
 //! let c = asefin_testing::theodorsen(1e-6);
 //! assert!((c.re - 1.0).abs() < 1e-4);
 //! ```
+
+pub mod random;
+pub mod systems;
+pub mod tables;
 
 use num_complex::Complex64 as c64;
 
@@ -118,14 +129,21 @@ mod tests {
         assert!(j0(2.404_825_557_695_773).abs() < 1e-14);
     }
 
-    /// Theodorsen's C(k) at k = 0.5: F = 0.5979, G = −0.1507 (Bisplinghoff, Ashley &
-    /// Halfman, *Aeroelasticity*, Table 5-1).
+    /// Theodorsen's C(k) = F + iG at k = 0.1, 0.5, 1: F = 0.8319, 0.5979, 0.5394 and
+    /// G = −0.1723, −0.1507, −0.1003 (Bisplinghoff, Ashley & Halfman, *Aeroelasticity*,
+    /// Table 5-1), to the table's 2e-4.
     #[test]
     fn theodorsen_matches_the_published_table() {
-        let c = theodorsen(0.5);
-        assert!(
-            (c.re - 0.5979).abs() < 2e-4 && (c.im + 0.1507).abs() < 2e-4,
-            "{c}"
-        );
+        for (k, f, g) in [
+            (0.1, 0.8319, -0.1723),
+            (0.5, 0.5979, -0.1507),
+            (1.0, 0.5394, -0.1003),
+        ] {
+            let c = theodorsen(k);
+            assert!(
+                (c.re - f).abs() < 2e-4 && (c.im - g).abs() < 2e-4,
+                "C({k}) = {c}"
+            );
+        }
     }
 }

@@ -17,7 +17,7 @@ use asefin_analysis::{
 use asefin_core::Mat;
 use support::{
     TypicalSection, bessel, exact_flutter, karpel_matrix, pk_problem, roger_fit, roger_model,
-    table_k, theodorsen,
+    table_k,
 };
 
 const PUBLISHED_FLUTTER_SPEED: f64 = 2.18;
@@ -38,23 +38,6 @@ fn bessel_functions_match_tables() {
     let [j0, _, _, y1] = bessel(5.0);
     assert!((j0 + 0.177_596_771_3).abs() < 1e-9);
     assert!((y1 - 0.147_863_143_4).abs() < 1e-9);
-}
-
-/// Source: Theodorsen's function tables (Bisplinghoff, Ashley & Halfman, *Aeroelasticity*,
-/// Table 5-1): C(0.1) = 0.8319 − 0.1723i, C(0.5) = 0.5979 − 0.1507i, C(1) = 0.5394 − 0.1003i.
-#[test]
-fn theodorsen_function_matches_tables() {
-    for (k, f, g) in [
-        (0.1, 0.8319, -0.1723),
-        (0.5, 0.5979, -0.1507),
-        (1.0, 0.5394, -0.1003),
-    ] {
-        let c = theodorsen(k);
-        assert!(
-            (c.re - f).abs() < 2e-4 && (c.im - g).abs() < 2e-4,
-            "C({k}) = {c}"
-        );
-    }
 }
 
 /// The same problem built directly from Q(k) (no GAF import), for the own-assembly test.

@@ -6,41 +6,12 @@
 
 #![allow(clippy::unwrap_used)]
 
-use asefin_modal::{FinStructure, Material, MeshSpec, Planform, Thickness};
+use crate::common::{CANTILEVER_SQUARE_LAMBDA as REFERENCE, SQUARE_SIDE, square_cantilever_lambdas};
 
-use crate::common::CANTILEVER_SQUARE_LAMBDA as REFERENCE;
-
+/// λ of modes 1–5 of the square plate of side 0.5 m at t/a = `t_over_a` on an n × n mesh.
 fn lambdas(t_over_a: f64, n: usize) -> Vec<f64> {
-    let a = 0.5;
-    let material = Material {
-        youngs_modulus: 70e9,
-        poisson: 0.3,
-        density: 2700.0,
-        rigid: false,
-    };
-    let planform = Planform {
-        root_chord: a,
-        tip_chord: a,
-        span: a,
-        le_sweep: 0.0,
-    };
-    let t = t_over_a * a;
-    let fin = FinStructure::new(
-        planform,
-        material,
-        Thickness::Uniform(t),
-        MeshSpec {
-            chordwise: n,
-            spanwise: n,
-        },
-        None,
-        &[],
-        0.3 * a,
-    )
-    .unwrap();
-    let scale = a * a * (material.density * t / material.bending_rigidity(t)).sqrt();
-    let (omega2, _) = fin.elastic_modes(5).unwrap();
-    omega2.iter().map(|w2| w2.sqrt() * scale).collect()
+    let a = SQUARE_SIDE;
+    square_cantilever_lambdas(a, t_over_a * a, n, 0.3 * a)
 }
 
 /// Asserts that λ of modes 1–5 at t/a = `t_over_a` on an `n` × `n` mesh is within

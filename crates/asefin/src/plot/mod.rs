@@ -118,6 +118,46 @@ where
         .map_err(|e| e.to_string())
 }
 
+/// Draws a vertical colour key on `area` (the mode-shape and thickness figures): the filled
+/// `cells` (top and bottom y \[px\], colour) between x = 10 px and `right`, a frame from `top` to
+/// `bottom`, a 12-point label at (`right` + 4, y − 6) per tick (y \[px\], text), and the key's
+/// `title` (text, top-left corner \[px\], font size \[pt\]); the error is the backend's message.
+pub(crate) fn draw_colour_key<DB: plotters::prelude::DrawingBackend>(
+    area: &plotters::prelude::DrawingArea<DB, plotters::coord::Shift>,
+    (top, bottom, right): (i32, i32, i32),
+    cells: impl IntoIterator<Item = (i32, i32, RGBColor)>,
+    ticks: impl IntoIterator<Item = (i32, String)>,
+    (title, corner, size): (&str, (i32, i32), u32),
+) -> std::result::Result<(), String> {
+    use plotters::prelude::{BLACK, Color as _, IntoFont as _, Rectangle, Text};
+    for (y_top, y_bottom, colour) in cells {
+        area.draw(&Rectangle::new(
+            [(10, y_top), (right, y_bottom)],
+            colour.filled(),
+        ))
+        .map_err(|e| e.to_string())?;
+    }
+    area.draw(&Rectangle::new(
+        [(10, top), (right, bottom)],
+        BLACK.stroke_width(1),
+    ))
+    .map_err(|e| e.to_string())?;
+    for (y, label) in ticks {
+        area.draw(&Text::new(
+            label,
+            (right + 4, y - 6),
+            ("sans-serif", 12).into_font(),
+        ))
+        .map_err(|e| e.to_string())?;
+    }
+    area.draw(&Text::new(
+        title,
+        corner,
+        ("sans-serif", size).into_font(),
+    ))
+    .map_err(|e| e.to_string())
+}
+
 /// Writes a rendered SVG figure to `path` atomically ([`asefin_core::io::write_atomic`]).
 pub(crate) fn write_svg(path: &Path, svg: &str) -> Result<()> {
     asefin_core::io::write_atomic(path, svg.as_bytes()).map_err(|e| draw_error(path, e))

@@ -239,39 +239,29 @@ pub fn write_mode_shape_svg(model: &ModalModel, mode: usize, path: &Path) -> Res
         // Colour bar: +1 at the top, −1 at the bottom.
         let (bar_top, bar_bottom) = (20i32, height as i32 - 20);
         let steps = 40;
-        for k in 0..steps {
-            let v = 1.0 - 2.0 * (k as f64 + 0.5) / steps as f64;
-            let y_a = bar_top + (bar_bottom - bar_top) * k / steps;
-            let y_b = bar_top + (bar_bottom - bar_top) * (k + 1) / steps;
-            bar.draw(&Rectangle::new([(10, y_a), (28, y_b)], colour(v).filled()))
-                .map_err(|e| plot_err(e.to_string()))?;
-        }
-        bar.draw(&Rectangle::new(
-            [(10, bar_top), (28, bar_bottom)],
-            BLACK.stroke_width(1),
-        ))
-        .map_err(|e| plot_err(e.to_string()))?;
-        for (v, label) in [
-            (1.0, "+1"),
-            (0.5, "0.5"),
-            (0.0, "0"),
-            (-0.5, "-0.5"),
-            (-1.0, "-1"),
-        ] {
-            let y = bar_top + ((1.0 - v) / 2.0 * f64::from(bar_bottom - bar_top)).round() as i32;
-            bar.draw(&Text::new(
-                label,
-                (32, y - 6),
-                ("sans-serif", 12).into_font(),
-            ))
-            .map_err(|e| plot_err(e.to_string()))?;
-        }
-        bar.draw(&Text::new(
-            "w/max|w|",
-            (2, 2),
-            ("sans-serif", 11).into_font(),
-        ))
-        .map_err(|e| plot_err(e.to_string()))?;
+        super::draw_colour_key(
+            &bar,
+            (bar_top, bar_bottom, 28),
+            (0..steps).map(|k| {
+                let v = 1.0 - 2.0 * (k as f64 + 0.5) / steps as f64;
+                let y_a = bar_top + (bar_bottom - bar_top) * k / steps;
+                let y_b = bar_top + (bar_bottom - bar_top) * (k + 1) / steps;
+                (y_a, y_b, colour(v))
+            }),
+            [
+                (1.0, "+1"),
+                (0.5, "0.5"),
+                (0.0, "0"),
+                (-0.5, "-0.5"),
+                (-1.0, "-1"),
+            ]
+            .map(|(v, label)| {
+                let y = bar_top + ((1.0 - v) / 2.0 * f64::from(bar_bottom - bar_top)).round() as i32;
+                (y, label.to_string())
+            }),
+            ("w/max|w|", (2, 2), 11),
+        )
+        .map_err(plot_err)?;
         // Deformed view: oblique projection u = y + 0.8x cos 40°, v = 0.8x sin 40° + w·span/4.
         if !cells.is_empty() {
             let (c40, s40) = (40f64.to_radians().cos(), 40f64.to_radians().sin());

@@ -138,34 +138,23 @@ pub fn write_thickness_svg(fin: &FinSummary, path: &Path) -> Result<()> {
         // Colour key: a vertical bar, thick at the top, labelled in mm.
         let (bar_top, bar_bottom) = (20i32, height as i32 - 20);
         let steps = 50;
-        for i in 0..steps {
-            let v0 = 1.0 - f64::from(i) / f64::from(steps);
-            let ya = bar_top + (bar_bottom - bar_top) * i / steps;
-            let yb = bar_top + (bar_bottom - bar_top) * (i + 1) / steps;
-            key.draw(&Rectangle::new([(10, ya), (30, yb)], colour(v0).filled()))
-                .map_err(|e| plot_err(e.to_string()))?;
-        }
-        key.draw(&Rectangle::new(
-            [(10, bar_top), (30, bar_bottom)],
-            BLACK.stroke_width(1),
-        ))
-        .map_err(|e| plot_err(e.to_string()))?;
-        for k in 0..=4 {
-            let v = f64::from(k) / 4.0;
-            let yk = bar_bottom - ((bar_bottom - bar_top) as f64 * v).round() as i32;
-            key.draw(&Text::new(
-                format!("{:.2}", 1e3 * (t0 + v * (t1 - t0))),
-                (34, yk - 6),
-                ("sans-serif", 12).into_font(),
-            ))
-            .map_err(|e| plot_err(e.to_string()))?;
-        }
-        key.draw(&Text::new(
-            "t [mm]",
-            (10, 2),
-            ("sans-serif", 12).into_font(),
-        ))
-        .map_err(|e| plot_err(e.to_string()))?;
+        super::draw_colour_key(
+            &key,
+            (bar_top, bar_bottom, 30),
+            (0..steps).map(|i| {
+                let v0 = 1.0 - f64::from(i) / f64::from(steps);
+                let ya = bar_top + (bar_bottom - bar_top) * i / steps;
+                let yb = bar_top + (bar_bottom - bar_top) * (i + 1) / steps;
+                (ya, yb, colour(v0))
+            }),
+            (0..=4).map(|k| {
+                let v = f64::from(k) / 4.0;
+                let yk = bar_bottom - ((bar_bottom - bar_top) as f64 * v).round() as i32;
+                (yk, format!("{:.2}", 1e3 * (t0 + v * (t1 - t0))))
+            }),
+            ("t [mm]", (10, 2), 12),
+        )
+        .map_err(plot_err)?;
         page.present().map_err(|e| plot_err(e.to_string()))?;
     }
     super::write_svg(path, &svg)?;

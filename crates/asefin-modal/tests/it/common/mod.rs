@@ -1,8 +1,11 @@
-//! Shared fixtures of the validation tests.
+//! Shared fixtures of the validation tests, also linked into the crate's examples and
+//! benchmark (`#[path]`): the reference fin's planform, material and build, the square plate,
+//! exact integrals over the trapezoid and a rectangle plate assembled from element matrices.
 #![allow(dead_code)]
 
 use asefin_modal::{
-    EigenSolver, FinStructure, MassMatrix, Material, Mesh, MeshSpec, Planform, Thickness,
+    EigenSolver, FinStructure, MassMatrix, Material, Mesh, MeshSpec, Planform, PointMass,
+    ProfileKind, ProfiledFin, RootAttachment, SectionProfile, Shaft, Thickness,
 };
 
 /// The reference fin's trapezoid (fixtures/reference-fin.toml): c_r = 0.20 m, c_t = 0.10 m, b = 0.15 m, Λ = 30°.
@@ -23,6 +26,70 @@ pub fn aluminium() -> Material {
         density: 2810.0,
         rigid: false,
     }
+}
+
+/// Plate thickness of the reference-like fin \[m\] (6 mm).
+pub const REFERENCE_THICKNESS: f64 = 0.006;
+/// Hinge axis of the reference-like fin, x aft of the root leading edge \[m\].
+pub const REFERENCE_HINGE_X: f64 = 0.08;
+
+/// The reference-like fin: [`reference_planform`] of [`aluminium`], hinge axis at
+/// [`REFERENCE_HINGE_X`], of `thickness` on `mesh`, with `shaft` (`None`: clamped root) and
+/// `point_masses`.
+#[allow(clippy::unwrap_used)]
+pub fn reference_like_fin(
+    thickness: Thickness,
+    mesh: MeshSpec,
+    shaft: Option<Shaft>,
+    point_masses: &[PointMass],
+) -> FinStructure {
+    FinStructure::new(
+        reference_planform(),
+        aluminium(),
+        thickness,
+        mesh,
+        shaft,
+        point_masses,
+        REFERENCE_HINGE_X,
+    )
+    .unwrap()
+}
+
+/// The shaft of the reference-like fin's examples: `torsional_stiffness` K_θ and
+/// `bending_stiffness` K_φ \[N·m/rad\], inertia 1e-5 kg·m², no translational spring, attached
+/// around the hinge over 0.06 m.
+pub fn reference_shaft(torsional_stiffness: f64, bending_stiffness: f64) -> Shaft {
+    Shaft {
+        torsional_stiffness,
+        bending_stiffness: Some(bending_stiffness),
+        translational_stiffness: None,
+        inertia: 1e-5,
+        attachment: RootAttachment::AroundHinge { length: 0.06 },
+    }
+}
+
+/// The double-wedge profile on the reference planform: thickness ratio 0.04 at the root to
+/// 0.03 at the tip.
+#[allow(clippy::unwrap_used)]
+pub fn double_wedge_profile() -> ProfiledFin {
+    ProfiledFin::new(
+        reference_planform(),
+        SectionProfile::new(ProfileKind::DoubleWedge, 0.04, 0.03),
+    )
+    .unwrap()
+}
+
+/// Each element's thickness at its centroid (the mean of its four corners) \[m\], of the
+/// thickness field `thickness(x, y)` \[m\].
+pub fn centroid_thickness(mesh: &Mesh, thickness: impl Fn(f64, f64) -> f64) -> Vec<f64> {
+    (0..mesh.element_count())
+        .map(|e| {
+            let g = mesh.elements()[e].map(|n| mesh.grids()[n]);
+            let x = g.iter().map(|p| p[0]).sum::<f64>() / 4.0;
+            let y = g.iter().map(|p| p[1]).sum::<f64>() / 4.0;
+            thickness(x, y)
+        })
+        .collect()
 }
 
 /// Gauss–Legendre 5-point nodes/weights on [−1, 1].
@@ -149,17 +216,45 @@ pub fn square_material() -> Material {
     }
 }
 
+/// The square planform of side `side` \[m\], root edge at y = 0.
+pub fn square_planform(side: f64) -> Planform {
+    Planform {
+        root_chord: side,
+        tip_chord: side,
+        span: side,
+        le_sweep: 0.0,
+    }
+}
+
+/// λ = ω a² √(ρ t / D) of modes 1–5 of the square plate of side a = `side` \[m\] of
+/// [`square_material`], thickness `t` \[m\], on an n × n mesh, clamped at its root edge (no
+/// shaft; hinge line at `hinge_x` \[m\]).
+#[allow(clippy::unwrap_used)]
+pub fn square_cantilever_lambdas(side: f64, t: f64, n: usize, hinge_x: f64) -> Vec<f64> {
+    let material = square_material();
+    let fin = FinStructure::new(
+        square_planform(side),
+        material,
+        Thickness::Uniform(t),
+        MeshSpec {
+            chordwise: n,
+            spanwise: n,
+        },
+        None,
+        &[],
+        hinge_x,
+    )
+    .unwrap();
+    let scale = side * side * (material.density * t / material.bending_rigidity(t)).sqrt();
+    let (omega2, _) = fin.elastic_modes(5).unwrap();
+    omega2.iter().map(|w2| w2.sqrt() * scale).collect()
+}
+
 /// The structured n × n mesh of the square, root edge at y = 0.
 #[allow(clippy::unwrap_used)]
 pub fn square_mesh(n: usize) -> Mesh {
-    let planform = Planform {
-        root_chord: SQUARE_SIDE,
-        tip_chord: SQUARE_SIDE,
-        span: SQUARE_SIDE,
-        le_sweep: 0.0,
-    };
     Mesh::trapezoid(
-        &planform,
+        &square_planform(SQUARE_SIDE),
         MeshSpec {
             chordwise: n,
             spanwise: n,
