@@ -294,27 +294,15 @@ pub fn write_punch(modes: &NastranModes, title: &str) -> String {
             &mut out,
         );
         for (id, v) in &modes.shapes {
+            // T1–T3 on the grid's line, R1–R3 on its continuation.
             let s = v[m];
-            line(
-                format!(
-                    "{id:>10}{:>8}{:>18}{:>18}{:>18}",
-                    "G",
-                    fortran_e(s[0], 9, 16),
-                    fortran_e(s[1], 9, 16),
-                    fortran_e(s[2], 9, 16)
-                ),
-                &mut out,
-            );
-            line(
-                format!(
-                    "{:<18}{:>18}{:>18}{:>18}",
-                    "-CONT-",
-                    fortran_e(s[3], 9, 16),
-                    fortran_e(s[4], 9, 16),
-                    fortran_e(s[5], 9, 16)
-                ),
-                &mut out,
-            );
+            for (lead, three) in [
+                (format!("{id:>10}{:>8}", "G"), &s[..3]),
+                (format!("{:<18}", "-CONT-"), &s[3..]),
+            ] {
+                let [a, b, c] = [0, 1, 2].map(|i| fortran_e(three[i], 9, 16));
+                line(format!("{lead}{a:>18}{b:>18}{c:>18}"), &mut out);
+            }
         }
     }
     out

@@ -195,15 +195,7 @@ impl DlmFactors {
             .iter()
             .map(|r| phi.transpose() * (r * &phi))
             .collect();
-        let table = GafTable {
-            mach: self.mach,
-            reference_semichord: self.reference_semichord,
-            reduced_frequencies: self.reduced_frequencies.clone(),
-            mode_names: mode_names.to_vec(),
-            matrices,
-        };
-        table.validate()?;
-        Ok(table)
+        self.table(mode_names, matrices)
     }
 
     /// Whether these factors are those of `model` at `mach`, `reference_semichord` and
@@ -219,6 +211,18 @@ impl DlmFactors {
             && self.reference_semichord == reference_semichord
             && self.reduced_frequencies == reduced_frequencies
             && self.model == *model
+    }
+
+    /// The GAF table of `matrices` (one per factored reduced frequency) at this Mach number and
+    /// reference semichord, checked ([`GafTable::new`]).
+    fn table(&self, mode_names: &[String], matrices: Vec<Mat<c64>>) -> Result<GafTable> {
+        GafTable::new(
+            self.mach,
+            self.reference_semichord,
+            self.reduced_frequencies.clone(),
+            mode_names.to_vec(),
+            matrices,
+        )
     }
 
     /// The aerodynamic model the factors belong to.
@@ -244,15 +248,7 @@ impl DlmFactors {
                 generalized_forces(&self.model, shapes, cp.as_ref())
             })
             .collect();
-        let table = GafTable {
-            mach: self.mach,
-            reference_semichord: self.reference_semichord,
-            reduced_frequencies: self.reduced_frequencies.clone(),
-            mode_names: mode_names.to_vec(),
-            matrices,
-        };
-        table.validate()?;
-        Ok(table)
+        self.table(mode_names, matrices)
     }
 }
 

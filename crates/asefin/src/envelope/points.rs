@@ -180,7 +180,9 @@ pub(super) fn analyse_point(
         } else {
             Some(pipeline.actuator_parameters())
         };
-        match design {
+        // The actuator's demand is judged with the gains flown, or trial gains when the design
+        // failed.
+        let demand_params = match design {
             Some(Ok(params)) => {
                 let aero = pipeline.aeroelastic_at(&flight)?;
                 let schedule = FlightSchedule::fixed_in(atm, mach)?;
@@ -217,13 +219,7 @@ pub(super) fn analyse_point(
                         _ => aem2 = Some(l),
                     }
                 }
-                actuator = Some(command_demand(
-                    pipeline,
-                    &params,
-                    &flight,
-                    section,
-                    &mut checks,
-                )?);
+                Some(params)
             }
             Some(Err(e)) if is_design_failure(&e) => {
                 for t in request
@@ -234,17 +230,19 @@ pub(super) fn analyse_point(
                     checks.push(PointCheck::design_failed(t.label(), &e));
                 }
                 // The hinge moment and the motor's limits do not depend on the gains.
-                let params = pipeline.actuator_with_trial_gains()?;
-                actuator = Some(command_demand(
-                    pipeline,
-                    &params,
-                    &flight,
-                    section,
-                    &mut checks,
-                )?);
+                Some(pipeline.actuator_with_trial_gains()?)
             }
             Some(Err(e)) => return Err(e),
-            None => {}
+            None => None,
+        };
+        if let Some(params) = demand_params {
+            actuator = Some(command_demand(
+                pipeline,
+                &params,
+                &flight,
+                section,
+                &mut checks,
+            )?);
         }
     }
     let loops_s = t1.elapsed().as_secs_f64();

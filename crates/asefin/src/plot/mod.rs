@@ -150,12 +150,8 @@ pub(crate) fn draw_colour_key<DB: plotters::prelude::DrawingBackend>(
         ))
         .map_err(|e| e.to_string())?;
     }
-    area.draw(&Text::new(
-        title,
-        corner,
-        ("sans-serif", size).into_font(),
-    ))
-    .map_err(|e| e.to_string())
+    area.draw(&Text::new(title, corner, ("sans-serif", size).into_font()))
+        .map_err(|e| e.to_string())
 }
 
 /// Writes a rendered SVG figure to `path` atomically ([`asefin_core::io::write_atomic`]).

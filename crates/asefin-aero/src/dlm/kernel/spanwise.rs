@@ -28,43 +28,7 @@ pub(crate) fn spanwise_weights(yh: f64, zh: f64, planar: bool) -> ([f64; 5], [f6
             }
         }
     } else {
-        let (t1, t2) = (-1.0 - yh, 1.0 - yh);
-        let mut m1 = [0.0; 5];
-        let mut m2 = [0.0; 5];
-        if planar {
-            m1[0] = 1.0 / t1 - 1.0 / t2;
-            m1[1] = (t2 / t1).abs().ln();
-            m1[2] = t2 - t1;
-            m1[3] = 0.5 * (t2 * t2 - t1 * t1);
-            m1[4] = (t2 * t2 * t2 - t1 * t1 * t1) / 3.0;
-        } else {
-            let z = zh.abs();
-            let (f0, g0) = if t1 * t2 > 0.0 {
-                let p = a + t1 * t2;
-                let x = z * (t2 - t1) / p;
-                let h = atan_remainder(x);
-                let f0 = (t2 - t1) / p * (1.0 + x * x * h);
-                let g0 = (t2 - t1) / (2.0 * p)
-                    * ((2.0 * a + t1 * t1 + t2 * t2) / ((t1 * t1 + a) * (t2 * t2 + a))
-                        + h * (t2 - t1) * (t2 - t1) / (p * p));
-                (f0, g0)
-            } else {
-                let at = |t: f64| (t / z).atan();
-                let g = |t: f64| t / (2.0 * a * (t * t + a)) + at(t) / (2.0 * a * z);
-                ((at(t2) - at(t1)) / z, g(t2) - g(t1))
-            };
-            let (q1, q2) = (t1 * t1 + a, t2 * t2 + a);
-            m1[0] = f0;
-            m1[1] = 0.5 * (q2 / q1).ln();
-            m1[2] = (t2 - t1) - a * f0;
-            m1[3] = 0.5 * (t2 * t2 - t1 * t1) - a * m1[1];
-            m1[4] = (t2 * t2 * t2 - t1 * t1 * t1) / 3.0 - a * m1[2];
-            m2[0] = g0;
-            m2[1] = 0.5 * (1.0 / q1 - 1.0 / q2);
-            m2[2] = f0 - a * g0;
-            m2[3] = m1[1] - a * m2[1];
-            m2[4] = m1[2] - a * m2[2];
-        }
+        let (m1, m2) = near_field_moments(yh, zh, planar);
         // ξⁿ = (τ + ŷ)ⁿ = Σ_m C(n,m) ŷ^{n−m} τᵐ
         let y = yh;
         let shift = |m: &[f64; 5]| -> [f64; 5] {
@@ -83,6 +47,51 @@ pub(crate) fn spanwise_weights(yh: f64, zh: f64, planar: bool) -> ([f64; 5], [f6
         }
     }
     (contract_with_quartic(&mom1), contract_with_quartic(&mom2))
+}
+
+/// The near-field moments in τ = ξ − ŷ over [−1 − ŷ, 1 − ŷ], in closed form: M₁ₙ = ∫ τⁿ/(τ² + a) dτ
+/// and M₂ₙ = ∫ τⁿ/(τ² + a)² dτ, n = 0…4, a = ẑ². With `planar` (a = 0), M₁ is Hadamard's finite
+/// part of ∫ τⁿ/τ² and M₂ is not computed (zeros). The recurrences lower the power by τ² = (τ² + a) − a.
+fn near_field_moments(yh: f64, zh: f64, planar: bool) -> ([f64; 5], [f64; 5]) {
+    let (t1, t2) = (-1.0 - yh, 1.0 - yh);
+    let mut m1 = [0.0; 5];
+    let mut m2 = [0.0; 5];
+    if planar {
+        m1[0] = 1.0 / t1 - 1.0 / t2;
+        m1[1] = (t2 / t1).abs().ln();
+        m1[2] = t2 - t1;
+        m1[3] = 0.5 * (t2 * t2 - t1 * t1);
+        m1[4] = (t2 * t2 * t2 - t1 * t1 * t1) / 3.0;
+        return (m1, m2);
+    }
+    let a = zh * zh;
+    let z = zh.abs();
+    let (f0, g0) = if t1 * t2 > 0.0 {
+        let p = a + t1 * t2;
+        let x = z * (t2 - t1) / p;
+        let h = atan_remainder(x);
+        let f0 = (t2 - t1) / p * (1.0 + x * x * h);
+        let g0 = (t2 - t1) / (2.0 * p)
+            * ((2.0 * a + t1 * t1 + t2 * t2) / ((t1 * t1 + a) * (t2 * t2 + a))
+                + h * (t2 - t1) * (t2 - t1) / (p * p));
+        (f0, g0)
+    } else {
+        let at = |t: f64| (t / z).atan();
+        let g = |t: f64| t / (2.0 * a * (t * t + a)) + at(t) / (2.0 * a * z);
+        ((at(t2) - at(t1)) / z, g(t2) - g(t1))
+    };
+    let (q1, q2) = (t1 * t1 + a, t2 * t2 + a);
+    m1[0] = f0;
+    m1[1] = 0.5 * (q2 / q1).ln();
+    m1[2] = (t2 - t1) - a * f0;
+    m1[3] = 0.5 * (t2 * t2 - t1 * t1) - a * m1[1];
+    m1[4] = (t2 * t2 * t2 - t1 * t1 * t1) / 3.0 - a * m1[2];
+    m2[0] = g0;
+    m2[1] = 0.5 * (1.0 / q1 - 1.0 / q2);
+    m2[2] = f0 - a * g0;
+    m2[3] = m1[1] - a * m2[1];
+    m2[4] = m1[2] - a * m2[2];
+    (m1, m2)
 }
 
 /// W_m = Σ_n C_nm M_n, C the quartic-fit matrix (c = C f for samples at −1, −½, 0, ½, 1).
@@ -183,56 +192,16 @@ pub(crate) fn spanwise_integrals(
             c[4],
         ]
     };
-    let (t1, t2) = (-1.0 - yh, 1.0 - yh);
+    let (m1, m2) = near_field_moments(yh, zh, planar);
     let d1 = shift(c1);
-    let mut m1 = [0.0; 5];
-    if planar {
-        // Finite-part moments of τⁿ/τ².
-        m1[0] = 1.0 / t1 - 1.0 / t2;
-        m1[1] = (t2 / t1).abs().ln();
-        m1[2] = t2 - t1;
-        m1[3] = 0.5 * (t2 * t2 - t1 * t1);
-        m1[4] = (t2 * t2 * t2 - t1 * t1 * t1) / 3.0;
-        let s1 = d1
-            .iter()
-            .zip(m1.iter())
-            .fold(zero, |acc, (d, m)| acc + d * *m);
-        return (s1, zero);
-    }
-    let z = zh.abs();
-    let same_sign = t1 * t2 > 0.0;
-    let (f0, g0) = if same_sign {
-        let p = a + t1 * t2;
-        let x = z * (t2 - t1) / p;
-        let f0 = (t2 - t1) / p * (1.0 + x * x * atan_remainder(x));
-        let g0 = (t2 - t1) / (2.0 * p)
-            * ((2.0 * a + t1 * t1 + t2 * t2) / ((t1 * t1 + a) * (t2 * t2 + a))
-                + atan_remainder(x) * (t2 - t1) * (t2 - t1) / (p * p));
-        (f0, g0)
-    } else {
-        let at = |t: f64| (t / z).atan();
-        let f0 = (at(t2) - at(t1)) / z;
-        let g = |t: f64| t / (2.0 * a * (t * t + a)) + at(t) / (2.0 * a * z);
-        (f0, g(t2) - g(t1))
-    };
-    let q1 = t1 * t1 + a;
-    let q2 = t2 * t2 + a;
-    m1[0] = f0;
-    m1[1] = 0.5 * (q2 / q1).ln();
-    m1[2] = (t2 - t1) - a * f0;
-    m1[3] = 0.5 * (t2 * t2 - t1 * t1) - a * m1[1];
-    m1[4] = (t2 * t2 * t2 - t1 * t1 * t1) / 3.0 - a * m1[2];
-    let mut m2 = [0.0; 5];
-    m2[0] = g0;
-    m2[1] = 0.5 * (1.0 / q1 - 1.0 / q2);
-    m2[2] = f0 - a * g0;
-    m2[3] = m1[1] - a * m2[1];
-    m2[4] = m1[2] - a * m2[2];
-    let d2 = shift(c2);
     let s1 = d1
         .iter()
         .zip(m1.iter())
         .fold(zero, |acc, (d, m)| acc + d * *m);
+    if planar {
+        return (s1, zero);
+    }
+    let d2 = shift(c2);
     let s2 = d2
         .iter()
         .zip(m2.iter())
