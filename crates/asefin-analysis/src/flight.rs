@@ -159,6 +159,32 @@ pub struct MatchedPoint {
     pub iterations: usize,
 }
 
+/// How a matched-point iteration ([`iterate_matched_point`]) ended.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "outcome", rename_all = "kebab-case")]
+pub enum MatchedPointSearch {
+    /// The Mach number settled: the matched point.
+    Matched(MatchedPoint),
+    /// The fixed-Mach analysis of iteration `iteration` (1 = the starting Mach) found no
+    /// flutter at Mach `mach` [-]: there is no matched point in the analysed speeds.
+    NoFlutter {
+        /// The Mach number of the analysis that found no flutter [-].
+        mach: f64,
+        /// Its iteration, 1-based.
+        iteration: usize,
+    },
+}
+
+impl MatchedPointSearch {
+    /// The matched point, if the iteration found one.
+    pub fn point(&self) -> Option<MatchedPoint> {
+        match self {
+            Self::Matched(p) => Some(*p),
+            Self::NoFlutter { .. } => None,
+        }
+    }
+}
+
 /// Matched-point iteration in the air `atmosphere` (an ISA altitude or a wind tunnel's state):
 /// starting from `initial_mach`, runs a fixed-Mach flutter analysis
 /// `flutter_velocity_at(density, mach)` (returning the lowest flutter speed \[m/s\] at that
@@ -169,14 +195,15 @@ pub struct MatchedPoint {
 ///
 /// # Errors
 /// [`AnalysisError::NoConvergence`] if the iteration does not settle, or the closure's error.
-/// Returns `Ok(None)` if some analysis finds no flutter.
+/// An analysis that finds no flutter ends the search with [`MatchedPointSearch::NoFlutter`],
+/// naming its Mach number.
 pub fn iterate_matched_point<F>(
     atmosphere: &Atmosphere,
     initial_mach: f64,
     mach_tolerance: f64,
     max_iterations: usize,
     mut flutter_velocity_at: F,
-) -> Result<Option<MatchedPoint>>
+) -> Result<MatchedPointSearch>
 where
     F: FnMut(f64, f64) -> Result<Option<f64>>,
 {
@@ -186,13 +213,13 @@ where
     let mut change = f64::INFINITY;
     for iteration in 1..=max_iterations.max(1) {
         let Some(velocity) = flutter_velocity_at(atm.density, mach)? else {
-            return Ok(None);
+            return Ok(MatchedPointSearch::NoFlutter { mach, iteration });
         };
         let next = atm.mach(velocity);
         change = (next - mach).abs();
         mach = next;
         if change <= mach_tolerance {
-            return Ok(Some(MatchedPoint {
+            return Ok(MatchedPointSearch::Matched(MatchedPoint {
                 mach,
                 velocity,
                 iterations: iteration,
@@ -221,9 +248,35 @@ mod tests {
             Ok(Some(200.0 * (1.0 + 0.5 * m)))
         })
         .unwrap()
+        .point()
         .unwrap();
         let expected = 200.0 / (340.294 - 100.0);
         assert!((mp.mach - expected).abs() < 1e-4, "{mp:?}");
+    }
+
+    /// A model that flutters only below Mach 1 (U_f = 300 m/s there, none above): started at
+    /// Mach 0.5, the first analysis finds 300 m/s, M ← 300/340.294 = 0.8816; the second finds it
+    /// again and settles. Started at Mach 1.2 the first analysis finds none: the search names
+    /// that Mach and iteration 1.
+    #[test]
+    fn a_search_without_flutter_names_the_mach_it_stopped_at() {
+        let sea_level = Atmosphere::at_altitude(0.0).unwrap();
+        let model = |_rho: f64, m: f64| Ok((m < 1.0).then_some(300.0));
+        let found = iterate_matched_point(&sea_level, 0.5, 1e-6, 10, model).unwrap();
+        let p = found.point().unwrap();
+        assert!(
+            (p.mach - 300.0 / 340.294).abs() < 1e-4 && p.iterations == 2,
+            "{p:?}"
+        );
+        let none = iterate_matched_point(&sea_level, 1.2, 1e-6, 10, model).unwrap();
+        assert_eq!(
+            none,
+            MatchedPointSearch::NoFlutter {
+                mach: 1.2,
+                iteration: 1
+            }
+        );
+        assert_eq!(none.point(), None);
     }
 
     #[test]

@@ -87,7 +87,7 @@ pub use asefin_core::flight::FlightCondition;
 pub use damping::DampingConvention;
 pub use error::{AnalysisError, Result};
 pub use fin::{elastic_mode_labels, fin_state_space_flutter};
-pub use flight::{FlightSchedule, MatchedPoint, iterate_matched_point};
+pub use flight::{FlightSchedule, MatchedPoint, MatchedPointSearch, iterate_matched_point};
 pub use flutter::{
     BranchPoint, FirstCrossingOptions, FirstCrossingScan, FlutterAnalysis, FlutterCrossing,
     FlutterMethod, FlutterReport, ModeBranch, SEA_LEVEL_DENSITY, StateSpaceFlutterOptions,

@@ -61,6 +61,17 @@ pub enum NastranError {
         /// What is wrong.
         message: String,
     },
+    /// A reading option (a `[structure]` key of the model file: `hinge_spring`, `hinge_grid`,
+    /// `shaft_inertia`) that the deck contradicts; the model file locates it at that key.
+    #[error("{}: {message}", file.display())]
+    Option {
+        /// The deck's file.
+        file: PathBuf,
+        /// The option's key in `[structure]`.
+        key: &'static str,
+        /// What is wrong.
+        message: String,
+    },
     /// What a deck asks of its solution that asefin does not do, or a subcase that selects
     /// what the bulk data lacks (the message names the file).
     #[error("{0}")]

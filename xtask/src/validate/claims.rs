@@ -87,7 +87,7 @@ pub(super) fn claim_02(
     // sea level) fails the claim, it is not an error of the suite.
     let (matched_point, matched_error) =
         match analyses::matched_point_flutter(pipeline, FlutterMethod::StateSpace, grid, 1e-3) {
-            Ok(mp) => (mp, None),
+            Ok(search) => (search.point(), None),
             Err(e) => (None, Some(e.to_string())),
         };
     let (measured, passed) = match (&first, matched_point) {

@@ -68,10 +68,11 @@ pub struct StudyRequirements {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub flutter_speed_min: Option<f64>,
     /// Smallest acceptable gain margin of every loop FWTF1–3 \[dB\] (analysis `margins`; a loop
-    /// without phase crossover meets it).
+    /// without phase crossover meets it, an unstable closed loop never does).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub gain_margin_min_db: Option<f64>,
-    /// Smallest acceptable phase margin of every loop FWTF1–3 \[deg\] (analysis `margins`).
+    /// Smallest acceptable phase margin of every loop FWTF1–3 \[deg\] (analysis `margins`; an
+    /// unstable closed loop never meets it).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub phase_margin_min_deg: Option<f64>,
 }

@@ -65,8 +65,8 @@ pub(super) fn hinge(
     let is_plate = |g: i64| plate.grid_ids.binary_search(&g).is_ok();
     let o = ctx.options;
     if o.hinge_spring.is_some() && o.hinge_grid.is_some() {
-        return Err(ctx.absent(
-            "hinge",
+        return Err(ctx.option(
+            "hinge_spring",
             "give hinge_spring (a spring to the transmission output) or hinge_grid (the root tied to it), not both",
         ));
     }
@@ -100,9 +100,9 @@ pub(super) fn hinge(
         }
         (None, Some(g)) => {
             if !b.grids.contains_key(&g) || is_plate(g) {
-                return Err(ctx.absent(
-                    &format!("GRID {g}"),
-                    "hinge_grid must be a grid of the deck outside the plate (the transmission output)",
+                return Err(ctx.option(
+                    "hinge_grid",
+                    format!("GRID {g}: hinge_grid must be a grid of the deck outside the plate (the transmission output)"),
                 ));
             }
             if let Some(c) = b
@@ -294,9 +294,9 @@ fn hinge_spring(
         let (s, out) = pick(&c.card, c.ga, gb)?;
         return Ok((s, out, p.k[4], [p.k[2], p.k[3]]));
     }
-    Err(ctx.absent(
-        &format!("hinge_spring {e}"),
-        "not a CELAS1, CELAS2, CBUSH or CBAR of the deck",
+    Err(ctx.option(
+        "hinge_spring",
+        format!("element {e} is not a CELAS1, CELAS2, CBUSH or CBAR of the deck"),
     ))
 }
 
@@ -429,9 +429,9 @@ fn shaft_inertia(ctx: &Context<'_>, s: i64, out: i64) -> Result<f64> {
         ));
     }
     if ctx.options.shaft_inertia != 0.0 {
-        return Err(ctx.absent(
-            "structure.shaft_inertia",
-            "the deck's CMASS2 cards already give the shaft inertia: leave shaft_inertia out",
+        return Err(ctx.option(
+            "shaft_inertia",
+            "the deck's CMASS2 cards on the shaft already give its inertia: leave shaft_inertia out",
         ));
     }
     Ok(j)

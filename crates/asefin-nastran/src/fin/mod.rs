@@ -434,6 +434,15 @@ impl Context<'_> {
         crate::bulk::card_error(c, message)
     }
 
+    /// An error about the reading option `key` (a `[structure]` key) that the deck contradicts.
+    fn option(&self, key: &'static str, message: impl ToString) -> NastranError {
+        NastranError::Option {
+            file: self.file.to_path_buf(),
+            key,
+            message: message.to_string(),
+        }
+    }
+
     /// An error about the deck as a whole (a card that is missing, or a combination).
     fn absent(&self, card: &str, message: impl ToString) -> NastranError {
         NastranError::Card {

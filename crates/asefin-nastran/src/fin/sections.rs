@@ -58,7 +58,8 @@ pub struct StructureSection {
     /// Nastran's lumped mass, translational only, asefin's default for such a deck) [-].
     #[serde(default)]
     pub consistent_mass: bool,
-    /// Shaft inertia J_s about the hinge axis [kg·m²] (a deck's shaft is massless).
+    /// Shaft inertia J_s about the hinge axis [kg·m²], for a deck whose shaft carries no mass
+    /// (a deck's CMASS2 rod masses on the shaft give it: then it is refused).
     #[serde(default)]
     pub shaft_inertia: f64,
     /// Nastran's own normal modes (a SOL 103 punch or f06 file, relative to the model file) of
@@ -98,7 +99,8 @@ impl StructureSection {
     /// section names it.
     ///
     /// # Errors
-    /// The deck's error, named at `hinge_spring` when it is about the spring, else at `bdf`.
+    /// The deck's error, named at the option it contradicts (`hinge_spring`, `hinge_grid`,
+    /// `shaft_inertia`) or at `hinge_spring` when it is about the spring's card, else at `bdf`.
     pub fn read_plate(&self, bdf: &Path) -> Result<FinDeck, KeyProblem> {
         let options = DeckOptions {
             hinge_spring: self.hinge_spring,
@@ -107,23 +109,26 @@ impl StructureSection {
             shaft_inertia: self.shaft_inertia,
         };
         FinDeck::read(bdf, &options).map_err(|e| {
-            // An error about the named spring (or the hinge choice) is about that key.
+            // An option the deck contradicts, or an error about the named spring's card, is
+            // about that key; the rest about the deck.
             let spring = self.hinge_spring.map(|id| id.to_string());
-            let about_spring = match &e {
+            let key = match &e {
+                NastranError::Option { key, .. } => *key,
                 NastranError::Card { card, .. } => {
                     let mut words = card.split_whitespace();
                     let (name, id) = (words.next().unwrap_or(""), words.next());
-                    card == "hinge"
-                        || name == "hinge_spring"
-                        || (["CELAS1", "CELAS2", "CBUSH"].contains(&name)
-                            && id.is_some()
-                            && id == spring.as_deref())
+                    let about_spring = ["CELAS1", "CELAS2", "CBUSH"].contains(&name)
+                        && id.is_some()
+                        && id == spring.as_deref();
+                    if about_spring { "hinge_spring" } else { "bdf" }
                 }
-                _ => false,
+                _ => "bdf",
             };
-            let (key, value) = match (&spring, about_spring) {
-                (Some(id), true) => ("hinge_spring", id.clone()),
-                _ => ("bdf", self.bdf.display().to_string()),
+            let value = match key {
+                "hinge_spring" => spring.unwrap_or_default(),
+                "hinge_grid" => self.hinge_grid.map(|g| g.to_string()).unwrap_or_default(),
+                "shaft_inertia" => self.shaft_inertia.to_string(),
+                _ => self.bdf.display().to_string(),
             };
             KeyProblem::new("structure", key, value, format!("the deck: {e}"))
         })

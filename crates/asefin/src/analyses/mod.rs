@@ -16,7 +16,7 @@ use asefin_actuator::topology::{
     FinModel, THETA_COM, THETA_COM_RATE, Topology, build_topology, power_limited_plant,
 };
 use asefin_analysis::{
-    AnalysisError, LoopStability, MarginOptions, MatchedPoint, iterate_matched_point,
+    AnalysisError, LoopStability, MarginOptions, MatchedPointSearch, iterate_matched_point,
     loop_stability,
 };
 use asefin_analysis::{
@@ -390,13 +390,14 @@ pub fn loop_margins(pipeline: &Pipeline) -> Result<Vec<LoopReport>> {
 /// Matched-point flutter in the `[flight]` air: the flutter analysis is repeated with the
 /// GAF and the RFA recomputed at M = U_f/a until the Mach number changes by less than
 /// `mach_tolerance` (asefin-analysis' `iterate_matched_point`), starting from the `[aero]`
-/// Mach number. `None` when an iteration finds no flutter in the velocity grid.
+/// Mach number. [`MatchedPointSearch::NoFlutter`] names the Mach number whose analysis found
+/// no flutter in the velocity grid.
 pub fn matched_point_flutter(
     pipeline: &Pipeline,
     method: FlutterMethod,
     grid: &VelocityGrid,
     mach_tolerance: f64,
-) -> Result<Option<MatchedPoint>> {
+) -> Result<MatchedPointSearch> {
     let air = pipeline.flight_atmosphere()?;
     // Each iteration recomputes the GAF at its Mach number: an imported table cannot follow.
     let aero = pipeline.model().aero.as_ref().map(|a| a.aerodynamics());

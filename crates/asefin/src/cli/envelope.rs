@@ -25,16 +25,27 @@ fn opt(v: Option<f64>, digits: usize) -> String {
 }
 
 fn margin_line(m: &EasMargin, at: String, limit: String) -> String {
-    // A sweep that found no flutter gives a lower bound, not a margin.
-    let margin = if m.kind == envelope::margins::MarginKind::NoFlutterInSweep {
-        format!(">= {:.1}%", 100.0 * m.margin)
+    // A sweep that found no flutter, the last Mach before the transonic gap and the last
+    // analysed Mach before a band not analysed give lower bounds of the flutter EAS, not a
+    // flutter EAS: marked ">=".
+    use envelope::margins::MarginKind;
+    let bound = if matches!(
+        m.kind,
+        MarginKind::NoFlutterInSweep | MarginKind::TransonicGap | MarginKind::NotAnalysed
+    ) {
+        ">="
     } else {
-        format!("{:.1}%", 100.0 * m.margin)
+        ""
     };
+    let margin = if bound.is_empty() {
+        format!("{:.1}%", 100.0 * m.margin)
+    } else {
+        format!("{bound} {:.1}%", 100.0 * m.margin)
+    };
+    let eas = format!("{bound}{:.1}", m.flutter_equivalent_airspeed);
     format!(
-        "{at:>10} {limit:>12} {:>10.1} {:>10.1} {margin:>9} {:>6.0}% {:<20} {}",
+        "{at:>10} {limit:>12} {:>10.1} {eas:>10} {margin:>9} {:>6.0}% {:<20} {}",
         m.limit_equivalent_airspeed,
-        m.flutter_equivalent_airspeed,
         100.0 * m.required,
         serde_json::to_value(m.kind)
             .ok()
@@ -150,6 +161,20 @@ pub fn run(model: &Path, output: &Output) -> CliResult {
         say!(
             "{}",
             margin_line(m, format!("{:.0}", m.at), format!("{:.3}", m.limit))
+        );
+    }
+    let mut lines = r.constant_mach.iter().chain(&r.constant_altitude);
+    if lines
+        .clone()
+        .any(|m| m.kind == envelope::margins::MarginKind::NotAnalysed)
+    {
+        say!(
+            "not-analysed: the line reaches a Mach not analysed (the transonic band) before any flutter; its EAS_f is the flight EAS of the last analysed Mach, a lower bound, and the line is not cleared"
+        );
+    }
+    if lines.any(|m| m.kind == envelope::margins::MarginKind::TransonicGap) {
+        say!(
+            "transonic-gap: the matched flutter Mach lies in the gap between the analysed subsonic and supersonic Machs; its EAS_f is that of the last Mach without flutter, a lower bound"
         );
     }
     // Every point inside the envelope: each loop model's margins, the actuator's demand, the

@@ -10,7 +10,8 @@ use asefin::analyses::{self, VelocityGrid};
 use asefin::nastran::{SummaryOptions, flutter_summaries, scheduled_flutter, scheduled_summaries};
 use asefin::report::{FlutterConditionJson, FlutterJson};
 use asefin_analysis::{
-    DampingConvention, FlutterMethod, FlutterSchedule, SEA_LEVEL_DENSITY, ScheduledFlutter,
+    DampingConvention, FlutterMethod, FlutterSchedule, MatchedPointSearch, SEA_LEVEL_DENSITY,
+    ScheduledFlutter,
 };
 use asefin_nastran::write_flutter_summaries;
 use std::path::Path;
@@ -65,24 +66,39 @@ pub fn run(
     let result = analyses::flutter(&pipeline, method, &velocities)?;
     let semichord = pipeline.reference_semichord_of_gaf()?;
     let result = result.with_damping_convention(damping, Some(semichord));
-    // A crossing whose flight Mach (U/a) is far from the GAF's Mach is a non-matched point.
-    if !matched {
+    let search = if matched {
+        Some(analyses::matched_point_flutter(
+            &pipeline,
+            method,
+            &velocities,
+            1e-3,
+        )?)
+    } else {
+        None
+    };
+    let matched_point = search.and_then(|s| s.point());
+    if let Some(MatchedPointSearch::NoFlutter { mach, iteration }) = search {
+        eprintln!(
+            "warning: matched point not found: the analysis at Mach {mach:.4} (iteration {iteration}, GAF and RFA at that Mach) found no flutter up to {:.1} m/s (raise --v-max, or analyse that Mach over an [envelope] Mach list)",
+            velocities.stop
+        );
+    }
+    // A crossing whose flight Mach (U/a) is far from the GAF's Mach is a non-matched point
+    // (unless the matched point was found).
+    if matched_point.is_none() {
         for c in &result.report.flutter {
             if let (Some(flight), Some(aero)) = (c.flight_mach, c.aero_mach)
                 && (flight - aero).abs() > UNMATCHED_MACH
             {
                 eprintln!(
-                    "warning: flutter of {} at U = {:.2} m/s flies at Mach {flight:.3} (U/a) with the aerodynamics at Mach {aero:.3}: not a matched point (run --matched, or set [aero] mach near {flight:.2})",
-                    c.mode, c.velocity
+                    "warning: flutter of {} at U = {:.2} m/s flies at Mach {flight:.3} (U/a) with the aerodynamics at Mach {aero:.3}: not a matched point ({}set [aero] mach near {flight:.2})",
+                    c.mode,
+                    c.velocity,
+                    if matched { "" } else { "run --matched, or " }
                 );
             }
         }
     }
-    let matched_point = if matched {
-        analyses::matched_point_flutter(&pipeline, method, &velocities, 1e-3)?
-    } else {
-        None
-    };
     if let Some(mut dir) = OutputDir::open(output, "flutter")? {
         dir.write_with("flutter_branches.csv", |w| {
             asefin::report::csv::write_branches_csv(w, &result)
@@ -149,6 +165,7 @@ pub fn run(
     if output.json {
         let mut json = FlutterJson::of_sweep(&pipeline, &result, &velocities)?;
         json.matched_point = matched_point;
+        json.matched_point_search = search;
         return print_json(&json);
     }
     say!(
@@ -159,9 +176,9 @@ pub fn run(
     say!("{}", structural_damping(&pipeline)?);
     say!("aerodynamics: {}", pipeline.aero_method_label());
     let aero = pipeline.model().aero.as_ref();
-    if matched {
-        match matched_point {
-            Some(p) => {
+    if let Some(search) = search {
+        match search {
+            MatchedPointSearch::Matched(p) => {
                 say!(
                     "matched point: Mach {:.4}, U_f = {:.2} m/s ({} iterations, GAF and RFA at each Mach)",
                     p.mach,
@@ -182,7 +199,9 @@ pub fn run(
                     }
                 }
             }
-            None => say!("matched point: no flutter found in an iteration"),
+            MatchedPointSearch::NoFlutter { mach, iteration } => say!(
+                "matched point: not found (no flutter at Mach {mach:.4}, iteration {iteration}); the crossings below are not matched"
+            ),
         }
     }
     if result.report.flutter.is_empty() {
@@ -690,10 +709,13 @@ fn structural_damping(pipeline: &asefin::Pipeline) -> Result<String, super::CliE
         asefin::model::Source::Compute => format!(
             "[modes] damping_ratio = {}{}",
             modes.damping_ratio,
-            if modes.damping_ratio == 0.02 {
-                ", the default"
-            } else {
-                ""
+            match pipeline
+                .model()
+                .source()
+                .key_position("modes.damping_ratio")
+            {
+                None => ", the default",
+                Some(_) => "",
             }
         ),
         _ => "the imported modal data".to_string(),

@@ -80,5 +80,35 @@ pub fn run(model: &Path, output: &Output) -> CliResult {
             }
         );
     }
+    // What the one-line table cannot show: the loops' notes (an unstable open loop, where the
+    // margin rule does not apply) and every crossover when there are several.
+    for r in &reports {
+        let s = &r.stability;
+        for note in &s.notes {
+            say!("{}: {note}", r.name);
+        }
+        let list = |values: Vec<f64>| {
+            let v: Vec<String> = values.iter().map(|v| format!("{v:.2}")).collect();
+            v.join(", ")
+        };
+        let phase = &s.margins.phase_crossovers;
+        if phase.len() > 1 {
+            say!(
+                "{}: {} phase crossovers, GM [dB] {} (the table gives the smallest in magnitude)",
+                r.name,
+                phase.len(),
+                list(phase.iter().map(|c| c.gain_margin_db).collect())
+            );
+        }
+        let gain = &s.margins.gain_crossovers;
+        if gain.len() > 1 {
+            say!(
+                "{}: {} gain crossovers, PM [deg] {} (the table gives the smallest in magnitude)",
+                r.name,
+                gain.len(),
+                list(gain.iter().map(|c| c.phase_margin_deg).collect())
+            );
+        }
+    }
     Ok(())
 }

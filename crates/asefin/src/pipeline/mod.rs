@@ -659,6 +659,7 @@ pub(crate) mod tests {
                 1e-3,
             )
             .unwrap()
+            .point()
             .unwrap();
             assert!(point.iterations >= 2, "{point:?}");
         });

@@ -117,6 +117,14 @@ pub fn write_envelope_svg(path: &Path, result: &EnvelopeResult) -> Result<()> {
         y_label: "altitude [km]".into(),
         y_scale: 1e-3,
         guides,
+        // The whole analysed grid stays in view, also where no line is drawn.
+        extent: Some([
+            (
+                result.machs.first().copied().unwrap_or(0.0),
+                result.machs.last().copied().unwrap_or(0.0),
+            ),
+            (1e-3 * h_lo, 1e-3 * h_hi),
+        ]),
         ..PlotOptions::default()
     };
     plot_curves(&curves, path, &options)

@@ -256,7 +256,8 @@ pub fn write_mode_shape_svg(model: &ModalModel, mode: usize, path: &Path) -> Res
                 (-1.0, "-1"),
             ]
             .map(|(v, label)| {
-                let y = bar_top + ((1.0 - v) / 2.0 * f64::from(bar_bottom - bar_top)).round() as i32;
+                let y =
+                    bar_top + ((1.0 - v) / 2.0 * f64::from(bar_bottom - bar_top)).round() as i32;
                 (y, label.to_string())
             }),
             ("w/max|w|", (2, 2), 11),

@@ -25,6 +25,10 @@ pub struct PlotOptions {
     /// The corner of the legend: where the curves are not (a settled step leaves the lower
     /// right free).
     pub legend: LegendCorner,
+    /// Intervals (x, y in drawn units) the axes cover at least, whatever the curves span: the
+    /// grid of a figure whose lines are drawn only where they exist (the flight envelope's
+    /// Mach and altitude grid).
+    pub extent: Option<[(f64, f64); 2]>,
 }
 
 /// A corner of the chart for the legend of [`plot_curves`].
@@ -114,6 +118,7 @@ impl Default for PlotOptions {
             size: (900, 500),
             guides: Vec::new(),
             legend: LegendCorner::default(),
+            extent: None,
         }
     }
 }
@@ -155,9 +160,16 @@ pub fn plot_curves(
                 .filter(|(t, v)| t.is_finite() && v.is_finite())
         })
     };
-    let (t0, t1) = finite().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), (t, _)| {
-        (a.min(t), b.max(t))
-    });
+    let [x_extent, y_extent] = options
+        .extent
+        .map_or([None, None], |[x, y]| [Some(x), Some(y)]);
+    let (t0, t1) = finite()
+        .map(|(t, _)| t)
+        .chain(x_extent.into_iter().flat_map(|(a, b)| [a, b]))
+        .filter(|t| t.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), t| {
+            (a.min(t), b.max(t))
+        });
     // The levels of the guides stay in view (a limit just above the curves is the point).
     let guide_levels = options.guides.iter().flat_map(|g| match *g {
         Guide::Horizontal { ref levels, .. } => levels.clone(),
@@ -176,7 +188,8 @@ pub fn plot_curves(
     let Some((y0, y1)) = padded_range(
         finite()
             .map(|(_, v)| v)
-            .chain(guide_levels.filter(|v| v.is_finite())),
+            .chain(guide_levels.filter(|v| v.is_finite()))
+            .chain(y_extent.into_iter().flat_map(|(a, b)| [a, b])),
         0.05,
     ) else {
         return Err(draw_error(path, "no finite samples to draw"));

@@ -5,6 +5,7 @@
 
 use asefin_analysis::{
     DampingConvention, FlutterCrossing, FlutterMethod, FlutterReport, MatchedPoint,
+    MatchedPointSearch,
 };
 use serde::Serialize;
 
@@ -25,9 +26,14 @@ pub struct FlutterJson {
     /// [kg/m³].
     #[serde(skip_serializing_if = "Option::is_none")]
     pub reference_density: Option<f64>,
-    /// The matched point (`--matched`).
+    /// The matched point (`--matched`, when the iteration found one).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub matched_point: Option<MatchedPoint>,
+    /// How the matched-point iteration ended (`--matched`): `{"outcome": "matched", …}` with
+    /// the point, or `{"outcome": "no-flutter", "mach", "iteration"}` naming the Mach number
+    /// whose analysis found no flutter in the velocity grid.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub matched_point_search: Option<MatchedPointSearch>,
     /// The structural damping ratio ζ of each elastic mode flown [-].
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub structural_damping_ratios: Vec<f64>,
@@ -119,6 +125,7 @@ impl FlutterJson {
             conditions,
             reference_density: None,
             matched_point: None,
+            matched_point_search: None,
             structural_damping_ratios: Vec::new(),
         }
     }

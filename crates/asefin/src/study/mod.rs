@@ -45,6 +45,7 @@ pub use output::{plot, to_csv};
 
 use crate::model::{ModelError, ModelFile, TomlSource};
 use crate::pipeline::{Pipeline, PipelineError, Result};
+use asefin_actuator::PdController;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
@@ -136,6 +137,10 @@ pub struct StudyPoint {
     pub gain_margin_db: Option<[Option<f64>; 3]>,
     /// Phase margins of FWTF1–3 \[deg\].
     pub phase_margin_deg: Option<[Option<f64>; 3]>,
+    /// Whether the closed loops of FWTF1–3 are stable (every closed-loop eigenvalue with
+    /// Re < 0), computed with the margins: the margins of an unstable loop are no margins.
+    #[serde(default)]
+    pub closed_loop_stable: Option<[bool; 3]>,
     /// AEM1 power-limited unit step: settling time \[s\], overshoot [%], steady-state error [%].
     pub aem1_step: Option<(Option<f64>, f64, f64)>,
     /// First flutter crossing: speed \[m/s\], frequency \[Hz\].
@@ -152,6 +157,10 @@ pub struct StudyRun {
     pub points: Vec<StudyPoint>,
     /// The failed points' errors ([`PipelineError::StudyPoint`]), in point order.
     pub failures: Vec<PipelineError>,
+    /// The gains every point flew when the base model's are `gains = "designed"`: the design
+    /// done once on the base model at its `[flight]` ([`Study::flown_gains`]); `None` for given
+    /// gains, and for a study of the `[controller]`'s own keys (each point designs its own).
+    pub designed_gains: Option<PdController>,
 }
 
 impl StudyRun {
@@ -490,6 +499,38 @@ impl Study {
         }
     }
 
+    /// The gains every point of this study flies when the base model's `[controller]` has
+    /// `gains = "designed"`: designed once, on the base model at its `[flight]` (the design of
+    /// `asefin actuator --design`), so that the points differ by the swept or sampled quantity
+    /// only, not by their controllers (docs/theory.md: the controller is designed once).
+    /// `None` for given gains, for a study without servo loops (no `[actuator]`, or none of the
+    /// `stability`, `margins`, `step` analyses), and for a study of the `[controller]`'s own
+    /// keys (`controller.design_damping_ratio`, …), whose points each design their own. A flight
+    /// sweep's points share the base pipeline, so they fly this design too.
+    ///
+    /// # Errors
+    /// The base model's design failure (which constraint, what was required, what was reached).
+    pub fn flown_gains(&self, base: &Pipeline) -> Result<Option<PdController>> {
+        let designed = self.model.actuator.is_some()
+            && self
+                .model
+                .controller
+                .as_ref()
+                .is_some_and(|c| c.gains == asefin_actuator::GainSource::Designed);
+        // Only the servo loops fly gains: a flutter-only study designs nothing.
+        let flies_loops = ["stability", "margins", "step"]
+            .iter()
+            .any(|a| self.wants(a));
+        let keys: Vec<&str> = match &self.monte_carlo {
+            Some(mc) => mc.keys.iter().map(String::as_str).collect(),
+            None => vec![self.section.parameter.as_str()],
+        };
+        if !designed || !flies_loops || keys.iter().any(|k| k.starts_with("controller.")) {
+            return Ok(None);
+        }
+        Ok(Some(base.actuator_parameters()?.controller))
+    }
+
     /// The model of a Mach or model-parameter point (checked).
     fn point_model(&self, value: f64) -> Result<ModelFile> {
         if self.section.parameter == "mach" {
@@ -537,28 +578,32 @@ impl Study {
         let mut run = StudyRun {
             points: Vec::with_capacity(range.len()),
             failures: Vec::new(),
+            designed_gains: None,
         };
         if range.is_empty() {
             return Ok(run);
         }
         let shared = Pipeline::new(self.model.clone());
+        run.designed_gains = self.flown_gains(&shared)?;
+        let gains = run.designed_gains;
         let flight_sweep = self.is_flight_sweep();
         if flight_sweep {
             // Build the modes, GAF, RFA and aeroelastic model once, before the parallel sweep.
             shared.aeroelastic_model()?;
         }
-        let aero = self.shared_aerodynamics()?;
+        let aero = self.shared_aerodynamics(&shared)?;
         let indices: Vec<usize> = range.collect();
         let results = asefin_analysis::run_sweep(
             &indices,
             |&i| {
                 if let Some(mc) = &self.monte_carlo {
-                    self.sample_point(mc, i, aero.as_ref())
+                    self.sample_point(mc, i, gains, aero.as_ref())
                 } else if flight_sweep {
                     self.flight_point(&shared, self.values[i])
                 } else {
-                    self.point_model(self.values[i])
-                        .and_then(|m| self.model_point(m, self.values[i], aero.as_ref()))
+                    self.point_model(self.values[i]).and_then(|m| {
+                        self.model_point(flying(m, gains), self.values[i], aero.as_ref())
+                    })
                 }
                 .map_err(|e| self.point_error(i, e))
             },
@@ -582,6 +627,19 @@ impl Study {
     }
 }
 
+/// `model` flying `gains` (the study's [`Study::flown_gains`]) as given gains, the
+/// `[controller]`'s derivative filter kept; unchanged without.
+fn flying(mut model: ModelFile, gains: Option<PdController>) -> ModelFile {
+    if let (Some(pd), Some(c)) = (gains, model.controller.as_mut()) {
+        *c = asefin_actuator::ControllerSection::given(
+            pd.kp(),
+            pd.kd(),
+            pd.derivative_time_constant(),
+        );
+    }
+    model
+}
+
 fn empty(value: f64) -> StudyPoint {
     StudyPoint {
         value,
@@ -591,6 +649,7 @@ fn empty(value: f64) -> StudyPoint {
         aem2_max_real: None,
         gain_margin_db: None,
         phase_margin_deg: None,
+        closed_loop_stable: None,
         aem1_step: None,
         flutter: None,
         error: None,
@@ -656,8 +715,9 @@ mod tests {
     /// shaft-torsion sweep value reaches the finite-element model (hinge-held eigenvalues
     /// differ between two stiffnesses, and equal those of a pipeline built directly). Each
     /// point solves the modes once, although it runs the aeroelastic model, both coupled loops
-    /// and the flutter analysis; the study's shared aerodynamics solve the base model's modes
-    /// once more (for its structural grid, `Pipeline::dlm_factors`).
+    /// and the flutter analysis; the study's base pipeline solves the base model's modes once
+    /// more, for both the gains it designs and its shared aerodynamics' structural grid
+    /// (`Pipeline::dlm_factors`).
     #[test]
     fn model_parameter_points_rebuild_the_model() {
         let builds = crate::pipeline::tests::modal_builds_of(model_parameter_points);
@@ -688,6 +748,61 @@ mod tests {
             );
         });
         assert_eq!(builds, 1);
+    }
+
+    /// A Mach sweep of a model with designed gains flies the gains designed once on the base
+    /// model at its `[flight]` (docs/theory.md): its margins at Mach 1.5 equal those of the
+    /// point's model with those gains typed in as given gains (a second path, through
+    /// `asefin margins`' own function), and those gains differ from a design at Mach 1.5 itself
+    /// (what each point used to fly).
+    #[test]
+    fn a_mach_sweep_flies_the_base_models_designed_gains() {
+        let d = tmp("mach-gains");
+        let p = study_file(
+            &d,
+            &format!(
+                "[study]\nmodel = \"{}\"\nparameter = \"mach\"\nvalues = [1.5]\nanalyses = [\"margins\"]\n",
+                model_path()
+            ),
+        );
+        let study = Study::from_path(&p).unwrap();
+        let run = study.run(None).unwrap();
+        let gains = run.designed_gains.unwrap();
+        let base = Pipeline::new(study.model.clone());
+        assert_eq!(gains, base.actuator_parameters().unwrap().controller);
+        let point = &run.into_points().unwrap()[0];
+        let at_mach = study.point_model(1.5).unwrap();
+        let redesigned = Pipeline::new(at_mach.clone())
+            .actuator_parameters()
+            .unwrap()
+            .controller;
+        assert!(
+            (redesigned.kp() / gains.kp() - 1.0).abs() > 0.01,
+            "{redesigned:?} vs {gains:?}"
+        );
+        let given = flying(at_mach, Some(gains));
+        let reports = crate::analyses::loop_margins(&Pipeline::new(given)).unwrap();
+        for (i, r) in reports.iter().enumerate() {
+            let m = &r.stability.margins;
+            assert_eq!(
+                point.gain_margin_db.unwrap()[i],
+                m.gain_margin_db,
+                "{}",
+                r.name
+            );
+            assert_eq!(
+                point.phase_margin_deg.unwrap()[i],
+                m.phase_margin_deg,
+                "{}",
+                r.name
+            );
+            assert_eq!(
+                point.closed_loop_stable.unwrap()[i],
+                r.stability.stable,
+                "{}",
+                r.name
+            );
+        }
     }
 
     fn model_parameter_points() {

@@ -4,6 +4,7 @@
 use super::{MonteCarlo, Study, StudyPoint, empty};
 use crate::analyses::{self, VelocityGrid};
 use crate::pipeline::{Pipeline, PipelineError, Result};
+use asefin_actuator::PdController;
 use asefin_actuator::topology::Topology;
 use asefin_statespace::FlightCondition;
 use std::sync::Arc;
@@ -103,14 +104,13 @@ impl Study {
             && !keys.iter().any(aero_key)
     }
 
-    /// The factors every point reuses ([`Study::shares_aerodynamics`]), built once.
-    pub(super) fn shared_aerodynamics(&self) -> Result<Option<SharedAero>> {
+    /// The factors every point reuses ([`Study::shares_aerodynamics`]), built once on `base`,
+    /// the base model's pipeline.
+    pub(super) fn shared_aerodynamics(&self, base: &Pipeline) -> Result<Option<SharedAero>> {
         if !(self.reuse_aerodynamics && self.shares_aerodynamics()) {
             return Ok(None);
         }
-        Ok(Some(Arc::new(
-            Pipeline::new(self.model.clone()).dlm_factors()?,
-        )))
+        Ok(Some(Arc::new(base.dlm_factors()?)))
     }
 
     /// Checks every sample's model before the study (in parallel) and the study's work.
@@ -170,10 +170,11 @@ impl Study {
         &self,
         mc: &MonteCarlo,
         index: usize,
+        gains: Option<PdController>,
         aero: Option<&SharedAero>,
     ) -> Result<StudyPoint> {
         let values = mc.sample(index);
-        let model = mc.sample_model(&self.model, &values)?;
+        let model = super::flying(mc.sample_model(&self.model, &values)?, gains);
         let mut point = self.model_point(model, index as f64, aero)?;
         point.parameters = values;
         Ok(point)
@@ -212,6 +213,7 @@ impl Study {
         if self.wants("margins") {
             let mut gm = [None; 3];
             let mut pm = [None; 3];
+            let mut stable = [false; 3];
             for (i, t) in [Topology::Rigid, Topology::Aem1, Topology::Aem2]
                 .into_iter()
                 .enumerate()
@@ -223,9 +225,11 @@ impl Study {
                 )?;
                 gm[i] = s.margins.gain_margin_db;
                 pm[i] = s.margins.phase_margin_deg;
+                stable[i] = s.stable;
             }
             p.gain_margin_db = Some(gm);
             p.phase_margin_deg = Some(pm);
+            p.closed_loop_stable = Some(stable);
         }
         if self.wants("step") {
             let r = analyses::step_response(
