@@ -399,7 +399,7 @@ fn refuse_sweep_options(
         return Err(super::bad_option(
             "--method",
             "state-space",
-            &format!("p-k ({why})"),
+            &format!("expected --method pk, or no --method: {why}"),
         ));
     }
     if matched {

@@ -62,6 +62,19 @@ pub fn run(
         if limited { "power-limited" } else { "linear" },
         topology.fed_back_signal()
     );
+    // A growing oscillation: the loop is unstable and the metrics describe a divergence.
+    if let Some(l) = response
+        .summary
+        .lco
+        .as_ref()
+        .filter(|l| l.trend == asefin_sim::Trend::Growing)
+    {
+        say!(
+            "the response grows ({:.4e}° at {:.2} Hz by the end): the closed loop is unstable, and the metrics below describe a diverging response",
+            l.amplitude_deg,
+            l.frequency_hz
+        );
+    }
     say!("rise time            {}", opt(m.rise_time));
     say!("settling time (2 %)  {}", opt(m.settling_time));
     say!("overshoot            {:.2} %", m.overshoot_percent());
@@ -69,20 +82,24 @@ pub fn run(
         "steady-state error   {:.3} %",
         m.steady_state_error_percent()
     );
-    say!(
-        "voltage saturated    {:.2} ms",
-        1e3 * m.voltage_saturated_time
-    );
     // Table 1 on this step, as flown.
     let params = pipeline.actuator_parameters()?;
-    say!(
-        "current limited      {:.2} ms ({})",
-        1e3 * m.current_limited_time,
-        params.limits.current_loop_bandwidth.map_or(
-            "held at the limit exactly".to_string(),
-            |w| format!("current loop of {:.0} Hz", w / (2.0 * std::f64::consts::PI))
-        )
-    );
+    if limited {
+        say!(
+            "voltage saturated    {:.2} ms",
+            1e3 * m.voltage_saturated_time
+        );
+        say!(
+            "current limited      {:.2} ms ({})",
+            1e3 * m.current_limited_time,
+            params.limits.current_loop_bandwidth.map_or(
+                "held at the limit exactly".to_string(),
+                |w| format!("current loop of {:.0} Hz", w / (2.0 * std::f64::consts::PI))
+            )
+        );
+    } else {
+        say!("power limits         none (a linear step)");
+    }
     for c in analyses::step_requirement_checks(
         &response,
         &params,

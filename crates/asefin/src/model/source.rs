@@ -236,11 +236,16 @@ impl TomlSource {
         let mut key = span.as_ref().and_then(|s| self.key_path_at(s.start));
         let raw = compact_quoted_numbers(&error.message().trim().replace('\n', "; "));
         let message = if let Some(missing) = between(&raw, "missing field `", "`") {
+            // A missing top-level field is a whole section of the model file.
+            let message = match &key {
+                Some(_) => "missing (expected this required key)".to_string(),
+                None => format!("missing section (expected this required [{missing}] section)"),
+            };
             key = Some(match key {
                 Some(k) => format!("{k}.{missing}"),
                 None => missing.to_string(),
             });
-            "missing (expected this required key)".to_string()
+            message
         } else if let Some(unknown) = between(&raw, "unknown field `", "`") {
             let expected = raw
                 .split_once(", expected ")
