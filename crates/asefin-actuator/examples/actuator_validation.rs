@@ -5,38 +5,29 @@
 //! model with n_s = 0 in vacuo; the catalogue actuator's PD design (gains, poles, step
 //! metrics); the Table 1 checks; a failing slow motor; FWTF1 crossover.
 
+#[path = "../tests/it/support.rs"]
+#[allow(dead_code)]
+mod support;
+
 use asefin_actuator::ActuatorParameters;
 use asefin_actuator::bode::{forward_path_bode, log_frequency_grid};
-use asefin_actuator::design::{PdDesignSpec, design_pd};
-use asefin_actuator::requirements::{Requirements, check_requirements, torque_speed_checks};
+use asefin_actuator::design::{PdDesign, PdDesignSpec, design_pd};
+use asefin_actuator::requirements::{
+    RequirementCheck, Requirements, check_requirements, torque_speed_checks,
+};
 use asefin_actuator::topology::{self, RigidFin};
 use asefin_core::Mat;
 use asefin_rfa::RfaModel;
 use asefin_statespace::{FlightCondition, StructuralPartition, aeroelastic_state_space};
+use support::{J_FIN, eq24, sprung_fin};
 
-const J_FIN: f64 = 2e-4;
-
+/// Eq (24) of the test fin, highest power first: the monic denominator and the numerator
+/// without its leading zeros (as the closed-loop transfer functions hold them).
 fn eq24_monic(p: &ActuatorParameters) -> (Vec<f64>, Vec<f64>) {
-    let (m, n) = (&p.motor, p.transmission.gear_ratio);
-    let j = p.total_inertia_at_motor(J_FIN);
-    let (kp, kd) = (p.controller.kp(), p.controller.kd());
-    let (r, l, kt, kb, c) = (
-        m.resistance,
-        m.inductance,
-        m.torque_constant,
-        m.back_emf_constant,
-        m.viscous_damping,
-    );
-    let a3 = n * j * l;
-    // highest power first
-    let den = vec![
-        1.0,
-        n * (j * r + c * l) / a3,
-        (n * (kb * kt + c * r) + kt * kd) / a3,
-        kp * kt / a3,
-    ];
-    let num = vec![kd * kt / a3, kp * kt / a3];
-    (num, den)
+    let (mut num, mut den) = eq24(p, p.total_inertia_at_motor(J_FIN));
+    num.reverse();
+    den.reverse();
+    (num.into_iter().skip_while(|&a| a == 0.0).collect(), den)
 }
 
 fn max_rel(a: &[f64], b: &[f64]) -> f64 {
@@ -44,6 +35,27 @@ fn max_rel(a: &[f64], b: &[f64]) -> f64 {
         .zip(b)
         .map(|(x, y)| ((x - y) / y).abs())
         .fold(0.0, f64::max)
+}
+
+/// The gains and natural frequency of a PD design.
+fn gains(d: &PdDesign) -> String {
+    format!(
+        "K_P = {:.4} V/rad, K_D = {:.5} V·s/rad, ω_n = {:.3} rad/s",
+        d.controller.kp(),
+        d.controller.kd(),
+        d.natural_frequency
+    )
+}
+
+/// The table of requirement checks.
+fn print_checks(checks: &[RequirementCheck]) {
+    println!("| check | measured | requirement | unit | pass |\n|---|---|---|---|---|");
+    for c in checks {
+        println!(
+            "| {} | {:.6} | {:?} {:.6} | {} | {} |",
+            c.name, c.measured, c.comparison, c.requirement, c.unit, c.passed
+        );
+    }
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -54,33 +66,26 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!("## Eq (24)\n");
     println!("| model | max rel. error denominator | max rel. error numerator |\n|---|---|---|");
     let rigid = topology::rigid(&p, &fin)?;
-    let tf = rigid.closed_loop_transfer_function("transmission_output")?;
-    println!(
-        "| rigid, q = 0, ideal PD | {:.2e} | {:.2e} |",
-        max_rel(&tf.den, &den),
-        max_rel(&tf.num, &num)
-    );
     let structure = StructuralPartition::rigid(J_FIN);
     let rfa = RfaModel::roger(vec![], vec![Mat::zeros(1, 1); 3])?;
     let aero = aeroelastic_state_space(&structure, &rfa, 0.075, &FlightCondition::vacuum())?;
     let aem1 = topology::aem1(&p, &aero)?;
-    let tf = aem1.closed_loop_transfer_function("transmission_output")?;
-    println!(
-        "| AEM1, n_s = 0, vacuum (asefin-statespace assembly) | {:.2e} | {:.2e} |",
-        max_rel(&tf.den, &den),
-        max_rel(&tf.num, &num)
-    );
+    for (model, lp) in [
+        ("rigid, q = 0, ideal PD", &rigid),
+        ("AEM1, n_s = 0, vacuum (asefin-statespace assembly)", &aem1),
+    ] {
+        let tf = lp.closed_loop_transfer_function("transmission_output")?;
+        println!(
+            "| {model} | {:.2e} | {:.2e} |",
+            max_rel(&tf.den, &den),
+            max_rel(&tf.num, &num)
+        );
+    }
 
     println!("\n## PD design (rigid fin, J_fin = {J_FIN} kg·m², q = 0)\n");
     let spec = PdDesignSpec::default();
     let d = design_pd(&p, &fin, &spec)?;
-    println!(
-        "K_P = {:.4} V/rad, K_D = {:.5} V·s/rad, ω_n = {:.3} rad/s, ζ = {}",
-        d.controller.kp(),
-        d.controller.kd(),
-        d.natural_frequency,
-        d.damping_ratio
-    );
+    println!("{}, ζ = {}", gains(&d), d.damping_ratio);
     println!(
         "\npoles [1/s]: {}",
         d.closed_loop_poles
@@ -102,16 +107,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             m.steady_state_error
         );
     }
-    let spring = RigidFin {
-        hinge_inertia: J_FIN,
-        steady_hinge_stiffness: -30.0,
-    };
-    let ds = design_pd(&p, &spring, &spec)?;
+    let ds = design_pd(&p, &sprung_fin(-30.0), &spec)?;
     println!(
-        "\nwith a restoring steady hinge stiffness k_a = −30 N·m/rad: K_P = {:.4} V/rad, K_D = {:.5} V·s/rad, ω_n = {:.3} rad/s, settling {:.3} ms, steady-state error {:.3} %",
-        ds.controller.kp(),
-        ds.controller.kd(),
-        ds.natural_frequency,
+        "\nwith a restoring steady hinge stiffness k_a = −30 N·m/rad: {}, settling {:.3} ms, steady-state error {:.3} %",
+        gains(&ds),
         ds.step_metrics[1].settling_time.unwrap_or(f64::INFINITY) * 1e3,
         ds.step_metrics[1].steady_state_error * 100.0
     );
@@ -122,26 +121,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         p.controller.kd()
     );
     let report = check_requirements(&p, &fin, &Requirements::table_1())?;
-    println!("| check | measured | requirement | unit | pass |\n|---|---|---|---|---|");
-    for c in &report.checks {
-        println!(
-            "| {} | {:.6} | {:?} {:.6} | {} | {} |",
-            c.name, c.measured, c.comparison, c.requirement, c.unit, c.passed
-        );
-    }
+    print_checks(&report.checks);
 
     println!("\n## Slow motor (K_t = K_b = 0.1, c = 0)\n");
     let mut slow = p;
     slow.motor.torque_constant = 0.1;
     slow.motor.back_emf_constant = 0.1;
     slow.motor.viscous_damping = 0.0;
-    println!("| check | measured | requirement | unit | pass |\n|---|---|---|---|---|");
-    for c in torque_speed_checks(&slow, &Requirements::table_1())? {
-        println!(
-            "| {} | {:.6} | {:?} {:.6} | {} | {} |",
-            c.name, c.measured, c.comparison, c.requirement, c.unit, c.passed
-        );
-    }
+    print_checks(&torque_speed_checks(&slow, &Requirements::table_1())?);
 
     println!("\n## FWTF1 (rigid, q = 0)\n");
     let grid = log_frequency_grid(1.0, 1e5, 20001)?;

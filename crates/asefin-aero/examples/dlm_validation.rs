@@ -6,11 +6,12 @@
 #[path = "../tests/it/support/mod.rs"]
 mod support;
 
-use asefin_aero::dlm::{pressure_coefficients, rigid_coefficients};
+use asefin_aero::dlm::rigid_coefficients;
 use asefin_aero::{AeroModel, BoxShapes, LiftingSurface};
 use asefin_core::c64;
 use std::f64::consts::PI;
 use std::time::Instant;
+use support::steady_lift_slope;
 
 fn rect(semispan: f64, nc: usize, ns: usize) -> AeroModel {
     AeroModel::new(
@@ -20,14 +21,6 @@ fn rect(semispan: f64, nc: usize, ns: usize) -> AeroModel {
         true,
     )
     .unwrap()
-}
-
-fn cla(m: &AeroModel, mach: f64) -> f64 {
-    rigid_coefficients(m, mach, 0.5, 0.0, &[0.0])
-        .unwrap()
-        .points[0]
-        .cl_pitch
-        .re
 }
 
 fn main() {
@@ -41,7 +34,7 @@ fn main() {
         for mult in [1usize, 2, 4] {
             let nc = 4 * mult.min(2);
             let ns = (4.0 * semi) as usize * mult;
-            let v = cla(&rect(semi, nc, ns), 0.0);
+            let v = steady_lift_slope(&rect(semi, nc, ns), 0.0);
             println!("| {ar} | {nc} × {ns} | {v:.4} |");
             last.push((ns, v));
         }
@@ -68,11 +61,11 @@ fn main() {
     println!("| M | CLα | CLα(M)/CLα(0) | 1/β (2-D Prandtl–Glauert) | Helmbold–Göthert ratio |");
     println!("|---|---|---|---|---|");
     let m = rect(2.0, 8, 16);
-    let c0 = cla(&m, 0.0);
+    let c0 = steady_lift_slope(&m, 0.0);
     let helm = |a: f64, beta: f64| 2.0 * PI * a / (2.0 + (a * a * beta * beta + 4.0).sqrt());
     for mach in [0.0, 0.5, 0.75] {
         let beta = (1.0f64 - mach * mach).sqrt();
-        let c = cla(&m, mach);
+        let c = steady_lift_slope(&m, mach);
         println!(
             "| {mach} | {c:.4} | {:.4} | {:.4} | {:.4} |",
             c / c0,
@@ -140,20 +133,8 @@ fn main() {
         let model = rect(ar / 2.0, nc, ns);
         let shapes = BoxShapes::rigid_plunge_pitch(&model, b, xh);
         for k in [0.1, 0.3, 0.6, 1.0] {
-            let cp = pressure_coefficients(&model, &shapes, 0.0, b, k).unwrap();
-            let mut v = [c64::new(0.0, 0.0); 4];
-            for (i, bx) in model
-                .boxes()
-                .iter()
-                .enumerate()
-                .filter(|(_, bx)| bx.strip_index == 0)
-            {
-                for j in 0..2 {
-                    let d = cp[(i, j)] * bx.chord;
-                    v[2 * j] += d;
-                    v[2 * j + 1] += d * (-(bx.force_point[0] - xh));
-                }
-            }
+            // The wings of `rect` have unit chord.
+            let v = support::mid_span_coefficients(&model, &shapes, 1.0, b, xh, k);
             let t = support::theodorsen_section(k, a);
             let f = |z: c64| format!("{:.4}{:+.4}i", z.re, z.im);
             println!(

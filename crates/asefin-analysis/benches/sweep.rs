@@ -21,6 +21,7 @@ use asefin_analysis::{run_sweep_with_threads, spectral_abscissa};
 use asefin_core::{Mat, linalg};
 use asefin_rfa::{RationalApproximation, RfaModel};
 use asefin_statespace::{AeroelasticModel, FlightCondition, StructuralPartition};
+use asefin_testing::random::Lcg;
 
 /// The reference fin itself, from its committed fixtures (`cargo xtask fixtures`): the modal
 /// model (1 hinge + 5 elastic modes) and its Roger RFA, so the benchmark measures the
@@ -110,17 +111,9 @@ fn model() -> Model {
     let n = MODES;
     let nl = LAGS.len();
     let size = 2 * n + n * nl;
-    let mut state = 7u64;
-    let mut rnd = move || {
-        state = state
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        ((state >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
-    };
+    let mut rng = Lcg(7);
     let omega = [600.0, 1300.0, 2500.0, 3800.0, 5200.0];
-    let rfa: Vec<Mat<f64>> = (0..3 + nl)
-        .map(|_| Mat::from_fn(n, n, |_, _| 1e-3 * rnd()))
-        .collect();
+    let rfa: Vec<Mat<f64>> = (0..3 + nl).map(|_| rng.scaled_matrix(n, n, 1e-3)).collect();
     // M̄ = I − (ρb²/2) A2 (fixed density), inverted once.
     let mbar = Mat::from_fn(n, n, |i, j| {
         f64::from(u8::from(i == j)) - 0.5 * DENSITY * SEMICHORD * SEMICHORD * rfa[2][(i, j)]

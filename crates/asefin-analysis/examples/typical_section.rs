@@ -8,18 +8,13 @@
 mod support;
 
 use asefin_analysis::{
-    FlightSchedule, FlutterAnalysis, PkOptions, PkProblem, elastic_mode_labels,
-    fin_state_space_flutter, pk_flutter,
+    FlightSchedule, FlutterAnalysis, PkOptions, fin_state_space_flutter, pk_flutter,
 };
-use asefin_rfa::RfaModel;
-use asefin_rfa::{RogerOptions, fit_roger};
-use asefin_statespace::AeroelasticModel;
-use support::{TypicalSection, exact_flutter, imported_table, partition};
+use asefin_rfa::RationalApproximation;
+use support::{TypicalSection, exact_flutter, pk_problem, roger_model};
 
 fn main() {
     let s = TypicalSection::hodges_pierce();
-    let structure = partition(&s);
-    let table = imported_table(&s);
     let schedule = FlightSchedule::Fixed {
         density: s.rho,
         mach: 0.0,
@@ -27,28 +22,15 @@ fn main() {
     let scale = s.b * s.omega_theta;
     let velocities: Vec<f64> = (1..=30).map(|i| 0.1 * i as f64 * scale).collect();
     let pk = pk_flutter(
-        &PkProblem::hinge_held(&structure, &table).unwrap(),
+        &pk_problem(&s),
         &schedule,
         &velocities,
         &PkOptions::default(),
     )
     .unwrap();
-    let lags = vec![0.05, 0.2, 0.5, 1.0];
-    let fit = fit_roger(
-        &table.reduced_frequencies,
-        &table.matrices,
-        &RogerOptions::with_lags(lags),
-    )
-    .unwrap();
-
-    let labels = elastic_mode_labels(&structure, &table.mode_names[1..]).unwrap();
-    let model = AeroelasticModel::new(
-        structure.clone(),
-        RfaModel::Roger(Box::new(fit.clone())),
-        s.b,
-    )
-    .unwrap();
+    let (model, labels) = roger_model(&s, vec![0.05, 0.2, 0.5, 1.0]);
     let ss = fin_state_space_flutter(&model, &schedule, &velocities, labels).unwrap();
+    let fit = model.rfa().report();
 
     println!(
         "| U/(bω_θ) | p-k plunge ω/ω_θ | p-k plunge g | p-k pitch ω/ω_θ | p-k pitch g | SS plunge ω/ω_θ | SS plunge g | SS pitch ω/ω_θ | SS pitch g |"
@@ -100,6 +82,6 @@ fn main() {
     println!();
     println!(
         "Roger fit: max error {:.3e}, rms error {:.3e} (asefin-rfa report, normalized as documented there)",
-        fit.report.max_error, fit.report.rms_error
+        fit.max_error, fit.rms_error
     );
 }

@@ -6,41 +6,26 @@
 
 #![allow(clippy::unwrap_used)]
 
-use asefin_modal::{
-    EigenSolver, FinStructure, Material, MeshSpec, Planform, RootAttachment, Shaft, Thickness,
-};
+#[path = "../tests/it/common/mod.rs"]
+mod common;
+
+use asefin_modal::{EigenSolver, FinStructure, MeshSpec};
 
 fn main() {
     divan::main();
 }
 
+/// The reference fin on its shaft (K_θ = 2000, K_φ = 5000 N·m/rad) on a chordwise × spanwise
+/// mesh.
 fn fin(chordwise: usize, spanwise: usize) -> FinStructure {
-    let planform = Planform {
-        root_chord: 0.20,
-        tip_chord: 0.10,
-        span: 0.15,
-        le_sweep: 30f64.to_radians(),
-    };
-    let shaft = Shaft {
-        torsional_stiffness: 2000.0,
-        bending_stiffness: Some(5000.0),
-        translational_stiffness: None,
-        inertia: 1e-5,
-        attachment: RootAttachment::AroundHinge { length: 0.06 },
-    };
-    FinStructure::new(
-        planform,
-        Material::aluminium(),
-        Thickness::Uniform(0.006),
+    common::reference_fin_on_shaft(
         MeshSpec {
             chordwise,
             spanwise,
         },
-        Some(shaft),
-        &[],
-        0.08,
+        2000.0,
+        5000.0,
     )
-    .unwrap()
 }
 
 /// Assembly only, 30 × 30.

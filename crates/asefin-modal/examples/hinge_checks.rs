@@ -4,18 +4,19 @@
 //!
 //! Run: `cargo run -p asefin-modal --example hinge_checks`
 
-use asefin_modal::{FinStructure, Material, MeshSpec, Planform, RootAttachment, Shaft, Thickness};
+#[path = "../tests/it/common/mod.rs"]
+mod common;
 
+use asefin_modal::{FinStructure, Material, MeshSpec, Planform, RootAttachment, Shaft, Thickness};
+use common::{
+    GL5, REFERENCE_HINGE_X, REFERENCE_THICKNESS, aluminium, reference_fin_on_shaft,
+    reference_planform, reference_shaft,
+};
+
+/// ∫∫ (x − x_h)² dA over the trapezoid \[m⁴\]: 5-point Gauss–Legendre in y of the analytic
+/// chordwise integral (exact: degree 3 in y).
 fn second_moment(p: &Planform, x_h: f64) -> f64 {
-    // 5-point Gauss–Legendre in y of the analytic chordwise integral (exact: degree 3 in y).
-    let gl = [
-        (0.0, 0.568_888_888_888_888_9),
-        (-0.538_469_310_105_683_1, 0.478_628_670_499_366_5),
-        (0.538_469_310_105_683_1, 0.478_628_670_499_366_5),
-        (-0.906_179_845_938_664, 0.236_926_885_056_189_1),
-        (0.906_179_845_938_664, 0.236_926_885_056_189_1),
-    ];
-    gl.iter()
+    GL5.iter()
         .map(|&(s, w)| {
             let y = 0.5 * p.span * (s + 1.0);
             let x0 = y * p.le_sweep.tan();
@@ -26,30 +27,11 @@ fn second_moment(p: &Planform, x_h: f64) -> f64 {
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let p = Planform {
-        root_chord: 0.20,
-        tip_chord: 0.10,
-        span: 0.15,
-        le_sweep: 30f64.to_radians(),
-    };
-    let al = Material::aluminium();
-    let (t, x_h, j_s) = (0.006, 0.08, 1e-5);
-    let shaft = Shaft {
-        torsional_stiffness: 2000.0,
-        bending_stiffness: Some(5000.0),
-        translational_stiffness: None,
-        inertia: j_s,
-        attachment: RootAttachment::AroundHinge { length: 0.06 },
-    };
-    let fin = FinStructure::new(
-        p,
-        al,
-        Thickness::Uniform(t),
-        MeshSpec::default(),
-        Some(shaft),
-        &[],
-        x_h,
-    )?;
+    let p = reference_planform();
+    let al = aluminium();
+    let (t, x_h) = (REFERENCE_THICKNESS, REFERENCE_HINGE_X);
+    let j_s = reference_shaft(2000.0, 5000.0).inertia;
+    let fin = reference_fin_on_shaft(MeshSpec::default(), 2000.0, 5000.0);
     let model = fin.modal_model(5, 0.02)?;
     let j_plate =
         al.density * t * second_moment(&p, x_h) + al.density * t.powi(3) / 12.0 * p.area();

@@ -8,40 +8,23 @@
 
 #![allow(clippy::unwrap_used)]
 
-use asefin_modal::{
-    FinStructure, Material, Mesh, MeshSpec, Planform, ProfileKind, ProfiledFin, SectionProfile,
-    Thickness,
-};
+#[path = "../tests/it/common/mod.rs"]
+mod common;
 
-fn frequencies(planform: Planform, thickness: Thickness, mesh: MeshSpec) -> Vec<f64> {
-    let fin = FinStructure::new(
-        planform,
-        Material::aluminium(),
-        thickness,
-        mesh,
-        None,
-        &[],
-        0.08,
-    )
-    .unwrap();
-    fin.modal_model(4, 0.0)
+use asefin_modal::{Mesh, MeshSpec, Thickness};
+use common::{centroid_thickness, double_wedge_profile, reference_like_fin, reference_planform};
+
+fn frequencies(thickness: Thickness, mesh: MeshSpec) -> Vec<f64> {
+    reference_like_fin(thickness, mesh, None, &[])
+        .modal_model(4, 0.0)
         .unwrap()
         .elastic_frequencies_hz()
         .to_vec()
 }
 
 fn main() {
-    let planform = Planform {
-        root_chord: 0.2,
-        tip_chord: 0.1,
-        span: 0.15,
-        le_sweep: 30f64.to_radians(),
-    };
-    let profile = ProfiledFin::new(
-        planform,
-        SectionProfile::new(ProfileKind::DoubleWedge, 0.04, 0.03),
-    )
-    .unwrap();
+    let planform = reference_planform();
+    let profile = double_wedge_profile();
     println!("| mesh | sections | f1 [Hz] | f2 [Hz] | f3 [Hz] | f4 [Hz] |");
     println!("|---|---|---|---|---|---|");
     for (nc, ns) in [(6, 7), (12, 14), (24, 28)] {
@@ -50,20 +33,13 @@ fn main() {
             spanwise: ns,
         };
         let mesh = Mesh::trapezoid(&planform, spec).unwrap();
-        let centroid: Vec<f64> = (0..mesh.element_count())
-            .map(|e| {
-                let g = mesh.elements()[e].map(|n| mesh.grids()[n]);
-                let x = g.iter().map(|p| p[0]).sum::<f64>() / 4.0;
-                let y = g.iter().map(|p| p[1]).sum::<f64>() / 4.0;
-                profile.thickness(x, y)
-            })
-            .collect();
+        let centroid = centroid_thickness(&mesh, |x, y| profile.thickness(x, y));
         for (name, thickness) in [
             ("integrated", Thickness::Profile(profile)),
             ("centroid", Thickness::PerElement(centroid)),
             ("flat 6 mm", Thickness::Uniform(0.006)),
         ] {
-            let f = frequencies(planform, thickness, spec);
+            let f = frequencies(thickness, spec);
             println!(
                 "| {nc} × {ns} | {name} | {:.2} | {:.2} | {:.2} | {:.2} |",
                 f[0], f[1], f[2], f[3]

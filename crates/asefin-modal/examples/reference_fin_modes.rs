@@ -7,8 +7,8 @@
 #[path = "../tests/it/common/mod.rs"]
 mod common;
 
-use asefin_modal::{MeshSpec, Thickness};
-use common::{REFERENCE_THICKNESS, reference_like_fin, reference_shaft};
+use asefin_modal::MeshSpec;
+use common::reference_fin_on_shaft;
 use std::path::PathBuf;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -18,12 +18,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             .unwrap_or_else(|| "target/reference-fin-modes".into()),
     );
     std::fs::create_dir_all(&out)?;
-    let fin = reference_like_fin(
-        Thickness::Uniform(REFERENCE_THICKNESS),
-        MeshSpec::default(),
-        Some(reference_shaft(2000.0, 5000.0)),
-        &[],
-    );
+    let fin = reference_fin_on_shaft(MeshSpec::default(), 2000.0, 5000.0);
     let model = fin.modal_model(5, 0.02)?;
     println!(
         "total mass {:.4} kg, hinge inertia M_cc {:.4e} kg.m2",

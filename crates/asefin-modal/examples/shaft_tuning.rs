@@ -6,8 +6,8 @@
 #[path = "../tests/it/common/mod.rs"]
 mod common;
 
-use asefin_modal::{MeshSpec, Thickness};
-use common::{REFERENCE_THICKNESS, reference_like_fin, reference_shaft};
+use asefin_modal::MeshSpec;
+use common::reference_fin_on_shaft;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!("| K_θ [N·m/rad] | K_φ [N·m/rad] | f1 | f2 | f3 | f4 | f5 [Hz] |");
@@ -19,12 +19,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         (2000.0, 1000.0),
         (2000.0, 20000.0),
     ] {
-        let fin = reference_like_fin(
-            Thickness::Uniform(REFERENCE_THICKNESS),
-            MeshSpec::default(),
-            Some(reference_shaft(k_theta, k_phi)),
-            &[],
-        );
+        let fin = reference_fin_on_shaft(MeshSpec::default(), k_theta, k_phi);
         let f = fin.modal_model(5, 0.02)?.elastic_frequencies_hz().to_vec();
         println!(
             "| {k_theta} | {k_phi} | {:.1} | {:.1} | {:.1} | {:.1} | {:.1} |",

@@ -6,22 +6,13 @@
 #[path = "../tests/it/support/mod.rs"]
 mod support;
 
-use asefin_core::{Mat, c64};
+use asefin_core::c64;
 use asefin_rfa::{
-    MinimumStateOptions, RogerOptions, default_lags, fit_minimum_state, fit_roger, optimize_lags,
+    FitReport, MinimumStateFit, MinimumStateOptions, RogerFit, RogerOptions, default_lags,
+    fit_minimum_state, fit_roger, optimize_lags,
 };
-use std::time::Instant;
-use support::{jones, synthetic_gaf, theodorsen};
-
-fn max_relative_error(model: impl Fn(f64) -> c64) -> (f64, f64) {
-    (0..=2000)
-        .map(|l| {
-            let k = 0.001 * l as f64;
-            let c = theodorsen(k);
-            ((model(k) - c).norm() / c.norm(), k)
-        })
-        .fold((0.0, 0.0), |a, b| if b.0 > a.0 { b } else { a })
-}
+use std::time::{Duration, Instant};
+use support::{jones, max_relative_error, synthetic_gaf, theodorsen_fit_k, theodorsen_table};
 
 fn fmt_lags(l: &[f64]) -> String {
     l.iter()
@@ -30,15 +21,62 @@ fn fmt_lags(l: &[f64]) -> String {
         .join(", ")
 }
 
+/// `dt` in milliseconds with `decimals` decimals.
+fn millis(dt: Duration, decimals: usize) -> String {
+    format!("{:.decimals$} ms", dt.as_secs_f64() * 1e3)
+}
+
+/// A row of the synthetic-GAF table: the fit's `roots`, aerodynamic `states`, errors,
+/// `iterations` and `time`.
+fn row(
+    method: &str,
+    roots: &[f64],
+    states: usize,
+    report: &FitReport,
+    iterations: &str,
+    time: &str,
+) {
+    // An empty time cell is written "| |".
+    let time = if time.is_empty() {
+        String::new()
+    } else {
+        format!("{time} ")
+    };
+    println!(
+        "| {method} | {} | {states} | {:.3e} | {:.3e} | {iterations} | {time}|",
+        fmt_lags(roots),
+        report.max_error,
+        report.rms_error,
+    );
+}
+
+/// A Roger fit's row.
+fn roger_row(method: &str, fit: &RogerFit, time: &str) {
+    row(method, &fit.lags, fit.aero_states(), &fit.report, "-", time);
+}
+
+/// A minimum-state fit's row (its iterations, "(limit)" when it stopped unconverged).
+fn minimum_state_row(method: &str, fit: &MinimumStateFit, time: &str) {
+    let iterations = format!(
+        "{}{}",
+        fit.iterations,
+        if fit.converged { "" } else { " (limit)" }
+    );
+    row(
+        method,
+        &fit.roots,
+        fit.aero_states(),
+        &fit.report,
+        &iterations,
+        time,
+    );
+}
+
 fn main() {
     let plot_dir = std::env::args().nth(1);
     // Theodorsen's function.
-    let mut k = vec![0.0, 0.01, 0.02];
-    k.extend((1..=40).map(|l| 0.05 * l as f64));
-    let q: Vec<Mat<c64>> = k
-        .iter()
-        .map(|&k| Mat::from_fn(1, 1, |_, _| theodorsen(k)))
-        .collect();
+    let k = theodorsen_fit_k();
+    let q = theodorsen_table(&k);
     println!(
         "## Theodorsen C(k), fitted on {} samples over 0..2, errors on k = 0, 0.001, ..., 2\n",
         k.len()
@@ -50,7 +88,7 @@ fn main() {
         "| R.T. Jones | 0.0455, 0.3 | -0.165, -0.335 | {:.3} % | {at:.3} |",
         100.0 * e
     );
-    let row = |name: &str, fit: &asefin_rfa::RogerFit| {
+    let row = |name: &str, fit: &RogerFit| {
         let (e, at) = max_relative_error(|k| fit.evaluate(c64::new(0.0, k))[(0, 0)]);
         let coef: Vec<f64> = fit.lag_coefficients().iter().map(|a| a[(0, 0)]).collect();
         println!(
@@ -102,44 +140,18 @@ fn main() {
             &RogerOptions::with_lags(default_lags(2.0, n).unwrap()),
         )
         .unwrap();
-        let dt = t.elapsed();
-        println!(
-            "| Roger | {} | {} | {:.3e} | {:.3e} | - | {:.2} ms |",
-            fmt_lags(&fit.lags),
-            fit.aero_states(),
-            fit.report.max_error,
-            fit.report.rms_error,
-            dt.as_secs_f64() * 1e3
-        );
+        roger_row("Roger", &fit, &millis(t.elapsed(), 2));
     }
     let t = Instant::now();
     let fit = optimize_lags(&k, &q, &RogerOptions::default()).unwrap();
-    let dt = t.elapsed();
-    println!(
-        "| Roger, optimized | {} | {} | {:.3e} | {:.3e} | - | {:.0} ms |",
-        fmt_lags(&fit.lags),
-        fit.aero_states(),
-        fit.report.max_error,
-        fit.report.rms_error,
-        dt.as_secs_f64() * 1e3
-    );
+    roger_row("Roger, optimized", &fit, &millis(t.elapsed(), 0));
     let mut ms_plot = None;
     for states in [2usize, 3, 4, 6, 8, 10, 12] {
         let t = Instant::now();
-        let ms = fit_minimum_state(&k, &q, &MinimumStateOptions::with_states(states)).unwrap();
-        let dt = t.elapsed();
-        println!(
-            "| minimum-state | {} | {} | {:.3e} | {:.3e} | {}{} | {:.0} ms |",
-            fmt_lags(&ms.roots),
-            ms.aero_states(),
-            ms.report.max_error,
-            ms.report.rms_error,
-            ms.iterations,
-            if ms.converged { "" } else { " (limit)" },
-            dt.as_secs_f64() * 1e3
-        );
+        let fit = fit_minimum_state(&k, &q, &MinimumStateOptions::with_states(states)).unwrap();
+        minimum_state_row("minimum-state", &fit, &millis(t.elapsed(), 0));
         if states == 6 {
-            ms_plot = Some(ms);
+            ms_plot = Some(fit);
         }
     }
     // Minimum state with the roots of an optimized Roger fit (6 lags optimized, then used as
@@ -151,29 +163,18 @@ fn main() {
         &RogerOptions::with_lags(default_lags(2.0, 6).unwrap()),
     )
     .unwrap();
-    let ms = fit_minimum_state(
+    let fit = fit_minimum_state(
         &k,
         &q,
         &MinimumStateOptions::with_roots(roger6.lags.clone()),
     )
     .unwrap();
-    let dt = t.elapsed();
-    println!(
-        "| Roger, 6 optimized lags | {} | {} | {:.3e} | {:.3e} | - | |",
-        fmt_lags(&roger6.lags),
-        roger6.aero_states(),
-        roger6.report.max_error,
-        roger6.report.rms_error
-    );
-    println!(
-        "| minimum-state, roots of the line above | {} | {} | {:.3e} | {:.3e} | {}{} | {:.0} ms (both) |",
-        fmt_lags(&ms.roots),
-        ms.aero_states(),
-        ms.report.max_error,
-        ms.report.rms_error,
-        ms.iterations,
-        if ms.converged { "" } else { " (limit)" },
-        dt.as_secs_f64() * 1e3
+    let both = millis(t.elapsed(), 0);
+    roger_row("Roger, 6 optimized lags", &roger6, "");
+    minimum_state_row(
+        "minimum-state, roots of the line above",
+        &fit,
+        &format!("{both} (both)"),
     );
     if let (Some(dir), Some(ms)) = (plot_dir, ms_plot) {
         let dir = std::path::PathBuf::from(dir);

@@ -8,37 +8,29 @@
 use asefin_core::Mat;
 use asefin_rfa::RfaModel;
 use asefin_statespace::*;
+use asefin_testing::matrices::diagonal;
+use asefin_testing::random::Lcg;
 
 /// Paper-sized model: 5 elastic modes, 4 lags (n = 2·5 + 4·6 = 34 states), 6 grid outputs.
 fn model() -> AeroelasticModel {
     let ns = 5;
-    let mut state = 42u64;
-    let mut rnd = move || {
-        state = state
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        ((state >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
-    };
+    let mut rng = Lcg(42);
     let omega = [600.0, 1300.0, 2500.0, 3800.0, 5200.0];
     let st = StructuralPartition {
         m_cc: 2.0e-3,
-        m_cs: Mat::from_fn(1, ns, |_, _| 1e-4 * rnd()),
+        m_cs: rng.scaled_matrix(1, ns, 1e-4),
         m_ss: Mat::<f64>::identity(ns, ns),
-        c_ss: Mat::from_fn(ns, ns, |i, j| if i == j { 0.04 * omega[i] } else { 0.0 }),
-        k_ss: Mat::from_fn(
-            ns,
-            ns,
-            |i, j| if i == j { omega[i] * omega[i] } else { 0.0 },
-        ),
-        root_rotation: (0..ns).map(|_| 0.1 * rnd()).collect(),
+        c_ss: diagonal(&omega.map(|w| 0.04 * w)),
+        k_ss: diagonal(&omega.map(|w| w * w)),
+        root_rotation: (0..ns).map(|_| 0.1 * rng.next()).collect(),
         output_shapes: Some(OutputShapes {
             names: (0..6).map(|i| format!("grid_{i}")).collect(),
-            shapes: Mat::from_fn(6, ns + 1, |_, _| 0.05 * rnd()),
+            shapes: rng.scaled_matrix(6, ns + 1, 0.05),
         }),
     };
     let lags = vec![0.1, 0.3, 0.7, 1.5];
     let coefficients = (0..lags.len() + 3)
-        .map(|_| Mat::from_fn(ns + 1, ns + 1, |_, _| 1e-3 * rnd()))
+        .map(|_| rng.scaled_matrix(ns + 1, ns + 1, 1e-3))
         .collect();
     let rfa = RfaModel::roger(lags, coefficients).unwrap();
     AeroelasticModel::new(st, rfa, 0.075).unwrap()

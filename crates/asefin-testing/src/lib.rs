@@ -10,6 +10,7 @@
 //!   limit), RFA (Theodorsen fit) and flutter (typical section) validations, and R. T. Jones'
 //!   approximation of C(k);
 //! - [`random`]: [`random::Lcg`], the deterministic pseudo-random test data of every crate;
+//! - [`matrices`]: small matrices test models are built from (diagonal modal matrices);
 //! - [`systems`]: small systems whose flutter point is known in closed form;
 //! - [`tables`]: the entries of one Mach number out of Nastran's (Mach, k) lists.
 //!
@@ -28,6 +29,7 @@
 //! assert!((c.re - 1.0).abs() < 1e-4);
 //! ```
 
+pub mod matrices;
 pub mod random;
 pub mod systems;
 pub mod tables;

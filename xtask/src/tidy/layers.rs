@@ -8,7 +8,12 @@ use std::path::{Path, PathBuf};
 /// The crate layers, lowest first: a crate may depend only on crates of a lower layer.
 pub const LAYERS: &[&[&str]] = &[
     &["asefin-core"],
-    &["asefin-modal", "asefin-aero", "asefin-rfa", "asefin-testing"],
+    &[
+        "asefin-modal",
+        "asefin-aero",
+        "asefin-rfa",
+        "asefin-testing",
+    ],
     &["asefin-statespace"],
     &["asefin-sim"],
     &["asefin-actuator"],

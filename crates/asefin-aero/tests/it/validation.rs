@@ -3,6 +3,7 @@
 #![allow(clippy::unwrap_used, missing_docs)]
 
 use crate::support;
+use support::steady_lift_slope;
 
 use asefin_aero::dlm::*;
 use asefin_aero::series::{chordwise_pressure, gaf_element};
@@ -11,14 +12,6 @@ use asefin_core::{Mat, c64};
 
 fn rect(chord: f64, semispan: f64, nc: usize, ns: usize) -> LiftingSurface {
     LiftingSurface::trapezoid(chord, chord, semispan, 0.0, 0.0, nc, ns)
-}
-
-fn steady_lift_slope(model: &AeroModel, mach: f64) -> f64 {
-    rigid_coefficients(model, mach, 0.5, 0.0, &[0.0])
-        .unwrap()
-        .points[0]
-        .cl_pitch
-        .re
 }
 
 /// Steady lift slope of rectangular flat wings, AR 2, 4, 8, extrapolated in 1/N (spanwise)
@@ -87,20 +80,7 @@ fn high_aspect_ratio_wing_approaches_theodorsen() {
     let m = AeroModel::new(vec![rect(c, 10.0, 8, 20)], true).unwrap();
     let shapes = BoxShapes::rigid_plunge_pitch(&m, b, xh);
     for k in [0.1, 0.4, 1.0] {
-        let cp = pressure_coefficients(&m, &shapes, 0.0, b, k).unwrap();
-        let mut v = [c64::new(0.0, 0.0); 4];
-        for (i, bx) in m
-            .boxes()
-            .iter()
-            .enumerate()
-            .filter(|(_, bx)| bx.strip_index == 0)
-        {
-            for j in 0..2 {
-                let d = cp[(i, j)] * (bx.chord / c);
-                v[2 * j] += d;
-                v[2 * j + 1] += d * (-(bx.force_point[0] - xh)) / c;
-            }
-        }
+        let v = support::mid_span_coefficients(&m, &shapes, c, b, xh, k);
         let t = support::theodorsen_section(k, a);
         // [cl_plunge, cm_plunge, cl_pitch, cm_pitch]; compare moments relative to the pitch moment
         // scale (cm_plunge alone vanishes for the circulatory part at the quarter chord).

@@ -11,6 +11,7 @@ use asefin_analysis::{MarginOptions, loop_margins, loop_stability};
 use asefin_core::{Mat, c64};
 use asefin_rfa::RfaModel;
 use asefin_statespace::{FlightCondition, StructuralPartition, aeroelastic_state_space};
+use asefin_testing::matrices::diagonal;
 
 fn same_spectrum(mine: &[c64], theirs: &[c64]) {
     assert_eq!(mine.len(), theirs.len(), "pole counts");
@@ -49,12 +50,8 @@ fn aeroelastic() -> asefin_core::StateSpace {
         m_cc: 2.0e-4,
         m_cs: Mat::from_fn(1, ns, |_, j| [1e-5, -4e-6][j]),
         m_ss: Mat::<f64>::identity(ns, ns),
-        c_ss: Mat::from_fn(ns, ns, |i, j| if i == j { 0.04 * omega[i] } else { 0.0 }),
-        k_ss: Mat::from_fn(
-            ns,
-            ns,
-            |i, j| if i == j { omega[i] * omega[i] } else { 0.0 },
-        ),
+        c_ss: diagonal(&omega.map(|w| 0.04 * w)),
+        k_ss: diagonal(&omega.map(|w| w * w)),
         root_rotation: vec![0.05, -0.02],
         output_shapes: None,
     };

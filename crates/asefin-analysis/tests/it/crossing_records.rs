@@ -6,24 +6,18 @@
 use crate::support;
 
 use asefin_analysis::{
-    DampingConvention, FlightCondition, FlightSchedule, FlutterAnalysis, ModeLabels, PkOptions,
-    SEA_LEVEL_DENSITY, StateSpaceFlutterOptions, pk_flutter, state_space_flutter,
+    DampingConvention, FlightSchedule, FlutterAnalysis, ModeLabels, PkOptions, SEA_LEVEL_DENSITY,
+    StateSpaceFlutterOptions, pk_flutter, state_space_flutter,
 };
-use asefin_core::Mat;
 use asefin_core::atmosphere::Atmosphere;
+use asefin_testing::systems::{one_mode, one_mode_velocities};
 use support::{TypicalSection, pk_problem};
 
-/// One mode ẍ + c(U)ẋ + ω²x = 0, c(U) = 2ζω(1 − U/100): flutter at U = 100 m/s exactly.
-fn one_mode(p: &FlightCondition) -> Result<Mat<f64>, String> {
-    let w = 10.0_f64;
-    let c = 0.1 * w * (1.0 - p.velocity / 100.0);
-    Ok(Mat::from_fn(2, 2, |i, j| [[0.0, 1.0], [-w * w, -c]][i][j]))
-}
-
+/// The state-space flutter analysis of asefin-testing's one mode ẍ + c(U)ẋ + ω²x = 0,
+/// c(U) = 2ζω(1 − U/100): flutter at U = 100 m/s exactly.
 fn one_mode_flutter(schedule: &FlightSchedule) -> FlutterAnalysis {
-    let velocities: Vec<f64> = (1..=15).map(|i| 10.0 * i as f64).collect();
     let options = StateSpaceFlutterOptions::new(0..1, ModeLabels::modal(["mode 1"]));
-    state_space_flutter(one_mode, schedule, &velocities, &options).unwrap()
+    state_space_flutter(one_mode, schedule, &one_mode_velocities(), &options).unwrap()
 }
 
 /// Source: ISA-1976 (asefin-core's atmosphere) at 5 km and the definitions q = ρU²/2,

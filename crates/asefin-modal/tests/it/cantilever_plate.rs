@@ -6,7 +6,9 @@
 
 #![allow(clippy::unwrap_used)]
 
-use crate::common::{CANTILEVER_SQUARE_LAMBDA as REFERENCE, SQUARE_SIDE, square_cantilever_lambdas};
+use crate::common::{
+    CANTILEVER_SQUARE_LAMBDA as REFERENCE, SQUARE_SIDE, square_cantilever_lambdas,
+};
 
 /// λ of modes 1–5 of the square plate of side 0.5 m at t/a = `t_over_a` on an n × n mesh.
 fn lambdas(t_over_a: f64, n: usize) -> Vec<f64> {

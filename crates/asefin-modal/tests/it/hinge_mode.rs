@@ -9,7 +9,7 @@ use crate::common;
 use asefin_core::Mat;
 use asefin_core::linalg::asymmetry;
 use asefin_modal::{FinStructure, Material, MeshSpec, PointMass, RootAttachment, Shaft, Thickness};
-use common::{aluminium, reference_planform, trapezoid_second_moment};
+use common::{aluminium, reference_like_fin, reference_planform, trapezoid_second_moment};
 
 fn shaft(k_theta: f64, inertia: f64) -> Shaft {
     Shaft {
@@ -22,16 +22,12 @@ fn shaft(k_theta: f64, inertia: f64) -> Shaft {
 }
 
 fn reference_fin(shaft: Option<Shaft>, point_masses: &[PointMass]) -> FinStructure {
-    FinStructure::new(
-        reference_planform(),
-        aluminium(),
+    reference_like_fin(
         Thickness::Uniform(0.006),
         MeshSpec::default(),
         shaft,
         point_masses,
-        0.08,
     )
-    .unwrap()
 }
 
 /// Analytic J about the hinge: ρt∫∫(x−x_h)²dA + ρ(t³/12)·A (rotary inertia of the plate
@@ -272,9 +268,7 @@ fn grid_shapes_and_root_rotation() {
 #[test]
 fn subspace_iteration_agrees_with_dense_eigen_solver() {
     use asefin_modal::EigenSolver;
-    let fin = FinStructure::new(
-        reference_planform(),
-        aluminium(),
+    let fin = reference_like_fin(
         Thickness::Uniform(0.006),
         MeshSpec {
             chordwise: 10,
@@ -287,9 +281,7 @@ fn subspace_iteration_agrees_with_dense_eigen_solver() {
             ixx: 0.0,
             iyy: 0.0,
         }],
-        0.08,
-    )
-    .unwrap();
+    );
     let ns = 6;
     let (l_dense, phi_dense) = fin.elastic_modes_with(ns, EigenSolver::Dense).unwrap();
     let (l_sub, phi_sub) = fin

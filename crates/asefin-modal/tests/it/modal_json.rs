@@ -4,10 +4,8 @@
 
 use crate::common;
 
-use asefin_modal::{
-    FinStructure, MeshSpec, ModalError, ModalModel, RootAttachment, Shaft, Thickness,
-};
-use common::{aluminium, reference_planform};
+use asefin_modal::{MeshSpec, ModalError, ModalModel, RootAttachment, Shaft, Thickness};
+use common::reference_like_fin;
 use serde_json::Value;
 
 fn model() -> ModalModel {
@@ -18,9 +16,7 @@ fn model() -> ModalModel {
         inertia: 1e-5,
         attachment: RootAttachment::AroundHinge { length: 0.05 },
     };
-    FinStructure::new(
-        reference_planform(),
-        aluminium(),
+    reference_like_fin(
         Thickness::Uniform(0.006),
         MeshSpec {
             chordwise: 4,
@@ -28,9 +24,7 @@ fn model() -> ModalModel {
         },
         Some(shaft),
         &[],
-        0.08,
     )
-    .unwrap()
     .modal_model(4, 0.02)
     .unwrap()
 }

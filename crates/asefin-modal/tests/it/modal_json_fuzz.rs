@@ -8,10 +8,8 @@
 
 use crate::common;
 
-use asefin_modal::{
-    FinStructure, MeshSpec, ModalError, ModalModel, RootAttachment, Shaft, Thickness,
-};
-use common::{aluminium, reference_planform};
+use asefin_modal::{MeshSpec, ModalError, ModalModel, RootAttachment, Shaft, Thickness};
+use common::reference_like_fin;
 use proptest::prelude::*;
 use serde_json::Value;
 use std::sync::OnceLock;
@@ -27,9 +25,7 @@ fn base() -> &'static Value {
             inertia: 1e-5,
             attachment: RootAttachment::WholeRootChord,
         };
-        let model = FinStructure::new(
-            reference_planform(),
-            aluminium(),
+        let model = reference_like_fin(
             Thickness::Uniform(0.004),
             MeshSpec {
                 chordwise: 2,
@@ -37,9 +33,7 @@ fn base() -> &'static Value {
             },
             Some(shaft),
             &[],
-            0.08,
         )
-        .unwrap()
         .modal_model(2, 0.02)
         .unwrap();
         serde_json::from_str(&model.to_json_string().unwrap()).unwrap()

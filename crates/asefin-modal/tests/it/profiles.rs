@@ -17,6 +17,10 @@ use asefin_modal::{
     FinStructure, Material, MeshSpec, Planform, ProfileKind, ProfiledFin, SectionProfile, Thickness,
 };
 
+use crate::common::{
+    centroid_thickness, double_wedge_profile, reference_like_fin, reference_planform,
+};
+
 /// λ₁ = ω₁ L² √(m₀/EI₀) of the cantilever with EI = EI₀(1 − αη)³, m = m₀(1 − αη), η = y/L,
 /// by Rayleigh–Ritz with w = Σ a_k η^k, k = 2..=9 (clamped at η = 0, free at η = 1); the
 /// integrals of the polynomials are exact.
@@ -161,33 +165,11 @@ fn tapered_strip_first_bending_matches_the_tapered_beam() {
     }
 }
 
-/// Each element's thickness at its centroid (the mean of its four corners) \[m\], of the
-/// thickness field `thickness(x, y)` \[m\].
-fn centroid_thickness(mesh: &asefin_modal::Mesh, thickness: impl Fn(f64, f64) -> f64) -> Vec<f64> {
-    (0..mesh.element_count())
-        .map(|e| {
-            let g = mesh.elements()[e].map(|n| mesh.grids()[n]);
-            let x = g.iter().map(|p| p[0]).sum::<f64>() / 4.0;
-            let y = g.iter().map(|p| p[1]).sum::<f64>() / 4.0;
-            thickness(x, y)
-        })
-        .collect()
-}
-
 /// f1..f3 \[Hz\] of the double-wedge reference fin (t/c 0.04 → 0.03, root clamped) on an
 /// nc × ns mesh: with integrated sections, and with each element's centroid thickness.
 fn double_wedge_frequencies(nc: usize, ns: usize) -> (Vec<f64>, Vec<f64>) {
-    let planform = Planform {
-        root_chord: 0.2,
-        tip_chord: 0.1,
-        span: 0.15,
-        le_sweep: 30f64.to_radians(),
-    };
-    let profile = ProfiledFin::new(
-        planform,
-        SectionProfile::new(ProfileKind::DoubleWedge, 0.04, 0.03),
-    )
-    .unwrap();
+    let planform = reference_planform();
+    let profile = double_wedge_profile();
     let spec = MeshSpec {
         chordwise: nc,
         spanwise: ns,
@@ -195,16 +177,7 @@ fn double_wedge_frequencies(nc: usize, ns: usize) -> (Vec<f64>, Vec<f64>) {
     let mesh = asefin_modal::Mesh::trapezoid(&planform, spec).unwrap();
     let centroid = centroid_thickness(&mesh, |x, y| profile.thickness(x, y));
     let run = |thickness| {
-        let fin = FinStructure::new(
-            planform,
-            Material::aluminium(),
-            thickness,
-            spec,
-            None,
-            &[],
-            0.08,
-        )
-        .unwrap();
+        let fin = reference_like_fin(thickness, spec, None, &[]);
         let (omega2, _) = fin.elastic_modes(3).unwrap();
         omega2
             .iter()
@@ -263,16 +236,7 @@ fn centre_of_gravity_against_closed_forms() {
         le_sweep: sweep,
     };
     let build = |thickness, pm: &[asefin_modal::PointMass]| {
-        FinStructure::new(
-            planform,
-            Material::aluminium(),
-            thickness,
-            MeshSpec::default(),
-            None,
-            pm,
-            0.08,
-        )
-        .unwrap()
+        reference_like_fin(thickness, MeshSpec::default(), None, pm)
     };
     let flat = build(Thickness::Uniform(0.006), &[]);
     let s = 0.5 * (cr + ct) * b;
@@ -300,11 +264,7 @@ fn centre_of_gravity_against_closed_forms() {
         assert!((cg[k] - lever).abs() < 1e-14, "{k}: {} vs {lever}", cg[k]);
     }
     // Double wedge: chordwise symmetric, so x̄(y) = x_le + c/2 with weight c(y)²τ(y).
-    let profile = ProfiledFin::new(
-        planform,
-        SectionProfile::new(ProfileKind::DoubleWedge, 0.04, 0.03),
-    )
-    .unwrap();
+    let profile = double_wedge_profile();
     let wedge = build(Thickness::Profile(profile), &[]);
     let n = 2000;
     let (mut w, mut wx, mut wy, mut vol) = (0.0, 0.0, 0.0, 0.0);

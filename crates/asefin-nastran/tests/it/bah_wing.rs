@@ -14,6 +14,7 @@ use asefin_analysis::{
 };
 use asefin_core::{Mat, c64};
 use asefin_nastran::{Deck, F06, FlutterSummary, Op4File, aero, flfact, flutter, mkaero_pairs};
+use asefin_testing::tables::{at_mach, numbered_modes};
 use std::path::PathBuf;
 
 fn data(name: &str) -> PathBuf {
@@ -50,21 +51,8 @@ struct Comparison {
 
 /// GAF table of Mach `mach` from the QHH matrices in MKAERO1 order.
 fn gaf_at(mach: f64, pairs: &[(f64, f64)], qhh: &[Mat<c64>], b: f64) -> GafTable {
-    let mut at: Vec<(f64, Mat<c64>)> = pairs
-        .iter()
-        .zip(qhh)
-        .filter(|((m, _), _)| (*m - mach).abs() < 1e-9)
-        .map(|((_, k), q)| (*k, q.clone()))
-        .collect();
-    at.sort_by(|a, b| a.0.total_cmp(&b.0));
-    let n = qhh[0].nrows();
-    GafTable {
-        mach,
-        reference_semichord: b,
-        reduced_frequencies: at.iter().map(|a| a.0).collect(),
-        mode_names: (1..=n).map(|i| format!("mode {i}")).collect(),
-        matrices: at.into_iter().map(|a| a.1).collect(),
-    }
+    let (k, matrices) = at_mach(mach, pairs, qhh);
+    GafTable::new(mach, b, k, numbered_modes(qhh[0].nrows()), matrices).unwrap()
 }
 
 /// How Q(k) is interpolated between the tabulated reduced frequencies.

@@ -4,33 +4,11 @@
 
 use crate::support;
 
-use asefin_core::{Mat, c64};
+use asefin_core::c64;
 use asefin_rfa::{ElementWeighting, RogerFit, RogerOptions, Weighting, fit_roger, optimize_lags};
-use support::{j0, j1, jones, theodorsen, y0, y1};
-
-/// Fit samples: k = 0, 0.01, 0.02, 0.05, 0.10, …, 2.00 (43 values).
-fn fit_k() -> Vec<f64> {
-    let mut k = vec![0.0, 0.01, 0.02];
-    k.extend((1..=40).map(|l| 0.05 * l as f64));
-    k
-}
-
-fn table(k: &[f64]) -> Vec<Mat<c64>> {
-    k.iter()
-        .map(|&k| Mat::from_fn(1, 1, |_, _| theodorsen(k)))
-        .collect()
-}
-
-/// Largest pointwise relative error |Ĉ − C|/|C| over k = 0, 0.001, …, 2 and where it occurs.
-fn max_relative_error(model: impl Fn(f64) -> c64) -> (f64, f64) {
-    (0..=2000)
-        .map(|l| {
-            let k = 0.001 * l as f64;
-            let c = theodorsen(k);
-            ((model(k) - c).norm() / c.norm(), k)
-        })
-        .fold((0.0, 0.0), |a, b| if b.0 > a.0 { b } else { a })
-}
+use support::{
+    j0, j1, jones, max_relative_error, theodorsen, theodorsen_fit_k, theodorsen_table, y0, y1,
+};
 
 fn fitted(fit: &RogerFit) -> impl Fn(f64) -> c64 + '_ {
     |k| fit.evaluate(c64::new(0.0, k))[(0, 0)]
@@ -52,8 +30,13 @@ fn jones_approximation_error() {
 /// −0.165 and −0.335 and a maximum error below 2 % (below Jones' own).
 #[test]
 fn two_lag_fit_with_jones_roots() {
-    let k = fit_k();
-    let fit = fit_roger(&k, &table(&k), &RogerOptions::with_lags(vec![0.0455, 0.3])).unwrap();
+    let k = theodorsen_fit_k();
+    let fit = fit_roger(
+        &k,
+        &theodorsen_table(&k),
+        &RogerOptions::with_lags(vec![0.0455, 0.3]),
+    )
+    .unwrap();
     let lag = fit.lag_coefficients();
     let (e, at) = max_relative_error(fitted(&fit));
     println!(
@@ -72,7 +55,7 @@ fn two_lag_fit_with_jones_roots() {
     // Weighting by 1/|C| minimizes the relative error at the samples: its rms is lower there.
     let rel = RogerOptions::with_lags(vec![0.0455, 0.3])
         .weighting(Weighting::uniform().with_element(ElementWeighting::Relative { floor: 1e-3 }));
-    let fit_rel = fit_roger(&k, &table(&k), &rel).unwrap();
+    let fit_rel = fit_roger(&k, &theodorsen_table(&k), &rel).unwrap();
     let rms_relative = |f: &RogerFit| {
         let s: f64 = k
             .iter()
@@ -96,8 +79,8 @@ fn two_lag_fit_with_jones_roots() {
 /// β_n = 1.7·k_max·(n/5)² places them too high for this low-frequency lag.
 #[test]
 fn four_lags_below_one_percent() {
-    let k = fit_k();
-    let q = table(&k);
+    let k = theodorsen_fit_k();
+    let q = theodorsen_table(&k);
     let fit = fit_roger(&k, &q, &RogerOptions::with_lags(vec![0.01, 0.05, 0.2, 0.8])).unwrap();
     let (e, _) = max_relative_error(fitted(&fit));
     let default = fit_roger(&k, &q, &RogerOptions::default()).unwrap();

@@ -17,22 +17,12 @@
 #![allow(dead_code, clippy::unwrap_used)]
 
 use asefin_core::{Mat, StateSpace};
+use asefin_testing::random::Lcg;
 
 /// Parameters quoted in the validation draft.
 pub const ELASTIC_HZ: [f64; 5] = [150.0, 420.0, 730.0, 1100.0, 1500.0];
 /// Roger lag roots β_n.
 pub const LAGS: [f64; 4] = [0.2, 0.5, 1.0, 1.5];
-
-struct Lcg(u64);
-impl Lcg {
-    fn next(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        ((self.0 >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
-    }
-}
 
 /// The open plant: inputs [theta_com, command_rate, voltage]; outputs [transmission_angle,
 /// voltage_demand, current, hinge_moment, zeta_1..5].

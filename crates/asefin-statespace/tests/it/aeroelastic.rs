@@ -5,10 +5,10 @@
 //! (so the in-vacuo poles are known exactly), full modal mass positive definite.
 #![allow(clippy::unwrap_used)]
 
-use crate::support::Lcg;
 use asefin_core::{Mat, StateSpace, c64, linalg};
 use asefin_rfa::{MinimumStateFit, RfaModel, RogerFit};
 use asefin_statespace::*;
+use asefin_testing::random::Lcg;
 
 const OMEGA: [f64; 4] = [310.0, 720.0, 1340.0, 2100.0];
 const ZETA: [f64; 4] = [0.02, 0.035, 0.015, 0.05];
@@ -16,7 +16,7 @@ const SEMICHORD: f64 = 0.06;
 const LAGS: [f64; 3] = [0.15, 0.5, 1.4];
 
 fn structure(rng: &mut Lcg, ns: usize) -> StructuralPartition {
-    let t = Mat::<f64>::identity(ns, ns) + rng.mat(ns, ns, 0.25);
+    let t = Mat::<f64>::identity(ns, ns) + rng.scaled_matrix(ns, ns, 0.25);
     let diag =
         |v: &dyn Fn(usize) -> f64| Mat::from_fn(ns, ns, |i, j| if i == j { v(i) } else { 0.0 });
     let m_ss = t.transpose() * &t;
@@ -28,14 +28,14 @@ fn structure(rng: &mut Lcg, ns: usize) -> StructuralPartition {
         .collect();
     StructuralPartition {
         m_cc: 1.5,
-        m_cs: rng.mat(1, ns, 0.3),
+        m_cs: rng.scaled_matrix(1, ns, 0.3),
         m_ss,
         c_ss,
         k_ss,
         root_rotation: (0..ns).map(|_| 0.2 * rng.next()).collect(),
         output_shapes: Some(OutputShapes {
             names,
-            shapes: rng.mat(3, ns + 1, 0.05),
+            shapes: rng.scaled_matrix(3, ns + 1, 0.05),
         }),
     }
 }
@@ -46,7 +46,7 @@ fn roger(rng: &mut Lcg, ns: usize) -> RogerFit {
     RogerFit::from_coefficients(
         LAGS.to_vec(),
         (0..LAGS.len() + 3)
-            .map(|i| rng.mat(n, n, if i == 2 { 0.5 } else { 1.0 }))
+            .map(|i| rng.scaled_matrix(n, n, if i == 2 { 0.5 } else { 1.0 }))
             .collect(),
     )
     .unwrap()
@@ -274,11 +274,11 @@ fn minimum_state_model_matches_direct_solution() {
     let n = ns + 1;
     let ms = MinimumStateFit::from_coefficients(
         vec![0.1, 0.35, 0.9, 2.0],
-        rng.mat(n, n, 1.0),
-        rng.mat(n, n, 1.0),
-        rng.mat(n, n, 0.5),
-        rng.mat(n, nl, 1.0),
-        rng.mat(nl, n, 1.0),
+        rng.scaled_matrix(n, n, 1.0),
+        rng.scaled_matrix(n, n, 1.0),
+        rng.scaled_matrix(n, n, 0.5),
+        rng.scaled_matrix(n, nl, 1.0),
+        rng.scaled_matrix(nl, n, 1.0),
     )
     .unwrap();
     let mut worst = 0.0_f64;
@@ -469,11 +469,11 @@ fn invalid_inputs_are_reported() {
     let n = 3;
     let mut ms = MinimumStateFit::from_coefficients(
         vec![0.2],
-        rng.mat(n, n, 1.0),
-        rng.mat(n, n, 1.0),
-        rng.mat(n, n, 0.5),
-        rng.mat(n, 1, 1.0),
-        rng.mat(1, n, 1.0),
+        rng.scaled_matrix(n, n, 1.0),
+        rng.scaled_matrix(n, n, 1.0),
+        rng.scaled_matrix(n, n, 0.5),
+        rng.scaled_matrix(n, 1, 1.0),
+        rng.scaled_matrix(1, n, 1.0),
     )
     .unwrap();
     assert!(minimum_state_ss(&st, &ms, &flight).is_ok());

@@ -5,14 +5,14 @@
 //! independently of the crate's Hessenberg evaluator.
 #![allow(clippy::unwrap_used)]
 
-use crate::support::Lcg;
 use asefin_core::{Mat, StateSpace, c64, linalg};
 use asefin_statespace::*;
+use asefin_testing::random::Lcg;
 use proptest::prelude::*;
 
 /// Random stable system: A = R − (‖R‖_F + 0.5) I has every eigenvalue left of −0.5.
 fn random_stable(rng: &mut Lcg, n: usize, m: usize, p: usize, d_scale: f64) -> StateSpace {
-    let r = rng.mat(n, n, 2.0);
+    let r = rng.scaled_matrix(n, n, 2.0);
     let norm = (0..n)
         .flat_map(|i| (0..n).map(move |j| (i, j)))
         .map(|(i, j)| r[(i, j)].powi(2))
@@ -23,9 +23,9 @@ fn random_stable(rng: &mut Lcg, n: usize, m: usize, p: usize, d_scale: f64) -> S
     });
     StateSpace::new(
         a,
-        rng.mat(n, m, 1.0),
-        rng.mat(p, n, 1.0),
-        rng.mat(p, m, d_scale),
+        rng.scaled_matrix(n, m, 1.0),
+        rng.scaled_matrix(p, n, 1.0),
+        rng.scaled_matrix(p, m, d_scale),
     )
     .unwrap()
 }
@@ -219,7 +219,7 @@ proptest! {
         // Mix the states by an orthogonal-ish similarity so nothing is trivially zero.
         let big = parallel(&parallel(&g, &hidden_u).unwrap(), &hidden_o).unwrap();
         let nt = big.nstates();
-        let t = Mat::from_fn(nt, nt, |i, j| if i == j { 2.0 } else { 0.0 }) + rng.mat(nt, nt, 0.3);
+        let t = Mat::from_fn(nt, nt, |i, j| if i == j { 2.0 } else { 0.0 }) + rng.scaled_matrix(nt, nt, 0.3);
         let ti = linalg::solve(t.as_ref(), Mat::<f64>::identity(nt, nt).as_ref(), "T").unwrap();
         let mixed = StateSpace::new(&ti * &big.a * &t, &ti * &big.b, &big.c * &t, big.d.clone()).unwrap();
         let min = minimal_realization(&mixed, 1e-9).unwrap();

@@ -2,4 +2,3 @@
 
 mod aeroelastic;
 mod lti_algebra;
-mod support;

@@ -53,13 +53,7 @@ pub fn run(path: &Path, keep_going: bool, shard: Option<ShardSpec>, output: &Out
         b.finish_and_clear();
     }
     let seconds = started.elapsed().as_secs_f64();
-    if let Some(pd) = run.designed_gains {
-        eprintln!(
-            "note: every point flies the gains designed once on the base model at its [flight]: K_P = {:.6} V/rad, K_D = {:.6} V·s/rad",
-            pd.kp(),
-            pd.kd()
-        );
-    }
+    let designed_gains = run.designed_gains;
     let count = range.len();
     let failures = run.failures.len();
     let points = if keep_going {
@@ -70,6 +64,13 @@ pub fn run(path: &Path, keep_going: bool, shard: Option<ShardSpec>, output: &Out
     } else {
         run.into_points()?
     };
+    if let Some(pd) = designed_gains {
+        eprintln!(
+            "note: every point flies the gains designed once on the base model at its [flight]: K_P = {:.6} V/rad, K_D = {:.6} V·s/rad",
+            pd.kp(),
+            pd.kd()
+        );
+    }
     let threads = rayon::current_num_threads();
     eprintln!(
         "{count} {unit} in {seconds:.2} s: {:.2} {unit}/s on {threads} thread{}",

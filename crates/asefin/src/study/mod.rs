@@ -33,6 +33,7 @@
 //! eigenvalues-only first-crossing search ([`crate::analyses::first_flutter`]: the grid is
 //! scanned upward and solved only up to the first crossing).
 
+mod gains;
 mod mc_output;
 mod montecarlo;
 mod output;
@@ -499,38 +500,6 @@ impl Study {
         }
     }
 
-    /// The gains every point of this study flies when the base model's `[controller]` has
-    /// `gains = "designed"`: designed once, on the base model at its `[flight]` (the design of
-    /// `asefin actuator --design`), so that the points differ by the swept or sampled quantity
-    /// only, not by their controllers (docs/theory.md: the controller is designed once).
-    /// `None` for given gains, for a study without servo loops (no `[actuator]`, or none of the
-    /// `stability`, `margins`, `step` analyses), and for a study of the `[controller]`'s own
-    /// keys (`controller.design_damping_ratio`, …), whose points each design their own. A flight
-    /// sweep's points share the base pipeline, so they fly this design too.
-    ///
-    /// # Errors
-    /// The base model's design failure (which constraint, what was required, what was reached).
-    pub fn flown_gains(&self, base: &Pipeline) -> Result<Option<PdController>> {
-        let designed = self.model.actuator.is_some()
-            && self
-                .model
-                .controller
-                .as_ref()
-                .is_some_and(|c| c.gains == asefin_actuator::GainSource::Designed);
-        // Only the servo loops fly gains: a flutter-only study designs nothing.
-        let flies_loops = ["stability", "margins", "step"]
-            .iter()
-            .any(|a| self.wants(a));
-        let keys: Vec<&str> = match &self.monte_carlo {
-            Some(mc) => mc.keys.iter().map(String::as_str).collect(),
-            None => vec![self.section.parameter.as_str()],
-        };
-        if !designed || !flies_loops || keys.iter().any(|k| k.starts_with("controller.")) {
-            return Ok(None);
-        }
-        Ok(Some(base.actuator_parameters()?.controller))
-    }
-
     /// The model of a Mach or model-parameter point (checked).
     fn point_model(&self, value: f64) -> Result<ModelFile> {
         if self.section.parameter == "mach" {
@@ -602,7 +571,7 @@ impl Study {
                     self.flight_point(&shared, self.values[i])
                 } else {
                     self.point_model(self.values[i]).and_then(|m| {
-                        self.model_point(flying(m, gains), self.values[i], aero.as_ref())
+                        self.model_point(gains::flying(m, gains), self.values[i], aero.as_ref())
                     })
                 }
                 .map_err(|e| self.point_error(i, e))
@@ -627,19 +596,6 @@ impl Study {
     }
 }
 
-/// `model` flying `gains` (the study's [`Study::flown_gains`]) as given gains, the
-/// `[controller]`'s derivative filter kept; unchanged without.
-fn flying(mut model: ModelFile, gains: Option<PdController>) -> ModelFile {
-    if let (Some(pd), Some(c)) = (gains, model.controller.as_mut()) {
-        *c = asefin_actuator::ControllerSection::given(
-            pd.kp(),
-            pd.kd(),
-            pd.derivative_time_constant(),
-        );
-    }
-    model
-}
-
 fn empty(value: f64) -> StudyPoint {
     StudyPoint {
         value,
@@ -657,22 +613,22 @@ fn empty(value: f64) -> StudyPoint {
 }
 
 #[cfg(test)]
-mod tests {
+pub(super) mod tests {
     use super::*;
 
-    fn study_file(dir: &Path, body: &str) -> PathBuf {
+    pub(super) fn study_file(dir: &Path, body: &str) -> PathBuf {
         let path = dir.join("study.toml");
         std::fs::write(&path, body).unwrap();
         path
     }
 
-    fn tmp(name: &str) -> PathBuf {
+    pub(super) fn tmp(name: &str) -> PathBuf {
         let d = std::env::temp_dir().join(format!("asefin-study-{name}-{}", std::process::id()));
         std::fs::create_dir_all(&d).unwrap();
         d
     }
 
-    fn model_path() -> String {
+    pub(super) fn model_path() -> String {
         Path::new(env!("CARGO_MANIFEST_DIR"))
             .join("../../fixtures/reference-fin.toml")
             .display()
@@ -748,61 +704,6 @@ mod tests {
             );
         });
         assert_eq!(builds, 1);
-    }
-
-    /// A Mach sweep of a model with designed gains flies the gains designed once on the base
-    /// model at its `[flight]` (docs/theory.md): its margins at Mach 1.5 equal those of the
-    /// point's model with those gains typed in as given gains (a second path, through
-    /// `asefin margins`' own function), and those gains differ from a design at Mach 1.5 itself
-    /// (what each point used to fly).
-    #[test]
-    fn a_mach_sweep_flies_the_base_models_designed_gains() {
-        let d = tmp("mach-gains");
-        let p = study_file(
-            &d,
-            &format!(
-                "[study]\nmodel = \"{}\"\nparameter = \"mach\"\nvalues = [1.5]\nanalyses = [\"margins\"]\n",
-                model_path()
-            ),
-        );
-        let study = Study::from_path(&p).unwrap();
-        let run = study.run(None).unwrap();
-        let gains = run.designed_gains.unwrap();
-        let base = Pipeline::new(study.model.clone());
-        assert_eq!(gains, base.actuator_parameters().unwrap().controller);
-        let point = &run.into_points().unwrap()[0];
-        let at_mach = study.point_model(1.5).unwrap();
-        let redesigned = Pipeline::new(at_mach.clone())
-            .actuator_parameters()
-            .unwrap()
-            .controller;
-        assert!(
-            (redesigned.kp() / gains.kp() - 1.0).abs() > 0.01,
-            "{redesigned:?} vs {gains:?}"
-        );
-        let given = flying(at_mach, Some(gains));
-        let reports = crate::analyses::loop_margins(&Pipeline::new(given)).unwrap();
-        for (i, r) in reports.iter().enumerate() {
-            let m = &r.stability.margins;
-            assert_eq!(
-                point.gain_margin_db.unwrap()[i],
-                m.gain_margin_db,
-                "{}",
-                r.name
-            );
-            assert_eq!(
-                point.phase_margin_deg.unwrap()[i],
-                m.phase_margin_deg,
-                "{}",
-                r.name
-            );
-            assert_eq!(
-                point.closed_loop_stable.unwrap()[i],
-                r.stability.stable,
-                "{}",
-                r.name
-            );
-        }
     }
 
     fn model_parameter_points() {

@@ -174,7 +174,7 @@ impl Study {
         aero: Option<&SharedAero>,
     ) -> Result<StudyPoint> {
         let values = mc.sample(index);
-        let model = super::flying(mc.sample_model(&self.model, &values)?, gains);
+        let model = super::gains::flying(mc.sample_model(&self.model, &values)?, gains);
         let mut point = self.model_point(model, index as f64, aero)?;
         point.parameters = values;
         Ok(point)

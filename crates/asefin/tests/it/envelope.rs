@@ -109,8 +109,9 @@ fn points_match_direct_flutter_runs_and_the_matched_point() {
         stop: 400.0,
         count: 200,
     };
-    let matched =
-        analyses::matched_point_flutter(&at_sea, FlutterMethod::StateSpace, &grid, 1e-4).unwrap();
+    let matched = analyses::matched_point_flutter(&at_sea, FlutterMethod::StateSpace, &grid, 1e-4)
+        .unwrap()
+        .point();
     match (matched, sea.kind) {
         (Some(mp), MarginKind::Matched) => {
             let m = sea.flutter_at.unwrap();

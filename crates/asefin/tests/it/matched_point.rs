@@ -19,6 +19,7 @@ fn matched_point_satisfies_mach_equals_flutter_speed_over_sound_speed() {
     };
     let p = matched_point_flutter(&pipeline, FlutterMethod::StateSpace, &grid, 1e-4)
         .unwrap()
+        .point()
         .unwrap();
     assert!((p.mach - p.velocity / 340.294).abs() < 2e-4, "{p:?}");
     // A different starting Mach (0.75) than the result: at least one GAF recomputation.

@@ -8,21 +8,15 @@
 
 use asefin::report::csv::{write_branches_csv, write_crossings_csv};
 use asefin_analysis::{
-    DampingConvention, FlightCondition, FlightSchedule, FlutterAnalysis, ModeLabels,
-    StateSpaceFlutterOptions, state_space_flutter,
+    DampingConvention, FlightSchedule, FlutterAnalysis, ModeLabels, StateSpaceFlutterOptions,
+    state_space_flutter,
 };
-use asefin_core::Mat;
+use asefin_testing::systems::{one_mode, one_mode_velocities};
 
-fn one_mode(p: &FlightCondition) -> Result<Mat<f64>, String> {
-    let w = 10.0_f64;
-    let c = 0.1 * w * (1.0 - p.velocity / 100.0);
-    Ok(Mat::from_fn(2, 2, |i, j| [[0.0, 1.0], [-w * w, -c]][i][j]))
-}
-
+/// The state-space flutter analysis of asefin-testing's one-mode system.
 fn analysis(schedule: &FlightSchedule) -> FlutterAnalysis {
-    let velocities: Vec<f64> = (1..=15).map(|i| 10.0 * i as f64).collect();
     let options = StateSpaceFlutterOptions::new(0..1, ModeLabels::modal(["mode 1"]));
-    state_space_flutter(one_mode, schedule, &velocities, &options).unwrap()
+    state_space_flutter(one_mode, schedule, &one_mode_velocities(), &options).unwrap()
 }
 
 fn text(write: impl FnOnce(&mut Vec<u8>) -> std::io::Result<()>) -> String {

@@ -36,20 +36,9 @@ pub fn gaf_at(
     qhh: &[asefin_core::Mat<asefin_core::c64>],
     b: f64,
 ) -> asefin_aero::GafTable {
-    let mut at: Vec<(f64, asefin_core::Mat<asefin_core::c64>)> = pairs
-        .iter()
-        .zip(qhh)
-        .filter(|((m, _), _)| (*m - mach).abs() < 1e-9)
-        .map(|((_, k), q)| (*k, q.clone()))
-        .collect();
-    at.sort_by(|a, b| a.0.total_cmp(&b.0));
-    asefin_aero::GafTable {
-        mach,
-        reference_semichord: b,
-        reduced_frequencies: at.iter().map(|a| a.0).collect(),
-        mode_names: (1..=qhh[0].nrows()).map(|i| format!("mode {i}")).collect(),
-        matrices: at.into_iter().map(|a| a.1).collect(),
-    }
+    use asefin_testing::tables::{at_mach, numbered_modes};
+    let (k, matrices) = at_mach(mach, pairs, qhh);
+    asefin_aero::GafTable::new(mach, b, k, numbered_modes(qhh[0].nrows()), matrices).unwrap()
 }
 
 /// The reference fin's model file made small for fast tests: a 3 × 3 plate mesh, 3 elastic

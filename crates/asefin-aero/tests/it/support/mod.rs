@@ -1,7 +1,10 @@
-//! Test support: Theodorsen's section coefficients; Bessel functions and C(k) from the shared
-//! `asefin-testing` crate.
+//! Test support (also linked into the example): Theodorsen's section coefficients and the
+//! doublet lattice's at a wing's mid-span, the steady lift slope; Bessel functions and C(k)
+//! from the shared `asefin-testing` crate.
 #![allow(dead_code, unused_imports)]
 
+use asefin_aero::dlm::{pressure_coefficients, rigid_coefficients};
+use asefin_aero::{AeroModel, BoxShapes};
 use num_complex::Complex64 as c64;
 
 pub use asefin_testing::theodorsen;
@@ -40,5 +43,42 @@ pub fn theodorsen_section(k: f64, a: f64) -> [c64; 4] {
     [cl_plunge, cm_plunge, cl_pitch, cm_pitch]
 }
 
-#[cfg(test)]
-mod tests {}
+/// The steady lift slope CLα \[1/rad\] of `model` at Mach `mach` (pitch about x = 0).
+#[allow(clippy::unwrap_used)]
+pub fn steady_lift_slope(model: &AeroModel, mach: f64) -> f64 {
+    rigid_coefficients(model, mach, 0.5, 0.0, &[0.0])
+        .unwrap()
+        .points[0]
+        .cl_pitch
+        .re
+}
+
+/// The doublet lattice's section coefficients of the strip at the wing's mid-span (strip 0),
+/// in the order and normalization of [`theodorsen_section`], for a wing of chord `c` \[m\] in
+/// the rigid plunge-pitch `shapes` about x = `xh` \[m\], reference semichord `b` \[m\],
+/// at M = 0 and reduced frequency `k`.
+#[allow(clippy::unwrap_used)]
+pub fn mid_span_coefficients(
+    model: &AeroModel,
+    shapes: &BoxShapes,
+    c: f64,
+    b: f64,
+    xh: f64,
+    k: f64,
+) -> [c64; 4] {
+    let cp = pressure_coefficients(model, shapes, 0.0, b, k).unwrap();
+    let mut v = [c64::new(0.0, 0.0); 4];
+    for (i, bx) in model
+        .boxes()
+        .iter()
+        .enumerate()
+        .filter(|(_, bx)| bx.strip_index == 0)
+    {
+        for j in 0..2 {
+            let d = cp[(i, j)] * (bx.chord / c);
+            v[2 * j] += d;
+            v[2 * j + 1] += d * (-(bx.force_point[0] - xh)) / c;
+        }
+    }
+    v
+}

@@ -68,6 +68,21 @@ pub fn reference_shaft(torsional_stiffness: f64, bending_stiffness: f64) -> Shaf
     }
 }
 
+/// The reference-like fin of [`REFERENCE_THICKNESS`] on `mesh`, on
+/// [`reference_shaft`]`(torsional_stiffness, bending_stiffness)` \[N·m/rad\].
+pub fn reference_fin_on_shaft(
+    mesh: MeshSpec,
+    torsional_stiffness: f64,
+    bending_stiffness: f64,
+) -> FinStructure {
+    reference_like_fin(
+        Thickness::Uniform(REFERENCE_THICKNESS),
+        mesh,
+        Some(reference_shaft(torsional_stiffness, bending_stiffness)),
+        &[],
+    )
+}
+
 /// The double-wedge profile on the reference planform: thickness ratio 0.04 at the root to
 /// 0.03 at the tip.
 #[allow(clippy::unwrap_used)]

@@ -1,9 +1,11 @@
-//! Test support: synthetic GAF tables; Bessel functions and Theodorsen's function come from
-//! the shared `asefin-testing` crate.
+//! Test support (also linked into the example and the benchmark): synthetic GAF tables and
+//! Theodorsen's function sampled for fitting; Bessel functions, Theodorsen's function and the
+//! pseudo-random numbers come from the shared `asefin-testing` crate.
 #![allow(dead_code, unused_imports, clippy::unwrap_used)]
 
 use asefin_core::{Mat, c64};
 
+pub use asefin_testing::random::Lcg;
 pub use asefin_testing::{j0, j1, jones, theodorsen, y0, y1};
 
 /// k = 0 plus `m` reduced frequencies spaced geometrically over [0.01, 2].
@@ -13,23 +15,30 @@ pub fn grid(m: usize) -> Vec<f64> {
     k
 }
 
-/// Deterministic pseudo-random numbers in [−1, 1) (64-bit LCG), so tests need no RNG crate.
-pub struct Lcg(pub u64);
+/// Fit samples of Theodorsen's function: k = 0, 0.01, 0.02, 0.05, 0.10, …, 2.00 (43 values).
+pub fn theodorsen_fit_k() -> Vec<f64> {
+    let mut k = vec![0.0, 0.01, 0.02];
+    k.extend((1..=40).map(|l| 0.05 * l as f64));
+    k
+}
 
-impl Lcg {
-    /// Next number in [−1, 1).
-    pub fn next(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        ((self.0 >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
-    }
+/// C(k) at the reduced frequencies `k` as a table of 1 × 1 matrices.
+pub fn theodorsen_table(k: &[f64]) -> Vec<Mat<c64>> {
+    k.iter()
+        .map(|&k| Mat::from_fn(1, 1, |_, _| theodorsen(k)))
+        .collect()
+}
 
-    /// An n × m matrix of such numbers.
-    pub fn matrix(&mut self, n: usize, m: usize) -> Mat<f64> {
-        Mat::from_fn(n, m, |_, _| self.next())
-    }
+/// Largest pointwise relative error |Ĉ − C|/|C| of `model` against Theodorsen's C(k) over
+/// k = 0, 0.001, …, 2, and the k where it occurs.
+pub fn max_relative_error(model: impl Fn(f64) -> c64) -> (f64, f64) {
+    (0..=2000)
+        .map(|l| {
+            let k = 0.001 * l as f64;
+            let c = theodorsen(k);
+            ((model(k) - c).norm() / c.norm(), k)
+        })
+        .fold((0.0, 0.0), |a, b| if b.0 > a.0 { b } else { a })
 }
 
 /// Q(i·k) of Roger's form with the given coefficients A_0 … A_{N+2} and lag roots.
