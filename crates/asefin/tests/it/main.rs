@@ -29,3 +29,4 @@ mod power_limited_requirements;
 mod report_csv;
 mod rigid_fin_flutter;
 mod support;
+mod unstable_loops;
