@@ -87,27 +87,21 @@ pub fn run(model: &Path, output: &Output) -> CliResult {
         for note in &s.notes {
             say!("{}: {note}", r.name);
         }
-        let list = |values: Vec<f64>| {
-            let v: Vec<String> = values.iter().map(|v| format!("{v:.2}")).collect();
-            v.join(", ")
-        };
-        let phase = &s.margins.phase_crossovers;
-        if phase.len() > 1 {
-            say!(
-                "{}: {} phase crossovers, GM [dB] {} (the table gives the smallest in magnitude)",
-                r.name,
-                phase.len(),
-                list(phase.iter().map(|c| c.gain_margin_db).collect())
-            );
-        }
-        let gain = &s.margins.gain_crossovers;
-        if gain.len() > 1 {
-            say!(
-                "{}: {} gain crossovers, PM [deg] {} (the table gives the smallest in magnitude)",
-                r.name,
-                gain.len(),
-                list(gain.iter().map(|c| c.phase_margin_deg).collect())
-            );
+        let phase = s.margins.phase_crossovers.iter().map(|c| c.gain_margin_db);
+        let gain = s.margins.gain_crossovers.iter().map(|c| c.phase_margin_deg);
+        for (what, values) in [
+            ("phase crossovers, GM [dB]", phase.collect::<Vec<f64>>()),
+            ("gain crossovers, PM [deg]", gain.collect()),
+        ] {
+            if values.len() > 1 {
+                let listed: Vec<String> = values.iter().map(|v| format!("{v:.2}")).collect();
+                say!(
+                    "{}: {} {what} {} (the table gives the smallest in magnitude)",
+                    r.name,
+                    values.len(),
+                    listed.join(", ")
+                );
+            }
         }
     }
     Ok(())
