@@ -42,6 +42,17 @@ pub enum MarginKind {
     NotAnalysed,
 }
 
+impl MarginKind {
+    /// Whether the flutter EAS of this kind is a lower bound of the flutter EAS, not the flutter
+    /// EAS (no flutter in the sweep, the transonic gap, a Mach not analysed).
+    pub fn is_lower_bound(self) -> bool {
+        matches!(
+            self,
+            Self::NoFlutterInSweep | Self::TransonicGap | Self::NotAnalysed
+        )
+    }
+}
+
 /// One margin on equivalent airspeed against its requirement.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct EasMargin {

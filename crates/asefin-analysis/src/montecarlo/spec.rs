@@ -77,6 +77,25 @@ pub struct StudyRequirements {
     pub phase_margin_min_deg: Option<f64>,
 }
 
+impl StudyRequirements {
+    /// Whether a sample's loops violate a margin requirement of `limit` (\[dB\] or \[deg\], as
+    /// `margins`): a loop's margin below it (`None`: no crossover, which meets any limit), or a
+    /// closed loop that `stable` (one verdict per loop, by its eigenvalues; `None`: not known)
+    /// says is unstable, whatever its margin reads.
+    ///
+    /// ```
+    /// use asefin_analysis::montecarlo::spec::StudyRequirements;
+    /// let margins = [None, Some(10.0), Some(6.6)];
+    /// assert!(!StudyRequirements::margin_violated(6.0, &margins, Some(&[true; 3])));
+    /// assert!(StudyRequirements::margin_violated(6.0, &margins, Some(&[true, true, false])));
+    /// assert!(StudyRequirements::margin_violated(8.0, &margins, None));
+    /// ```
+    pub fn margin_violated(limit: f64, margins: &[Option<f64>], stable: Option<&[bool]>) -> bool {
+        let unstable = stable.is_some_and(|s| s.iter().any(|&stable| !stable));
+        unstable || margins.iter().any(|m| m.is_some_and(|m| m < limit))
+    }
+}
+
 impl ParameterSpec {
     /// The checked distribution of the entry, whose section in the study file is `at`
     /// (`study.parameters[2]`).

@@ -28,15 +28,7 @@ fn margin_line(m: &EasMargin, at: String, limit: String) -> String {
     // A sweep that found no flutter, the last Mach before the transonic gap and the last
     // analysed Mach before a band not analysed give lower bounds of the flutter EAS, not a
     // flutter EAS: marked ">=".
-    use envelope::margins::MarginKind;
-    let bound = if matches!(
-        m.kind,
-        MarginKind::NoFlutterInSweep | MarginKind::TransonicGap | MarginKind::NotAnalysed
-    ) {
-        ">="
-    } else {
-        ""
-    };
+    let bound = if m.kind.is_lower_bound() { ">=" } else { "" };
     let margin = if bound.is_empty() {
         format!("{:.1}%", 100.0 * m.margin)
     } else {

@@ -111,14 +111,15 @@ pub fn mc_summary(section: &StudySection, points: &[StudyPoint]) -> McSummary {
         add("flutter_speed_min", r.flutter_speed_min, &|p, l| {
             below(p.flutter.map(|f| f.0), l)
         });
-        // A margin requirement fails on a loop below its limit, and on every closed loop that
-        // is unstable whatever its margins read.
+        // A margin requirement fails on a loop below its limit, and on every unstable closed
+        // loop (the requirements' own rule).
         let margin_violated = |margins: Option<[Option<f64>; 3]>, stable: Option<[bool; 3]>, l| {
             margins.is_some_and(|g| {
-                let stable = stable.unwrap_or([true; 3]);
-                g.iter()
-                    .zip(stable)
-                    .any(|(&m, stable)| !stable || below(m, l))
+                asefin_analysis::montecarlo::spec::StudyRequirements::margin_violated(
+                    l,
+                    &g,
+                    stable.as_ref().map(|s| s.as_slice()),
+                )
             })
         };
         add("gain_margin_min_db", r.gain_margin_min_db, &|p, l| {
@@ -217,56 +218,4 @@ pub fn plot_monte_carlo(
         written.push(path);
     }
     Ok(written)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// A point with margins FWTF1–3 of 10 dB and 60° and the closed loops' verdicts `stable`.
-    fn point(index: usize, stable: [bool; 3]) -> StudyPoint {
-        StudyPoint {
-            parameters: vec![index as f64],
-            gain_margin_db: Some([Some(10.0); 3]),
-            phase_margin_deg: Some([Some(60.0); 3]),
-            closed_loop_stable: Some(stable),
-            ..super::super::empty(index as f64)
-        }
-    }
-
-    /// A margin requirement counts every unstable closed loop as a violation, whatever its
-    /// margins read: of four samples whose margins (10 dB, 60°) all meet 6 dB and 30°, the two
-    /// with an unstable AEM2 or rigid loop violate both requirements, P = 2/4; with every loop
-    /// stable none does.
-    #[test]
-    fn an_unstable_loop_violates_the_margin_requirements() {
-        let section: StudySection = toml::from_str(
-            "model = \"m.toml\"\nkind = \"monte-carlo\"\nsamples = 4\nanalyses = [\"margins\"]\n\
-             [requirements]\ngain_margin_min_db = 6.0\nphase_margin_min_deg = 30.0\n\
-             [[parameters]]\nkey = \"shaft.torsional_stiffness\"\ndistribution = \"uniform\"\n\
-             min = 1.0\nmax = 2.0\n",
-        )
-        .unwrap();
-        let stable = [true; 3];
-        let points = [
-            point(0, stable),
-            point(1, [true, true, false]),
-            point(2, stable),
-            point(3, [false, true, true]),
-        ];
-        let s = mc_summary(&section, &points);
-        let names: Vec<&str> = s
-            .requirements
-            .iter()
-            .map(|r| r.requirement.as_str())
-            .collect();
-        assert_eq!(names, ["gain_margin_min_db", "phase_margin_min_deg"]);
-        for r in &s.requirements {
-            assert_eq!((r.violations, r.evaluated), (2, 4), "{r:?}");
-            assert!((r.probability.value - 0.5).abs() < 1e-15, "{r:?}");
-        }
-        let all_stable: Vec<StudyPoint> = (0..4).map(|i| point(i, stable)).collect();
-        let s = mc_summary(&section, &all_stable);
-        assert!(s.requirements.iter().all(|r| r.violations == 0), "{s:?}");
-    }
 }

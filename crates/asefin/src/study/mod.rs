@@ -613,22 +613,22 @@ fn empty(value: f64) -> StudyPoint {
 }
 
 #[cfg(test)]
-pub(super) mod tests {
+mod tests {
     use super::*;
 
-    pub(super) fn study_file(dir: &Path, body: &str) -> PathBuf {
+    fn study_file(dir: &Path, body: &str) -> PathBuf {
         let path = dir.join("study.toml");
         std::fs::write(&path, body).unwrap();
         path
     }
 
-    pub(super) fn tmp(name: &str) -> PathBuf {
+    fn tmp(name: &str) -> PathBuf {
         let d = std::env::temp_dir().join(format!("asefin-study-{name}-{}", std::process::id()));
         std::fs::create_dir_all(&d).unwrap();
         d
     }
 
-    pub(super) fn model_path() -> String {
+    fn model_path() -> String {
         Path::new(env!("CARGO_MANIFEST_DIR"))
             .join("../../fixtures/reference-fin.toml")
             .display()

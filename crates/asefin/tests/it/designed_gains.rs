@@ -5,7 +5,8 @@
 //! - independently, the rigid loop's closed-loop eigenvalues (the state space of eqs 19–24)
 //!   contain the placed pair ω_n(−ζ ± i√(1 − ζ²)) the design formula aimed at;
 //! - a faster settling target gives a stiffer loop; contradictory keys are refused by name;
-//! - `asefin actuator` prints the gains the loops fly and where they come from.
+//! - `asefin actuator` prints the gains the loops fly and where they come from;
+//! - a study flies the gains designed once on its base model, at every Mach of a Mach sweep.
 #![allow(clippy::unwrap_used)]
 
 use asefin::Pipeline;
@@ -138,4 +139,65 @@ fn the_actuator_command_names_the_flown_gains() {
     let typed = first_line("reference-fin-hand-gains.toml");
     assert!(typed.contains("from the model file"), "{typed}");
     assert_eq!(kp_of(&typed), 1300.0);
+}
+
+/// A Mach sweep of a model with designed gains flies the gains designed once on the base
+/// model at its `[flight]` (docs/theory.md): its margins at Mach 1.5 equal those of the model at
+/// Mach 1.5 with those gains typed in as given gains (a second path, through `asefin margins`'
+/// own function), and those gains differ from a design at Mach 1.5 itself (what each point
+/// used to fly).
+#[test]
+fn a_mach_sweep_flies_the_base_models_designed_gains() {
+    let dir = crate::support::Scratch::new("designed-gains-mach-sweep");
+    let study = dir.join("study.toml");
+    let model = fixtures_dir().join("reference-fin.toml");
+    std::fs::write(
+        &study,
+        format!(
+            "[study]\nmodel = {:?}\nparameter = \"mach\"\nvalues = [1.5]\nanalyses = [\"margins\"]\n",
+            model.display().to_string()
+        ),
+    )
+    .unwrap();
+    let study = asefin::study::Study::from_path(&study).unwrap();
+    let run = study.run(None).unwrap();
+    let gains = run.designed_gains.unwrap();
+    let base = Pipeline::new(study.model.clone());
+    assert_eq!(gains, base.actuator_parameters().unwrap().controller);
+    let point = &run.into_points().unwrap()[0];
+    let at_mach = |controller: &str| {
+        let mut m = with_controller(controller).unwrap();
+        m.aero.as_mut().unwrap().mach = 1.5;
+        Pipeline::new(m)
+    };
+    // The fixture's own design spec, at Mach 1.5.
+    let spec = "gains = \"designed\"\ndesign_damping_ratio = 0.70\ndesign_settling_time = 0.012\n";
+    let redesigned = at_mach(spec).actuator_parameters().unwrap().controller;
+    assert!(
+        (redesigned.kp() / gains.kp() - 1.0).abs() > 0.01,
+        "{redesigned:?} vs {gains:?}"
+    );
+    let given = format!("kp = {:?}\nkd = {:?}\n", gains.kp(), gains.kd());
+    let reports = analyses::loop_margins(&at_mach(&given)).unwrap();
+    for (i, r) in reports.iter().enumerate() {
+        let m = &r.stability.margins;
+        assert_eq!(
+            point.gain_margin_db.unwrap()[i],
+            m.gain_margin_db,
+            "{}",
+            r.name
+        );
+        assert_eq!(
+            point.phase_margin_deg.unwrap()[i],
+            m.phase_margin_deg,
+            "{}",
+            r.name
+        );
+        assert_eq!(
+            point.closed_loop_stable.unwrap()[i],
+            r.stability.stable,
+            "{}",
+            r.name
+        );
+    }
 }
