@@ -155,19 +155,24 @@ pub fn run(model: &Path, output: &Output) -> CliResult {
             margin_line(m, format!("{:.0}", m.at), format!("{:.3}", m.limit))
         );
     }
-    let mut lines = r.constant_mach.iter().chain(&r.constant_altitude);
-    if lines
-        .clone()
-        .any(|m| m.kind == envelope::margins::MarginKind::NotAnalysed)
-    {
-        say!(
-            "not-analysed: the line reaches a Mach not analysed (the transonic band) before any flutter; its EAS_f is the flight EAS of the last analysed Mach, a lower bound, and the line is not cleared"
-        );
-    }
-    if lines.any(|m| m.kind == envelope::margins::MarginKind::TransonicGap) {
-        say!(
-            "transonic-gap: the matched flutter Mach lies in the gap between the analysed subsonic and supersonic Machs; its EAS_f is that of the last Mach without flutter, a lower bound"
-        );
+    // What a bound's kind means, once, for the kinds the tables show.
+    for (kind, meaning) in [
+        (
+            envelope::margins::MarginKind::NotAnalysed,
+            "not-analysed: the line reaches a Mach not analysed (the transonic band) before any flutter; its EAS_f is the flight EAS of the last analysed Mach, a lower bound, and the line is not cleared",
+        ),
+        (
+            envelope::margins::MarginKind::TransonicGap,
+            "transonic-gap: the matched flutter Mach lies in the gap between the analysed subsonic and supersonic Machs; its EAS_f is that of the last Mach without flutter, a lower bound",
+        ),
+    ] {
+        if r.constant_mach
+            .iter()
+            .chain(&r.constant_altitude)
+            .any(|m| m.kind == kind)
+        {
+            say!("{meaning}");
+        }
     }
     // Every point inside the envelope: each loop model's margins, the actuator's demand, the
     // governing requirement.

@@ -361,27 +361,16 @@ impl ModelFile {
             warnings.push(self.located(p).to_string());
         }
         // The servo loops need both the motor and the controller: half of the pair is unused.
-        match (&self.actuator, &self.controller) {
-            (None, Some(c)) => warnings.push(
-                self.invalid(
-                    "controller",
-                    "gains",
-                    match c.gains {
-                        asefin_actuator::GainSource::Given => "given",
-                        asefin_actuator::GainSource::Designed => "designed",
-                    },
-                    "a [controller] without [actuator]: the servo loops (margins, step, actuator, lco's AEM1/AEM2, the envelope's loop checks) need the motor and gearbox of [actuator]",
-                )
-                .to_string(),
-            ),
-            (Some(_), None) => warnings.push(
-                self.missing(
-                    "controller",
-                    "with [actuator]: the servo loops (margins, step, actuator, lco's AEM1/AEM2, the envelope's loop checks) need the PD of [controller]",
-                )
-                .to_string(),
-            ),
-            _ => {}
+        let missing = match (&self.actuator, &self.controller) {
+            (None, Some(_)) => Some(("actuator", "[controller]", "motor and gearbox")),
+            (Some(_), None) => Some(("controller", "[actuator]", "PD")),
+            _ => None,
+        };
+        if let Some((section, given, what)) = missing {
+            let why = format!(
+                "with {given}: the servo loops (margins, step, actuator, lco's AEM1/AEM2, the envelope's loop checks) need the {what} of [{section}]"
+            );
+            warnings.push(self.missing(section, &why).to_string());
         }
         warnings.extend(
             self.envelope_methods()

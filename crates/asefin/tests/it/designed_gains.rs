@@ -201,3 +201,35 @@ fn a_mach_sweep_flies_the_base_models_designed_gains() {
         );
     }
 }
+
+/// Half of the servo pair is warned at reading, naming the missing section: the reference fin
+/// without its `[actuator]` (the servo loops need its motor), and without its `[controller]`;
+/// the whole fin has neither warning.
+#[test]
+fn a_controller_without_an_actuator_and_the_reverse_are_warned() {
+    let text = std::fs::read_to_string(fixtures_dir().join("reference-fin.toml")).unwrap();
+    let without = |section: &str| {
+        let start = text.find(&format!("\n[{section}]")).unwrap();
+        let end = start + 1 + text[start + 1..].find("\n[").unwrap();
+        let edited = format!("{}{}", &text[..start], &text[end..]);
+        let m = ModelFile::from_toml_str_in(&edited, "half.toml", &fixtures_dir()).unwrap();
+        m.warnings().join("\n")
+    };
+    let servo = |w: &str| w.contains("the servo loops");
+    let w = without("actuator");
+    assert!(
+        w.contains("actuator: missing section (required with [controller]") && servo(&w),
+        "{w}"
+    );
+    let w = without("controller");
+    assert!(
+        w.contains("controller: missing section (required with [actuator]") && servo(&w),
+        "{w}"
+    );
+    let whole = ModelFile::from_toml_str_in(&text, "whole.toml", &fixtures_dir()).unwrap();
+    assert!(
+        !whole.warnings().iter().any(|w| servo(w)),
+        "{:?}",
+        whole.warnings()
+    );
+}
